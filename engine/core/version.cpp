@@ -1,0 +1,7 @@
+#include "vigil/core/version.h"
+
+namespace vigil {
+
+const char* versionString() { return VIGIL_VERSION_STRING; }
+
+}  // namespace vigil

@@ -1,0 +1,4 @@
+# The CTest suites: one GoogleTest binary per file, named <lib>/<name> (vigil_add_test).
+add_library(vigil_test_support STATIC support/test_main.cpp support/temp_dir.cpp)
+target_include_directories(vigil_test_support PUBLIC support)
+target_link_libraries(vigil_test_support PUBLIC GTest::gtest)
