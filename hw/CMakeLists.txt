@@ -7,5 +7,9 @@ vigil_add_library(vigil_hw_sim
   PUBLIC_DEPS vigil_engine nlohmann_json::nlohmann_json opencv_core
   PRIVATE_DEPS opencv_imgproc)
 
+vigil_add_library(vigil_hw_devices
+  SOURCES sim/sim_station.cpp
+  PUBLIC_DEPS vigil_hw_sim Threads::Threads)
+
 add_library(vigil_hw INTERFACE)
-target_link_libraries(vigil_hw INTERFACE vigil_hw_sim)
+target_link_libraries(vigil_hw INTERFACE vigil_hw_sim vigil_hw_devices)

@@ -92,6 +92,9 @@ RenderedSet renderSet(const SceneOptions& options, Progress& progress) {
   RenderedSet set;
   set.sim = buildScene(options);
   set.buffers = renderGeometry(set.sim.scene, set.sim.camera, set.sim.rig, progress);
+  if (set.sim.walkers.size() > 0)
+    set.buffers = renderWithDynamic(set.sim.scene, set.buffers, set.sim.walkers, set.sim.camera,
+                                    set.sim.rig);
   const size_t n = set.sim.rig.lights.size();
   std::vector<bool> on(n, false);
   set.ambient = composeFrame(set.buffers, set.sim.rig, on, set.sim.sensor,

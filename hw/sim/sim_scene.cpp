@@ -295,6 +295,14 @@ Eigen::Vector3d walkerFoot(const Walker& w, double t, double* yaw) {
   return {std::max(0.25, x), y, kPlatformHeight};
 }
 
+std::vector<ObjectInfo> walkerNames(std::uint32_t seed) {
+  std::vector<ObjectInfo> out;
+  const size_t n = makeWalkers(seed).size();
+  for (size_t i = 0; i < n; ++i)
+    out.push_back({kFirstWalker + static_cast<int>(i), "walking person " + std::to_string(i + 1)});
+  return out;
+}
+
 SimScene buildStation(const SceneOptions& o) {
   SimScene s;
   s.options = o;
@@ -397,17 +405,9 @@ SimScene buildStation(const SceneOptions& o) {
   s.items.push_back(item);
   s.people.push_back({kHolder, holderFoot, false});
 
-  // Walking people.
-  const std::vector<Walker> walkers = makeWalkers(o.seed);
-  for (size_t i = 0; i < walkers.size(); ++i) {
-    double yaw = 0.0;
-    const Eigen::Vector3d foot = walkerFoot(walkers[i], o.timeSeconds, &yaw);
-    const int id = kFirstWalker + static_cast<int>(i);
-    addPerson(scene, foot, yaw, id, walkers[i].clothes, walkers[i].height);
-    scene.nameObject(id, "walking person " + std::to_string(i + 1));
-    s.people.push_back({id, foot, true});
-  }
+  for (const ObjectInfo& info : walkerNames(o.seed)) scene.nameObject(info.id, info.name);
   scene.build();
+  s.walkers = buildWalkers(o, o.timeSeconds, &s.people);
 
   // Long-range rig of the thesis: lights 7.9 m apart beside the camera, aimed at the item.
   s.rig = makeRig(o, 3.95, item.centre, o.nearLights.value_or(true), 0.8);
@@ -455,6 +455,24 @@ void SceneOptions::check() const {
   checkInput(std::isfinite(timeSeconds) && timeSeconds >= 0.0, "time must be >= 0 seconds");
   checkInput(item.empty() || item == "knife" || item == "umbrella",
              "unknown item \"" + item + "\" (known: knife, umbrella)");
+}
+
+Scene buildWalkers(const SceneOptions& options, double t, std::vector<PersonTruth>* people) {
+  Scene scene;
+  if (options.kind != SceneKind::Station) {
+    scene.build();
+    return scene;
+  }
+  const std::vector<Walker> walkers = makeWalkers(options.seed);
+  for (size_t i = 0; i < walkers.size(); ++i) {
+    double yaw = 0.0;
+    const Eigen::Vector3d foot = walkerFoot(walkers[i], t, &yaw);
+    const int id = kFirstWalker + static_cast<int>(i);
+    addPerson(scene, foot, yaw, id, walkers[i].clothes, walkers[i].height);
+    if (people) people->push_back({id, foot, true});
+  }
+  scene.build();
+  return scene;
 }
 
 SimScene buildScene(const SceneOptions& options) {

@@ -2,3 +2,11 @@
 add_library(vigil_test_support STATIC support/test_main.cpp support/temp_dir.cpp)
 target_include_directories(vigil_test_support PUBLIC support)
 target_link_libraries(vigil_test_support PUBLIC GTest::gtest)
+
+add_subdirectory(engine)
+add_subdirectory(hw)
+add_subdirectory(cli)
+if(VIGIL_BUILD_GUI)
+  add_subdirectory(widgets)
+  add_subdirectory(gui)
+endif()

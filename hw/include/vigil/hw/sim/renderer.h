@@ -46,6 +46,14 @@ struct GeometryBuffers {
 GeometryBuffers renderGeometry(const Scene& scene, const PinholeCamera& camera,
                                const LightRig& rig, Progress& progress = Progress::none());
 
+// The same buffers as renderGeometry on the union of staticScene and dynamicScene, reusing
+// staticBuffers = renderGeometry(staticScene, camera, rig): only the pixels the dynamic
+// primitives cover are cast again, and the shadows they throw are added. This is how the
+// live stream moves people at 15 fps without re-rendering the station.
+GeometryBuffers renderWithDynamic(const Scene& staticScene, const GeometryBuffers& staticBuffers,
+                                  const Scene& dynamicScene, const PinholeCamera& camera,
+                                  const LightRig& rig);
+
 // One 8-bit BGR frame with the given lights on. noiseSeed makes the noise reproducible.
 cv::Mat composeFrame(const GeometryBuffers& buffers, const LightRig& rig,
                      const std::vector<bool>& lightsOn, const SensorModel& sensor,

@@ -65,7 +65,8 @@ struct PersonTruth {
 
 struct SimScene {
   SceneOptions options;
-  Scene scene;
+  Scene scene;    // everything that stands still
+  Scene walkers;  // station: the walking people at options.timeSeconds (else empty)
   PinholeCamera camera;
   LightRig rig;
   SensorModel sensor;
@@ -78,5 +79,9 @@ struct SimScene {
 
 // Builds a scene. Throws InputError on invalid options.
 SimScene buildScene(const SceneOptions& options);
+
+// Station: the walking people of a scene built with `options`, at time t (s), and their
+// ground truth. Cheap: the live stream calls it for every frame.
+Scene buildWalkers(const SceneOptions& options, double t, std::vector<PersonTruth>* people);
 
 }  // namespace vigil::sim

@@ -1,0 +1,87 @@
+#pragma once
+// The simulated station as a live device: a camera (SimCamera, a FrameSource) and its
+// lights (SimLights, a LightController) sharing one world. Frames are rendered for their
+// exposure time: people walk, and a frame shows the lights as they were when its exposure
+// started, so a frame grabbed too soon after a switch shows the old state (as a real camera
+// does). Static geometry is rendered once; each frame only re-casts the walking people.
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "vigil/hw/frame_source.h"
+#include "vigil/hw/light_controller.h"
+#include "vigil/hw/sim/sim_scene.h"
+
+namespace vigil::hw {
+
+struct SimStationOptions {
+  sim::SceneOptions scene;  // kind, seed, size, lights...
+  double fps = 15.0;
+  SimStationOptions() {
+    scene.width = 640;
+    scene.height = 480;
+  }
+};
+
+class SimStation {
+ public:
+  explicit SimStation(const SimStationOptions& options);
+
+  const sim::SimScene& world() const { return world_; }
+  const SimStationOptions& options() const { return options_; }
+  Clock::time_point start() const { return start_; }
+
+  // Light switching (thread-safe). Records the time of the switch.
+  void setLight(int index0, bool on);
+  std::vector<bool> lightsAt(Clock::time_point t) const;
+  std::vector<bool> lightsNow() const;
+
+  // The frame exposed at time t (thread-safe, deterministic in (seed, t, light states)).
+  cv::Mat render(Clock::time_point t, std::uint64_t noiseSeed) const;
+  // Ground-truth buffers at t (people moved), for tests and the training mode.
+  sim::GeometryBuffers buffersAt(Clock::time_point t) const;
+
+ private:
+  SimStationOptions options_;
+  sim::SimScene world_;
+  sim::GeometryBuffers staticBuffers_;
+  Clock::time_point start_;
+  mutable std::mutex mutex_;
+  struct Switch {
+    Clock::time_point when;
+    std::vector<bool> states;
+  };
+  std::vector<Switch> history_;  // light states from `when` on; the first entry: all off
+};
+
+// The station's camera.
+class SimCamera : public FrameSource {
+ public:
+  explicit SimCamera(std::shared_ptr<SimStation> station);
+  std::string name() const override { return "simulated station"; }
+  double nominalFps() const override;
+  std::optional<Frame> grab(std::chrono::milliseconds timeout) override;
+
+ private:
+  std::shared_ptr<SimStation> station_;
+  std::uint64_t lastIndex_ = 0;  // frame slot of the last frame delivered
+  std::uint64_t sequence_ = 0;
+};
+
+// The station's lights.
+class SimLights : public LightController {
+ public:
+  explicit SimLights(std::shared_ptr<SimStation> station);
+  std::string name() const override { return "simulated lights"; }
+  int lightCount() const override;
+  void set(int light, bool on) override;
+  void allOff() noexcept override;
+  std::vector<bool> states() const override;
+
+ private:
+  std::shared_ptr<SimStation> station_;
+};
+
+}  // namespace vigil::hw

@@ -1,0 +1,114 @@
+#include "vigil/hw/sim/sim_station.h"
+
+#include <cmath>
+#include <thread>
+
+#include "vigil/core/error.h"
+#include "vigil/hw/sim/render_set.h"
+
+namespace vigil::hw {
+namespace {
+
+double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+}  // namespace
+
+SimStation::SimStation(const SimStationOptions& options)
+    : options_(options), world_(sim::buildScene(options.scene)) {
+  checkInput(options.fps > 0.0 && options.fps <= 120.0, "frame rate must lie in (0, 120] fps");
+  staticBuffers_ = sim::renderGeometry(world_.scene, world_.camera, world_.rig);
+  start_ = Clock::now();
+  history_.push_back({start_ - std::chrono::hours(1),
+                      std::vector<bool>(world_.rig.lights.size(), false)});
+}
+
+void SimStation::setLight(int index0, bool on) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<bool> states = history_.back().states;
+  checkInput(index0 >= 0 && index0 < static_cast<int>(states.size()),
+             "the simulated rig has lights 1.." + std::to_string(states.size()) + ", not " +
+                 std::to_string(index0 + 1));
+  states[index0] = on;
+  history_.push_back({Clock::now(), states});
+  // Keep a bounded history: nothing needs light states older than a minute.
+  const auto horizon = Clock::now() - std::chrono::minutes(1);
+  while (history_.size() > 2 && history_[1].when < horizon) history_.erase(history_.begin());
+}
+
+std::vector<bool> SimStation::lightsAt(Clock::time_point t) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto it = history_.rbegin(); it != history_.rend(); ++it)
+    if (it->when <= t) return it->states;
+  return history_.front().states;
+}
+
+std::vector<bool> SimStation::lightsNow() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return history_.back().states;
+}
+
+sim::GeometryBuffers SimStation::buffersAt(Clock::time_point t) const {
+  const double s = std::max(0.0, seconds(t - start_));
+  const sim::Scene walkers = sim::buildWalkers(options_.scene, s, nullptr);
+  if (walkers.size() == 0) return staticBuffers_;
+  return sim::renderWithDynamic(world_.scene, staticBuffers_, walkers, world_.camera, world_.rig);
+}
+
+cv::Mat SimStation::render(Clock::time_point t, std::uint64_t noiseSeed) const {
+  return sim::composeFrame(buffersAt(t), world_.rig, lightsAt(t), world_.sensor, noiseSeed);
+}
+
+SimCamera::SimCamera(std::shared_ptr<SimStation> station) : station_(std::move(station)) {}
+
+double SimCamera::nominalFps() const { return station_->options().fps; }
+
+std::optional<Frame> SimCamera::grab(std::chrono::milliseconds timeout) {
+  // Frame slot k is exposed from start + k·P and delivered when it ends, at start + (k+1)·P.
+  // A late reader gets the newest complete slot (older ones are dropped, as a driver's
+  // ring buffer does).
+  const double period = 1.0 / station_->options().fps;
+  const auto now = Clock::now();
+  const double elapsed = seconds(now - station_->start());
+  const auto newestComplete = static_cast<std::int64_t>(std::floor(elapsed / period)) - 1;
+  std::uint64_t slot = lastIndex_ + 1;
+  if (newestComplete >= 0 && static_cast<std::uint64_t>(newestComplete) > lastIndex_)
+    slot = static_cast<std::uint64_t>(newestComplete);
+  const auto delivery = station_->start() + std::chrono::duration_cast<Clock::duration>(
+                                                std::chrono::duration<double>((slot + 1) * period));
+  if (delivery > now + timeout) {
+    std::this_thread::sleep_for(timeout);
+    return std::nullopt;
+  }
+  std::this_thread::sleep_until(delivery);
+  Frame frame;
+  frame.exposure = station_->start() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(slot * period));
+  frame.image = station_->render(frame.exposure,
+                                 sim::frameNoiseSeed(station_->options().scene.seed,
+                                                     static_cast<int>(slot % 1000000) + 16));
+  frame.sequence = ++sequence_;
+  lastIndex_ = slot;
+  return frame;
+}
+
+SimLights::SimLights(std::shared_ptr<SimStation> station) : station_(std::move(station)) {}
+
+int SimLights::lightCount() const { return static_cast<int>(station_->world().rig.lights.size()); }
+
+void SimLights::set(int light, bool on) {
+  checkInput(light >= 1 && light <= lightCount(),
+             "light " + std::to_string(light) + " does not exist (the simulated rig has " +
+                 std::to_string(lightCount()) + ")");
+  station_->setLight(light - 1, on);
+}
+
+void SimLights::allOff() noexcept {
+  try {
+    for (int k = 1; k <= lightCount(); ++k) station_->setLight(k - 1, false);
+  } catch (...) {
+  }
+}
+
+std::vector<bool> SimLights::states() const { return station_->lightsNow(); }
+
+}  // namespace vigil::hw

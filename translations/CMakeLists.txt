@@ -1,0 +1,1 @@
+# translations are compiled into the vigil executable by app/gui/CMakeLists.txt (qt_add_translations)
