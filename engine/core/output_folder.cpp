@@ -52,9 +52,14 @@ OutputFolder::~OutputFolder() {
 
 void OutputFolder::writeImage(const std::string& name, const cv::Mat& image) {
   const std::string path = (fs::path(staging_) / name).string();
+  // OpenCV compresses 3-channel float TIFFs as SGILOG (lossy LogLuv colour): store them
+  // uncompressed so that normals and albedo read back bit for bit.
+  std::vector<int> params;
+  const std::string ext = fs::path(name).extension().string();
+  if (ext == ".tiff" || ext == ".tif") params = {cv::IMWRITE_TIFF_COMPRESSION, 1};
   bool ok = false;
   try {
-    ok = cv::imwrite(path, image);
+    ok = cv::imwrite(path, image, params);
   } catch (const cv::Exception& e) {
     throw OutputError("cannot write " + name + ": " + e.what());
   }

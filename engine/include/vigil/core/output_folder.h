@@ -19,7 +19,8 @@ class OutputFolder {
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;
 
-  // Writes an image (format from the extension: .png, .tiff). Throws OutputError.
+  // Writes an image (format from the extension: .png, .tiff; TIFFs uncompressed, exact for
+  // float data). Throws OutputError.
   void writeImage(const std::string& name, const cv::Mat& image);
   void writeText(const std::string& name, const std::string& text);
 

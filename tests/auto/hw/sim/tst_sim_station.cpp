@@ -1,0 +1,94 @@
+// The simulated station as a device: frame timing slots, light switching seen only by
+// frames exposed after the switch, walking people.
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include "vigil/core/error.h"
+#include "vigil/hw/sim/sim_station.h"
+
+namespace vigil::hw {
+namespace {
+
+std::shared_ptr<SimStation> station(sim::SceneKind kind = sim::SceneKind::Knife) {
+  SimStationOptions o;
+  o.scene.kind = kind;
+  o.scene.width = 160;
+  o.scene.height = 120;
+  o.fps = 30.0;
+  return std::make_shared<SimStation>(o);
+}
+
+TEST(SimStation, FramesComeInOrderOnTheFrameClock) {
+  auto s = station();
+  SimCamera camera(s);
+  std::optional<Frame> prev;
+  const double period = 1.0 / 30.0;
+  for (int i = 0; i < 5; ++i) {
+    auto f = camera.grab(std::chrono::milliseconds(1000));
+    ASSERT_TRUE(f.has_value());
+    EXPECT_EQ(f->image.size(), cv::Size(160, 120));
+    EXPECT_EQ(f->image.type(), CV_8UC3);
+    if (prev) {
+      EXPECT_EQ(f->sequence, prev->sequence + 1);
+      const double gap = std::chrono::duration<double>(f->exposure - prev->exposure).count();
+      EXPECT_GT(gap, 0.0);
+      // Exposures start on the frame clock: whole periods apart.
+      EXPECT_NEAR(gap / period, std::round(gap / period), 1e-6);
+    }
+    prev = f;
+  }
+}
+
+TEST(SimStation, ALightShowsOnlyInFramesExposedAfterTheSwitch) {
+  auto s = station();
+  SimCamera camera(s);
+  SimLights lights(s);
+  EXPECT_EQ(lights.lightCount(), 2);
+  const auto dark = camera.grab(std::chrono::milliseconds(1000));
+  ASSERT_TRUE(dark);
+  lights.set(1, true);
+  const auto switched = Clock::now();
+  EXPECT_EQ(lights.states(), (std::vector<bool>{true, false}));
+  std::optional<Frame> lit;
+  for (int i = 0; i < 10; ++i) {
+    auto f = camera.grab(std::chrono::milliseconds(1000));
+    ASSERT_TRUE(f);
+    const bool after = f->exposure >= switched;
+    const double gain = cv::mean(f->image)[1] - cv::mean(dark->image)[1];
+    if (after) {
+      EXPECT_GT(gain, 10.0);
+      lit = f;
+      break;
+    }
+    EXPECT_LT(std::abs(gain), 1.0) << "a frame exposed before the switch shows the old state";
+  }
+  ASSERT_TRUE(lit);
+  lights.allOff();
+  EXPECT_EQ(lights.states(), (std::vector<bool>{false, false}));
+  EXPECT_THROW(lights.set(3, true), InputError);
+  EXPECT_THROW(lights.set(0, true), InputError);
+}
+
+TEST(SimStation, PeopleWalk) {
+  auto s = station(sim::SceneKind::Station);
+  const auto a = s->buffersAt(s->start() + std::chrono::seconds(1));
+  const auto b = s->buffersAt(s->start() + std::chrono::seconds(4));
+  EXPECT_GT(cv::countNonZero(a.objectId != b.objectId), 20);
+  // Deterministic in time.
+  const auto a2 = s->buffersAt(s->start() + std::chrono::seconds(1));
+  EXPECT_EQ(cv::countNonZero(a.objectId != a2.objectId), 0);
+}
+
+TEST(SimStation, TimesOutInsteadOfHanging) {
+  SimStationOptions o;
+  o.scene.kind = sim::SceneKind::Knife;
+  o.scene.width = 64;
+  o.scene.height = 48;
+  o.fps = 0.5;  // one frame every two seconds
+  SimCamera camera(std::make_shared<SimStation>(o));
+  EXPECT_FALSE(camera.grab(std::chrono::milliseconds(50)).has_value());
+}
+
+}  // namespace
+}  // namespace vigil::hw
