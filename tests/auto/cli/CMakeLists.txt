@@ -1,1 +1,6 @@
-# tests of cli
+# vigil-cli tested from outside, as tshark tests Wireshark's engine: exit codes, one-line
+# errors, files written only on success.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME cli/render_contract
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_render_cli.py $<TARGET_FILE:vigil-cli>)
+set_tests_properties(cli/render_contract PROPERTIES TIMEOUT 300)
