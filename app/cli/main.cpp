@@ -41,6 +41,13 @@ int main(int argc, char** argv) {
     subs.push_back(sub);
   }
 
+  // An unknown command is bad input even with --help after it (which CLI11 would answer).
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    for (const auto& command : commands) known = known || argv[1] == std::string(command->name());
+    if (!known) return badInput(std::string("unknown command \"") + argv[1] + "\" (see --help)");
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

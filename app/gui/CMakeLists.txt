@@ -1,1 +1,33 @@
-# the workstation
+# The workstation: `vigil`. Wiring only (window, threads, settings, options); the widgets
+# live in widgets/, the devices in hw/, the algorithms in engine/.
+# vigil_gui holds everything but main() so that tests can build the main window.
+
+set(CMAKE_AUTOMOC ON)
+
+vigil_add_library(vigil_gui
+  SOURCES
+    capture_worker.h capture_worker.cpp
+    command_line.h command_line.cpp
+    live_station.h live_station.cpp
+    main_window.h main_window.cpp
+    screenshot_run.h screenshot_run.cpp
+    translations.h translations.cpp
+  PUBLIC_DEPS vigil_widgets vigil_hw vigil_engine Qt6::Widgets)
+# The headers sit beside the sources (no public include/ for an application).
+target_include_directories(vigil_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+qt_add_executable(vigil main.cpp)
+target_link_libraries(vigil PRIVATE vigil_gui)
+vigil_warnings(vigil)
+
+# The French catalogue, compiled by lrelease and embedded as :/i18n/vigil_fr.qm.
+# `cmake --build . --target update_translations` refreshes the .ts from the sources of
+# vigil_gui and vigil_widgets (lupdate); fill in the French by hand afterwards.
+file(GLOB_RECURSE vigil_translated_sources CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/widgets/*.h ${PROJECT_SOURCE_DIR}/widgets/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.h ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+qt_add_translations(vigil
+  TS_FILES ${PROJECT_SOURCE_DIR}/translations/vigil_fr.ts
+  RESOURCE_PREFIX /i18n
+  LUPDATE_OPTIONS -no-obsolete -locations none
+  SOURCES ${vigil_translated_sources})

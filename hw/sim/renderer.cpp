@@ -1,7 +1,9 @@
 #include "vigil/hw/sim/renderer.h"
 
 #include <opencv2/core/utility.hpp>
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -128,13 +130,9 @@ GeometryBuffers emptyBuffers(int width, int height, size_t lightCount) {
   return out;
 }
 
-// Pixel rectangle that the scene's bounds can cover; the whole image when a corner lies
-// behind the camera.
-cv::Rect screenBounds(const Scene& scene, const PinholeCamera& camera) {
+// Pixel rectangle that a box can cover; the whole image when a corner lies behind the camera.
+cv::Rect screenRect(const Aabb& box, const PinholeCamera& camera) {
   const cv::Rect image(0, 0, camera.width(), camera.height());
-  if (scene.size() == 0) return {};
-  Aabb box;
-  for (int i = 0; i < scene.size(); ++i) box.extend(scene.primitive(i).bounds());
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (int c = 0; c < 8; ++c) {
     const Eigen::Vector3d corner((c & 1) ? box.hi.x() : box.lo.x(),
@@ -145,10 +143,101 @@ cv::Rect screenBounds(const Scene& scene, const PinholeCamera& camera) {
     x0 = std::min(x0, px->x()), x1 = std::max(x1, px->x());
     y0 = std::min(y0, px->y()), y1 = std::max(y1, px->y());
   }
+  if (x1 < -2 || y1 < -2 || x0 > camera.width() + 2 || y0 > camera.height() + 2) return {};
   const cv::Rect r(static_cast<int>(std::floor(x0)) - 1, static_cast<int>(std::floor(y0)) - 1,
                    static_cast<int>(std::ceil(x1 - x0)) + 3, static_cast<int>(std::ceil(y1 - y0)) + 3);
   return r & image;
 }
+
+// Pixels whose ray may meet one of the scene's primitives (their screen rectangles).
+cv::Mat coverage(const Scene& scene, const PinholeCamera& camera, cv::Rect* bounds) {
+  cv::Mat mask = cv::Mat::zeros(camera.height(), camera.width(), CV_8U);
+  *bounds = cv::Rect();
+  for (int i = 0; i < scene.size(); ++i) {
+    const cv::Rect r = screenRect(scene.primitive(i).bounds(), camera);
+    if (r.empty()) continue;
+    mask(r).setTo(1);
+    *bounds = bounds->empty() ? r : (*bounds | r);
+  }
+  return mask;
+}
+
+// A conservative test of whether a dynamic primitive can block the segment from a surface
+// point to a light: the primitives' boxes projected through the light onto a plane facing
+// it, rasterised into a grid. Points whose cell is empty cannot be shadowed by them.
+class ShadowScreen {
+ public:
+  // A near light at `light`, or (orthographic) a distant light shining along -towardsScene.
+  ShadowScreen(const Scene& scene, const Eigen::Vector3d& light,
+               const Eigen::Vector3d& towardsScene, bool orthographic)
+      : light_(light), a_(towardsScene.normalized()), orthographic_(orthographic) {
+    e1_ = a_.unitOrthogonal();
+    e2_ = a_.cross(e1_);
+    std::vector<std::array<double, 4>> rects;
+    for (int i = 0; i < scene.size() && !everywhere_; ++i) {
+      const Aabb box = scene.primitive(i).bounds();
+      std::array<double, 4> r{1e300, 1e300, -1e300, -1e300};
+      for (int c = 0; c < 8 && !everywhere_; ++c) {
+        const Eigen::Vector3d corner((c & 1) ? box.hi.x() : box.lo.x(),
+                                     (c & 2) ? box.hi.y() : box.lo.y(),
+                                     (c & 4) ? box.hi.z() : box.lo.z());
+        double u = 0, v = 0;
+        if (!project(corner, &u, &v)) everywhere_ = true;  // box reaches behind the light
+        r = {std::min(r[0], u), std::min(r[1], v), std::max(r[2], u), std::max(r[3], v)};
+      }
+      rects.push_back(r);
+      u0_ = std::min(u0_, r[0]), v0_ = std::min(v0_, r[1]);
+      u1_ = std::max(u1_, r[2]), v1_ = std::max(v1_, r[3]);
+    }
+    if (everywhere_ || rects.empty()) return;
+    cellU_ = std::max(1e-12, (u1_ - u0_) / kCells), cellV_ = std::max(1e-12, (v1_ - v0_) / kCells);
+    grid_.assign(kCells * kCells, 0);
+    for (const auto& r : rects) {
+      // One cell of margin against rounding.
+      const int i0 = std::max(0, cell(r[0], u0_, cellU_) - 1);
+      const int i1 = std::min(kCells - 1, cell(r[2], u0_, cellU_) + 1);
+      const int j0 = std::max(0, cell(r[1], v0_, cellV_) - 1);
+      const int j1 = std::min(kCells - 1, cell(r[3], v0_, cellV_) + 1);
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) grid_[j * kCells + i] = 1;
+    }
+  }
+
+  // False only when no dynamic primitive can lie between p and the light.
+  bool mayBlock(const Eigen::Vector3d& p) const {
+    if (everywhere_) return true;
+    if (grid_.empty()) return false;
+    double u = 0, v = 0;
+    if (!project(p, &u, &v)) return true;
+    const double mu = 2 * cellU_, mv = 2 * cellV_;
+    if (u < u0_ - mu || u > u1_ + mu || v < v0_ - mv || v > v1_ + mv) return false;
+    return grid_[cell(v, v0_, cellV_) * kCells + cell(u, u0_, cellU_)] != 0;
+  }
+
+ private:
+  static constexpr int kCells = 256;
+  bool project(const Eigen::Vector3d& p, double* u, double* v) const {
+    const Eigen::Vector3d d = p - light_;
+    if (orthographic_) {
+      *u = d.dot(e1_);
+      *v = d.dot(e2_);
+      return true;
+    }
+    const double depth = d.dot(a_);
+    if (depth <= 1e-6) return false;
+    *u = d.dot(e1_) / depth;
+    *v = d.dot(e2_) / depth;
+    return true;
+  }
+  static int cell(double x, double origin, double size) {
+    return std::clamp(static_cast<int>((x - origin) / size), 0, kCells - 1);
+  }
+  Eigen::Vector3d light_, a_, e1_, e2_;
+  double u0_ = 1e300, v0_ = 1e300, u1_ = -1e300, v1_ = -1e300, cellU_ = 1, cellV_ = 1;
+  std::vector<std::uint8_t> grid_;
+  bool orthographic_ = false;
+  bool everywhere_ = false;
+};
 
 Aabb sceneBounds(const Scene& scene) {
   Aabb box;
@@ -176,23 +265,35 @@ GeometryBuffers renderWithDynamic(const Scene& staticScene, const GeometryBuffer
                                   const Scene& dynamicScene, const PinholeCamera& camera,
                                   const LightRig& rig) {
   GeometryBuffers out;
-  out.normals = staticBuffers.normals.clone();
-  out.albedo = staticBuffers.albedo.clone();
-  out.objectId = staticBuffers.objectId.clone();
-  out.depth = staticBuffers.depth.clone();
-  for (const cv::Mat& s : staticBuffers.shading) out.shading.push_back(s.clone());
-  if (dynamicScene.size() == 0) return out;
+  renderWithDynamic(staticScene, staticBuffers, dynamicScene, camera, rig, out);
+  return out;
+}
+
+void renderWithDynamic(const Scene& staticScene, const GeometryBuffers& staticBuffers,
+                       const Scene& dynamicScene, const PinholeCamera& camera,
+                       const LightRig& rig, GeometryBuffers& out) {
+  staticBuffers.normals.copyTo(out.normals);
+  staticBuffers.albedo.copyTo(out.albedo);
+  staticBuffers.objectId.copyTo(out.objectId);
+  staticBuffers.depth.copyTo(out.depth);
+  out.shading.resize(staticBuffers.shading.size());
+  for (size_t k = 0; k < staticBuffers.shading.size(); ++k)
+    staticBuffers.shading[k].copyTo(out.shading[k]);
+  if (dynamicScene.size() == 0) return;
 
   const SceneSet both{&staticScene, &dynamicScene};
   const std::vector<WorldLight> lights = toWorld(rig, camera, both);
-  const cv::Rect region = screenBounds(dynamicScene, camera);
+  cv::Rect region;
+  const cv::Mat candidates = coverage(dynamicScene, camera, &region);
   cv::Mat replaced = cv::Mat::zeros(camera.height(), camera.width(), CV_8U);
   const SceneSet dynamicOnly{&dynamicScene, nullptr};
 
   // 1. Pixels where a dynamic primitive lies in front of the static surface.
   cv::parallel_for_(cv::Range(region.y, region.y + region.height), [&](const cv::Range& rows) {
     for (int y = rows.start; y < rows.end; ++y) {
+      const auto* candidate = candidates.ptr<std::uint8_t>(y);
       for (int x = region.x; x < region.x + region.width; ++x) {
+        if (!candidate[x]) continue;
         const float staticDepth = staticBuffers.depth.at<float>(y, x);
         const double tMax = staticDepth > 0.0f ? staticDepth : 1e6;
         const Ray ray{camera.centre(), camera.rayDirection(x, y)};
@@ -207,6 +308,14 @@ GeometryBuffers renderWithDynamic(const Scene& staticScene, const GeometryBuffer
 
   // 2. Shadows that the dynamic primitives throw on static surfaces.
   const Aabb dynBox = sceneBounds(dynamicScene);
+  std::vector<ShadowScreen> screens;
+  for (const WorldLight& l : lights) {
+    if (l.isNear) {
+      screens.emplace_back(dynamicScene, l.position, dynBox.centre() - l.position, false);
+    } else {
+      screens.emplace_back(dynamicScene, dynBox.centre(), -l.direction, true);
+    }
+  }
   const Eigen::Matrix3d worldFromVigil = camera.vigilFromWorld().transpose();
   cv::parallel_for_(cv::Range(0, camera.height()), [&](const cv::Range& rows) {
     for (int y = rows.start; y < rows.end; ++y) {
@@ -219,7 +328,7 @@ GeometryBuffers renderWithDynamic(const Scene& staticScene, const GeometryBuffer
         const Eigen::Vector3d origin = shadowOrigin(p, normal, depth);
         for (size_t k = 0; k < lights.size(); ++k) {
           float& value = out.shading[k].at<float>(y, x);
-          if (value <= 0.0f) continue;
+          if (value <= 0.0f || !screens[k].mayBlock(p)) continue;
           double maxT = 0.0, falloff = 0.0;
           const Eigen::Vector3d toLight = towards(lights[k], rig, p, &maxT, &falloff);
           const Ray shadow{origin, toLight};
@@ -229,28 +338,55 @@ GeometryBuffers renderWithDynamic(const Scene& staticScene, const GeometryBuffer
       }
     }
   });
-  return out;
 }
+
+namespace {
+
+// Standard normal samples, generated once. A frame's noise is a window into this table at an
+// offset drawn from its seed: reproducible, and far cheaper than drawing 3 values per pixel.
+const std::vector<float>& gaussianTable() {
+  static const std::vector<float> table = [] {
+    std::vector<float> t(1 << 22);
+    cv::RNG rng(0x5DEECE66Dull);
+    cv::Mat view(1, static_cast<int>(t.size()), CV_32F, t.data());
+    rng.fill(view, cv::RNG::NORMAL, 0.0, 1.0);
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace
 
 cv::Mat composeFrame(const GeometryBuffers& buffers, const LightRig& rig,
                      const std::vector<bool>& lightsOn, const SensorModel& sensor,
                      std::uint64_t noiseSeed) {
   if (lightsOn.size() != buffers.shading.size())
     throw std::invalid_argument("composeFrame: one on/off flag per light is needed");
-  cv::Mat irradiance(buffers.albedo.size(), CV_32F, cv::Scalar(rig.ambient));
+  const int rows = buffers.albedo.rows, cols = buffers.albedo.cols;
+  std::vector<const cv::Mat*> on;
   for (size_t k = 0; k < lightsOn.size(); ++k)
-    if (lightsOn[k]) irradiance += buffers.shading[k];
-  cv::Mat irr3;
-  cv::merge(std::vector<cv::Mat>{irradiance, irradiance, irradiance}, irr3);
-  cv::Mat radiance = buffers.albedo.mul(irr3, 255.0);
-  if (sensor.noiseSigma > 0.0) {
-    cv::Mat noise(radiance.size(), CV_32FC3);
-    cv::RNG rng(noiseSeed ^ 0x5DEECE66Dull);
-    rng.fill(noise, cv::RNG::NORMAL, 0.0, sensor.noiseSigma);
-    radiance += noise;
+    if (lightsOn[k]) on.push_back(&buffers.shading[k]);
+  const std::vector<float>& table = gaussianTable();
+  const size_t mask = table.size() - 1;
+  cv::RNG pick(noiseSeed ^ 0x9E3779B97F4A7C15ull);
+  const size_t offset = pick.next() & mask;
+  // Each row starts at its own pseudo-random stride so that rows do not repeat the table.
+  const auto sigma = static_cast<float>(sensor.noiseSigma);
+  cv::Mat frame(rows, cols, CV_8UC3);
+  for (int y = 0; y < rows; ++y) {
+    const auto* albedo = buffers.albedo.ptr<cv::Vec3f>(y);
+    auto* px = frame.ptr<cv::Vec3b>(y);
+    size_t n = (offset + static_cast<size_t>(y) * 2654435761u) & mask;
+    for (int x = 0; x < cols; ++x) {
+      float irradiance = static_cast<float>(rig.ambient);
+      for (const cv::Mat* s : on) irradiance += s->ptr<float>(y)[x];
+      for (int c = 0; c < 3; ++c) {
+        const float noise = sigma > 0.0f ? sigma * table[n] : 0.0f;
+        n = (n + 1) & mask;
+        px[x][c] = cv::saturate_cast<std::uint8_t>(255.0f * albedo[x][c] * irradiance + noise);
+      }
+    }
   }
-  cv::Mat frame;
-  radiance.convertTo(frame, CV_8UC3);  // rounds to nearest and saturates to [0, 255]
   return frame;
 }
 

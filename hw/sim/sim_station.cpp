@@ -55,7 +55,14 @@ sim::GeometryBuffers SimStation::buffersAt(Clock::time_point t) const {
 }
 
 cv::Mat SimStation::render(Clock::time_point t, std::uint64_t noiseSeed) const {
-  return sim::composeFrame(buffersAt(t), world_.rig, lightsAt(t), world_.sensor, noiseSeed);
+  const double s = std::max(0.0, seconds(t - start_));
+  const sim::Scene walkers = sim::buildWalkers(options_.scene, s, nullptr);
+  const std::vector<bool> lights = lightsAt(t);
+  if (walkers.size() == 0)
+    return sim::composeFrame(staticBuffers_, world_.rig, lights, world_.sensor, noiseSeed);
+  std::lock_guard<std::mutex> lock(workMutex_);
+  sim::renderWithDynamic(world_.scene, staticBuffers_, walkers, world_.camera, world_.rig, work_);
+  return sim::composeFrame(work_, world_.rig, lights, world_.sensor, noiseSeed);
 }
 
 SimCamera::SimCamera(std::shared_ptr<SimStation> station) : station_(std::move(station)) {}

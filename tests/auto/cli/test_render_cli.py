@@ -101,6 +101,7 @@ class Contract(unittest.TestCase):
         self.assertBadInput("render", "--scene", "board", "--width", "0", "--out", out)
         self.assertBadInput("render", "--scene", "board", "--light-model", "laser", "--out", out)
         self.assertBadInput("no-such-command")
+        self.assertBadInput("no-such-command", "--help")
         self.assertBadInput()
         self.assertFalse(os.path.exists(out), "bad input must not create the output folder")
 

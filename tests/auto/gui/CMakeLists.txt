@@ -1,1 +1,17 @@
-# tests of gui
+# Tests of the workstation: its options, the main window (settings round trip, what it shows)
+# and the built `vigil` executable run as a user would (--version, --screenshot).
+# Every test runs offscreen and with its own settings folder, never the user's.
+
+vigil_add_test(gui command_line SOURCES tst_command_line.cpp DEPS vigil_gui QT)
+vigil_add_test(gui main_window SOURCES tst_main_window.cpp
+               DEPS vigil_gui vigil_qt_test_support Qt6::Test QT)
+vigil_add_test(gui live_station SOURCES tst_live_station.cpp
+               DEPS vigil_gui vigil_qt_test_support QT TIMEOUT 120)
+
+# The executable's own behaviour: a dedicated main takes the path of `vigil`.
+add_executable(tst_gui_app tst_app.cpp)
+target_link_libraries(tst_gui_app PRIVATE GTest::gtest Qt6::Gui vigil_engine_core)
+vigil_warnings(tst_gui_app)
+add_dependencies(tst_gui_app vigil)
+add_test(NAME gui/app COMMAND tst_gui_app $<TARGET_FILE:vigil>)
+set_tests_properties(gui/app PROPERTIES TIMEOUT 180 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

@@ -1,1 +1,21 @@
-# tests of widgets
+# Tests of the widgets, on the offscreen platform (vigil_add_test ... QT). Each test makes
+# the QApplication it needs with ensureApplication() (support/qt_test_application.h),
+# which the GUI tests use too.
+
+add_library(vigil_qt_test_support STATIC support/qt_test_application.cpp)
+target_include_directories(vigil_qt_test_support PUBLIC support)
+target_link_libraries(vigil_qt_test_support PUBLIC Qt6::Widgets)
+vigil_warnings(vigil_qt_test_support)
+
+vigil_add_test(widgets image_conversion SOURCES tst_image_conversion.cpp
+               DEPS vigil_widgets vigil_engine_core vigil_qt_test_support QT)
+vigil_add_test(widgets camera_view SOURCES tst_camera_view.cpp
+               DEPS vigil_widgets vigil_qt_test_support Qt6::Test QT)
+vigil_add_test(widgets light_panel SOURCES tst_light_panel.cpp
+               DEPS vigil_widgets vigil_qt_test_support Qt6::Test QT)
+vigil_add_test(widgets station_panel SOURCES tst_station_panel.cpp
+               DEPS vigil_widgets vigil_qt_test_support QT)
+vigil_add_test(widgets frame_rate_meter SOURCES tst_frame_rate_meter.cpp
+               DEPS vigil_widgets)
+vigil_add_test(widgets dark_theme SOURCES tst_dark_theme.cpp
+               DEPS vigil_widgets vigil_qt_test_support QT)

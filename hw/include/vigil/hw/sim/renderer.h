@@ -53,6 +53,11 @@ GeometryBuffers renderGeometry(const Scene& scene, const PinholeCamera& camera,
 GeometryBuffers renderWithDynamic(const Scene& staticScene, const GeometryBuffers& staticBuffers,
                                   const Scene& dynamicScene, const PinholeCamera& camera,
                                   const LightRig& rig);
+// The same into `out`, reusing its memory from the previous frame (fresh 10 MB buffers per
+// frame cost more in page faults than the casting itself).
+void renderWithDynamic(const Scene& staticScene, const GeometryBuffers& staticBuffers,
+                       const Scene& dynamicScene, const PinholeCamera& camera,
+                       const LightRig& rig, GeometryBuffers& out);
 
 // One 8-bit BGR frame with the given lights on. noiseSeed makes the noise reproducible.
 cv::Mat composeFrame(const GeometryBuffers& buffers, const LightRig& rig,

@@ -49,6 +49,8 @@ class SimStation {
   sim::GeometryBuffers staticBuffers_;
   Clock::time_point start_;
   mutable std::mutex mutex_;
+  mutable std::mutex workMutex_;
+  mutable sim::GeometryBuffers work_;  // reused by render() from frame to frame
   struct Switch {
     Clock::time_point when;
     std::vector<bool> states;

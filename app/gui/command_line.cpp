@@ -1,0 +1,105 @@
+#include "command_line.h"
+
+#include <QLocale>
+
+#include "vigil/core/error.h"
+#include "vigil/hw/sim/sim_scene.h"
+
+namespace vigil::gui {
+
+CommandLine::CommandLine()
+    : version_({QStringLiteral("v"), QStringLiteral("version")},
+               tr("Print the version and exit.")),
+      language_(QStringLiteral("lang"), tr("Language of the interface: fr or en (default: the "
+                                           "system's language)."),
+                tr("language")),
+      scene_(QStringLiteral("scene"),
+             tr("Simulated scene: station, board, knife or umbrella (default: station)."),
+             tr("scene"), QStringLiteral("station")),
+      seed_(QStringLiteral("seed"), tr("Seed of the simulated scene (default: 1)."), tr("N"),
+            QStringLiteral("1")),
+      screenshot_(QStringLiteral("screenshot"),
+                  tr("Start, wait for the first camera frames, save the whole window to FILE "
+                     "(PNG) and exit."),
+                  tr("FILE")),
+      timeout_(QStringLiteral("timeout"),
+               tr("With --screenshot: give up after SECONDS without a camera frame "
+                  "(default: 30)."),
+               tr("SECONDS"), QStringLiteral("30")) {
+  parser_.setApplicationDescription(
+      tr("Vigil, the CCTV control room workstation: the live camera, its lights and the "
+         "analyses."));
+  parser_.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
+  parser_.addHelpOption();
+  parser_.addOption(version_);
+  parser_.addOption(language_);
+  parser_.addOption(scene_);
+  parser_.addOption(seed_);
+  parser_.addOption(screenshot_);
+  parser_.addOption(timeout_);
+}
+
+QString CommandLine::systemLanguage() {
+  for (const QString& name : QLocale::system().uiLanguages())
+    if (name.startsWith(QLatin1String("fr"))) return QStringLiteral("fr");
+  return QStringLiteral("en");
+}
+
+CommandLine::Action CommandLine::parse(const QStringList& arguments) {
+  options_ = LaunchOptions();
+  error_.clear();
+  if (!parser_.parse(arguments)) {
+    error_ = parser_.errorText();
+    return Action::Error;
+  }
+  if (parser_.isSet(version_)) return Action::Version;
+  if (parser_.isSet(QStringLiteral("help"))) return Action::Help;
+  if (!parser_.positionalArguments().isEmpty()) {
+    error_ = tr("unexpected argument '%1' (see --help)").arg(parser_.positionalArguments()[0]);
+    return Action::Error;
+  }
+
+  if (parser_.isSet(language_)) {
+    options_.language = parser_.value(language_).toLower();
+    if (options_.language != QLatin1String("fr") && options_.language != QLatin1String("en")) {
+      error_ = tr("unknown language '%1': use fr or en").arg(parser_.value(language_));
+      return Action::Error;
+    }
+  }
+
+  options_.scene = parser_.value(scene_);
+  try {
+    sim::sceneKindFromString(options_.scene.toStdString());
+  } catch (const InputError&) {
+    error_ = tr("unknown scene '%1': use station, board, knife or umbrella")
+                 .arg(options_.scene);
+    return Action::Error;
+  }
+
+  bool ok = false;
+  const qulonglong seed = parser_.value(seed_).toULongLong(&ok);
+  if (!ok || seed > 0xffffffffULL) {
+    error_ = tr("the seed must be a whole number from 0 to 4294967295, not '%1'")
+                 .arg(parser_.value(seed_));
+    return Action::Error;
+  }
+  options_.seed = static_cast<quint32>(seed);
+
+  if (parser_.isSet(screenshot_)) {
+    options_.screenshotPath = parser_.value(screenshot_);
+    if (options_.screenshotPath.isEmpty()) {
+      error_ = tr("--screenshot needs a file name");
+      return Action::Error;
+    }
+  }
+  const int timeout = parser_.value(timeout_).toInt(&ok);
+  if (!ok || timeout < 1 || timeout > 3600) {
+    error_ = tr("the time-out must be from 1 to 3600 seconds, not '%1'")
+                 .arg(parser_.value(timeout_));
+    return Action::Error;
+  }
+  options_.timeoutSeconds = timeout;
+  return Action::Run;
+}
+
+}  // namespace vigil::gui

@@ -1,0 +1,56 @@
+#pragma once
+// The options of `vigil`, parsed with QCommandLineParser. Parsing needs no application
+// object (so `vigil --version` works without a display); the descriptions are translated
+// with whatever translator is installed when the CommandLine is built.
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QString>
+#include <QStringList>
+
+namespace vigil::gui {
+
+struct LaunchOptions {
+  QString language;        // "fr" or "en"; empty: from the system locale
+  QString scene = QStringLiteral("station");
+  quint32 seed = 1;
+  QString screenshotPath;  // non-empty: save the window there after the first frames, exit
+  int screenshotFrames = 3;
+  int timeoutSeconds = 30;  // screenshot: give up after this long without a frame
+};
+
+class CommandLine {
+  Q_DECLARE_TR_FUNCTIONS(vigil::gui::CommandLine)
+
+ public:
+  enum class Action { Run, Version, Help, Error };
+
+  CommandLine();
+
+  // `arguments` includes the program name first, as QCoreApplication::arguments() does.
+  Action parse(const QStringList& arguments);
+
+  LaunchOptions options() const { return options_; }
+  // One line saying what is wrong (Action::Error).
+  QString errorText() const { return error_; }
+  // True when the parser did not know an option (it may be one of Qt's own, such as
+  // -platform, which QApplication removes from the arguments).
+  bool hasUnknownOptions() const { return !parser_.unknownOptionNames().isEmpty(); }
+  QString helpText() const { return parser_.helpText(); }
+
+  // "fr" when the system's UI language is French, else "en".
+  static QString systemLanguage();
+
+ private:
+  QCommandLineParser parser_;
+  QCommandLineOption version_;
+  QCommandLineOption language_;
+  QCommandLineOption scene_;
+  QCommandLineOption seed_;
+  QCommandLineOption screenshot_;
+  QCommandLineOption timeout_;
+  LaunchOptions options_;
+  QString error_;
+};
+
+}  // namespace vigil::gui

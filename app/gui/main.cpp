@@ -1,0 +1,145 @@
+// vigil: the operator workstation. The composition root: parses the options, builds the
+// main window and the capture thread, connects them, and tears down in order (worker
+// stopped, thread joined, lights off). Exit codes: 0 success, 1 the camera gave nothing (or
+// failed), 2 bad options or a screenshot file that cannot be written.
+
+#include <cstdio>
+#include <memory>
+
+#include <QApplication>
+#include <QSettings>
+#include <QStringList>
+
+#include "command_line.h"
+#include "live_station.h"
+#include "main_window.h"
+#include "screenshot_run.h"
+#include "translations.h"
+#include "vigil/core/version.h"
+#include "vigil/hw/sim/sim_scene.h"
+#include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/dark_theme.h"
+
+namespace {
+
+void printLine(std::FILE* stream, const QString& text) {
+  std::fprintf(stream, "%s\n", text.toLocal8Bit().constData());
+  std::fflush(stream);
+}
+
+int badUsage(const QString& message) {
+  QString line = message.simplified();
+  printLine(stderr, QStringLiteral("vigil: ") + line);
+  return 2;
+}
+
+void setApplicationNames() {
+  QCoreApplication::setOrganizationName(QStringLiteral("Vigil"));
+  QCoreApplication::setApplicationName(QStringLiteral("vigil"));
+  QCoreApplication::setApplicationVersion(QString::fromLatin1(vigil::versionString()));
+}
+
+QString languageOf(const vigil::gui::LaunchOptions& options) {
+  return options.language.isEmpty() ? vigil::gui::CommandLine::systemLanguage()
+                                    : options.language;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using vigil::gui::CommandLine;
+
+  QStringList arguments;
+  for (int i = 0; i < argc; ++i) arguments << QString::fromLocal8Bit(argv[i]);
+
+  // First pass without any application object: --version, --help and bad options need no
+  // display.
+  CommandLine first;
+  const CommandLine::Action action = first.parse(arguments);
+  if (action == CommandLine::Action::Version) {
+    printLine(stdout, QStringLiteral("vigil ") + QString::fromLatin1(vigil::versionString()));
+    return 0;
+  }
+  if (action == CommandLine::Action::Help ||
+      (action == CommandLine::Action::Error && !first.hasUnknownOptions())) {
+    QCoreApplication app(argc, argv);
+    setApplicationNames();
+    // The language option may be the bad one: fall back on the system's language.
+    const QString lang = first.options().language.isEmpty() ? CommandLine::systemLanguage()
+                                                            : first.options().language;
+    vigil::gui::installTranslations(app, lang);
+    CommandLine translated;  // option descriptions in the chosen language
+    if (translated.parse(arguments) == CommandLine::Action::Help) {
+      printLine(stdout, translated.helpText().trimmed());
+      return 0;
+    }
+    return badUsage(translated.errorText());
+  }
+
+  // The GUI. QApplication takes its own options (-platform, -style...) out of argv.
+  QApplication app(argc, argv);
+  setApplicationNames();
+  QApplication::setApplicationDisplayName(QStringLiteral("Vigil"));
+  CommandLine commandLine;
+  if (commandLine.parse(QCoreApplication::arguments()) != CommandLine::Action::Run)
+    return badUsage(commandLine.errorText());
+  vigil::gui::LaunchOptions options = commandLine.options();
+  vigil::gui::installTranslations(app, languageOf(options));
+  vigil::widgets::applyDarkTheme(app);
+
+  const bool screenshotRun = !options.screenshotPath.isEmpty();
+  if (screenshotRun) {
+    const QString problem = vigil::gui::ScreenshotRun::checkTarget(options.screenshotPath);
+    if (!problem.isEmpty()) return badUsage(problem);
+  }
+
+  vigil::hw::SimStationOptions stationOptions;
+  stationOptions.scene.kind = vigil::sim::sceneKindFromString(options.scene.toStdString());
+  stationOptions.scene.seed = options.seed;
+
+  vigil::gui::MainWindow window;
+  {
+    QSettings settings;
+    window.restoreSettings(settings);
+  }
+  window.setSavesSettingsOnClose(!screenshotRun);
+
+  // Owned here, destroyed before the window: stop() joins the thread and turns lights off.
+  auto station = std::make_unique<vigil::gui::LiveStation>(stationOptions);
+  vigil::gui::CaptureWorker* worker = station->worker();
+  QObject::connect(worker, &vigil::gui::CaptureWorker::opened, &window,
+                   &vigil::gui::MainWindow::showStation);
+  QObject::connect(worker, &vigil::gui::CaptureWorker::frameReady, &window,
+                   &vigil::gui::MainWindow::showFrame);
+  QObject::connect(worker, &vigil::gui::CaptureWorker::lightsChanged, &window,
+                   &vigil::gui::MainWindow::showLightStates);
+  QObject::connect(worker, &vigil::gui::CaptureWorker::failed, &window,
+                   &vigil::gui::MainWindow::showSourceError);
+  QObject::connect(worker, &vigil::gui::CaptureWorker::lightError, &window,
+                   &vigil::gui::MainWindow::showLightError);
+  QObject::connect(&window, &vigil::gui::MainWindow::frameAccepted, station.get(),
+                   &vigil::gui::LiveStation::acknowledgeFrame);
+  QObject::connect(&window, &vigil::gui::MainWindow::lightToggleRequested, station.get(),
+                   &vigil::gui::LiveStation::setLight);
+  QObject::connect(&window, &vigil::gui::MainWindow::allLightsOffRequested, station.get(),
+                   &vigil::gui::LiveStation::allOff);
+  QObject::connect(&app, &QCoreApplication::aboutToQuit, station.get(),
+                   &vigil::gui::LiveStation::stop);
+
+  std::unique_ptr<vigil::gui::ScreenshotRun> screenshot;
+  if (screenshotRun) {
+    screenshot = std::make_unique<vigil::gui::ScreenshotRun>(
+        &window, options.screenshotPath, options.screenshotFrames, options.timeoutSeconds);
+    QObject::connect(worker, &vigil::gui::CaptureWorker::failed, screenshot.get(),
+                     &vigil::gui::ScreenshotRun::sourceFailed);
+    QObject::connect(screenshot.get(), &vigil::gui::ScreenshotRun::finished, &app,
+                     [](int code) { QCoreApplication::exit(code); }, Qt::QueuedConnection);
+    screenshot->start();
+  }
+
+  window.show();
+  station->start();
+  const int code = QApplication::exec();
+  station->stop();
+  return code;
+}

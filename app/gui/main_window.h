@@ -1,0 +1,124 @@
+#pragma once
+// The workstation's main window: the live camera in the centre, the Lights and Station
+// docks, the menus and the status bar. It shows what the capture worker reports and turns
+// the operator's requests into signals; it owns no device and computes nothing.
+
+#include <QImage>
+#include <QMainWindow>
+#include <QVector>
+
+#include "vigil/widgets/frame_rate_meter.h"
+#include "vigil/widgets/station_panel.h"
+
+class QAction;
+class QDockWidget;
+class QLabel;
+class QMenu;
+class QSettings;
+
+namespace vigil::widgets {
+class CameraView;
+class LightPanel;
+}  // namespace vigil::widgets
+
+namespace vigil::gui {
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+
+  // Settings keys (written once, here) and the size used when none is saved.
+  static const QString kGeometryKey;
+  static const QString kStateKey;
+  static constexpr int kStateVersion = 1;
+  static QSize defaultSize() { return {1280, 800}; }
+
+  // Window geometry and the docks' layout. restoreSettings() falls back on defaultSize()
+  // and returns false when nothing usable was saved.
+  bool restoreSettings(const QSettings& settings);
+  void saveSettings(QSettings& settings) const;
+  // Whether closing the window writes the settings to the application's QSettings
+  // (off for a --screenshot run, which must leave the operator's layout alone).
+  void setSavesSettingsOnClose(bool saves) { savesSettingsOnClose_ = saves; }
+
+  widgets::CameraView* cameraView() const { return cameraView_; }
+  widgets::LightPanel* lightPanel() const { return lightPanel_; }
+  widgets::StationPanel* stationPanel() const { return stationPanel_; }
+  QDockWidget* lightsDock() const { return lightsDock_; }
+  QDockWidget* stationDock() const { return stationDock_; }
+  // The status bar's fields, for tests: "source", "fps", "frame", "lights".
+  QString statusText(const QString& key) const;
+
+  // The whole window as it is drawn now (QWidget::grab).
+  QImage screenshot();
+  // Saves screenshot() to `path` (format from the suffix, PNG recommended). On failure
+  // returns false with a reason in `error`.
+  bool saveScreenshot(const QString& path, QString* error);
+
+ public slots:
+  void showStation(const vigil::widgets::StationInfo& info);
+  void showFrame(const QImage& image, quint64 sequence, qint64 exposureNs);
+  void showLightStates(const QVector<bool>& states);
+  // The source failed: back to "No signal", with the reason in the status bar.
+  void showSourceError(const QString& message);
+  void showLightError(const QString& message);
+
+ signals:
+  void lightToggleRequested(int light, bool on);
+  void allLightsOffRequested();
+  // showFrame() has handed a frame to the camera view (the worker may send the next one).
+  void frameAccepted();
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void changeEvent(QEvent* event) override;
+
+ private:
+  void createActions();
+  void createMenus();
+  void createDocks();
+  void createStatusBar();
+  void retranslate();
+  void rebuildLightActions(int count);
+  void updateLightsStatus();
+  void updateTitle();
+  void saveScreenshotInteractively();
+  void about();
+
+  widgets::CameraView* cameraView_ = nullptr;
+  widgets::LightPanel* lightPanel_ = nullptr;
+  widgets::StationPanel* stationPanel_ = nullptr;
+  QDockWidget* lightsDock_ = nullptr;
+  QDockWidget* stationDock_ = nullptr;
+
+  QMenu* fileMenu_ = nullptr;
+  QMenu* viewMenu_ = nullptr;
+  QMenu* lightsMenu_ = nullptr;
+  QMenu* helpMenu_ = nullptr;
+  QAction* saveScreenshotAction_ = nullptr;
+  QAction* quitAction_ = nullptr;
+  QAction* fullScreenAction_ = nullptr;
+  QAction* allOffAction_ = nullptr;
+  QAction* lightsSeparator_ = nullptr;
+  QVector<QAction*> lightActions_;
+  QAction* aboutAction_ = nullptr;
+  QAction* aboutQtAction_ = nullptr;
+
+  QLabel* sourceStatus_ = nullptr;
+  QLabel* fpsStatus_ = nullptr;
+  QLabel* frameStatus_ = nullptr;
+  QLabel* lightsStatus_ = nullptr;
+
+  widgets::StationInfo info_;
+  bool connected_ = false;
+  QString sourceError_;
+  QVector<bool> lightStates_;
+  widgets::FrameRateMeter meter_;
+  quint64 lastSequence_ = 0;
+  bool hasFrame_ = false;
+  bool savesSettingsOnClose_ = true;
+};
+
+}  // namespace vigil::gui

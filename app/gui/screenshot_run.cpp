@@ -1,0 +1,87 @@
+#include "screenshot_run.h"
+
+#include <cstdio>
+
+#include <QDir>
+#include <QFileInfo>
+#include <QImageWriter>
+
+#include "main_window.h"
+#include "vigil/widgets/camera_view.h"
+
+namespace vigil::gui {
+
+ScreenshotRun::ScreenshotRun(MainWindow* window, QString path, int framesWanted,
+                             int timeoutSeconds, QObject* parent)
+    : QObject(parent),
+      window_(window),
+      path_(std::move(path)),
+      framesWanted_(framesWanted),
+      timeoutSeconds_(timeoutSeconds) {
+  timeout_.setSingleShot(true);
+  timeout_.setInterval(timeoutSeconds_ * 1000);
+  connect(&timeout_, &QTimer::timeout, this, &ScreenshotRun::timedOut);
+  connect(window_->cameraView(), &widgets::CameraView::frameShown, this,
+          &ScreenshotRun::frameShown);
+}
+
+QString ScreenshotRun::checkTarget(const QString& path) {
+  const QFileInfo file(path);
+  const QString shown = QDir::toNativeSeparators(path);
+  const QByteArray suffix = file.suffix().toLower().toLatin1();
+  if (suffix.isEmpty() || !QImageWriter::supportedImageFormats().contains(suffix))
+    return tr("cannot save the screenshot as %1: the name must end in .png").arg(shown);
+  const QFileInfo folder(file.absolutePath());
+  if (!folder.isDir())
+    return tr("cannot save the screenshot to %1: folder %2 does not exist")
+        .arg(shown, QDir::toNativeSeparators(folder.filePath()));
+  if (file.exists() && (file.isDir() || !file.isWritable()))
+    return tr("cannot save the screenshot to %1: the file cannot be overwritten").arg(shown);
+  if (!file.exists() && !folder.isWritable())
+    return tr("cannot save the screenshot to %1: folder %2 is not writable")
+        .arg(shown, QDir::toNativeSeparators(folder.filePath()));
+  return {};
+}
+
+void ScreenshotRun::start() {
+  if (window_->width() < kMinimumWidth)
+    window_->resize(kMinimumWidth, qMax(window_->height(), kMinimumWidth * 5 / 8));
+  timeout_.start();
+}
+
+void ScreenshotRun::frameShown(quint64 count) {
+  if (done_) return;
+  timeout_.start();  // the time-out counts from the last frame
+  if (count >= static_cast<quint64>(framesWanted_)) save();
+}
+
+void ScreenshotRun::timedOut() {
+  finish(1, tr("no camera frame for %n second(s): screenshot not saved", nullptr,
+               timeoutSeconds_));
+}
+
+void ScreenshotRun::sourceFailed(const QString& message) {
+  finish(1, tr("the camera failed (%1): screenshot not saved").arg(message));
+}
+
+void ScreenshotRun::save() {
+  QString error;
+  if (!window_->saveScreenshot(path_, &error)) {
+    finish(2, error);
+    return;
+  }
+  finish(0, {});
+}
+
+void ScreenshotRun::finish(int exitCode, const QString& error) {
+  if (done_) return;
+  done_ = true;
+  timeout_.stop();
+  if (!error.isEmpty()) {
+    std::fprintf(stderr, "vigil: %s\n", error.toLocal8Bit().constData());
+    std::fflush(stderr);
+  }
+  emit finished(exitCode);
+}
+
+}  // namespace vigil::gui

@@ -1,0 +1,52 @@
+#pragma once
+// `vigil --screenshot FILE`: once the camera view has shown enough frames, saves the whole
+// window to FILE and reports an exit code (0 saved, 1 no frame in time or source failed,
+// 2 FILE cannot be written). Every failure is one line on stderr.
+
+#include <QObject>
+#include <QString>
+#include <QTimer>
+
+namespace vigil::gui {
+
+class MainWindow;
+
+class ScreenshotRun : public QObject {
+  Q_OBJECT
+
+ public:
+  // The narrowest screenshot the run accepts; the window is widened to it if needed.
+  static constexpr int kMinimumWidth = 1024;
+
+  ScreenshotRun(MainWindow* window, QString path, int framesWanted, int timeoutSeconds,
+                QObject* parent = nullptr);
+
+  // Checks before starting that FILE can be written (its folder exists and is writable,
+  // its suffix names an image format Qt can write). Returns an empty string when it can,
+  // else the reason.
+  static QString checkTarget(const QString& path);
+
+  // Widens the window if needed and starts watching the camera view and the clock.
+  void start();
+
+ public slots:
+  void sourceFailed(const QString& message);
+
+ signals:
+  void finished(int exitCode);
+
+ private:
+  void frameShown(quint64 count);
+  void timedOut();
+  void save();
+  void finish(int exitCode, const QString& error);
+
+  MainWindow* window_;
+  QString path_;
+  int framesWanted_;
+  int timeoutSeconds_;
+  QTimer timeout_;
+  bool done_ = false;
+};
+
+}  // namespace vigil::gui
