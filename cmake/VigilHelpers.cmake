@@ -10,11 +10,13 @@ function(vigil_warnings target)
 endfunction()
 
 # vigil_add_library(NAME SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
-# A static library whose public headers live under ${CMAKE_CURRENT_SOURCE_DIR}/include.
+# A static library; public headers under ${CMAKE_CURRENT_SOURCE_DIR}/include when it exists.
 function(vigil_add_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(${name} STATIC ${ARG_SOURCES})
-  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  endif()
   target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   vigil_warnings(${name})
 endfunction()

@@ -1,15 +1,27 @@
 #include "command.h"
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 
 namespace vigil::cli {
 
-std::unique_ptr<Command> makeRenderCommand();
+namespace {
+std::vector<CommandFactory>& registry() {
+  static std::vector<CommandFactory> factories;
+  return factories;
+}
+}  // namespace
+
+CommandRegistration::CommandRegistration(CommandFactory factory) {
+  registry().push_back(factory);
+}
 
 std::vector<std::unique_ptr<Command>> allCommands() {
   std::vector<std::unique_ptr<Command>> commands;
-  commands.push_back(makeRenderCommand());
+  for (CommandFactory make : registry()) commands.push_back(make());
+  std::sort(commands.begin(), commands.end(),
+            [](const auto& a, const auto& b) { return std::string(a->name()) < b->name(); });
   return commands;
 }
 

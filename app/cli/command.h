@@ -20,8 +20,15 @@ class Command {
   virtual int run() = 0;
 };
 
-// Every command, in the order `vigil-cli --help` lists them.
+// Every registered command, sorted by name (the order `vigil-cli --help` lists them).
 std::vector<std::unique_ptr<Command>> allCommands();
+
+// Registers a command at start-up. In a command's .cpp file:
+//   static const vigil::cli::CommandRegistration kRegistered(makeMyCommand);
+using CommandFactory = std::unique_ptr<Command> (*)();
+struct CommandRegistration {
+  explicit CommandRegistration(CommandFactory factory);
+};
 
 // Prints one JSON object on stdout, followed by a newline.
 void printJson(const nlohmann::json& object);

@@ -81,8 +81,9 @@ class RenderCommand : public Command {
   bool json_ = false;
 };
 
-}  // namespace
-
 std::unique_ptr<Command> makeRenderCommand() { return std::make_unique<RenderCommand>(); }
+const CommandRegistration kRegistered(makeRenderCommand);
+
+}  // namespace
 
 }  // namespace vigil::cli
