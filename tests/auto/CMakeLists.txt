@@ -10,3 +10,7 @@ if(VIGIL_BUILD_GUI)
   add_subdirectory(widgets)
   add_subdirectory(gui)
 endif()
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layering/includes
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,96 @@
+// vigil-cli calibrate: focal length, principal point and rotation from two or three VPs.
+#include <cmath>
+#include <sstream>
+
+#include "command.h"
+#include "vigil/calib/vp_calibration.h"
+#include "vigil/core/error.h"
+
+namespace vigil::cli {
+namespace {
+
+// "x,y" or "x,y,w" (w = 0: at infinity).
+VanishingPoint parseVp(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, ',')) {
+    try {
+      size_t used = 0;
+      v.push_back(std::stod(part, &used));
+      checkInput(used == part.size(), "");
+    } catch (const std::exception&) {
+      throw InputError("--vp \"" + text + "\" is not x,y or x,y,w");
+    }
+  }
+  checkInput((v.size() == 2 || v.size() == 3) && std::isfinite(v[0]) && std::isfinite(v[1]),
+             "--vp \"" + text + "\" is not x,y or x,y,w");
+  VanishingPoint vp;
+  const double w = v.size() == 3 ? v[2] : 1.0;
+  checkInput(std::isfinite(w), "--vp \"" + text + "\": w is not a number");
+  if (w == 0.0) {
+    vp = VanishingPoint{v[0], v[1], 0.0, VpLabel::Other, 0.0};
+  } else {
+    vp = VanishingPoint{v[0] / w, v[1] / w, 1.0, VpLabel::Other, 0.0};
+  }
+  return vp;
+}
+
+class CalibrateCommand : public Command {
+ public:
+  const char* name() const override { return "calibrate"; }
+  const char* description() const override {
+    return "Focal length, principal point and rotation from two or three orthogonal VPs";
+  }
+  void define(CLI::App& app) override {
+    app.add_option("--vp", vps_, "A vanishing point x,y (or x,y,w; w = 0 at infinity), 2 or 3 times")
+        ->required();
+    app.add_option("--width", width_, "Image width (px)")->required();
+    app.add_option("--height", height_, "Image height (px)")->required();
+    app.add_option("--camera-height", cameraHeight_,
+                   "Camera height above the floor (m), to measure --floor-point's distance");
+    app.add_option("--floor-point", floorPoint_, "Pixel x,y of a floor point");
+    app.add_flag("--json", json_, "Print JSON");
+  }
+  int run() override {
+    const long long start = nowNanoseconds();
+    std::vector<VanishingPoint> vps;
+    for (const auto& t : vps_) vps.push_back(parseVp(t));
+    const VpCalibration k = calibrateFromVps(vps, width_, height_);
+    nlohmann::json rotation = nlohmann::json::array();
+    for (int r = 0; r < 3; ++r)
+      rotation.push_back({k.rotation(r, 0), k.rotation(r, 1), k.rotation(r, 2)});
+    nlohmann::json out = {{"focal", k.focal}, {"cx", k.cx}, {"cy", k.cy}, {"rotation", rotation},
+                          {"vps_used", k.vpsUsed}, {"focal_spread", k.focalSpread}};
+    if (!floorPoint_.empty() || cameraHeight_) {
+      checkInput(!floorPoint_.empty() && cameraHeight_.has_value(),
+                 "--floor-point and --camera-height go together");
+      const VanishingPoint p = parseVp(floorPoint_);
+      checkInput(vps.size() == 3, "the floor distance needs three VPs (the third vertical)");
+      // The vertical VP's direction is the third column; up is against the image's down.
+      Eigen::Vector3d up = k.rotation.col(2);
+      if (up.y() > 0) up = -up;
+      out["floor_distance"] = floorDistance(k, up, *cameraHeight_, p.x, p.y);
+    }
+    out["ms"] = millisecondsSince(start);
+    if (json_) {
+      printJson(out);
+    } else {
+      std::cout << "focal " << k.focal << " px, principal point (" << k.cx << ", " << k.cy << ")\n";
+    }
+    return 0;
+  }
+
+ private:
+  std::vector<std::string> vps_;
+  int width_ = 0, height_ = 0;
+  std::optional<double> cameraHeight_;
+  std::string floorPoint_;
+  bool json_ = false;
+};
+
+std::unique_ptr<Command> makeCalibrateCommand() { return std::make_unique<CalibrateCommand>(); }
+const CommandRegistration kRegistered(makeCalibrateCommand);
+
+}  // namespace
+}  // namespace vigil::cli

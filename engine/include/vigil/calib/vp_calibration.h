@@ -1,0 +1,43 @@
+#pragma once
+// Camera calibration from vanishing points of orthogonal scene directions (the thesis's
+// future work, SPEC.md "Camera calibration from VPs").
+//
+// With square pixels and zero skew, the VPs v_i, v_j of two orthogonal directions satisfy
+//   (v_i − c) · (v_j − c) + f² = 0
+// for the principal point c and the focal length f (pixels). Two finite VPs give f with c at
+// the image centre; three finite VPs of mutually orthogonal directions give c as the
+// orthocentre of their triangle, then f. The rotation's columns are the unit directions
+// K⁻¹ v_i, made orthonormal.
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "vigil/core/vanishing_point.h"
+
+namespace vigil {
+
+struct VpCalibration {
+  double focal = 0.0;                      // px
+  double cx = 0.0, cy = 0.0;               // principal point, px
+  // cv_from_world: column k is world axis k in OpenCV's camera frame (x right, y down,
+  // z forward). World axes: the directions of the first, second and (given or cross
+  // product) third VP.
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  int vpsUsed = 0;
+  // For three VPs: the largest disagreement |f_ij − f| between the three pairs (px).
+  double focalSpread = 0.0;
+};
+
+// Throws InputError naming the problem: fewer than two VPs, a VP at infinity, VPs whose
+// directions cannot be orthogonal for any focal length (near-parallel or same side), an
+// image size that is not positive, a principal point outside the image.
+VpCalibration calibrateFromVps(const std::vector<VanishingPoint>& vps, int width, int height);
+
+// Distance (m) from the camera centre to the floor point seen at pixel (x, y), for a camera
+// `height` metres above the floor. `up` is the floor's normal in OpenCV's camera frame
+// (pointing up). Throws InputError when the pixel looks at or above the horizon.
+double floorDistance(const VpCalibration& calibration, const Eigen::Vector3d& up, double height,
+                     double x, double y);
+
+}  // namespace vigil
