@@ -8,8 +8,14 @@ vigil_add_library(vigil_hw_sim
   PRIVATE_DEPS opencv_imgproc)
 
 vigil_add_library(vigil_hw_devices
-  SOURCES sim/sim_station.cpp
+  SOURCES sim/sim_station.cpp usb/relay_board.cpp usb/usb_relay_lights.cpp
   PUBLIC_DEPS vigil_hw_sim Threads::Threads)
 
+# libusb stays in this one library.
+vigil_add_library(vigil_hw_libusb
+  SOURCES usb/libusb_transport.cpp
+  PUBLIC_DEPS vigil_hw_devices
+  PRIVATE_DEPS PkgConfig::LIBUSB)
+
 add_library(vigil_hw INTERFACE)
-target_link_libraries(vigil_hw INTERFACE vigil_hw_sim vigil_hw_devices)
+target_link_libraries(vigil_hw INTERFACE vigil_hw_sim vigil_hw_devices vigil_hw_libusb)

@@ -12,3 +12,13 @@ class DeviceError : public std::runtime_error {
 };
 
 }  // namespace vigil::hw
+
+namespace vigil::hw {
+
+// The device went away (unplugged, powered off) while in use.
+class DeviceUnplugged : public DeviceError {
+ public:
+  explicit DeviceUnplugged(const std::string& message) : DeviceError(message) {}
+};
+
+}  // namespace vigil::hw
