@@ -1,0 +1,65 @@
+// vigil-cli vp: vanishing points of one image (DESIGN.md contract).
+#include <cmath>
+#include <optional>
+
+#include "command.h"
+#include "vigil/core/error.h"
+#include "vigil/vp/vp_detector.h"
+
+namespace vigil::cli {
+namespace {
+
+nlohmann::json toJson(const VpResult& r, double ms) {
+  nlohmann::json vps = nlohmann::json::array();
+  for (const VanishingPoint& v : r.vps)
+    vps.push_back({{"x", v.x}, {"y", v.y}, {"w", v.w}, {"label", toString(v.label)}, {"vote", v.vote}});
+  nlohmann::json lines = nlohmann::json::array();
+  for (const VpLine& l : r.lines)
+    lines.push_back({{"x1", l.x1}, {"y1", l.y1}, {"x2", l.x2}, {"y2", l.y2}, {"vp", l.vp}});
+  nlohmann::json out = {{"width", r.width}, {"height", r.height}, {"method", toString(r.method)},
+                        {"ms", ms}, {"vps", vps}, {"lines", lines}};
+  out["focal"] = r.focal ? nlohmann::json(*r.focal) : nlohmann::json(nullptr);
+  return out;
+}
+
+class VpCommand : public Command {
+ public:
+  const char* name() const override { return "vp"; }
+  const char* description() const override {
+    return "Vanishing points of an image (methods: manhattan, station, station-thesis)";
+  }
+  void define(CLI::App& app) override {
+    app.add_option("image", image_, "Image file (8 or 16 bit, grey or colour)")->required();
+    app.add_option("--method", method_, "manhattan (default), station, or station-thesis (as written)");
+    app.add_option("--focal", focal_, "Focal length in pixels (principal point at the centre)");
+    app.add_flag("--json", json_, "Print JSON");
+  }
+  int run() override {
+    const VpMethod method = vpMethodFromString(method_);
+    if (focal_) checkInput(std::isfinite(*focal_) && *focal_ > 0, "--focal must be a positive number of pixels");
+    const cv::Mat image = readVpImage(image_);
+    const long long start = nowNanoseconds();
+    const VpResult r = detectVanishingPoints(image, {method, focal_});
+    const double ms = millisecondsSince(start);
+    if (json_) {
+      printJson(toJson(r, ms));
+    } else {
+      std::cout << r.vps.size() << " vanishing points (" << toString(method) << ", " << ms << " ms)\n";
+      for (const VanishingPoint& v : r.vps)
+        std::cout << "  " << toString(v.label) << ": (" << v.x << ", " << v.y << ", " << v.w
+                  << ") vote " << v.vote << "\n";
+    }
+    return 0;
+  }
+
+ private:
+  std::string image_, method_ = "manhattan";
+  std::optional<double> focal_;
+  bool json_ = false;
+};
+
+std::unique_ptr<Command> makeVpCommand() { return std::make_unique<VpCommand>(); }
+const CommandRegistration kRegistered(makeVpCommand);
+
+}  // namespace
+}  // namespace vigil::cli
