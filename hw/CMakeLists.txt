@@ -9,7 +9,10 @@ vigil_add_library(vigil_hw_sim
 
 vigil_add_library(vigil_hw_devices
   SOURCES sim/sim_station.cpp usb/relay_board.cpp usb/usb_relay_lights.cpp
-  PUBLIC_DEPS vigil_hw_sim Threads::Threads)
+          capture/capture_sequence.cpp capture/light_watchdog.cpp capture/emergency_off.cpp
+          camera/frame_source.cpp camera/opencv_source.cpp camera/folder_source.cpp
+  PUBLIC_DEPS vigil_hw_sim Threads::Threads
+  PRIVATE_DEPS opencv_videoio opencv_imgcodecs opencv_imgproc)
 
 # libusb stays in this one library.
 vigil_add_library(vigil_hw_libusb

@@ -14,7 +14,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config git python3
   # Qt 6 (Widgets, Charts, Concurrent, Test, LinguistTools) and its X11/offscreen plugins
   qt6-base-dev qt6-base-dev-tools qt6-charts-dev qt6-tools-dev qt6-tools-dev-tools
-  qt6-l10n-tools qt6-qpa-plugins qt6-translations-l10n libgl-dev libxkbcommon-dev
+  qt6-l10n-tools qt6-qpa-plugins qt6-translations-l10n libqt6opengl6-dev libgl-dev libxkbcommon-dev
   # vision and geometry
   libopencv-dev libeigen3-dev libpcl-dev
   # devices, storage, crypto

@@ -70,29 +70,39 @@ SimCamera::SimCamera(std::shared_ptr<SimStation> station) : station_(std::move(s
 double SimCamera::nominalFps() const { return station_->options().fps; }
 
 std::optional<Frame> SimCamera::grab(std::chrono::milliseconds timeout) {
-  // Frame slot k is exposed from start + k·P and delivered when it ends, at start + (k+1)·P.
-  // A late reader gets the newest complete slot (older ones are dropped, as a driver's
-  // ring buffer does).
+  // The newest slot whose exposure has begun; a late reader skips the slots it missed (as a
+  // driver's ring buffer drops them).
   const double period = 1.0 / station_->options().fps;
-  const auto now = Clock::now();
-  const double elapsed = seconds(now - station_->start());
-  const auto newestComplete = static_cast<std::int64_t>(std::floor(elapsed / period)) - 1;
-  std::uint64_t slot = lastIndex_ + 1;
-  if (newestComplete >= 0 && static_cast<std::uint64_t>(newestComplete) > lastIndex_)
-    slot = static_cast<std::uint64_t>(newestComplete);
-  const auto delivery = station_->start() + std::chrono::duration_cast<Clock::duration>(
-                                                std::chrono::duration<double>((slot + 1) * period));
-  if (delivery > now + timeout) {
+  const double elapsed = seconds(Clock::now() - station_->start());
+  const auto current = static_cast<std::uint64_t>(std::max(0.0, std::floor(elapsed / period)));
+  return deliver(std::max(lastIndex_ + 1, current), timeout);
+}
+
+std::optional<Frame> SimCamera::grabExposedAfter(Clock::time_point notBefore,
+                                                 std::chrono::milliseconds timeout,
+                                                 int* discarded) {
+  const double period = 1.0 / station_->options().fps;
+  const double from = seconds(notBefore - station_->start());
+  const auto first = static_cast<std::uint64_t>(std::max(0.0, std::ceil(from / period - 1e-9)));
+  const std::uint64_t slot = std::max(lastIndex_ + 1, first);
+  if (discarded && slot > lastIndex_ + 1 && lastIndex_ > 0)
+    *discarded += static_cast<int>(std::min<std::uint64_t>(slot - lastIndex_ - 1, 1000));
+  return deliver(slot, timeout);
+}
+
+std::optional<Frame> SimCamera::deliver(std::uint64_t slot, std::chrono::milliseconds timeout) {
+  const double period = 1.0 / station_->options().fps;
+  const auto exposure = station_->start() + std::chrono::duration_cast<Clock::duration>(
+                                                std::chrono::duration<double>(slot * period));
+  if (exposure > Clock::now() + timeout) {
     std::this_thread::sleep_for(timeout);
     return std::nullopt;
   }
-  std::this_thread::sleep_until(delivery);
+  std::this_thread::sleep_until(exposure);
   Frame frame;
-  frame.exposure = station_->start() + std::chrono::duration_cast<Clock::duration>(
-                                           std::chrono::duration<double>(slot * period));
-  frame.image = station_->render(frame.exposure,
-                                 sim::frameNoiseSeed(station_->options().scene.seed,
-                                                     static_cast<int>(slot % 1000000) + 16));
+  frame.exposure = exposure;
+  frame.image = station_->render(exposure, sim::frameNoiseSeed(station_->options().scene.seed,
+                                                               static_cast<int>(slot % 1000000) + 16));
   frame.sequence = ++sequence_;
   lastIndex_ = slot;
   return frame;

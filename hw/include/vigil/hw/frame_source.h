@@ -28,6 +28,13 @@ class FrameSource {
   // Waits for the next frame for at most `timeout`; empty on time-out. Throws DeviceError
   // when the source failed (stream lost, file ended).
   virtual std::optional<Frame> grab(std::chrono::milliseconds timeout) = 0;
+
+  // The first frame whose exposure started at or after `notBefore`, waiting at most
+  // `timeout`; older (stale) frames are discarded and counted in *discarded. Sources that
+  // know their frame clock override it to skip stale frames without delivering them.
+  virtual std::optional<Frame> grabExposedAfter(Clock::time_point notBefore,
+                                                std::chrono::milliseconds timeout,
+                                                int* discarded);
 };
 
 }  // namespace vigil::hw

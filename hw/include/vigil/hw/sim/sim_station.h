@@ -58,15 +58,22 @@ class SimStation {
   std::vector<Switch> history_;  // light states from `when` on; the first entry: all off
 };
 
-// The station's camera.
+// The station's camera: a global-shutter camera on a fixed frame clock (slot k is exposed
+// at start + k/fps and delivered as soon as it is rendered).
 class SimCamera : public FrameSource {
  public:
   explicit SimCamera(std::shared_ptr<SimStation> station);
   std::string name() const override { return "simulated station"; }
   double nominalFps() const override;
   std::optional<Frame> grab(std::chrono::milliseconds timeout) override;
+  // Waits for the first slot at or after notBefore: stale slots are never rendered.
+  std::optional<Frame> grabExposedAfter(Clock::time_point notBefore,
+                                        std::chrono::milliseconds timeout,
+                                        int* discarded) override;
 
  private:
+  std::optional<Frame> deliver(std::uint64_t slot, std::chrono::milliseconds timeout);
+
   std::shared_ptr<SimStation> station_;
   std::uint64_t lastIndex_ = 0;  // frame slot of the last frame delivered
   std::uint64_t sequence_ = 0;
