@@ -1,1 +1,16 @@
-# Qt widgets: see widgets/README
+# widgets/: reusable Qt widgets that show things (engine results, camera frames, device
+# states). They compute nothing: algorithms live in engine/, devices in hw/.
+# One folder per concern: common/ (conversion, theme, display helpers), camera/ (the
+# picture), station/ (the rig's devices).
+
+vigil_add_library(vigil_widgets
+  SOURCES
+    include/vigil/widgets/camera_view.h camera/camera_view.cpp
+    include/vigil/widgets/dark_theme.h common/dark_theme.cpp
+    include/vigil/widgets/frame_rate_meter.h common/frame_rate_meter.cpp
+    include/vigil/widgets/image_conversion.h common/image_conversion.cpp
+    include/vigil/widgets/light_panel.h station/light_panel.cpp
+    include/vigil/widgets/station_panel.h station/station_panel.cpp
+  PUBLIC_DEPS Qt6::Widgets opencv_core
+  PRIVATE_DEPS vigil_engine_core)
+set_target_properties(vigil_widgets PROPERTIES AUTOMOC ON)

@@ -10,6 +10,7 @@ vigil_add_library(vigil_gui
     command_line.h command_line.cpp
     live_station.h live_station.cpp
     main_window.h main_window.cpp
+    quit_on_signal.h quit_on_signal.cpp
     screenshot_run.h screenshot_run.cpp
     translations.h translations.cpp
   PUBLIC_DEPS vigil_widgets vigil_hw vigil_engine Qt6::Widgets)

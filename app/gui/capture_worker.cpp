@@ -1,12 +1,12 @@
 #include "capture_worker.h"
 
-#include <exception>
+#include "vigil/hw/sim/sim_scene.h"
+#include "vigil/widgets/image_conversion.h"
 
 #include <QMetaObject>
 #include <QThread>
 
-#include "vigil/hw/sim/sim_scene.h"
-#include "vigil/widgets/image_conversion.h"
+#include <exception>
 
 namespace vigil::gui {
 
@@ -23,6 +23,13 @@ void CaptureWorker::acknowledgeFrame() {
 
 void CaptureWorker::switchAllOff() noexcept {
   if (lights_) lights_->allOff();
+}
+
+QVector<bool> CaptureWorker::lightStates() const {
+  QVector<bool> states;
+  if (lights_)
+    for (bool on : lights_->states()) states.push_back(on);
+  return states;
 }
 
 void CaptureWorker::open() {
@@ -59,10 +66,10 @@ void CaptureWorker::step() {
       if (framesInFlight_.load() < kMaxFramesInFlight) {
         QImage image = widgets::toQImage(frame->image);
         ++framesInFlight_;
-        emit frameReady(image, frame->sequence,
-                        std::chrono::duration_cast<std::chrono::nanoseconds>(
-                            frame->exposure.time_since_epoch())
-                            .count());
+        emit frameReady(
+            image, frame->sequence,
+            std::chrono::duration_cast<std::chrono::nanoseconds>(frame->exposure.time_since_epoch())
+                .count());
       }
     }
   } catch (const std::exception& e) {
@@ -93,7 +100,7 @@ void CaptureWorker::reportLights() {
   if (!lights_) return;
   QVector<bool> states;
   try {
-    for (bool on : lights_->states()) states.push_back(on);
+    states = lightStates();
   } catch (const std::exception& e) {
     emit lightError(QString::fromStdString(e.what()));
     return;

@@ -4,19 +4,19 @@
 // commands arrive as queued slot calls between two grabs, so the GUI thread never waits on
 // a device.
 
-#include <atomic>
-#include <chrono>
-#include <memory>
+#include "vigil/hw/frame_source.h"
+#include "vigil/hw/light_controller.h"
+#include "vigil/hw/sim/sim_station.h"
+#include "vigil/widgets/station_panel.h"
 
 #include <QImage>
 #include <QObject>
 #include <QString>
 #include <QVector>
 
-#include "vigil/hw/frame_source.h"
-#include "vigil/hw/light_controller.h"
-#include "vigil/hw/sim/sim_station.h"
-#include "vigil/widgets/station_panel.h"
+#include <atomic>
+#include <chrono>
+#include <memory>
 
 namespace vigil::gui {
 
@@ -36,6 +36,9 @@ class CaptureWorker : public QObject {
   // The safety path: every light off. Call it from the worker's thread, or from any thread
   // once the worker's thread has finished. Never throws.
   void switchAllOff() noexcept;
+  // The lights' states read back now (empty before open()). Same thread rule as
+  // switchAllOff().
+  QVector<bool> lightStates() const;
 
  public slots:
   // Builds the station (the static scene is rendered here, off the GUI thread), reports

@@ -1,17 +1,20 @@
 #include "command_line.h"
 
-#include <QLocale>
-
 #include "vigil/core/error.h"
 #include "vigil/hw/sim/sim_scene.h"
+
+#include <QLocale>
+
+#include <cstdio>
+#include <cstdlib>
 
 namespace vigil::gui {
 
 CommandLine::CommandLine()
-    : version_({QStringLiteral("v"), QStringLiteral("version")},
-               tr("Print the version and exit.")),
-      language_(QStringLiteral("lang"), tr("Language of the interface: fr or en (default: the "
-                                           "system's language)."),
+    : version_({QStringLiteral("v"), QStringLiteral("version")}, tr("Print the version and exit.")),
+      language_(QStringLiteral("lang"),
+                tr("Language of the interface: fr or en (default: the "
+                   "system's language)."),
                 tr("language")),
       scene_(QStringLiteral("scene"),
              tr("Simulated scene: station, board, knife or umbrella (default: station)."),
@@ -39,6 +42,42 @@ CommandLine::CommandLine()
   parser_.addOption(timeout_);
 }
 
+bool CommandLine::unknownOptionsAreQtOptions() const {
+  // The options QGuiApplication and QApplication take out of argv (see their documentation).
+  static const QStringList qtOptions = {QStringLiteral("platform"),
+                                        QStringLiteral("platformpluginpath"),
+                                        QStringLiteral("platformtheme"),
+                                        QStringLiteral("plugin"),
+                                        QStringLiteral("qwindowgeometry"),
+                                        QStringLiteral("qwindowicon"),
+                                        QStringLiteral("qwindowtitle"),
+                                        QStringLiteral("reverse"),
+                                        QStringLiteral("session"),
+                                        QStringLiteral("display"),
+                                        QStringLiteral("geometry"),
+                                        QStringLiteral("style"),
+                                        QStringLiteral("stylesheet"),
+                                        QStringLiteral("widgetcount"),
+                                        QStringLiteral("qmljsdebugger"),
+                                        QStringLiteral("nograb"),
+                                        QStringLiteral("dograb"),
+                                        QStringLiteral("sync"),
+                                        QStringLiteral("name"),
+                                        QStringLiteral("title"),
+                                        QStringLiteral("visual")};
+  const QStringList unknown = parser_.unknownOptionNames();
+  if (unknown.isEmpty()) return false;
+  for (const QString& name : unknown)
+    if (!qtOptions.contains(name)) return false;
+  return true;
+}
+
+void CommandLine::showHelpAndExit(const QStringList& arguments) {
+  parser_.process(arguments);  // prints the help and exits for --help and --help-all
+  std::fputs(qPrintable(parser_.helpText()), stdout);
+  std::exit(0);
+}
+
 QString CommandLine::systemLanguage() {
   for (const QString& name : QLocale::system().uiLanguages())
     if (name.startsWith(QLatin1String("fr"))) return QStringLiteral("fr");
@@ -52,27 +91,28 @@ CommandLine::Action CommandLine::parse(const QStringList& arguments) {
     error_ = parser_.errorText();
     return Action::Error;
   }
+  // The language first: --help is printed in it.
+  const QString language = parser_.value(language_).toLower();
+  const bool languageOk = language == QLatin1String("fr") || language == QLatin1String("en");
+  if (languageOk) options_.language = language;
+
   if (parser_.isSet(version_)) return Action::Version;
-  if (parser_.isSet(QStringLiteral("help"))) return Action::Help;
+  if (parser_.isSet(QStringLiteral("help")) || parser_.isSet(QStringLiteral("help-all")))
+    return Action::Help;
   if (!parser_.positionalArguments().isEmpty()) {
     error_ = tr("unexpected argument '%1' (see --help)").arg(parser_.positionalArguments()[0]);
     return Action::Error;
   }
-
-  if (parser_.isSet(language_)) {
-    options_.language = parser_.value(language_).toLower();
-    if (options_.language != QLatin1String("fr") && options_.language != QLatin1String("en")) {
-      error_ = tr("unknown language '%1': use fr or en").arg(parser_.value(language_));
-      return Action::Error;
-    }
+  if (parser_.isSet(language_) && !languageOk) {
+    error_ = tr("unknown language '%1': use fr or en").arg(parser_.value(language_));
+    return Action::Error;
   }
 
   options_.scene = parser_.value(scene_);
   try {
     sim::sceneKindFromString(options_.scene.toStdString());
   } catch (const InputError&) {
-    error_ = tr("unknown scene '%1': use station, board, knife or umbrella")
-                 .arg(options_.scene);
+    error_ = tr("unknown scene '%1': use station, board, knife or umbrella").arg(options_.scene);
     return Action::Error;
   }
 
@@ -94,8 +134,8 @@ CommandLine::Action CommandLine::parse(const QStringList& arguments) {
   }
   const int timeout = parser_.value(timeout_).toInt(&ok);
   if (!ok || timeout < 1 || timeout > 3600) {
-    error_ = tr("the time-out must be from 1 to 3600 seconds, not '%1'")
-                 .arg(parser_.value(timeout_));
+    error_ =
+        tr("the time-out must be from 1 to 3600 seconds, not '%1'").arg(parser_.value(timeout_));
     return Action::Error;
   }
   options_.timeoutSeconds = timeout;

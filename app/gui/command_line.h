@@ -11,7 +11,7 @@
 namespace vigil::gui {
 
 struct LaunchOptions {
-  QString language;        // "fr" or "en"; empty: from the system locale
+  QString language;  // "fr" or "en"; empty: from the system locale
   QString scene = QStringLiteral("station");
   quint32 seed = 1;
   QString screenshotPath;  // non-empty: save the window there after the first frames, exit
@@ -36,7 +36,13 @@ class CommandLine {
   // True when the parser did not know an option (it may be one of Qt's own, such as
   // -platform, which QApplication removes from the arguments).
   bool hasUnknownOptions() const { return !parser_.unknownOptionNames().isEmpty(); }
+  // True when every unknown option is one that QApplication takes (-platform, -style...):
+  // the arguments must then be parsed again once QApplication has removed them.
+  bool unknownOptionsAreQtOptions() const;
   QString helpText() const { return parser_.helpText(); }
+  // Prints the help (with Qt's options for --help-all) and exits with code 0. Needs a
+  // QCoreApplication.
+  [[noreturn]] void showHelpAndExit(const QStringList& arguments);
 
   // "fr" when the system's UI language is French, else "en".
   static QString systemLanguage();

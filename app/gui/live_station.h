@@ -3,12 +3,12 @@
 // ends the grab loop, joins the thread and switches every light off. The GUI talks to the
 // worker only through the queued connections set up here.
 
-#include <memory>
+#include "capture_worker.h"
 
 #include <QObject>
 #include <QThread>
 
-#include "capture_worker.h"
+#include <memory>
 
 namespace vigil::gui {
 

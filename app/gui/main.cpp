@@ -3,22 +3,23 @@
 // stopped, thread joined, lights off). Exit codes: 0 success, 1 the camera gave nothing (or
 // failed), 2 bad options or a screenshot file that cannot be written.
 
-#include <cstdio>
-#include <memory>
-
-#include <QApplication>
-#include <QSettings>
-#include <QStringList>
-
 #include "command_line.h"
 #include "live_station.h"
 #include "main_window.h"
+#include "quit_on_signal.h"
 #include "screenshot_run.h"
 #include "translations.h"
 #include "vigil/core/version.h"
 #include "vigil/hw/sim/sim_scene.h"
 #include "vigil/widgets/camera_view.h"
 #include "vigil/widgets/dark_theme.h"
+
+#include <QApplication>
+#include <QSettings>
+#include <QStringList>
+
+#include <cstdio>
+#include <memory>
 
 namespace {
 
@@ -40,8 +41,7 @@ void setApplicationNames() {
 }
 
 QString languageOf(const vigil::gui::LaunchOptions& options) {
-  return options.language.isEmpty() ? vigil::gui::CommandLine::systemLanguage()
-                                    : options.language;
+  return options.language.isEmpty() ? vigil::gui::CommandLine::systemLanguage() : options.language;
 }
 
 }  // namespace
@@ -61,18 +61,14 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (action == CommandLine::Action::Help ||
-      (action == CommandLine::Action::Error && !first.hasUnknownOptions())) {
+      (action == CommandLine::Action::Error && !first.unknownOptionsAreQtOptions())) {
     QCoreApplication app(argc, argv);
     setApplicationNames();
     // The language option may be the bad one: fall back on the system's language.
-    const QString lang = first.options().language.isEmpty() ? CommandLine::systemLanguage()
-                                                            : first.options().language;
-    vigil::gui::installTranslations(app, lang);
+    vigil::gui::installTranslations(app, languageOf(first.options()));
     CommandLine translated;  // option descriptions in the chosen language
-    if (translated.parse(arguments) == CommandLine::Action::Help) {
-      printLine(stdout, translated.helpText().trimmed());
-      return 0;
-    }
+    if (translated.parse(arguments) == CommandLine::Action::Help)
+      translated.showHelpAndExit(arguments);
     return badUsage(translated.errorText());
   }
 
@@ -80,11 +76,25 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   setApplicationNames();
   QApplication::setApplicationDisplayName(QStringLiteral("Vigil"));
+  {
+    // Once untranslated to learn the language, then again for translated messages.
+    CommandLine probe;
+    probe.parse(QCoreApplication::arguments());
+    vigil::gui::installTranslations(app, languageOf(probe.options()));
+  }
   CommandLine commandLine;
-  if (commandLine.parse(QCoreApplication::arguments()) != CommandLine::Action::Run)
-    return badUsage(commandLine.errorText());
-  vigil::gui::LaunchOptions options = commandLine.options();
-  vigil::gui::installTranslations(app, languageOf(options));
+  switch (commandLine.parse(QCoreApplication::arguments())) {
+    case CommandLine::Action::Run:
+      break;
+    case CommandLine::Action::Version:
+      printLine(stdout, QStringLiteral("vigil ") + QString::fromLatin1(vigil::versionString()));
+      return 0;
+    case CommandLine::Action::Help:
+      commandLine.showHelpAndExit(QCoreApplication::arguments());
+    case CommandLine::Action::Error:
+      return badUsage(commandLine.errorText());
+  }
+  const vigil::gui::LaunchOptions options = commandLine.options();
   vigil::widgets::applyDarkTheme(app);
 
   const bool screenshotRun = !options.screenshotPath.isEmpty();
@@ -125,6 +135,7 @@ int main(int argc, char** argv) {
                    &vigil::gui::LiveStation::allOff);
   QObject::connect(&app, &QCoreApplication::aboutToQuit, station.get(),
                    &vigil::gui::LiveStation::stop);
+  vigil::gui::quitOnTerminationSignals(&app);
 
   std::unique_ptr<vigil::gui::ScreenshotRun> screenshot;
   if (screenshotRun) {
@@ -132,8 +143,9 @@ int main(int argc, char** argv) {
         &window, options.screenshotPath, options.screenshotFrames, options.timeoutSeconds);
     QObject::connect(worker, &vigil::gui::CaptureWorker::failed, screenshot.get(),
                      &vigil::gui::ScreenshotRun::sourceFailed);
-    QObject::connect(screenshot.get(), &vigil::gui::ScreenshotRun::finished, &app,
-                     [](int code) { QCoreApplication::exit(code); }, Qt::QueuedConnection);
+    QObject::connect(
+        screenshot.get(), &vigil::gui::ScreenshotRun::finished, &app,
+        [](int code) { QCoreApplication::exit(code); }, Qt::QueuedConnection);
     screenshot->start();
   }
 

@@ -1,6 +1,8 @@
 #include "main_window.h"
 
-#include <chrono>
+#include "vigil/core/version.h"
+#include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/light_panel.h"
 
 #include <QAction>
 #include <QApplication>
@@ -22,9 +24,7 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 
-#include "vigil/core/version.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/light_panel.h"
+#include <chrono>
 
 namespace vigil::gui {
 namespace {
@@ -81,7 +81,9 @@ void MainWindow::createDocks() {
   stationDock_->setObjectName(QStringLiteral("stationDock"));
   stationDock_->setWidget(stationPanel_);
   addDockWidget(Qt::RightDockWidgetArea, stationDock_);
-  resizeDocks({lightsDock_, stationDock_}, {260, 260}, Qt::Horizontal);
+  // The lights panel needs a few rows; the station panel takes the rest.
+  resizeDocks({lightsDock_, stationDock_}, {270, 270}, Qt::Horizontal);
+  resizeDocks({lightsDock_, stationDock_}, {150, 450}, Qt::Vertical);
 }
 
 void MainWindow::createActions() {
@@ -317,9 +319,9 @@ bool MainWindow::saveScreenshot(const QString& path, QString* error) {
 
 void MainWindow::saveScreenshotInteractively() {
   const QString folder = QStandardPaths::writableLocation(QStandardPaths::PicturesLocation);
-  const QString name = QStringLiteral("vigil-%1.png")
-                           .arg(QDateTime::currentDateTime().toString(QStringLiteral(
-                               "yyyyMMdd-HHmmss")));
+  const QString name =
+      QStringLiteral("vigil-%1.png")
+          .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")));
   const QString path = QFileDialog::getSaveFileName(
       this, tr("Save screenshot"), QDir(folder).filePath(name), tr("PNG images (*.png)"));
   if (path.isEmpty()) return;

@@ -3,12 +3,12 @@
 // docks, the menus and the status bar. It shows what the capture worker reports and turns
 // the operator's requests into signals; it owns no device and computes nothing.
 
+#include "vigil/widgets/frame_rate_meter.h"
+#include "vigil/widgets/station_panel.h"
+
 #include <QImage>
 #include <QMainWindow>
 #include <QVector>
-
-#include "vigil/widgets/frame_rate_meter.h"
-#include "vigil/widgets/station_panel.h"
 
 class QAction;
 class QDockWidget;

@@ -1,18 +1,18 @@
 #include "screenshot_run.h"
 
-#include <cstdio>
+#include "main_window.h"
+#include "vigil/widgets/camera_view.h"
 
 #include <QDir>
 #include <QFileInfo>
 #include <QImageWriter>
 
-#include "main_window.h"
-#include "vigil/widgets/camera_view.h"
+#include <cstdio>
 
 namespace vigil::gui {
 
-ScreenshotRun::ScreenshotRun(MainWindow* window, QString path, int framesWanted,
-                             int timeoutSeconds, QObject* parent)
+ScreenshotRun::ScreenshotRun(MainWindow* window, QString path, int framesWanted, int timeoutSeconds,
+                             QObject* parent)
     : QObject(parent),
       window_(window),
       path_(std::move(path)),
@@ -56,8 +56,7 @@ void ScreenshotRun::frameShown(quint64 count) {
 }
 
 void ScreenshotRun::timedOut() {
-  finish(1, tr("no camera frame for %n second(s): screenshot not saved", nullptr,
-               timeoutSeconds_));
+  finish(1, tr("no camera frame for %n second(s): screenshot not saved", nullptr, timeoutSeconds_));
 }
 
 void ScreenshotRun::sourceFailed(const QString& message) {

@@ -5,6 +5,8 @@
 vigil_add_test(gui command_line SOURCES tst_command_line.cpp DEPS vigil_gui QT)
 vigil_add_test(gui main_window SOURCES tst_main_window.cpp
                DEPS vigil_gui vigil_qt_test_support Qt6::Test QT)
+vigil_add_test(gui screenshot_run SOURCES tst_screenshot_run.cpp
+               DEPS vigil_gui vigil_qt_test_support Qt6::Test QT)
 vigil_add_test(gui live_station SOURCES tst_live_station.cpp
                DEPS vigil_gui vigil_qt_test_support QT TIMEOUT 120)
 

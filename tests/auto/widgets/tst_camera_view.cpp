@@ -1,13 +1,13 @@
 // CameraView: the frame it is given appears aspect-fitted and centred, the letterbox is
 // dark, "No signal" shows without a frame, and frames shown are counted and signalled.
+#include "qt_test_application.h"
+#include "vigil/widgets/camera_view.h"
+
 #include <gtest/gtest.h>
 
 #include <QApplication>
 #include <QPainter>
 #include <QSignalSpy>
-
-#include "qt_test_application.h"
-#include "vigil/widgets/camera_view.h"
 
 namespace {
 

@@ -1,11 +1,11 @@
 // The dark theme: dark window and base, light text, readable contrast, Fusion style.
+#include "qt_test_application.h"
+#include "vigil/widgets/dark_theme.h"
+
 #include <gtest/gtest.h>
 
 #include <QApplication>
 #include <QStyle>
-
-#include "qt_test_application.h"
-#include "vigil/widgets/dark_theme.h"
 
 namespace {
 
@@ -16,8 +16,7 @@ TEST(DarkTheme, PaletteIsDarkWithReadableText) {
   EXPECT_LT(p.color(QPalette::Base).lightness(), 70);
   EXPECT_GT(p.color(QPalette::WindowText).lightness(), 180);
   EXPECT_GT(p.color(QPalette::Text).lightness(), 180);
-  EXPECT_GT(p.color(QPalette::ButtonText).lightness() - p.color(QPalette::Button).lightness(),
-            120);
+  EXPECT_GT(p.color(QPalette::ButtonText).lightness() - p.color(QPalette::Button).lightness(), 120);
   EXPECT_LT(p.color(QPalette::Disabled, QPalette::Text).lightness(),
             p.color(QPalette::Active, QPalette::Text).lightness());
 }

@@ -1,12 +1,12 @@
 // FrameRateMeter: (n − 1) frames over the time from the oldest to the newest in the window.
-#include <gtest/gtest.h>
-
 #include "vigil/widgets/frame_rate_meter.h"
+
+#include <gtest/gtest.h>
 
 namespace {
 
-using vigil::widgets::FrameRateMeter;
 using std::chrono::milliseconds;
+using vigil::widgets::FrameRateMeter;
 
 TEST(FrameRateMeter, NeedsTwoFrames) {
   FrameRateMeter meter;
@@ -25,7 +25,7 @@ TEST(FrameRateMeter, SteadyStream) {
 TEST(FrameRateMeter, OldFramesLeaveTheWindow) {
   FrameRateMeter meter(milliseconds(1000));
   const FrameRateMeter::Clock::time_point t0(milliseconds(0));
-  for (int k = 0; k < 20; ++k) meter.addFrame(t0 + milliseconds(100 * k));  // 10 fps
+  for (int k = 0; k < 20; ++k) meter.addFrame(t0 + milliseconds(100 * k));        // 10 fps
   for (int k = 0; k < 11; ++k) meter.addFrame(t0 + milliseconds(5000 + 50 * k));  // then 20
   EXPECT_NEAR(meter.fps(), 20.0, 1e-9);
   EXPECT_EQ(meter.frameCount(), 11u);

@@ -1,11 +1,10 @@
 // image_conversion: BGR / BGRA / grey cv::Mat → QImage with the exact pixel values, any row
 // stride, a deep copy, and a typed error for what cannot be shown.
-#include <gtest/gtest.h>
-
-#include <opencv2/core.hpp>
-
 #include "vigil/core/error.h"
 #include "vigil/widgets/image_conversion.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
 
 namespace {
 
@@ -15,7 +14,7 @@ TEST(ImageConversion, BgrPixelsKeepTheirValues) {
   cv::Mat bgr(3, 4, CV_8UC3);
   for (int y = 0; y < bgr.rows; ++y)
     for (int x = 0; x < bgr.cols; ++x)
-      bgr.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>(10 * x + y),       // B
+      bgr.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>(10 * x + y),        // B
                                           static_cast<uchar>(100 + 10 * y + x),  // G
                                           static_cast<uchar>(200 + x + y));      // R
   const QImage image = toQImage(bgr);

@@ -1,14 +1,14 @@
 // LightPanel: one row per light, buttons that show the confirmed state only and ask for the
 // opposite one, an "All off" request.
+#include "qt_test_application.h"
+#include "vigil/widgets/light_panel.h"
+
 #include <gtest/gtest.h>
 
 #include <QApplication>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTest>
-
-#include "qt_test_application.h"
-#include "vigil/widgets/light_panel.h"
 
 namespace {
 

@@ -1,11 +1,11 @@
 // StationPanel: dashes until connected, then the station's facts.
+#include "qt_test_application.h"
+#include "vigil/widgets/station_panel.h"
+
 #include <gtest/gtest.h>
 
 #include <QApplication>
 #include <QLocale>
-
-#include "qt_test_application.h"
-#include "vigil/widgets/station_panel.h"
 
 namespace {
 

@@ -20,8 +20,8 @@ bool processEventsUntil(bool (*condition)(void*), void* context, int timeoutMs);
 
 template <typename Condition>
 bool waitUntil(Condition condition, int timeoutMs) {
-  return processEventsUntil(
-      [](void* c) { return (*static_cast<Condition*>(c))(); }, &condition, timeoutMs);
+  return processEventsUntil([](void* c) { return (*static_cast<Condition*>(c))(); }, &condition,
+                            timeoutMs);
 }
 
 }  // namespace vigil::test

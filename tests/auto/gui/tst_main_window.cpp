@@ -1,0 +1,228 @@
+// MainWindow: settings round trip (in a private folder), default size, what it shows of the
+// station, frames and lights, and the requests it sends.
+#include "main_window.h"
+#include "qt_test_application.h"
+#include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/light_panel.h"
+
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QDockWidget>
+#include <QLocale>
+#include <QMenu>
+#include <QMenuBar>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+
+namespace {
+
+using vigil::gui::MainWindow;
+
+class MainWindowTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    vigil::test::ensureApplication();
+    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedKingdom));
+  }
+  void SetUp() override {
+    ASSERT_TRUE(dir_.isValid());
+    // Every QSettings of this test lives in dir_, never in the user's configuration.
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, dir_.path());
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QCoreApplication::setOrganizationName(QStringLiteral("VigilTest"));
+    QCoreApplication::setApplicationName(QStringLiteral("main-window-test"));
+  }
+  QSettings settings() const {
+    return QSettings(QSettings::IniFormat, QSettings::UserScope, QStringLiteral("VigilTest"),
+                     QStringLiteral("main-window-test"));
+  }
+  QTemporaryDir dir_;
+};
+
+vigil::widgets::StationInfo stationInfo() {
+  vigil::widgets::StationInfo info;
+  info.sourceName = QStringLiteral("simulated station");
+  info.scene = QStringLiteral("station");
+  info.seed = 3;
+  info.frameSize = QSize(64, 48);
+  info.nominalFps = 15.0;
+  info.lightCount = 2;
+  return info;
+}
+
+TEST_F(MainWindowTest, DefaultSizeWithoutSettings) {
+  MainWindow window;
+  EXPECT_EQ(window.size(), MainWindow::defaultSize());
+  EXPECT_EQ(MainWindow::defaultSize(), QSize(1280, 800));
+  QSettings empty = settings();
+  EXPECT_FALSE(window.restoreSettings(empty));
+  EXPECT_EQ(window.size(), QSize(1280, 800));
+}
+
+TEST_F(MainWindowTest, SettingsRoundTrip) {
+  // The offscreen screen is 800×600: restoreGeometry() keeps windows on screen, so use a
+  // size that fits.
+  {
+    MainWindow window;
+    window.resize(760, 520);
+    window.show();
+    window.stationDock()->hide();
+    window.removeDockWidget(window.lightsDock());
+    window.addDockWidget(Qt::LeftDockWidgetArea, window.lightsDock());
+    window.lightsDock()->show();
+    QCoreApplication::processEvents();
+    QSettings s = settings();
+    window.saveSettings(s);
+  }
+  EXPECT_TRUE(QFileInfo::exists(dir_.filePath(QStringLiteral("VigilTest/main-window-test.ini"))));
+  {
+    QSettings s = settings();
+    EXPECT_TRUE(s.contains(MainWindow::kGeometryKey));
+    EXPECT_TRUE(s.contains(MainWindow::kStateKey));
+    MainWindow window;
+    EXPECT_TRUE(window.restoreSettings(s));
+    window.show();
+    QCoreApplication::processEvents();
+    EXPECT_EQ(window.size(), QSize(760, 520));
+    EXPECT_TRUE(window.stationDock()->isHidden());
+    EXPECT_FALSE(window.lightsDock()->isHidden());
+    EXPECT_EQ(window.dockWidgetArea(window.lightsDock()), Qt::LeftDockWidgetArea);
+  }
+}
+
+TEST_F(MainWindowTest, ClosingSavesToTheApplicationSettings) {
+  {
+    MainWindow window;
+    window.resize(700, 500);
+    window.show();
+    window.close();
+  }
+  QSettings s = settings();
+  EXPECT_TRUE(s.contains(MainWindow::kGeometryKey));
+
+  s.clear();
+  s.sync();
+  {
+    MainWindow window;
+    window.setSavesSettingsOnClose(false);
+    window.show();
+    window.close();
+  }
+  QSettings after = settings();
+  EXPECT_FALSE(after.contains(MainWindow::kGeometryKey));
+}
+
+TEST_F(MainWindowTest, CorruptSettingsFallBackOnTheDefaults) {
+  QSettings s = settings();
+  s.setValue(MainWindow::kGeometryKey, QByteArray("not a geometry"));
+  s.setValue(MainWindow::kStateKey, QByteArray("nor a state"));
+  MainWindow window;
+  EXPECT_FALSE(window.restoreSettings(s));
+  EXPECT_EQ(window.size(), QSize(1280, 800));
+}
+
+TEST_F(MainWindowTest, ShowsTheStationFramesAndLights) {
+  MainWindow window;
+  window.show();
+  EXPECT_TRUE(window.statusText(QStringLiteral("source")).contains(QLatin1String("connecting")));
+  window.showStation(stationInfo());
+  EXPECT_EQ(window.statusText(QStringLiteral("source")),
+            QStringLiteral("Camera: simulated station"));
+  EXPECT_TRUE(window.windowTitle().contains(QLatin1String("simulated station")));
+  EXPECT_EQ(window.stationPanel()->fieldText(QStringLiteral("seed")), QStringLiteral("3"));
+
+  QSignalSpy accepted(&window, &MainWindow::frameAccepted);
+  QImage frame(64, 48, QImage::Format_RGB32);
+  frame.fill(QColor(200, 40, 40));
+  const qint64 second = 1000000000;
+  for (int k = 1; k <= 5; ++k) window.showFrame(frame, static_cast<quint64>(k), k * second / 10);
+  EXPECT_EQ(accepted.count(), 5);
+  EXPECT_EQ(window.statusText(QStringLiteral("frame")), QStringLiteral("Frame 5"));
+  EXPECT_EQ(window.statusText(QStringLiteral("fps")), QStringLiteral("10.0 fps"));
+  EXPECT_TRUE(window.cameraView()->hasSignal());
+
+  window.showLightStates({true, false});
+  EXPECT_EQ(window.statusText(QStringLiteral("lights")), QStringLiteral("Lights: 1 on · 2 off"));
+  EXPECT_EQ(window.lightPanel()->lightCount(), 2);
+
+  window.showSourceError(QStringLiteral("stream lost"));
+  EXPECT_FALSE(window.cameraView()->hasSignal());
+  EXPECT_EQ(window.statusText(QStringLiteral("fps")), QStringLiteral("— fps"));
+}
+
+QAction* findAction(QMenuBar* bar, const QString& text) {
+  for (QAction* menu : bar->actions())
+    if (menu->menu())
+      for (QAction* action : menu->menu()->actions())
+        if (action->text().remove(QLatin1Char('&')) == text) return action;
+  return nullptr;
+}
+
+TEST_F(MainWindowTest, MenusAndShortcuts) {
+  MainWindow window;
+  QStringList menus;
+  for (QAction* menu : window.menuBar()->actions()) menus << menu->text().remove(QLatin1Char('&'));
+  EXPECT_EQ(menus, (QStringList{QStringLiteral("File"), QStringLiteral("View"),
+                                QStringLiteral("Lights"), QStringLiteral("Help")}));
+  QAction* quit = findAction(window.menuBar(), QStringLiteral("Quit"));
+  ASSERT_NE(quit, nullptr);
+  EXPECT_EQ(quit->shortcut(), QKeySequence(QStringLiteral("Ctrl+Q")));
+  QAction* shot = findAction(window.menuBar(), QStringLiteral("Save screenshot…"));
+  ASSERT_NE(shot, nullptr);
+  EXPECT_EQ(shot->shortcut(), QKeySequence(QStringLiteral("Ctrl+Shift+S")));
+  QAction* fullScreen = findAction(window.menuBar(), QStringLiteral("Full screen"));
+  ASSERT_NE(fullScreen, nullptr);
+  EXPECT_EQ(fullScreen->shortcut(), QKeySequence(QStringLiteral("F11")));
+  QAction* allOff = findAction(window.menuBar(), QStringLiteral("All off"));
+  ASSERT_NE(allOff, nullptr);
+  EXPECT_EQ(allOff->shortcut(), QKeySequence(QStringLiteral("Ctrl+0")));
+  EXPECT_FALSE(allOff->isEnabled());  // no lights yet
+  EXPECT_NE(findAction(window.menuBar(), QStringLiteral("Lights panel")), nullptr);
+  EXPECT_NE(findAction(window.menuBar(), QStringLiteral("Station panel")), nullptr);
+  EXPECT_NE(findAction(window.menuBar(), QStringLiteral("About Vigil")), nullptr);
+}
+
+TEST_F(MainWindowTest, LightActionsAskAndShowTheConfirmedState) {
+  MainWindow window;
+  window.showLightStates({false, false});
+  QSignalSpy toggles(&window, &MainWindow::lightToggleRequested);
+  QSignalSpy allOff(&window, &MainWindow::allLightsOffRequested);
+  QAction* light2 = findAction(window.menuBar(), QStringLiteral("Light 2"));
+  ASSERT_NE(light2, nullptr);
+  EXPECT_EQ(light2->shortcut(), QKeySequence(QStringLiteral("Ctrl+2")));
+  light2->trigger();
+  ASSERT_EQ(toggles.count(), 1);
+  EXPECT_EQ(toggles.at(0).at(0).toInt(), 2);
+  EXPECT_TRUE(toggles.at(0).at(1).toBool());
+  EXPECT_FALSE(light2->isChecked());  // not confirmed yet
+  window.showLightStates({false, true});
+  EXPECT_TRUE(light2->isChecked());
+  findAction(window.menuBar(), QStringLiteral("All off"))->trigger();
+  EXPECT_EQ(allOff.count(), 1);
+}
+
+TEST_F(MainWindowTest, ScreenshotIsTheWholeWindow) {
+  MainWindow window;
+  window.resize(1100, 700);
+  window.show();
+  QImage frame(64, 48, QImage::Format_RGB32);
+  frame.fill(QColor(0, 200, 0));
+  window.showFrame(frame, 1, 0);
+  const QImage shot = window.screenshot();
+  EXPECT_EQ(shot.size(), QSize(1100, 700) * shot.devicePixelRatio());
+  // The green frame is in the centre of the camera view.
+  const QWidget* view = window.cameraView();
+  const QPoint centre = view->mapTo(&window, view->rect().center());
+  EXPECT_EQ(shot.pixel(centre), qRgb(0, 200, 0));
+
+  QString error;
+  EXPECT_FALSE(window.saveScreenshot(dir_.filePath(QStringLiteral("missing/x.png")), &error));
+  EXPECT_FALSE(error.isEmpty());
+  EXPECT_TRUE(window.saveScreenshot(dir_.filePath(QStringLiteral("x.png")), &error));
+  EXPECT_EQ(QImage(dir_.filePath(QStringLiteral("x.png"))).width(), 1100);
+}
+
+}  // namespace

@@ -1,0 +1,66 @@
+#pragma once
+// What the workstation is connected to: camera name, scene and seed (simulated station),
+// picture size and nominal frame rate. Display only.
+
+#include <QMetaType>
+#include <QSize>
+#include <QString>
+#include <QWidget>
+
+class QFormLayout;
+class QLabel;
+
+namespace vigil::widgets {
+
+struct StationInfo {
+  QString sourceName;  // "simulated station", "/dev/video0", ...
+  QString scene;       // the simulated scene's name; empty for a real camera
+  quint32 seed = 0;    // the simulated scene's seed (meaningful when scene is set)
+  QSize frameSize;     // pixels
+  double nominalFps = 0.0;
+  int lightCount = 0;
+};
+
+class StationPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit StationPanel(QWidget* parent = nullptr);
+
+  StationInfo info() const { return info_; }
+  bool isConnected() const { return connected_; }
+  // The text shown for one of the fields, for tests: "source", "scene", "seed", "size",
+  // "fps", "lights".
+  QString fieldText(const QString& key) const;
+
+ public slots:
+  void setInfo(const StationInfo& info);
+  // Not connected (yet, or any more): every field shows a dash.
+  void clearInfo();
+
+ protected:
+  void changeEvent(QEvent* event) override;
+
+ private:
+  void refresh();
+
+  StationInfo info_;
+  bool connected_ = false;
+  QFormLayout* form_ = nullptr;
+  QLabel* sourceLabel_ = nullptr;
+  QLabel* sceneLabel_ = nullptr;
+  QLabel* seedLabel_ = nullptr;
+  QLabel* sizeLabel_ = nullptr;
+  QLabel* fpsLabel_ = nullptr;
+  QLabel* lightsLabel_ = nullptr;
+  QLabel* source_ = nullptr;
+  QLabel* scene_ = nullptr;
+  QLabel* seed_ = nullptr;
+  QLabel* size_ = nullptr;
+  QLabel* fps_ = nullptr;
+  QLabel* lights_ = nullptr;
+};
+
+}  // namespace vigil::widgets
+
+Q_DECLARE_METATYPE(vigil::widgets::StationInfo)
