@@ -242,7 +242,7 @@ VpResult detectManhattan(const cv::Mat& grey8, std::optional<double> knownFocal)
   const double S = knownFocal.value_or(diag / 2);
 
   // Contrast: stretch a dark or flat image to its 1–99 % range so LSD sees its edges.
-  cv::Mat grey = grey8;
+  cv::Mat grey;  // never a header on grey8: the caller's pixels stay as they are
   {
     int hist[256] = {0};
     for (int y = 0; y < h; y += 2) {
@@ -255,7 +255,11 @@ VpResult detectManhattan(const cv::Mat& grey8, std::optional<double> knownFocal)
     acc = 0;
     for (int v = 255; v >= 0; --v) if ((acc += hist[v]) >= 0.01 * total) { hi = v; break; }
     if (hi - lo < 8) return result;  // flat: no structure to find
-    if (hi - lo < 160) grey8.convertTo(grey, CV_8U, 255.0 / (hi - lo), -255.0 * lo / (hi - lo));
+    if (hi - lo < 160) {
+      grey8.convertTo(grey, CV_8U, 255.0 / (hi - lo), -255.0 * lo / (hi - lo));
+    } else {
+      grey = grey8;
+    }
   }
 
   // LSD at a working scale of about 700 px on the long side.

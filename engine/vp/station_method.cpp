@@ -42,8 +42,8 @@ struct Point {
 };
 
 // Canny thresholds from the gradient statistics: the high threshold at the 90th percentile
-// of the L1 gradient magnitude (Canny's own measure), within [20, 200]; low = high / 4 as
-// the thesis's 50/200.
+// of the L1 gradient magnitude (Canny's own measure), at least 5 × its median (noise) and
+// within [20, 200]; low = high / 4 as the thesis's 50/200.
 std::pair<double, double> adaptiveCanny(const cv::Mat& blurred) {
   cv::Mat gx, gy;
   cv::Sobel(blurred, gx, CV_16S, 1, 0, 3);
@@ -59,12 +59,14 @@ std::pair<double, double> adaptiveCanny(const cv::Mat& blurred) {
     }
   }
   long acc = 0;
-  int p90 = 2047;
+  int p50 = -1, p90 = 2047;
   for (int m = 0; m < 2048; ++m) {
     acc += hist[m];
+    if (p50 < 0 && acc >= 0.5 * total) p50 = m;
     if (acc >= 0.9 * total) { p90 = m; break; }
   }
-  const double high = std::clamp(double(p90), 20.0, 200.0);
+  // Above the noise (5 × the median gradient, mostly noise in any image) and above 20.
+  const double high = std::clamp(std::max(double(p90), 5.0 * p50), 20.0, 200.0);
   return {high / 4.0, high};
 }
 
@@ -109,7 +111,7 @@ VpResult detectStation(const cv::Mat& grey, bool adaptive) {
   // Standard Hough (1 px, 1°). OpenCV returns the peaks sorted by votes.
   std::vector<cv::Vec3f> peaks;
   const int houghThreshold =
-      adaptive ? std::max(20, int(std::lround(0.04 * std::min(w, h)))) : 100;
+      adaptive ? std::max(30, int(std::lround(0.05 * std::min(w, h)))) : 100;
   cv::HoughLines(edges, peaks, 1.0, kDeg, houghThreshold);
 
   std::vector<PolarLine> lines;

@@ -65,7 +65,8 @@ cv::Mat readVpImage(const std::string& path) {
 
 namespace {
 
-// Any image → 8-bit grey. 16-bit and float images are scaled by their own range.
+// Any image → 8-bit grey. Full-range 16-bit images are divided by 257; others (12-bit data,
+// float) are scaled by their own range.
 cv::Mat toGrey8(const cv::Mat& image) {
   cv::Mat grey;
   if (image.channels() == 3) {
@@ -80,12 +81,16 @@ cv::Mat toGrey8(const cv::Mat& image) {
   }
   if (grey.depth() == CV_8U) return grey;
   cv::Mat f;
-  grey.convertTo(f, CV_64F);
+  grey.convertTo(f, CV_32F);
   cv::patchNaNs(f, 0.0);
   double lo = 0, hi = 0;
   cv::minMaxLoc(f, &lo, &hi);
   cv::Mat out;
   if (!(hi > lo) || !std::isfinite(hi - lo)) return cv::Mat::zeros(grey.size(), CV_8U);
+  if (grey.depth() == CV_16U && hi > 255.0 * 16) {  // full-range 16 bit: as its 8-bit twin
+    grey.convertTo(out, CV_8U, 1.0 / 257.0);
+    return out;
+  }
   f.convertTo(out, CV_8U, 255.0 / (hi - lo), -lo * 255.0 / (hi - lo));
   return out;
 }

@@ -1,0 +1,5 @@
+vigil_add_test(engine vp_detector SOURCES tst_vp_detector.cpp DEPS vigil_engine vigil_hw opencv_imgproc)
+vigil_add_test(engine vp_metrics SOURCES tst_vp_metrics.cpp DEPS vigil_engine)
+# The Eurasian Cities ground truth is outside the project; its test skips when it is absent.
+target_compile_definitions(tst_engine_vp_metrics PRIVATE
+                           VIGIL_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
