@@ -1,0 +1,78 @@
+// vigil-cli normals: photometric stereo from one image per light (and an ambient frame).
+
+#include <opencv2/imgproc.hpp>
+
+#include "command.h"
+#include "vigil/core/error.h"
+#include "vigil/core/output_folder.h"
+#include "vigil/photometric/photometric_files.h"
+#include "vigil/photometric/photometric_stereo.h"
+
+namespace vigil::cli {
+namespace {
+
+class NormalsCommand : public Command {
+ public:
+  const char* name() const override { return "normals"; }
+  const char* description() const override {
+    return "Surface normals by photometric stereo (2 lights: N_x, N_z; 3+: 3D least squares)";
+  }
+
+  void define(CLI::App& app) override {
+    app.add_option("--image", images_, "Image under light k (repeat, in light order)")->required();
+    app.add_option("--light", lights_,
+                   "Light k: direction x,y,z (surface to light) or near position pos:x,y,z (m); "
+                   "camera frame x right, y up, z towards the camera")
+        ->required();
+    app.add_option("--ambient", ambient_, "Frame with every light off (subtracted)");
+    app.add_option("--out", out_, "Output folder (created if needed)")->required();
+    app.add_option("--distance", distance_, "Near lights: target distance in m (default 2)");
+    app.add_option("--focal", focal_, "Near lights: focal length in pixels (default: width)");
+    app.add_option("--dark", dark_, "Dark/shadow threshold, fraction of full scale (default 0.02)");
+    app.add_option("--smooth", smooth_, "Edge-preserving smoothing sigma in px before the solve (default 1.5, 0 = none)");
+    app.add_flag("--json", json_, "Print a JSON summary");
+  }
+
+  int run() override {
+    const long long start = nowNanoseconds();
+    PhotometricOptions options;
+    options.nearDistance = distance_;
+    options.focalPx = focal_;
+    options.darkThreshold = dark_;
+    options.smoothSigma = smooth_;
+    options.check();
+    const PhotometricSet set = loadPhotometricSet(images_, lights_, ambient_, distance_);
+    const PhotometricStereo ps(set.lights, options);
+    const NormalMap map = ps.solveImages(set.images, set.ambient);
+
+    OutputFolder out(out_);
+    out.writeImage("nx.tiff", map.nx);
+    if (map.full3d()) out.writeImage("ny.tiff", map.ny);
+    out.writeImage("nz.tiff", map.nz);
+    out.writeImage("albedo.tiff", map.albedo);
+    out.writeImage("mask.png", map.mask);
+    out.writeImage("normals.png", map.toColour());
+    out.commit();
+    if (json_) {
+      printJson({{"valid_fraction", map.validFraction()}, {"ms", millisecondsSince(start)},
+                 {"width", map.width()}, {"height", map.height()},
+                 {"lights", set.lights.size()}, {"full3d", map.full3d()}});
+    } else {
+      std::cout << "normals written to " << out_ << " (" << 100.0 * map.validFraction()
+                << " % valid)" << std::endl;
+    }
+    return 0;
+  }
+
+ private:
+  std::vector<std::string> images_, lights_;
+  std::string ambient_, out_;
+  double distance_ = 2.0, focal_ = 0.0, dark_ = 0.02, smooth_ = 1.5;
+  bool json_ = false;
+};
+
+std::unique_ptr<Command> makeNormalsCommand() { return std::make_unique<NormalsCommand>(); }
+const CommandRegistration kRegistered(makeNormalsCommand);
+
+}  // namespace
+}  // namespace vigil::cli

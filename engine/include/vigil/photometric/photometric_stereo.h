@@ -1,0 +1,101 @@
+#pragma once
+// Photometric stereo (SPEC "Two-light photometric stereo"; thesis ch. 6; Woodham 1979).
+//
+// Per pixel, with I_k the frame under light k minus the ambient frame (lights off):
+//   I_k = ρ E_k (L_k · N).
+// Two lights (in the x–z plane): the 2×2 system [L_1x L_1z; L_2x L_2z] m = (I_1/E_1, I_2/E_2)
+// gives m = ρ (N_x, N_z); N = m/|m|, ρ = |m|. Three or more lights: least squares for
+// m = ρ N in 3D, using, per pixel, only the lights that are neither shadowed (dark) nor
+// saturated there (at least three of them). The inverse (pseudo-inverse) of the light matrix
+// is computed once per light set; the per-pixel loops are plain arithmetic on rows.
+//
+// Near lights (LightSource::position set): the direction and the inverse-square fall-off are
+// evaluated per pixel on the plane z = -distance (the calibrated target distance) seen
+// through a pinhole of the given focal length centred in the image.
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "vigil/core/light.h"
+#include "vigil/photometric/normal_map.h"
+
+namespace vigil {
+
+struct PhotometricOptions {
+  // A light is "dark" at a pixel (shadow, or grazing) when its ambient-subtracted value is
+  // below this (fraction of full scale).
+  double darkThreshold = 0.02;
+  // A raw frame value at or above this (fraction of full scale) is saturated.
+  double saturationLevel = 0.98;
+  // Smallest |m| (albedo × intensity) accepted as a surface.
+  double minAlbedo = 1e-3;
+  // Largest condition number of the light matrix (whole set, and per pixel for the subsets of
+  // three or more lights). Above it the set is rejected / the pixel is masked.
+  double maxConditionNumber = 50.0;
+  // Three or more lights: after a first solve, drop at each pixel the lights brighter than the
+  // Lambertian prediction by more than this fraction (specular highlights) and solve again,
+  // if at least three lights remain. 0 disables it.
+  double specularRejection = 0.0;
+  // Two distant lights: complete attached-shadow pixels (one light lit, the other dark, none
+  // saturated) with the dark light's terminator normal on the lit light's side. They are
+  // flagged in NormalMap::completed, never in mask.
+  bool completeShadows = false;
+  // solveImages only: edge-preserving (bilateral) smoothing of every frame before the solve,
+  // against sensor noise on dark surfaces: spatial standard deviation in pixels (0 = none) and
+  // the intensity difference (fraction of full scale) beyond which neighbours stop mixing, so
+  // an item's outline and its shadow's edge stay sharp.
+  // Measured on the simulated station (σ = 2 grey levels, dark umbrella canopies): mean error
+  // on the canopy 4.8° → 1.1°, on the board's shapes 0.8° → 0.2-0.4°.
+  double smoothSigma = 1.5;
+  double smoothRange = 0.04;
+  // Near lights: distance of the target plane (m) and the focal length (pixels) of the
+  // camera; focal <= 0 means "the image width".
+  double nearDistance = 2.0;
+  double focalPx = 0.0;
+
+  // Throws InputError naming the offending value.
+  void check() const;
+};
+
+class PhotometricStereo {
+ public:
+  // Precomputes the inverse light matrix. Throws InputError on fewer than two lights, zero or
+  // non-finite directions, non-positive intensities, or lights that are colinear (two lights:
+  // in the x–z plane) / coplanar (three or more), or on invalid options.
+  explicit PhotometricStereo(std::vector<LightSource> lights, PhotometricOptions options = {});
+
+  const std::vector<LightSource>& lights() const { return lights_; }
+  const PhotometricOptions& options() const { return options_; }
+  bool full3d() const { return lights_.size() >= 3; }
+
+  // The solve on prepared CV_32F luminance frames in full-scale units (toLuminance), one per
+  // light, and an optional ambient frame of the same size (empty: no ambient). Throws
+  // InputError on a wrong count, empty frames, different sizes or another type.
+  NormalMap solve(const std::vector<cv::Mat>& frames, const cv::Mat& ambient = cv::Mat()) const;
+
+  // The same from camera or file images (8/16-bit, grey or colour): converted by toLuminance.
+  NormalMap solveImages(const std::vector<cv::Mat>& images,
+                        const cv::Mat& ambient = cv::Mat()) const;
+
+ private:
+  void checkFrames(const std::vector<cv::Mat>& frames, const cv::Mat& ambient) const;
+  void solveTwoDistant(const std::vector<cv::Mat>& f, const cv::Mat& ambient, NormalMap& out) const;
+  void completeShadows(const std::vector<cv::Mat>& f, const cv::Mat& ambient, NormalMap& out) const;
+  void solveGeneral(const std::vector<cv::Mat>& f, const cv::Mat& ambient, NormalMap& out) const;
+
+  std::vector<LightSource> lights_;
+  PhotometricOptions options_;
+  bool anyNear_ = false;
+  // Two distant lights: the inverse of the 2×2 matrix with rows E_k (L_kx, L_kz).
+  double inv2_[2][2] = {{0, 0}, {0, 0}};
+  double s2_[2][2] = {{0, 0}, {0, 0}};  // the 2×2 matrix itself
+  // Three or more distant lights: the pseudo-inverse (3 × K) of the scaled light matrix.
+  std::vector<double> pinv_;
+};
+
+// "light 2 image is 640×480 but light 1 image is 1280×960" style checks of a set of frames
+// (names used in messages: "light k image", "ambient image"). Throws InputError.
+void checkSameSize(const std::vector<cv::Mat>& frames, const cv::Mat& ambient);
+
+}  // namespace vigil
