@@ -2,12 +2,38 @@
 #include <cmath>
 #include <optional>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include "command.h"
 #include "vigil/core/error.h"
 #include "vigil/vp/vp_detector.h"
 
 namespace vigil::cli {
 namespace {
+
+// Decoders (libpng, libjpeg) print their own complaints on stderr; the contract is one line.
+// Silences fd 2 while a file is decoded, in this single-threaded command.
+class QuietStderr {
+ public:
+  QuietStderr() : saved_(::dup(2)) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) ::dup2(null, 2), ::close(null);
+  }
+  ~QuietStderr() {
+    if (saved_ >= 0) ::dup2(saved_, 2), ::close(saved_);
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  int saved_;
+};
+
+cv::Mat readQuietly(const std::string& path) {
+  QuietStderr quiet;
+  return readVpImage(path);
+}
 
 nlohmann::json toJson(const VpResult& r, double ms) {
   nlohmann::json vps = nlohmann::json::array();
@@ -37,7 +63,7 @@ class VpCommand : public Command {
   int run() override {
     const VpMethod method = vpMethodFromString(method_);
     if (focal_) checkInput(std::isfinite(*focal_) && *focal_ > 0, "--focal must be a positive number of pixels");
-    const cv::Mat image = readVpImage(image_);
+    const cv::Mat image = readQuietly(image_);
     const long long start = nowNanoseconds();
     const VpResult r = detectVanishingPoints(image, {method, focal_});
     const double ms = millisecondsSince(start);

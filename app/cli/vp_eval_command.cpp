@@ -13,6 +13,9 @@
 #include <filesystem>
 #include <limits>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include "command.h"
 #include "vigil/core/error.h"
 #include "vigil/hw/sim/render_set.h"
@@ -22,6 +25,29 @@
 
 namespace vigil::cli {
 namespace {
+
+// Decoders (libpng, libjpeg) print their own complaints on stderr; the contract is one line.
+// Silences fd 2 while a file is decoded, in this single-threaded command.
+class QuietStderr {
+ public:
+  QuietStderr() : saved_(::dup(2)) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) ::dup2(null, 2), ::close(null);
+  }
+  ~QuietStderr() {
+    if (saved_ >= 0) ::dup2(saved_, 2), ::close(saved_);
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  int saved_;
+};
+
+cv::Mat readQuietly(const std::string& path) {
+  QuietStderr quiet;
+  return readVpImage(path);
+}
 
 const double kThresholds[3] = {0.02, 0.05, 0.10};
 
@@ -88,7 +114,7 @@ class VpEvalCommand : public Command {
     for (const GtImage& g : gt) {
       if (limit_ > 0 && done >= limit_) break;
       ++done;
-      const cv::Mat image = readVpImage((std::filesystem::path(images_) / g.image).string());
+      const cv::Mat image = readQuietly((std::filesystem::path(images_) / g.image).string());
       checkInput(image.cols == g.width && image.rows == g.height,
                  g.image + " is " + sizeToString(image.cols, image.rows) + " but the CSV says " +
                      sizeToString(g.width, g.height));
