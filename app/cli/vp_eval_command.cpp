@@ -7,7 +7,8 @@
 // (vp_metrics.h), AUC of the error up to 0.25. Station renders (1280×960, seeds 1..N,
 // dark frames with the lights off for even seeds, lit for odd ones, people walking,
 // noise 1–4): the detection with the ground truth's label (tracks, horizontal, vertical),
-// its thesis ratio and 3D angular error with the render's K.
+// its thesis ratio and 3D angular error with the render's K; for manhattan also with the
+// render's focal length given ("hits_known_focal"), as calibration would give it.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -152,7 +153,7 @@ class VpEvalCommand : public Command {
   }
 
   nlohmann::json evalStation(VpMethod method) {
-    std::map<std::string, Tally> byLabel;
+    std::map<std::string, Tally> byLabel, byLabelKnown;
     std::vector<double> times;
     nlohmann::json perImage = nlohmann::json::array();
     for (int i = 1; i <= station_; ++i) {
@@ -165,30 +166,39 @@ class VpEvalCommand : public Command {
       const sim::RenderedSet set = sim::renderSet(o);
       const bool dark = i % 2 == 0;
       const cv::Mat& frame = dark ? set.ambient : set.lit.front();
-      const long long start = nowNanoseconds();
-      const VpResult r = detectVanishingPoints(frame, {method, std::nullopt});
-      times.push_back(millisecondsSince(start));
       const Intrinsics& K = set.sim.camera.intrinsics();
       nlohmann::json scores;
-      for (const VanishingPoint& t : set.sim.vps) {
-        const VanishingPoint* found = nullptr;
-        for (const VanishingPoint& d : r.vps)
-          if (d.label == t.label) { found = &d; break; }
-        const double ratio = found ? thesisRatio(*found, t, K.cx, K.cy) : std::numeric_limits<double>::infinity();
-        const double angle = found ? angularErrorDeg(*found, t, K.fx, K.cx, K.cy) : 90.0;
-        Tally& tally = byLabel[toString(t.label)];
-        tally.add(ratio);
-        tally.angles.push_back(angle);
-        scores[toString(t.label)] = {{"ratio", std::isfinite(ratio) ? nlohmann::json(ratio) : nlohmann::json(nullptr)},
-                                     {"angle_deg", angle}};
+      std::optional<double> focalUsed;
+      // Unknown focal (the detector estimates it), then the render's focal as calibration
+      // would give it.
+      for (int known = 0; known < 2; ++known) {
+        if (known && method != VpMethod::Manhattan) break;
+        const long long start = nowNanoseconds();
+        const VpResult r = detectVanishingPoints(frame, {method, known ? std::optional<double>(K.fx) : std::nullopt});
+        if (!known) times.push_back(millisecondsSince(start)), focalUsed = r.focal;
+        for (const VanishingPoint& t : set.sim.vps) {
+          const VanishingPoint* found = nullptr;
+          for (const VanishingPoint& d : r.vps)
+            if (d.label == t.label) { found = &d; break; }
+          const double ratio = found ? thesisRatio(*found, t, K.cx, K.cy) : std::numeric_limits<double>::infinity();
+          const double angle = found ? angularErrorDeg(*found, t, K.fx, K.cx, K.cy) : 90.0;
+          Tally& tally = (known ? byLabelKnown : byLabel)[toString(t.label)];
+          tally.add(ratio);
+          tally.angles.push_back(angle);
+          if (!known)
+            scores[toString(t.label)] = {{"ratio", std::isfinite(ratio) ? nlohmann::json(ratio) : nlohmann::json(nullptr)},
+                                         {"angle_deg", angle}};
+        }
       }
       if (perImage_)
         perImage.push_back({{"seed", i}, {"dark", dark}, {"scores", scores}, {"ms", times.back()},
-                            {"focal", r.focal ? nlohmann::json(*r.focal) : nlohmann::json(nullptr)}});
+                            {"focal", focalUsed ? nlohmann::json(*focalUsed) : nlohmann::json(nullptr)}});
     }
     nlohmann::json hits;
     for (const auto& [label, t] : byLabel) hits[label] = t.json();
-    nlohmann::json out = {{"scenes", station_}, {"hits", hits},
+    nlohmann::json hitsKnown;
+    for (const auto& [label, t] : byLabelKnown) hitsKnown[label] = t.json();
+    nlohmann::json out = {{"scenes", station_}, {"hits", hits}, {"hits_known_focal", hitsKnown},
                           {"ms", {{"p50", percentile(times, 50)}, {"p90", percentile(times, 90)},
                                   {"max", percentile(times, 100)}}}};
     if (perImage_) out["per_image"] = perImage;
