@@ -29,7 +29,14 @@ class LightsCommand : public Command {
     }
   }
   int run() override {
-    auto transport = std::shared_ptr<hw::UsbTransport>(hw::makeLibusbTransport());
+    std::shared_ptr<hw::UsbTransport> transport;
+    try {
+      transport = hw::makeLibusbTransport();
+    } catch (const hw::DeviceError& e) {
+      if (!list_->parsed()) throw InputError(std::string("no relay board found: ") + e.what());
+      std::cout << "no relay board found (" << e.what() << ")" << std::endl;  // not an error
+      return 0;
+    }
     if (list_->parsed()) return list(*transport);
     std::optional<std::string> serial;
     if (!serial_.empty()) serial = serial_;

@@ -3,6 +3,7 @@
 // line on stderr), 1 internal error.
 
 #include <opencv2/core/utility.hpp>
+#include <opencv2/core/utils/logger.hpp>
 #include <iostream>
 
 #include "command.h"
@@ -25,6 +26,9 @@ int badInput(const std::string& message) {
 
 int main(int argc, char** argv) {
   cv::setNumThreads(cv::getNumberOfCPUs());
+  // OpenCV's own warnings (backends probing a camera) would break the one-line error rule;
+  // every failure that matters reaches the user through our own message.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   CLI::App app{"Vigil headless commands: render, and the engine's analyses.\n"
                "Each command prints one JSON object with --json; exit 0 ok, 2 bad input, "
                "1 internal error.",
