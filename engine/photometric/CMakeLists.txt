@@ -5,5 +5,5 @@ vigil_add_library(vigil_engine_photometric
   PUBLIC_DEPS vigil_engine_core opencv_core
   PRIVATE_DEPS opencv_imgproc opencv_imgcodecs)
 # The per-pixel loops are written to be auto-vectorised.
-set_source_files_properties(photometric_stereo.cpp PROPERTIES COMPILE_OPTIONS "-O3")
+set_source_files_properties(photometric_stereo.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 target_link_libraries(vigil_engine INTERFACE vigil_engine_photometric)

@@ -152,21 +152,31 @@ NormalMap PhotometricStereo::solveImages(const std::vector<cv::Mat>& images,
 }
 
 NormalMap PhotometricStereo::solve(const std::vector<cv::Mat>& frames, const cv::Mat& ambient) const {
-  checkFrames(frames, ambient);
   NormalMap out;
+  solve(frames, ambient, out);
+  return out;
+}
+
+void PhotometricStereo::solve(const std::vector<cv::Mat>& frames, const cv::Mat& ambient,
+                              NormalMap& out) const {
+  checkFrames(frames, ambient);
   const cv::Size size = frames[0].size();
   out.nx.create(size, CV_32F);
   out.nz.create(size, CV_32F);
   out.albedo.create(size, CV_32F);
   out.mask.create(size, CV_8U);
-  if (full3d()) out.ny.create(size, CV_32F);
+  if (full3d()) {
+    out.ny.create(size, CV_32F);
+  } else {
+    out.ny.release();
+  }
+  out.completed.release();
   if (lights_.size() == 2 && !anyNear_) {
     solveTwoDistant(frames, ambient, out);
     if (options_.completeShadows) completeShadows(frames, ambient, out);
   } else {
     solveGeneral(frames, ambient, out);
   }
-  return out;
 }
 
 // The hot path: two distant lights, a fixed 2×2 inverse, branch-free arithmetic per pixel.
@@ -193,15 +203,18 @@ void PhotometricStereo::solveTwoDistant(const std::vector<cv::Mat>& f, const cv:
       const float mx = a00 * i1 + a01 * i2;
       const float mz = a10 * i1 + a11 * i2;
       const float len2 = mx * mx + mz * mz;
+      // Every test as a comparison (NaN compares false, so a NaN input is invalid).
       const bool ok = (r1 < sat) & (r2 < sat) & (i1 > dark) & (i2 > dark) & (mz > 0.0f) &
                       (len2 > minAlbedo2);
-      const float len = std::sqrt(len2);
-      const float inv = ok ? 1.0f / len : 0.0f;
-      nx[x] = ok ? mx * inv : 0.0f;  // select, so a NaN input cannot leak through 0 · NaN
+      // Computed unconditionally then selected: no conditional (possibly trapping) arithmetic,
+      // so the loop vectorises; the select also keeps a NaN input from leaking through 0 · NaN.
+      const float len = std::sqrt(len2 + 1e-30f);
+      const float inv = 1.0f / len;
+      nx[x] = ok ? mx * inv : 0.0f;
       nz[x] = ok ? mz * inv : 0.0f;
       alb[x] = ok ? len : 0.0f;
-      mask[x] = ok ? 255 : 0;
     }
+    for (int x = 0; x < cols; ++x) mask[x] = alb[x] > 0.0f ? 255 : 0;
   }
 }
 

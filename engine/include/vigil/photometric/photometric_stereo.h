@@ -73,6 +73,9 @@ class PhotometricStereo {
   // light, and an optional ambient frame of the same size (empty: no ambient). Throws
   // InputError on a wrong count, empty frames, different sizes or another type.
   NormalMap solve(const std::vector<cv::Mat>& frames, const cv::Mat& ambient = cv::Mat()) const;
+  // The same into `out`, reusing its buffers when they have the right size and type (a live
+  // stream solves every frame: fresh 20 MB per frame cost more in page faults than the solve).
+  void solve(const std::vector<cv::Mat>& frames, const cv::Mat& ambient, NormalMap& out) const;
 
   // The same from camera or file images (8/16-bit, grey or colour): converted by toLuminance.
   NormalMap solveImages(const std::vector<cv::Mat>& images,

@@ -1,0 +1,128 @@
+// Photometric stereo: the two-light solve for a 1280×960 frame (precomputed 2×2 inverse,
+// branch-free row loop) against a per-pixel cv::solve of the same system; the whole prepared
+// path from 8-bit frames (conversion and edge-preserving smoothing) for reference.
+#include <benchmark/benchmark.h>
+#include <opencv2/core.hpp>
+#include <cmath>
+
+#include "vigil/hw/sim/render_set.h"
+#include "vigil/photometric/luminance.h"
+#include "vigil/photometric/photometric_stereo.h"
+
+namespace {
+
+using namespace vigil;
+
+struct TwoLightFixture {
+  sim::RenderedSet set;
+  std::vector<cv::Mat> frames;
+  cv::Mat ambient;
+  std::vector<LightSource> lights;
+
+  static const TwoLightFixture& get() {
+    static const TwoLightFixture f = [] {
+      TwoLightFixture t;
+      sim::SceneOptions o;
+      o.kind = sim::SceneKind::Board;
+      o.width = 1280;
+      o.height = 960;
+      t.set = sim::renderSet(o);
+      for (const cv::Mat& im : t.set.lit) t.frames.push_back(toLuminance(im));
+      t.ambient = toLuminance(t.set.ambient);
+      t.lights = t.set.sim.rig.lights;
+      return t;
+    }();
+    return f;
+  }
+};
+
+void BM_TwoLightNormals(benchmark::State& state) {
+  const TwoLightFixture& f = TwoLightFixture::get();
+  const PhotometricStereo ps(f.lights);
+  NormalMap m;  // reused from frame to frame, as the live stream does
+  for (auto _ : state) {
+    ps.solve(f.frames, f.ambient, m);
+    benchmark::DoNotOptimize(m.nx.data);
+  }
+  state.SetItemsProcessed(state.iterations() * f.ambient.total());
+}
+BENCHMARK(BM_TwoLightNormals)->Unit(benchmark::kMillisecond);
+
+// The same into fresh buffers every time (what a one-shot caller pays).
+void BM_TwoLightNormalsFreshBuffers(benchmark::State& state) {
+  const TwoLightFixture& f = TwoLightFixture::get();
+  const PhotometricStereo ps(f.lights);
+  for (auto _ : state) {
+    NormalMap m = ps.solve(f.frames, f.ambient);
+    benchmark::DoNotOptimize(m.nx.data);
+  }
+}
+BENCHMARK(BM_TwoLightNormalsFreshBuffers)->Unit(benchmark::kMillisecond);
+
+// Baseline: the same masking rules, but the system is built and solved by cv::solve at every
+// pixel.
+void BM_TwoLightNormals_Baseline(benchmark::State& state) {
+  const TwoLightFixture& f = TwoLightFixture::get();
+  const PhotometricOptions opt;
+  cv::Matx22d a;
+  for (int k = 0; k < 2; ++k) {
+    a(k, 0) = f.lights[k].intensity * f.lights[k].direction.x();
+    a(k, 1) = f.lights[k].intensity * f.lights[k].direction.z();
+  }
+  const cv::Size size = f.ambient.size();
+  cv::Mat nx(size, CV_32F), nz(size, CV_32F), albedo(size, CV_32F), mask(size, CV_8U);
+  for (auto _ : state) {
+    for (int y = 0; y < size.height; ++y) {
+      for (int x = 0; x < size.width; ++x) {
+        const float r1 = f.frames[0].at<float>(y, x), r2 = f.frames[1].at<float>(y, x);
+        const float amb = f.ambient.at<float>(y, x);
+        const cv::Vec2d i(r1 - amb, r2 - amb);
+        cv::Vec2d m;
+        const bool solved = cv::solve(cv::Mat(a), cv::Mat(i), cv::Mat(m), cv::DECOMP_LU);
+        const double len = std::hypot(m[0], m[1]);
+        const bool ok = solved && r1 < opt.saturationLevel && r2 < opt.saturationLevel &&
+                        i[0] > opt.darkThreshold && i[1] > opt.darkThreshold && m[1] > 0 &&
+                        len > opt.minAlbedo;
+        nx.at<float>(y, x) = ok ? static_cast<float>(m[0] / len) : 0.0f;
+        nz.at<float>(y, x) = ok ? static_cast<float>(m[1] / len) : 0.0f;
+        albedo.at<float>(y, x) = ok ? static_cast<float>(len) : 0.0f;
+        mask.at<std::uint8_t>(y, x) = ok ? 255 : 0;
+      }
+    }
+    benchmark::DoNotOptimize(nx.data);
+  }
+  state.SetItemsProcessed(state.iterations() * f.ambient.total());
+}
+BENCHMARK(BM_TwoLightNormals_Baseline)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// The whole path from 8-bit BGR frames: grey conversion, bilateral smoothing (σ 1.5 px), solve.
+void BM_TwoLightNormalsFromImages(benchmark::State& state) {
+  const TwoLightFixture& f = TwoLightFixture::get();
+  const PhotometricStereo ps(f.lights);
+  for (auto _ : state) {
+    NormalMap m = ps.solveImages(f.set.lit, f.set.ambient);
+    benchmark::DoNotOptimize(m.nx.data);
+  }
+}
+BENCHMARK(BM_TwoLightNormalsFromImages)->Unit(benchmark::kMillisecond);
+
+// Woodham with 4 lights (per-pixel subsets of usable lights), 1280×960.
+void BM_FourLightNormals(benchmark::State& state) {
+  static const auto data = [] {
+    sim::SceneOptions o;
+    o.kind = sim::SceneKind::Board;
+    o.lightCount = 4;
+    const sim::RenderedSet set = sim::renderSet(o);
+    std::vector<cv::Mat> frames;
+    for (const cv::Mat& im : set.lit) frames.push_back(toLuminance(im));
+    return std::make_tuple(frames, toLuminance(set.ambient), set.sim.rig.lights);
+  }();
+  const PhotometricStereo ps(std::get<2>(data));
+  for (auto _ : state) {
+    NormalMap m = ps.solve(std::get<0>(data), std::get<1>(data));
+    benchmark::DoNotOptimize(m.nx.data);
+  }
+}
+BENCHMARK(BM_FourLightNormals)->Unit(benchmark::kMillisecond);
+
+}  // namespace
