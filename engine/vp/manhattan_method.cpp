@@ -488,6 +488,10 @@ VpResult detectManhattan(const cv::Mat& grey8, std::optional<double> knownFocal)
     for (int k : horiz) m += int(cands[k].inliers.size());
     m += int(cands[zen].inliers.size()) + 1;
     const double prior = cons.tau;  // a weak pull towards the first focal estimate
+    // Short segments of aliased edges still lean towards the pixel axes; in the joint fit a
+    // segment's residual counts in proportion to its length up to `longSegment`, so the
+    // long edges (poles, wall corners, rails) decide the focal length and the far VPs.
+    const double longSegment = 300.0 * diag / 1600.0;
     auto model = [&](const Eigen::VectorXd& q, std::vector<Eigen::Vector3d>& V) {
       Eigen::Vector3d z, a, b;
       double fo;
@@ -506,9 +510,10 @@ VpResult detectManhattan(const cv::Mat& grey8, std::optional<double> knownFocal)
     levenberg(p, m, [&](const Eigen::VectorXd& q, Eigen::VectorXd& r) {
       model(q, V);
       int k = 0;
-      for (int i : cands[zen].inliers) r[k++] = robust(residual(segs[i], V[zen]), cons.tau);
+      auto wt = [&](int i) { return std::min(1.0, segs[i].len / longSegment); };
+      for (int i : cands[zen].inliers) r[k++] = wt(i) * robust(residual(segs[i], V[zen]), cons.tau);
       for (int c : horiz)
-        for (int i : cands[c].inliers) r[k++] = robust(residual(segs[i], V[c]), cons.tau);
+        for (int i : cands[c].inliers) r[k++] = wt(i) * robust(residual(segs[i], V[c]), cons.tau);
       r[k++] = freeFocal ? prior * q[2] : 0.0;
     }, 20);
     const double fo = model(p, V);
