@@ -3,6 +3,14 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <thread>
 
 #include "temp_dir.h"
 #include "vigil/core/error.h"
@@ -53,6 +61,37 @@ TEST(OpenCvSource, MissingSourcesAreNamedInTheError) {
   o.spec = "rtsp://127.0.0.1:9/none";
   o.openTimeout = std::chrono::milliseconds(1000);
   EXPECT_THROW(openOpenCvSource(o), DeviceError);
+}
+
+// A loopback server that accepts connections and never answers: opening a stream from it
+// must end with an error after the open time-out, not hang.
+TEST(OpenCvSource, AStreamThatNeverAnswersTimesOut) {
+  const int server = ::socket(AF_INET, SOCK_STREAM, 0);
+  ASSERT_GE(server, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  addr.sin_port = 0;
+  ASSERT_EQ(::bind(server, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  ASSERT_EQ(::listen(server, 4), 0);
+  socklen_t len = sizeof addr;
+  ::getsockname(server, reinterpret_cast<sockaddr*>(&addr), &len);
+  std::atomic<bool> stop{false};
+  std::thread silent([&] {
+    std::vector<int> clients;
+    while (!stop) {
+      pollfd p{server, POLLIN, 0};
+      if (::poll(&p, 1, 50) > 0) clients.push_back(::accept(server, nullptr, nullptr));
+    }
+    for (int c : clients) ::close(c);
+  });
+  OpenCvSourceOptions o;
+  o.spec = "rtsp://127.0.0.1:" + std::to_string(ntohs(addr.sin_port)) + "/camera";
+  o.openTimeout = std::chrono::milliseconds(1500);
+  EXPECT_THROW(openOpenCvSource(o), DeviceError);
+  stop = true;
+  silent.join();
+  ::close(server);
 }
 
 TEST(FolderSource, ImagesInNameOrderThenTheEnd) {
