@@ -14,10 +14,9 @@
 #include <filesystem>
 #include <limits>
 
-#include <fcntl.h>
-#include <unistd.h>
 
 #include "command.h"
+#include "quiet_stderr.h"
 #include "vigil/core/error.h"
 #include "vigil/hw/sim/render_set.h"
 #include "vigil/vp/vp_detector.h"
@@ -26,24 +25,6 @@
 
 namespace vigil::cli {
 namespace {
-
-// Decoders (libpng, libjpeg) print their own complaints on stderr; the contract is one line.
-// Silences fd 2 while a file is decoded, in this single-threaded command.
-class QuietStderr {
- public:
-  QuietStderr() : saved_(::dup(2)) {
-    const int null = ::open("/dev/null", O_WRONLY);
-    if (null >= 0) ::dup2(null, 2), ::close(null);
-  }
-  ~QuietStderr() {
-    if (saved_ >= 0) ::dup2(saved_, 2), ::close(saved_);
-  }
-  QuietStderr(const QuietStderr&) = delete;
-  QuietStderr& operator=(const QuietStderr&) = delete;
-
- private:
-  int saved_;
-};
 
 cv::Mat readQuietly(const std::string& path) {
   QuietStderr quiet;
