@@ -1,11 +1,14 @@
 # widgets/: reusable Qt widgets that show things (engine results, camera frames, device
 # states). They compute nothing: algorithms live in engine/, devices in hw/.
 # One folder per concern: common/ (conversion, theme, display helpers), camera/ (the
-# picture), station/ (the rig's devices).
+# picture), tools/ (QGIS-style tools of the camera view: the ROI), station/ (the rig's devices).
 
 vigil_add_library(vigil_widgets
   SOURCES
+    include/vigil/widgets/camera_tool.h
     include/vigil/widgets/camera_view.h camera/camera_view.cpp
+    include/vigil/widgets/roi_tool.h tools/roi_tool.cpp
+    include/vigil/widgets/settings_entry.h
     include/vigil/widgets/dark_theme.h common/dark_theme.cpp
     include/vigil/widgets/frame_rate_meter.h common/frame_rate_meter.cpp
     include/vigil/widgets/image_conversion.h common/image_conversion.cpp

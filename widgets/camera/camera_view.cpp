@@ -1,7 +1,15 @@
 #include "vigil/widgets/camera_view.h"
 
+#include "vigil/widgets/camera_tool.h"
+
 #include <QEvent>
+#include <QKeyEvent>
+#include <QMouseEvent>
 #include <QPainter>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
 
 namespace vigil::widgets {
 namespace {
@@ -15,6 +23,8 @@ const QColor kNoSignalText(0xa0, 0xa4, 0xa8);
 
 CameraView::CameraView(QWidget* parent) : QWidget(parent) {
   setAttribute(Qt::WA_OpaquePaintEvent);
+  setFocusPolicy(Qt::StrongFocus);
+  setMouseTracking(true);
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
   noSignalText_ = tr("No signal");
   setAccessibleName(tr("Camera view"));
@@ -34,7 +44,77 @@ QRect CameraView::fitRect(const QSize& imageSize, const QRect& bounds) {
 
 QRect CameraView::imageRect() const {
   if (image_.isNull()) return {};
-  return fitRect(image_.size(), rect());
+  if (zoom_ == 1.0 && pan_.isNull()) return fitRect(image_.size(), rect());
+  return displayRect().toAlignedRect();
+}
+
+QRectF CameraView::displayRect() const {
+  if (image_.isNull()) return {};
+  const QRectF fitted(fitRect(image_.size(), rect()));
+  if (zoom_ == 1.0 && pan_.isNull()) return fitted;
+  QRectF zoomed(0, 0, fitted.width() * zoom_, fitted.height() * zoom_);
+  zoomed.moveCenter(fitted.center() + pan_);
+  return zoomed;
+}
+
+QPointF CameraView::widgetToImage(const QPointF& widgetPos) const {
+  const QRectF d = displayRect();
+  if (d.isEmpty()) return widgetPos;
+  return {(widgetPos.x() - d.x()) * image_.width() / d.width(),
+          (widgetPos.y() - d.y()) * image_.height() / d.height()};
+}
+
+QPointF CameraView::imageToWidget(const QPointF& imagePos) const {
+  const QRectF d = displayRect();
+  if (d.isEmpty()) return imagePos;
+  return {d.x() + imagePos.x() * d.width() / image_.width(),
+          d.y() + imagePos.y() * d.height() / image_.height()};
+}
+
+QRectF CameraView::imageToWidget(const QRectF& imageRect) const {
+  return QRectF(imageToWidget(imageRect.topLeft()), imageToWidget(imageRect.bottomRight()));
+}
+
+void CameraView::setZoom(double zoom) { zoomAt(zoom, QRectF(rect()).center()); }
+
+void CameraView::zoomAt(double zoom, const QPointF& anchor) {
+  zoom = std::clamp(zoom, kMinZoom, kMaxZoom);
+  if (zoom == zoom_) return;
+  if (image_.isNull()) {
+    zoom_ = zoom;
+  } else {
+    // Keep the image point under the anchor in place.
+    const QPointF imagePoint = widgetToImage(anchor);
+    zoom_ = zoom;
+    pan_ += anchor - imageToWidget(imagePoint);
+  }
+  update();
+  emit viewChanged();
+}
+
+void CameraView::setPan(const QPointF& pan) {
+  if (pan == pan_) return;
+  pan_ = pan;
+  update();
+  emit viewChanged();
+}
+
+void CameraView::resetView() {
+  if (zoom_ == 1.0 && pan_.isNull()) return;
+  zoom_ = 1.0;
+  pan_ = QPointF();
+  update();
+  emit viewChanged();
+}
+
+void CameraView::setTool(CameraTool* tool) {
+  if (tool_) disconnect(tool_, nullptr, this, nullptr);
+  tool_ = tool;
+  if (tool_) {
+    connect(tool_, &CameraTool::overlayChanged, this, qOverload<>(&QWidget::update));
+    tool_->setImageSize(image_.size());
+  }
+  update();
 }
 
 void CameraView::setImage(const QImage& image) {
@@ -42,16 +122,109 @@ void CameraView::setImage(const QImage& image) {
     clear();
     return;
   }
+  const QSize before = image_.size();
   image_ = image;
   ++imageSerial_;
+  imageSizeMaybeChanged(before);
   update();
 }
 
 void CameraView::clear() {
   if (image_.isNull()) return;
+  const QSize before = image_.size();
   image_ = QImage();
   ++imageSerial_;
+  imageSizeMaybeChanged(before);
   update();
+}
+
+void CameraView::imageSizeMaybeChanged(const QSize& before) {
+  if (image_.size() == before) return;
+  if (tool_) tool_->setImageSize(image_.size());
+  emit imageSizeChanged(image_.size());
+}
+
+namespace {
+
+CameraToolEvent toolEvent(const CameraView& view, const QMouseEvent& event) {
+  CameraToolEvent e;
+  e.widgetPos = event.position();
+  e.imagePos = view.widgetToImage(event.position());
+  e.button = event.button();
+  e.buttons = event.buttons();
+  e.modifiers = event.modifiers();
+  return e;
+}
+
+}  // namespace
+
+void CameraView::mousePressEvent(QMouseEvent* event) {
+  if (event->button() == Qt::MiddleButton) {
+    panning_ = true;
+    panStart_ = event->position();
+    panAtStart_ = pan_;
+    setCursor(Qt::ClosedHandCursor);
+    event->accept();
+    return;
+  }
+  if (tool_) tool_->mousePress(toolEvent(*this, *event));
+  event->accept();
+}
+
+void CameraView::mouseMoveEvent(QMouseEvent* event) {
+  if (panning_) {
+    setPan(panAtStart_ + (event->position() - panStart_));
+    event->accept();
+    return;
+  }
+  if (tool_) tool_->mouseMove(toolEvent(*this, *event));
+  event->accept();
+}
+
+void CameraView::mouseReleaseEvent(QMouseEvent* event) {
+  if (event->button() == Qt::MiddleButton && panning_) {
+    panning_ = false;
+    unsetCursor();
+    event->accept();
+    return;
+  }
+  if (tool_) tool_->mouseRelease(toolEvent(*this, *event));
+  event->accept();
+}
+
+void CameraView::wheelEvent(QWheelEvent* event) {
+  const int steps = event->angleDelta().y() / 120;
+  if (steps == 0) {
+    event->ignore();
+    return;
+  }
+  zoomAt(zoom_ * std::pow(1.25, steps), event->position());
+  event->accept();
+}
+
+void CameraView::keyPressEvent(QKeyEvent* event) {
+  switch (event->key()) {
+    case Qt::Key_Plus:
+    case Qt::Key_Equal:
+      setZoom(zoom_ * 1.25);
+      return;
+    case Qt::Key_Minus:
+      setZoom(zoom_ / 1.25);
+      return;
+    case Qt::Key_0:
+      if (event->modifiers() == Qt::NoModifier) {
+        resetView();
+        return;
+      }
+      break;
+    default:
+      break;
+  }
+  if (tool_ && tool_->keyPress(event)) {
+    event->accept();
+    return;
+  }
+  QWidget::keyPressEvent(event);
 }
 
 void CameraView::changeEvent(QEvent* event) {
@@ -77,8 +250,13 @@ void CameraView::paintEvent(QPaintEvent* /*event*/) {
     return;
   }
 
-  painter.setRenderHint(QPainter::SmoothPixmapTransform);
-  painter.drawImage(imageRect(), image_);
+  painter.setRenderHint(QPainter::SmoothPixmapTransform, zoom_ <= 1.0);
+  painter.drawImage(displayRect(), image_);
+  if (tool_) {
+    painter.save();
+    tool_->paint(painter, *this);
+    painter.restore();
+  }
 
   if (paintedSerial_ != imageSerial_) {
     paintedSerial_ = imageSerial_;

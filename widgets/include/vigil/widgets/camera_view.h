@@ -2,8 +2,16 @@
 // The live camera picture: the latest frame, aspect-fitted and centred on a dark background,
 // or "No signal" when there is none. It only shows what it is given; frames come from a
 // capture worker through a queued signal.
+// Zoom (wheel, + / - / 0 keys) and pan (middle-button drag) change how the frame is
+// placed; widgetToImage()/imageToWidget() convert between the two frames. A CameraTool
+// (the ROI tool, for instance) gets the mouse and key events and draws its overlay.
+
+#include "vigil/widgets/camera_tool.h"
 
 #include <QImage>
+#include <QPointF>
+#include <QPointer>
+#include <QRectF>
 #include <QWidget>
 
 namespace vigil::widgets {
@@ -25,7 +33,34 @@ class CameraView : public QWidget {
   // frame's aspect ratio that fits, centred. Empty when either size is empty.
   static QRect fitRect(const QSize& imageSize, const QRect& bounds);
   // The rectangle the current frame occupies in widget pixels (empty without signal).
+  // At zoom 1 without pan it is fitRect(image size, rect()).
   QRect imageRect() const;
+  // The same, exact (zoomed frames may start between pixels).
+  QRectF displayRect() const;
+
+  // Image pixels ↔ widget pixels (continuous; image pixel (i, j) covers [i, i + 1)). Both
+  // return the point unchanged without an image.
+  QPointF widgetToImage(const QPointF& widgetPos) const;
+  QPointF imageToWidget(const QPointF& imagePos) const;
+  QRectF imageToWidget(const QRectF& imageRect) const;
+
+  // Zoom factor relative to the fitted picture (1 = whole frame fits), in [kMinZoom,
+  // kMaxZoom], and the pan offset in widget pixels.
+  static constexpr double kMinZoom = 0.25;
+  static constexpr double kMaxZoom = 16.0;
+  double zoom() const { return zoom_; }
+  QPointF pan() const { return pan_; }
+  // Zooms keeping the image point under `anchor` (widget pixels) where it is; without an
+  // anchor, about the widget's centre.
+  void setZoom(double zoom);
+  void zoomAt(double zoom, const QPointF& anchor);
+  void setPan(const QPointF& pan);
+  // Back to the whole frame fitted (zoom 1, no pan).
+  void resetView();
+
+  // The tool that receives the mouse and key events (not owned; null: none).
+  void setTool(CameraTool* tool);
+  CameraTool* tool() const { return tool_; }
 
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
@@ -41,13 +76,30 @@ class CameraView : public QWidget {
   void firstFrameShown();
   // After each new frame has been painted; `count` is framesShown().
   void frameShown(quint64 count);
+  // The size of the frames changed (empty: no signal).
+  void imageSizeChanged(const QSize& size);
+  // zoom() or pan() changed.
+  void viewChanged();
 
  protected:
   void paintEvent(QPaintEvent* event) override;
   void changeEvent(QEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
 
  private:
+  void imageSizeMaybeChanged(const QSize& before);
+
   QImage image_;
+  double zoom_ = 1.0;
+  QPointF pan_;
+  bool panning_ = false;
+  QPointF panStart_;
+  QPointF panAtStart_;
+  QPointer<CameraTool> tool_;
   quint64 imageSerial_ = 0;    // increases with every setImage()
   quint64 paintedSerial_ = 0;  // serial of the last frame painted
   quint64 framesShown_ = 0;
