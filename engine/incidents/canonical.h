@@ -1,0 +1,28 @@
+#pragma once
+// Private: the canonical content that the incident record and audit hashes cover. Each
+// value is written with its SQLite type and length ("t5:hello", "i42", "r0.5", "n"), fields
+// in a fixed order, so no two different rows share a canonical form.
+
+#include <sqlite3.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace vigil::incidents::detail {
+
+// Columns of the incidents table covered by the record hash, in order.
+extern const char* const kRecordColumns;  // "id, time, operator, ..."
+// Columns of the audit table covered by the row hash (everything but sha256), in order.
+extern const char* const kAuditColumns;
+
+// One value as canonical text (type, length, bytes).
+std::string canonicalValue(sqlite3_stmt* stmt, int column);
+
+// Name and canonical value of every column of the current row.
+std::vector<std::pair<std::string, std::string>> canonicalRow(sqlite3_stmt* stmt);
+
+// SHA-256 hex over "name=value\n" for every column of the current row.
+std::string rowSha256(sqlite3_stmt* stmt);
+
+}  // namespace vigil::incidents::detail

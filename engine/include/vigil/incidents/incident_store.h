@@ -1,0 +1,161 @@
+#pragma once
+// The incident log on SQLite (SPEC "Incident log", issue 7).
+//
+// - One database file, created owner-only (mode 600) before SQLite opens it; WAL,
+//   synchronous=FULL, foreign keys on, a busy timeout. Versioned migrations in a
+//   schema_version table; a database from a newer Vigil is refused (SchemaError).
+// - Every write is one transaction: on any error it is rolled back and everything committed
+//   before stays. A full disk (or page quota) throws StoreFullError, a database locked by
+//   another process beyond the busy timeout StoreBusyError; the next call works once space
+//   or the lock is back.
+// - Evidence blobs carry their SHA-256; each incident record carries the SHA-256 of its
+//   canonical content. The audit trail is append-only (triggers abort UPDATE and DELETE)
+//   and hash-chained: every row stores the SHA-256 of the previous row and its own.
+// - Every operation takes an Actor, obtained only from login() on this store, and the
+//   store enforces the role:
+//     operator/technician: create, list, view, add notes (restricted users: their cameras)
+//     supervisor:          + review, escalate, hold, export, purge, audit trail
+//     admin:               + users (add, roles, passwords, unlock)
+// - Passwords: Argon2id (crypto_pwhash_str, interactive limits); an account locks after
+//   kMaxFailedLogins consecutive failures until an admin sets a new password.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vigil/incidents/incident.h"
+#include "vigil/incidents/store_errors.h"
+
+struct sqlite3;
+
+namespace vigil::incidents {
+
+class IncidentStore;
+class StationKey;
+
+// The authenticated user an operation acts as. Only IncidentStore::login (and the
+// first-user bootstrap) make one; it is bound to that store.
+class Actor {
+ public:
+  const std::string& name() const { return name_; }
+  Role role() const { return role_; }
+  const std::string& cameras() const { return cameras_; }
+
+ private:
+  friend class IncidentStore;
+  Actor(const IncidentStore* store, std::string name, Role role, std::string cameras)
+      : store_(store), name_(std::move(name)), role_(role), cameras_(std::move(cameras)) {}
+  const IncidentStore* store_;
+  std::string name_;
+  Role role_;
+  std::string cameras_;
+};
+
+struct StoreOptions {
+  int busyTimeoutMs = 5000;
+  // Tests only: apply the migrations up to this version (-1: all).
+  int migrateUpTo = -1;
+  // UTC time source, ISO 8601 with milliseconds and 'Z'. Unset: the system clock.
+  std::function<std::string()> clock;
+};
+
+struct VerifyReport {
+  bool ok() const { return problems.empty(); }
+  std::string kind;                   // "incident database" or "evidence file"
+  std::vector<std::string> problems;  // "incident 12: field notes does not match ..."
+  std::int64_t incidents = 0, blobs = 0, auditRows = 0;
+  std::string stationKeyFingerprint;  // evidence files: SHA-256 of the signing public key
+};
+
+struct PurgeResult {
+  std::int64_t purged = 0;
+  std::int64_t keptOnHold = 0;
+  std::int64_t bytesBefore = 0, bytesAfter = 0;
+};
+
+struct ExportResult {
+  std::string file;
+  std::string manifestSha256;
+  std::string stationKeyFingerprint;
+};
+
+class IncidentStore {
+ public:
+  static constexpr int kSchemaVersion = 2;
+  static constexpr int kMaxFailedLogins = 5;
+
+  // Opens (creating, mode 600) the database and migrates it. Throws SchemaError for a file
+  // that is not a Vigil database or comes from a newer schema, OutputError when it cannot
+  // be created.
+  explicit IncidentStore(const std::string& path, StoreOptions options = {});
+  ~IncidentStore();
+  IncidentStore(const IncidentStore&) = delete;
+  IncidentStore& operator=(const IncidentStore&) = delete;
+
+  const std::string& path() const { return path_; }
+  int schemaVersion() const;
+  // UTC now from the store's clock.
+  std::string now() const;
+
+  // ---- users
+  bool hasUsers() const;
+  // Creates the first user of an empty database (any role) and returns it logged in.
+  // Throws PermissionError once a user exists.
+  Actor bootstrapUser(const std::string& name, Role role, const std::string& password);
+  // Audited (login / failed login). Throws AuthError: unknown user, wrong password, locked.
+  Actor login(const std::string& name, const std::string& password);
+  void addUser(const Actor& actor, const std::string& name, Role role,
+               const std::string& password, const std::string& cameras = "");
+  void setRole(const Actor& actor, const std::string& name, Role role);
+  // Own password: any user; someone else's (also unlocks): admin.
+  void setPassword(const Actor& actor, const std::string& name, const std::string& password);
+  std::vector<UserInfo> users(const Actor& actor) const;
+
+  // ---- incidents
+  // Encodes and hashes the evidence, then inserts everything in one transaction. Returns
+  // the id once committed.
+  std::int64_t insert(const Actor& actor, const NewIncident& incident);
+  IncidentPage list(const Actor& actor, const IncidentFilter& filter) const;
+  // Audited as "view". Throws InputError for an unknown id (or one the actor may not see).
+  Incident get(const Actor& actor, std::int64_t id, bool withBlobData = true);
+  void addNote(const Actor& actor, std::int64_t id, const std::string& note);
+  void setReview(const Actor& actor, std::int64_t id, ReviewState state);
+  void setHold(const Actor& actor, std::int64_t id, bool hold);
+  // Deletes incidents older than `days` days that are not on hold, audits it, reclaims space.
+  PurgeResult purge(const Actor& actor, double days);
+  std::vector<AuditRow> audit(const Actor& actor,
+                              std::optional<std::int64_t> incidentId = std::nullopt) const;
+
+  // Writes one incident as a standalone SQLite evidence file (mode 600) with a signed
+  // manifest. Supervisor or admin. Throws InputError for an unknown id or an existing file.
+  ExportResult exportIncident(const Actor& actor, std::int64_t id, const std::string& outFile,
+                              const StationKey& key);
+
+  // Integrity check, every record and blob hash, the audit hash chain. Needs no user.
+  VerifyReport verify() const;
+
+  // Page quota of this connection (PRAGMA max_page_count), e.g. to simulate a full disk.
+  void setMaxPageCount(std::int64_t pages);
+
+ private:
+  void requireActor(const Actor& actor) const;
+  void requireRole(const Actor& actor, Role minimum, const char* what) const;
+  bool maySee(const Actor& actor, const std::string& camera) const;
+  void appendAudit(const std::string& actor, const std::string& action,
+                   std::optional<std::int64_t> incidentId, const std::string& detail);
+  void rehashRecord(std::int64_t id);
+
+  std::string path_;
+  StoreOptions options_;
+  sqlite3* db_ = nullptr;
+};
+
+// Checks a file given to `incidents verify`: an evidence file (signature, manifest, every
+// hash) or an incident database (as IncidentStore::verify). Opens it read-only; throws
+// SchemaError when it is neither (not SQLite, truncated, another schema).
+VerifyReport verifyFile(const std::string& path);
+
+}  // namespace vigil::incidents

@@ -1,0 +1,66 @@
+#include "incident_fixture.h"
+
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+namespace vigil::test {
+
+incidents::NewIncident makeIncident(int seed, int w, int h, const std::string& camera) {
+  incidents::NewIncident n;
+  n.camera = camera;
+  n.roi = cv::Rect(seed % 10, 2, w / 2, h / 2);
+  cv::RNG rng(static_cast<std::uint64_t>(seed) + 1);
+  for (const char* name : {"ambient", "light1", "light2"}) {
+    cv::Mat frame(h, w, CV_8UC3);
+    rng.fill(frame, cv::RNG::UNIFORM, 0, 256);
+    n.images.push_back({name, frame});
+  }
+  for (const char* name : {"nx", "nz"}) {
+    cv::Mat map(h, w, CV_32F);
+    rng.fill(map, cv::RNG::UNIFORM, -1.0, 1.0);
+    n.images.push_back({name, map});
+  }
+  cv::Mat mask(h, w, CV_8U, cv::Scalar(255));
+  n.images.push_back({"mask", mask});
+  n.verdict = seed % 2 ? "knife" : "umbrella";
+  n.shape = seed % 2 ? "cuboid" : "half-cylinder";
+  n.confidence = 0.5 + 0.01 * (seed % 50);
+  n.distancesJson = R"({"cuboid":0.1,"half-cylinder":0.3,"prism":0.4})";
+  n.reason = "test";
+  n.notes = "note " + std::to_string(seed);
+  n.tags = "test,seed" + std::to_string(seed);
+  return n;
+}
+
+RawDb::RawDb(const std::string& path) {
+  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK)
+    throw std::runtime_error("cannot open " + path);
+  sqlite3_busy_timeout(db, 2000);
+}
+
+RawDb::~RawDb() { sqlite3_close(db); }
+
+int RawDb::exec(const std::string& sql) { return sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr); }
+
+long long RawDb::scalar(const std::string& sql) {
+  sqlite3_stmt* stmt = nullptr;
+  if (sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt, nullptr) != SQLITE_OK)
+    throw std::runtime_error(sqlite3_errmsg(db));
+  long long value = -1;
+  if (sqlite3_step(stmt) == SQLITE_ROW) value = sqlite3_column_int64(stmt, 0);
+  sqlite3_finalize(stmt);
+  return value;
+}
+
+std::string readFileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void writeFileBytes(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+}  // namespace vigil::test

@@ -1,0 +1,274 @@
+// Evidence export and verification: a signed standalone file, every field checked, 100
+// random byte flips in its data, blobs, audit rows and manifest all detected.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <cstring>
+#include <iostream>
+#include <random>
+
+#include "incident_fixture.h"
+#include "temp_dir.h"
+#include "vigil/incidents/incident_store.h"
+#include "vigil/incidents/station_key.h"
+
+using namespace vigil::incidents;
+using vigil::test::kPassword;
+using vigil::test::makeIncident;
+using vigil::test::RawDb;
+using vigil::test::TempDir;
+
+namespace {
+
+struct Exported {
+  TempDir dir;
+  std::string db = dir.file("log.db");
+  std::string file = dir.file("evidence-1.sqlite");
+  std::int64_t id = 0;
+  std::string fingerprint;
+  Exported() {
+    IncidentStore store(db);
+    Actor root = store.bootstrapUser("root", Role::Admin, kPassword);
+    store.addUser(root, "sup", Role::Supervisor, kPassword);
+    store.addUser(root, "op", Role::Operator, kPassword);
+    Actor op = store.login("op", kPassword);
+    store.insert(op, makeIncident(1));
+    id = store.insert(op, makeIncident(2));
+    store.insert(op, makeIncident(3));
+    store.addNote(op, id, "seen on platform 2");
+    Actor sup = store.login("sup", kPassword);
+    store.setReview(sup, id, ReviewState::Escalated);
+    const StationKey key = StationKey::loadOrCreate(StationKey::pathForDatabase(db));
+    fingerprint = key.fingerprint();
+    EXPECT_THROW(store.exportIncident(op, id, file, key), PermissionError);
+    store.exportIncident(sup, id, file, key);
+  }
+};
+
+// Every cell of the evidence file's tables, to compare content.
+std::vector<std::string> allCells(const std::string& path) {
+  std::vector<std::string> cells;
+  RawDb raw(path);
+  for (const char* table : {"incidents", "evidence", "audit", "manifest"}) {
+    sqlite3_stmt* stmt = nullptr;
+    if (sqlite3_prepare_v2(raw.db, (std::string("SELECT * FROM ") + table + " ORDER BY rowid").c_str(), -1, &stmt,
+                           nullptr) != SQLITE_OK)
+      return {"unreadable"};
+    int rc;
+    while ((rc = sqlite3_step(stmt)) == SQLITE_ROW)
+      for (int c = 0; c < sqlite3_column_count(stmt); ++c) {
+        const auto* p = static_cast<const char*>(sqlite3_column_blob(stmt, c));
+        cells.push_back(std::to_string(sqlite3_column_type(stmt, c)) + ":" +
+                        std::string(p ? p : "", static_cast<size_t>(sqlite3_column_bytes(stmt, c))));
+      }
+    sqlite3_finalize(stmt);
+    if (rc != SQLITE_DONE) return {"unreadable"};
+  }
+  return cells;
+}
+
+// True when verifyFile reports a problem or refuses the file.
+bool detected(const std::string& path, std::string* message = nullptr) {
+  try {
+    const VerifyReport r = verifyFile(path);
+    if (!r.ok() && message) *message = r.problems.front();
+    return !r.ok();
+  } catch (const vigil::InputError& e) {
+    if (message) *message = e.what();
+    return true;
+  }
+}
+
+}  // namespace
+
+TEST(EvidenceExport, ExportedFileVerifiesAndIsOwnerOnly) {
+  Exported e;
+  struct stat st {};
+  ASSERT_EQ(::stat(e.file.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0600u);
+  ASSERT_EQ(::stat(StationKey::pathForDatabase(e.db).c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0600u);
+  const VerifyReport r = verifyFile(e.file);
+  EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.problems.front());
+  EXPECT_EQ(r.kind, "evidence file");
+  EXPECT_EQ(r.incidents, 1);
+  EXPECT_EQ(r.blobs, 6);
+  EXPECT_EQ(r.auditRows, 3);  // create, note, review
+  EXPECT_EQ(r.stationKeyFingerprint, e.fingerprint);
+  // The source database verifies too, and records the export.
+  const VerifyReport db = verifyFile(e.db);
+  EXPECT_EQ(db.kind, "incident database");
+  EXPECT_TRUE(db.ok()) << (db.ok() ? "" : db.problems.front());
+  IncidentStore store(e.db);
+  const auto trail = store.audit(store.login("sup", kPassword), e.id);
+  EXPECT_EQ(trail.back().action, "export");
+  // Never overwritten.
+  const StationKey key = StationKey::loadOrCreate(StationKey::pathForDatabase(e.db));
+  EXPECT_THROW(store.exportIncident(store.login("sup", kPassword), e.id, e.file, key), vigil::InputError);
+  EXPECT_THROW(store.exportIncident(store.login("sup", kPassword), 999, e.dir.file("x.sqlite"), key),
+               vigil::InputError);
+}
+
+TEST(EvidenceExport, NamesTheFieldThatWasChanged) {
+  Exported e;
+  const std::string id = std::to_string(e.id);
+  struct Case {
+    const char* sql;
+    std::string want;
+  };
+  const std::vector<Case> cases = {
+      {"UPDATE incidents SET notes = notes || '!'", "incident " + id + ": field notes"},
+      {"UPDATE incidents SET confidence = 0.99", "incident " + id + ": field confidence"},
+      {"UPDATE evidence SET data = X'00' || data WHERE name = 'light2'", "incident " + id + ": evidence light2: field data"},
+      {"UPDATE evidence SET width = 1 WHERE name = 'nx'", "incident " + id + ": evidence nx: field width"},
+      {"DELETE FROM evidence WHERE name = 'mask'", "incident " + id + ": evidence mask is missing"},
+      {"UPDATE audit SET actor = 'x' WHERE seq = (SELECT min(seq) FROM audit)", "content does not match the manifest"},
+      {"UPDATE manifest SET value = replace(value, '\"exported_by\":\"sup\"', '\"exported_by\":\"root\"') WHERE key = 'manifest'",
+       "manifest: the signature does not match"},
+  };
+  for (const Case& c : cases) {
+    TempDir t;
+    const std::string copy = t.file("copy.sqlite");
+    vigil::test::writeFileBytes(copy, vigil::test::readFileBytes(e.file));
+    {
+      RawDb raw(copy);
+      ASSERT_EQ(raw.exec(c.sql), SQLITE_OK) << c.sql;
+    }
+    const VerifyReport r = verifyFile(copy);
+    bool named = false;
+    for (const auto& p : r.problems) named = named || p.find(c.want) != std::string::npos;
+    EXPECT_TRUE(named) << c.sql << " -> " << (r.ok() ? "no problem" : r.problems.front());
+  }
+}
+
+TEST(EvidenceExport, HundredRandomFlipsInFieldsAreAllDetected) {
+  Exported e;
+  const std::string original = vigil::test::readFileBytes(e.file);
+  std::mt19937 rng(20261213);
+  // Every cell: (table, rowid, column).
+  struct Cell {
+    std::string table, column;
+    long long rowid;
+  };
+  std::vector<Cell> cells;
+  {
+    RawDb raw(e.file);
+    for (const char* table : {"incidents", "evidence", "audit", "manifest"}) {
+      sqlite3_stmt* stmt = nullptr;
+      sqlite3_prepare_v2(raw.db, (std::string("SELECT rowid, * FROM ") + table).c_str(), -1, &stmt, nullptr);
+      while (sqlite3_step(stmt) == SQLITE_ROW)
+        for (int c = 1; c < sqlite3_column_count(stmt); ++c)
+          cells.push_back({table, sqlite3_column_name(stmt, c), sqlite3_column_int64(stmt, 0)});
+      sqlite3_finalize(stmt);
+    }
+  }
+  ASSERT_GT(cells.size(), 50u);
+  int flips = 0, caught = 0, named = 0;
+  while (flips < 100) {
+    TempDir t;
+    const std::string copy = t.file("copy.sqlite");
+    vigil::test::writeFileBytes(copy, original);
+    const Cell& cell = cells[rng() % cells.size()];
+    {
+      RawDb raw(copy);
+      const std::string where = " FROM " + cell.table + " WHERE rowid = " + std::to_string(cell.rowid);
+      sqlite3_stmt* stmt = nullptr;
+      sqlite3_prepare_v2(raw.db, ("SELECT typeof(" + cell.column + "), " + cell.column + where).c_str(), -1, &stmt, nullptr);
+      ASSERT_EQ(sqlite3_step(stmt), SQLITE_ROW);
+      const std::string type = reinterpret_cast<const char*>(sqlite3_column_text(stmt, 0));
+      const auto* p = static_cast<const char*>(sqlite3_column_blob(stmt, 1));
+      std::string bytes(p ? p : "", static_cast<size_t>(sqlite3_column_bytes(stmt, 1)));
+      const long long integer = sqlite3_column_int64(stmt, 1);
+      const double real = sqlite3_column_double(stmt, 1);
+      sqlite3_finalize(stmt);
+      if ((type == "text" || type == "blob") && bytes.empty()) continue;
+      const unsigned char mask = static_cast<unsigned char>(1 + rng() % 255);
+      sqlite3_stmt* up = nullptr;
+      sqlite3_prepare_v2(raw.db, ("UPDATE " + cell.table + " SET " + cell.column + " = ?" +
+                                  " WHERE rowid = " + std::to_string(cell.rowid)).c_str(), -1, &up, nullptr);
+      if (type == "integer") {
+        sqlite3_bind_int64(up, 1, integer ^ (static_cast<long long>(mask) << (8 * (rng() % 4))));
+      } else if (type == "real") {
+        unsigned char b[sizeof(double)];
+        std::memcpy(b, &real, sizeof b);
+        b[rng() % 6] ^= mask;  // mantissa bytes: stays a finite number
+        double flipped;
+        std::memcpy(&flipped, b, sizeof b);
+        sqlite3_bind_double(up, 1, flipped);
+      } else {
+        bytes[rng() % bytes.size()] ^= static_cast<char>(mask);
+        if (type == "blob")
+          sqlite3_bind_blob(up, 1, bytes.data(), static_cast<int>(bytes.size()), SQLITE_TRANSIENT);
+        else
+          sqlite3_bind_text(up, 1, bytes.data(), static_cast<int>(bytes.size()), SQLITE_TRANSIENT);
+      }
+      const int rc = sqlite3_step(up);
+      sqlite3_finalize(up);
+      if (rc != SQLITE_DONE) continue;  // e.g. a duplicate key: not a flip that can be stored
+    }
+    ++flips;
+    std::string message;
+    if (detected(copy, &message)) {
+      ++caught;
+      const bool names = message.find("incident " + std::to_string(e.id)) != std::string::npos ||
+                         message.find("manifest") != std::string::npos;
+      named += names;
+      EXPECT_TRUE(names) << cell.table << "." << cell.column << ": " << message;
+    } else {
+      ADD_FAILURE() << "undetected flip in " << cell.table << "." << cell.column << " rowid " << cell.rowid;
+    }
+  }
+  std::cout << "field flips: " << caught << " of " << flips << " detected, " << named << " named" << std::endl;
+  EXPECT_EQ(caught, 100);
+}
+
+TEST(EvidenceExport, RawByteFlipsAreDetectedOrChangeNoEvidence) {
+  Exported e;
+  const std::string original = vigil::test::readFileBytes(e.file);
+  const auto reference = allCells(e.file);
+  std::mt19937 rng(7);
+  int caught = 0, harmless = 0;
+  for (int k = 0; k < 100; ++k) {
+    TempDir t;
+    const std::string copy = t.file("copy.sqlite");
+    std::string bytes = original;
+    bytes[rng() % bytes.size()] ^= static_cast<char>(1 + rng() % 255);
+    vigil::test::writeFileBytes(copy, bytes);
+    if (detected(copy)) {
+      ++caught;
+    } else {
+      // Undetected only where the byte carries no evidence (free space inside a page).
+      EXPECT_EQ(allCells(copy), reference) << "an undetected flip changed the evidence";
+      ++harmless;
+    }
+  }
+  std::cout << "raw byte flips: " << caught << " detected, " << harmless
+            << " in bytes that hold no evidence (page slack), of 100" << std::endl;
+  EXPECT_EQ(caught + harmless, 100);
+}
+
+TEST(EvidenceExport, StationKeySignsAndRejectsOtherKeys) {
+  TempDir t;
+  const StationKey a = StationKey::loadOrCreate(t.file("a.key"));
+  const StationKey again = StationKey::loadOrCreate(t.file("a.key"));
+  const StationKey b = StationKey::loadOrCreate(t.file("b.key"));
+  EXPECT_EQ(a.publicKey(), again.publicKey());
+  EXPECT_NE(a.publicKey(), b.publicKey());
+  const std::string sig = a.sign("manifest");
+  EXPECT_TRUE(StationKey::verify(a.publicKey(), "manifest", sig));
+  EXPECT_FALSE(StationKey::verify(b.publicKey(), "manifest", sig));
+  EXPECT_FALSE(StationKey::verify(a.publicKey(), "manifesT", sig));
+  vigil::test::writeFileBytes(t.file("short.key"), "too short");
+  EXPECT_THROW(StationKey::loadOrCreate(t.file("short.key")), vigil::InputError);
+}
+
+TEST(EvidenceExport, TruncatedFilesAreRefused) {
+  Exported e;
+  const std::string bytes = vigil::test::readFileBytes(e.file);
+  TempDir t;
+  for (size_t size : {size_t{0}, size_t{50}, size_t{4096}, bytes.size() / 2, bytes.size() - 1}) {
+    const std::string copy = t.file("cut" + std::to_string(size));
+    vigil::test::writeFileBytes(copy, bytes.substr(0, size));
+    EXPECT_THROW(verifyFile(copy), SchemaError) << size;
+  }
+}
