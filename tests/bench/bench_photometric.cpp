@@ -126,3 +126,29 @@ void BM_FourLightNormals(benchmark::State& state) {
 BENCHMARK(BM_FourLightNormals)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// The verdict for a 200×200 rectangle (crop with context, normals, item search, templates).
+#include "vigil/classify/verdict.h"
+
+namespace {
+
+void BM_Classify200(benchmark::State& state) {
+  static const vigil::sim::RenderedSet set = [] {
+    vigil::sim::SceneOptions o;
+    o.kind = vigil::sim::SceneKind::Umbrella;
+    o.width = 1280;
+    o.height = 960;
+    return vigil::sim::renderSet(o);
+  }();
+  const auto& r = set.truth["roi"];
+  const cv::Point centre(int(r[0]) + int(r[2]) / 2, int(r[1]) + int(r[3]) / 2);
+  const cv::Rect roi(centre.x - 100, centre.y - 100, 200, 200);
+  const vigil::PhotometricStereo ps(set.sim.rig.lights);
+  for (auto _ : state) {
+    const vigil::Verdict v = vigil::classifyRoi(ps, set.lit, set.ambient, roi);
+    benchmark::DoNotOptimize(v.confidence);
+  }
+}
+BENCHMARK(BM_Classify200)->Unit(benchmark::kMillisecond);
+
+}  // namespace

@@ -188,5 +188,49 @@ class NormalsCli(unittest.TestCase):
         self.assertEqual(os.listdir(out), ["keep.txt"])
 
 
+class ClassifyCli(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.scene = os.path.join(cls.tmp.name, "knife")
+        code, _, err = run("render", "--scene", "knife", "--seed", "4", "--width", "640", "--height", "480",
+                           "--out", cls.scene)
+        assert code == 0, err
+        truth = json.load(open(os.path.join(cls.scene, "truth.json")))
+        cls.args = []
+        for k, light in enumerate(truth["lights"]):
+            cls.args += ["--image", os.path.join(cls.scene, f"light{k + 1}.png"),
+                         "--light=" + ",".join(str(c) for c in light["direction"])]
+        cls.args += ["--ambient", os.path.join(cls.scene, "ambient.png")]
+        x, y, w, h = truth["roi"]
+        m = 0.15
+        cls.roi = f"{int(x - m * w)},{int(y - m * h)},{int(w * (1 + 2 * m))},{int(h * (1 + 2 * m))}"
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_vertical_knife_json(self):
+        code, out, err = run("classify", *self.args, "--roi", self.roi, "--json")
+        self.assertEqual(code, 0, err)
+        v = json.loads(out)
+        for key in ("shape", "verdict", "confidence", "distances", "valid_fraction", "reason"):
+            self.assertIn(key, v)
+        self.assertEqual(v["verdict"], "knife")
+        self.assertEqual(v["shape"], "cuboid")
+        self.assertEqual(sorted(v["distances"]), ["cuboid", "half-cylinder", "prism"])
+        self.assertTrue(0.0 <= v["confidence"] <= 1.0)
+
+    def test_bad_rectangles(self):
+        for roi, mention in (("630,470,20,20", "not inside"), ("-5,10,40,40", "not inside"),
+                             ("10,10,7,40", "at least 8×8"), ("1,2,3", "x,y,w,h")):
+            code, out, err = run("classify", *self.args, "--roi", roi, "--json")
+            self.assertEqual(code, 2, f"{roi}: {err}")
+            self.assertEqual(out, "")
+            lines = [l for l in err.splitlines() if l.strip()]
+            self.assertEqual(len(lines), 1, lines)
+            self.assertIn(mention, lines[0])
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -53,6 +53,9 @@ struct PhotometricOptions {
   // camera; focal <= 0 means "the image width".
   double nearDistance = 2.0;
   double focalPx = 0.0;
+  // Near lights: the principal point (pixels) in the frames given; negative = their centre.
+  // A caller that solves a crop passes the full image's centre minus the crop's origin.
+  double principalX = -1.0, principalY = -1.0;
 
   // Throws InputError naming the offending value.
   void check() const;

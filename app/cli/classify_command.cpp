@@ -1,0 +1,85 @@
+// vigil-cli classify: knife / umbrella / uncertain for the item inside a rectangle.
+
+#include <sstream>
+
+#include "command.h"
+#include "vigil/classify/verdict.h"
+#include "vigil/core/error.h"
+#include "vigil/photometric/photometric_files.h"
+
+namespace vigil::cli {
+namespace {
+
+cv::Rect parseRoi(const std::string& text) {
+  std::vector<int> v;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    try {
+      size_t used = 0;
+      v.push_back(std::stoi(item, &used));
+      checkInput(used == item.size(), "");
+    } catch (const std::exception&) {
+      throw InputError("--roi \"" + text + "\" is not x,y,w,h (four integers, pixels)");
+    }
+  }
+  checkInput(v.size() == 4, "--roi \"" + text + "\" is not x,y,w,h (four integers, pixels)");
+  return {v[0], v[1], v[2], v[3]};
+}
+
+class ClassifyCommand : public Command {
+ public:
+  const char* name() const override { return "classify"; }
+  const char* description() const override {
+    return "Knife, umbrella or uncertain for the item inside --roi (shape templates on the normals)";
+  }
+
+  void define(CLI::App& app) override {
+    app.add_option("--image", images_, "Image under light k (repeat, in light order)")->required();
+    app.add_option("--light", lights_, "Light k: x,y,z direction or pos:x,y,z near position (m)")
+        ->required();
+    app.add_option("--ambient", ambient_, "Frame with every light off (subtracted)");
+    app.add_option("--roi", roi_, "The operator's rectangle x,y,w,h (pixels)")->required();
+    app.add_option("--distance", distance_, "Near lights: target distance in m (default 2)");
+    app.add_option("--focal", focal_, "Near lights: focal length in pixels (default: width)");
+    app.add_flag("--json", json_, "Print the verdict as JSON");
+  }
+
+  int run() override {
+    const long long start = nowNanoseconds();
+    const cv::Rect roi = parseRoi(roi_);
+    PhotometricOptions options;
+    options.nearDistance = distance_;
+    options.focalPx = focal_;
+    options.check();
+    const PhotometricSet set = loadPhotometricSet(images_, lights_, ambient_, distance_);
+    const PhotometricStereo ps(set.lights, options);
+    const Verdict v = classifyRoi(ps, set.images, set.ambient, roi);
+    nlohmann::json distances = nlohmann::json::object();
+    for (const auto& [name, d] : v.distances) distances[name] = d;
+    const nlohmann::json out = {
+        {"shape", toString(v.shape)}, {"verdict", v.verdict}, {"confidence", v.confidence},
+        {"distances", distances}, {"valid_fraction", v.validFraction}, {"reason", v.reason},
+        {"axis_deg", v.item.axisAngleDeg}, {"curvature", v.fit.curvature},
+        {"ms", millisecondsSince(start)}};
+    if (json_) {
+      printJson(out);
+    } else {
+      std::cout << v.verdict << " (" << toString(v.shape) << ", confidence " << v.confidence
+                << "): " << v.reason << std::endl;
+    }
+    return 0;
+  }
+
+ private:
+  std::vector<std::string> images_, lights_;
+  std::string ambient_, roi_;
+  double distance_ = 2.0, focal_ = 0.0;
+  bool json_ = false;
+};
+
+std::unique_ptr<Command> makeClassifyCommand() { return std::make_unique<ClassifyCommand>(); }
+const CommandRegistration kRegistered(makeClassifyCommand);
+
+}  // namespace
+}  // namespace vigil::cli

@@ -1,0 +1,6 @@
+# The knife / umbrella / uncertain verdict from the shapes inside an operator's rectangle.
+vigil_add_library(vigil_engine_classify
+  SOURCES verdict.cpp
+  PUBLIC_DEPS vigil_engine_shape vigil_engine_photometric opencv_core
+  PRIVATE_DEPS opencv_imgproc)
+target_link_libraries(vigil_engine INTERFACE vigil_engine_classify)

@@ -1,0 +1,30 @@
+#pragma once
+// The item inside an operator's loose rectangle (10–25 % margin, over clothing or a textured
+// wall): its pixels, principal axis and extent. The rectangle's outside (a ring around it)
+// teaches GrabCut what the background looks like; the normals' validity removes shadows.
+
+#include <opencv2/core.hpp>
+
+#include "vigil/photometric/normal_map.h"
+
+namespace vigil {
+
+struct ItemRegion {
+  cv::Mat mask;          // CV_8U over the analysed patch: 255 on the item
+  cv::Rect roi;          // the operator's rectangle, in patch coordinates
+  cv::Point2d centre;    // patch coordinates
+  // Principal axis in the image, degrees counter-clockwise from the vertical, in (-90, 90].
+  double axisAngleDeg = 0.0;
+  double length = 0.0;   // extent along the axis (px, 2nd–98th percentile)
+  double width = 0.0;    // extent across it (px)
+  double crossOffset = 0.0;  // middle of the cross extent relative to centre (px)
+  bool fallback = false;     // segmentation failed: the rectangle's inner part was used
+  int pixels() const { return mask.empty() ? 0 : cv::countNonZero(mask); }
+};
+
+// colour: 8-bit BGR patch (the mean of the lit frames) containing roi with some context
+// around it; normals: the same patch's normal map. Throws InputError on an empty or outside
+// roi.
+ItemRegion findItem(const cv::Mat& colour, const NormalMap& normals, const cv::Rect& roi);
+
+}  // namespace vigil

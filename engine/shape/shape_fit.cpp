@@ -1,0 +1,100 @@
+#include "vigil/shape/shape_fit.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vigil {
+
+const char* toString(ShapeKind kind) {
+  switch (kind) {
+    case ShapeKind::HalfCylinder: return "half-cylinder";
+    case ShapeKind::Prism: return "prism";
+    case ShapeKind::Cuboid: return "cuboid";
+  }
+  return "cuboid";
+}
+
+cv::Vec3d templateNormal(ShapeKind kind, double t, double axisAngleDeg, bool full3d) {
+  t = std::clamp(t, -1.0, 1.0);
+  double s = 0.0;
+  switch (kind) {
+    case ShapeKind::HalfCylinder: s = t; break;
+    case ShapeKind::Prism: s = (t >= 0.0 ? 1.0 : -1.0) * std::sqrt(0.5); break;
+    case ShapeKind::Cuboid: s = 0.0; break;
+  }
+  const double c = std::sqrt(std::max(0.0, 1.0 - s * s));
+  const double th = axisAngleDeg * M_PI / 180.0;
+  // Cross direction in the Vigil frame (x right, y up): (cos θ, sin θ, 0).
+  cv::Vec3d n(s * std::cos(th), s * std::sin(th), c);
+  if (!full3d) {
+    n[1] = 0.0;
+    const double len = std::hypot(n[0], n[2]);
+    n = len > 0.0 ? n / len : cv::Vec3d(0, 0, 1);
+  }
+  return n;
+}
+
+ShapeFit fitShapes(const NormalMap& normals, const ItemRegion& item) {
+  ShapeFit fit;
+  const bool d3 = normals.full3d();
+  const double th = item.axisAngleDeg * M_PI / 180.0;
+  const cv::Point2d across(std::cos(th), -std::sin(th));  // image coordinates (y down)
+  const double half = std::max(1.0, item.width / 2.0);
+  fit.observability = d3 ? 1.0 : std::abs(std::cos(th));
+  const ShapeKind kinds[3] = {ShapeKind::HalfCylinder, ShapeKind::Prism, ShapeKind::Cuboid};
+  double sum[3] = {0, 0, 0};
+  double sqq = 0.0, sqt = 0.0, stt = 0.0;
+  int itemPixels = 0;
+  std::vector<std::pair<double, double>> slopes;  // (template, measured) for the residual
+  for (int y = 0; y < item.mask.rows; ++y) {
+    for (int x = 0; x < item.mask.cols; ++x) {
+      if (!item.mask.at<std::uint8_t>(y, x)) continue;
+      ++itemPixels;
+      if (!normals.mask.at<std::uint8_t>(y, x)) continue;
+      const double s = (x - item.centre.x) * across.x + (y - item.centre.y) * across.y - item.crossOffset;
+      const double t = s / half;
+      if (std::abs(t) > 1.0) continue;
+      const cv::Vec3d n(normals.nx.at<float>(y, x), d3 ? normals.ny.at<float>(y, x) : 0.0f,
+                        normals.nz.at<float>(y, x));
+      for (int k = 0; k < 3; ++k) {
+        const cv::Vec3d g = templateNormal(kinds[k], t, item.axisAngleDeg, d3);
+        sum[k] += cv::norm(n - g);
+      }
+      ++fit.samples;
+      // Slope across the axis: measured (n·c)/n_z against the cylinder's t/√(1−t²).
+      if (std::abs(t) <= 0.9 && n[2] > 0.05) {
+        const double cx = std::cos(th), cy = std::sin(th);
+        const double measured = (d3 ? n[0] * cx + n[1] * cy : n[0] * (cx >= 0 ? 1.0 : -1.0)) / n[2];
+        const double model = (d3 ? 1.0 : std::abs(cx)) * t / std::sqrt(1.0 - t * t);
+        sqt += measured * model, stt += model * model, sqq += measured * measured;
+        slopes.emplace_back(model, measured);
+      }
+    }
+  }
+  fit.validFraction = itemPixels > 0 ? static_cast<double>(fit.samples) / itemPixels : 0.0;
+  if (fit.samples == 0) {
+    for (ShapeKind k : kinds) fit.distances[k] = 2.0;
+    return fit;
+  }
+  int best = 0;
+  for (int k = 0; k < 3; ++k) {
+    fit.distances[kinds[k]] = sum[k] / fit.samples;
+    if (sum[k] < sum[best]) best = k;
+  }
+  fit.best = kinds[best];
+  double second = 1e300;
+  for (int k = 0; k < 3; ++k)
+    if (k != best) second = std::min(second, sum[k] / fit.samples);
+  const double first = sum[best] / fit.samples;
+  fit.margin = second > 0.0 ? std::clamp((second - first) / second, 0.0, 1.0) : 0.0;
+  if (stt > 0.0) {
+    fit.curvature = sqt / stt;
+    double r = 0.0;
+    for (const auto& [model, measured] : slopes) r += (measured - fit.curvature * model) * (measured - fit.curvature * model);
+    fit.curvatureResidual = std::sqrt(r / slopes.size());
+  }
+  (void)sqq;
+  return fit;
+}
+
+}  // namespace vigil
