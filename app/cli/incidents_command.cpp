@@ -1,0 +1,359 @@
+// vigil-cli incidents demo|list|show|review|hold|note|export|verify|purge|users: the incident
+// log (engine/incidents).
+//
+// Who acts: --user NAME, with the password in the environment variable VIGIL_PASSWORD or,
+// when it is unset, on the first line of stdin. Without --user the command acts as the demo
+// operator "demo" (password VIGIL_PASSWORD, or the built-in demo password) that
+// `incidents demo` creates in a database with no user: demo databases only; on a station
+// create an admin first (`incidents users add NAME --role admin`, password on stdin) and
+// never use the demo account.
+// New passwords (users add, users passwd) are read from the next line of stdin.
+// Exit codes: 0 ok, 2 bad input (one line on stderr: wrong password, missing right, full
+// disk, locked database, not a database), 3 verify found problems, 1 internal error.
+
+#include <unistd.h>
+
+#include <iostream>
+#include <optional>
+
+#include "command.h"
+#include "vigil/core/error.h"
+#include "vigil/hw/sim/render_set.h"
+#include "vigil/incidents/incident_store.h"
+#include "vigil/incidents/station_key.h"
+#include "vigil/photometric/photometric_stereo.h"
+
+namespace vigil::cli {
+namespace {
+
+using namespace vigil::incidents;
+
+constexpr const char* kDemoUser = "demo";
+constexpr const char* kDemoPassword = "vigil-demo-operator";
+
+// JSON text that never throws on invalid UTF-8 in stored strings (shown replaced).
+void printJsonSafe(const nlohmann::json& j) {
+  std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
+}
+
+std::string readStdinLine(const char* what) {
+  std::string line;
+  if (!std::getline(std::cin, line))
+    throw InputError(std::string("no ") + what + " on stdin (set VIGIL_PASSWORD or pipe it in)");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  return line;
+}
+
+nlohmann::json jsonOrText(const std::string& text) {
+  auto j = nlohmann::json::parse(text, nullptr, false);
+  return j.is_discarded() ? nlohmann::json(text) : j;
+}
+
+nlohmann::json summaryJson(const IncidentSummary& s) {
+  return {{"id", s.id},           {"time", s.time},
+          {"operator", s.operatorName}, {"camera", s.camera},
+          {"verdict", s.verdict}, {"confidence", s.confidence},
+          {"review", toString(s.review)}, {"hold", s.hold}};
+}
+
+class IncidentsCommand : public Command {
+ public:
+  const char* name() const override { return "incidents"; }
+  const char* description() const override {
+    return "The incident log: demo, list, show, review, hold, note, export, verify, purge, users";
+  }
+
+  void define(CLI::App& app) override {
+    app.require_subcommand(1);
+    auto db = [this](CLI::App* sub) {
+      sub->add_option("--db", db_, "Incident database file (created mode 600)")->required();
+      sub->add_option("--user", user_, "Acting user (password: VIGIL_PASSWORD or stdin); default: demo");
+      sub->add_flag("--json", json_, "Print JSON");
+    };
+    demo_ = app.add_subcommand("demo", "Append N incidents rendered by the simulated station");
+    db(demo_);
+    demo_->add_option("--count", count_, "Number of incidents (1..100000)")->required();
+    demo_->add_option("--seed", seed_, "First scene seed (default 1)");
+    demo_->add_option("--width", width_, "Frame width (default 320)");
+    demo_->add_option("--height", height_, "Frame height (default 240)");
+    demo_->add_option("--camera", camera_, "Camera name (default sim-station-1)");
+
+    list_ = app.add_subcommand("list", "List incidents, newest first");
+    db(list_);
+    list_->add_option("--since", since_, "From this UTC time (2026-12-01 or 2026-12-01T08:00:00Z)");
+    list_->add_option("--until", until_, "Before this UTC time");
+    list_->add_option("--camera", filterCamera_, "Only this camera");
+    list_->add_option("--verdict", verdict_, "Only this verdict (knife, umbrella, uncertain)");
+    list_->add_flag("--reviewed", reviewed_, "Only reviewed incidents");
+    list_->add_option("--review", reviewState_, "Only this review state (new, reviewed, escalated)");
+    list_->add_option("--tag", tag_, "Only incidents with this tag");
+    list_->add_option("--limit", limit_, "At most N incidents (default: every match)");
+    list_->add_option("--offset", offset_, "Skip the first N matches");
+
+    show_ = app.add_subcommand("show", "Show one incident (its evidence hashes, not the images)");
+    db(show_);
+    show_->add_option("ID", id_, "Incident id")->required();
+
+    review_ = app.add_subcommand("review", "Set the review state (supervisor)");
+    db(review_);
+    review_->add_option("ID", id_, "Incident id")->required();
+    review_->add_option("--state", reviewState_, "new, reviewed or escalated")->required();
+
+    hold_ = app.add_subcommand("hold", "Put an incident on evidence hold (supervisor)");
+    db(hold_);
+    hold_->add_option("ID", id_, "Incident id")->required();
+    hold_->add_flag("--release", release_, "Release the hold instead");
+
+    note_ = app.add_subcommand("note", "Append a note to an incident");
+    db(note_);
+    note_->add_option("ID", id_, "Incident id")->required();
+    note_->add_option("--text", text_, "The note")->required();
+
+    export_ = app.add_subcommand("export", "Export one incident as a signed SQLite evidence file (supervisor)");
+    db(export_);
+    export_->add_option("ID", id_, "Incident id")->required();
+    export_->add_option("--out", out_, "Evidence file to create (never overwritten)")->required();
+    export_->add_option("--pdf", pdf_, "PDF report: made by the vigil app, not by vigil-cli");
+
+    verify_ = app.add_subcommand("verify", "Verify an evidence file or an incident database (exit 3 on a mismatch)");
+    verify_->add_option("FILE", file_, "Evidence file or incident database")->required();
+    verify_->add_flag("--json", json_, "Print JSON");
+
+    purge_ = app.add_subcommand("purge", "Delete incidents older than DAYS, except those on hold (supervisor)");
+    db(purge_);
+    purge_->add_option("--older-than", days_, "Age in days (policy default 31)")->required();
+
+    users_ = app.add_subcommand("users", "Users and roles: add, passwd, role, list");
+    users_->require_subcommand(1);
+    usersAdd_ = users_->add_subcommand("add", "Add a user (admin; the first user needs no login); password on stdin");
+    usersPasswd_ = users_->add_subcommand("passwd", "Set a password (own, or anyone's as admin; unlocks); on stdin");
+    usersRole_ = users_->add_subcommand("role", "Change a user's role (admin)");
+    usersList_ = users_->add_subcommand("list", "List users (supervisor)");
+    for (CLI::App* sub : {usersAdd_, usersPasswd_, usersRole_}) {
+      db(sub);
+      sub->add_option("NAME", name_, "User name")->required();
+      sub->add_flag("--password-stdin", passwordStdin_, "Read the new password from stdin (the default)");
+    }
+    db(usersList_);
+    usersAdd_->add_option("--role", role_, "operator, technician, supervisor or admin")->required();
+    usersAdd_->add_option("--cameras", cameras_, "Comma-separated cameras the user may see (default all)");
+    usersRole_->add_option("--role", role_, "operator, technician, supervisor or admin")->required();
+  }
+
+  int run() override {
+    if (verify_->parsed()) return verify();
+    IncidentStore store(db_);
+    if (demo_->parsed()) return demo(store);
+    if (usersAdd_->parsed() && !store.hasUsers()) {
+      const std::string password = readStdinLine("password for the new user");
+      store.bootstrapUser(name_, roleFromString(role_), password);
+      return done({{"user", name_}, {"role", role_}, {"first_user", true}});
+    }
+    const Actor actor = login(store);
+    if (list_->parsed()) return list(store, actor);
+    if (show_->parsed()) return show(store, actor);
+    if (review_->parsed()) {
+      store.setReview(actor, id_, reviewStateFromString(reviewState_));
+      return done({{"id", id_}, {"review", reviewState_}});
+    }
+    if (hold_->parsed()) {
+      store.setHold(actor, id_, !release_);
+      return done({{"id", id_}, {"hold", !release_}});
+    }
+    if (note_->parsed()) {
+      store.addNote(actor, id_, text_);
+      return done({{"id", id_}, {"noted", text_.size()}});
+    }
+    if (export_->parsed()) {
+      checkInput(pdf_.empty(), "--pdf: PDF reports are made by the vigil app (Qt's QPdfWriter); "
+                               "vigil-cli writes the evidence file only");
+      const StationKey key = StationKey::loadOrCreate(StationKey::pathForDatabase(db_));
+      const ExportResult r = store.exportIncident(actor, id_, out_, key);
+      return done({{"incident", id_}, {"file", r.file}, {"manifest_sha256", r.manifestSha256},
+                   {"station_key", r.stationKeyFingerprint}});
+    }
+    if (purge_->parsed()) {
+      const PurgeResult r = store.purge(actor, days_);
+      return done({{"purged", r.purged}, {"kept_on_hold", r.keptOnHold}, {"bytes_before", r.bytesBefore},
+                   {"bytes_after", r.bytesAfter}});
+    }
+    if (usersAdd_->parsed()) {
+      store.addUser(actor, name_, roleFromString(role_), readStdinLine("password for the new user"), cameras_);
+      return done({{"user", name_}, {"role", role_}});
+    }
+    if (usersPasswd_->parsed()) {
+      store.setPassword(actor, name_, readStdinLine("new password"));
+      return done({{"user", name_}, {"password", "changed"}});
+    }
+    if (usersRole_->parsed()) {
+      store.setRole(actor, name_, roleFromString(role_));
+      return done({{"user", name_}, {"role", role_}});
+    }
+    if (usersList_->parsed()) {
+      nlohmann::json users = nlohmann::json::array();
+      for (const UserInfo& u : store.users(actor))
+        users.push_back({{"name", u.name}, {"role", toString(u.role)}, {"locked", u.locked},
+                         {"failed_attempts", u.failedAttempts}, {"cameras", u.cameras}});
+      return done({{"users", users}});
+    }
+    throw InputError("no incidents subcommand given (see incidents --help)");
+  }
+
+ private:
+  int done(const nlohmann::json& result) {
+    if (json_) {
+      printJsonSafe(result);
+    } else {
+      for (auto it = result.begin(); it != result.end(); ++it)
+        std::cout << it.key() << ": " << it.value().dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+      std::cout << std::flush;
+    }
+    return 0;
+  }
+
+  Actor login(IncidentStore& store) {
+    const char* env = std::getenv("VIGIL_PASSWORD");
+    if (user_.empty()) return store.login(kDemoUser, env ? env : kDemoPassword);
+    if (env) return store.login(user_, env);
+    return store.login(user_, readStdinLine("password"));
+  }
+
+  int demo(IncidentStore& store) {
+    checkInput(count_ >= 1 && count_ <= 100000, "--count must lie in 1..100000, got " + std::to_string(count_));
+    checkInput(seed_ >= 0 && seed_ <= 4294967295LL, "--seed must lie in 0..4294967295");
+    checkInput(width_ >= 64 && height_ >= 48 && width_ <= 4096 && height_ <= 4096,
+               "demo frames must be 64×48 to 4096×4096, got " + sizeToString(width_, height_));
+    const char* env = std::getenv("VIGIL_PASSWORD");
+    std::optional<Actor> actor;
+    if (!store.hasUsers())
+      actor = store.bootstrapUser(user_.empty() ? kDemoUser : user_, Role::Operator,
+                                  env ? env : kDemoPassword);
+    else
+      actor = login(store);
+    for (int i = 0; i < count_; ++i) {
+      sim::SceneOptions options;
+      options.kind = sim::SceneKind::Station;
+      options.seed = static_cast<std::uint32_t>(seed_ + i);
+      options.width = width_;
+      options.height = height_;
+      options.timeSeconds = 2.0 * i;
+      options.check();
+      const sim::RenderedSet set = sim::renderSet(options);
+      const nlohmann::json& truth = set.truth;
+      NewIncident n;
+      n.camera = camera_;
+      if (truth["roi"].is_array() && truth["roi"].size() == 4)
+        n.roi = cv::Rect(truth["roi"][0].get<int>(), truth["roi"][1].get<int>(), truth["roi"][2].get<int>(),
+                         truth["roi"][3].get<int>());
+      n.images.push_back({"ambient", set.ambient});
+      for (size_t k = 0; k < set.lit.size(); ++k) n.images.push_back({"light" + std::to_string(k + 1), set.lit[k]});
+      if (!set.sim.items.empty()) {
+        PhotometricOptions po;
+        po.nearDistance = -set.sim.items.front().centre.z();
+        po.focalPx = set.sim.camera.intrinsics().fx;
+        const NormalMap normals = PhotometricStereo(set.sim.rig.lights, po).solveImages(set.lit, set.ambient);
+        n.images.push_back({"nx", normals.nx});
+        n.images.push_back({"nz", normals.nz});
+        n.images.push_back({"albedo", normals.albedo});
+        n.images.push_back({"mask", normals.mask});
+      }
+      // No classifier in the engine yet: the verdict is the simulator's label, and says so.
+      const std::string label = truth["label"].is_string() ? truth["label"].get<std::string>() : "uncertain";
+      n.verdict = label;
+      n.shape = label == "knife" ? "cuboid" : label == "umbrella" ? "half-cylinder" : "";
+      n.confidence = 1.0;
+      n.reason = "simulated ground truth: the simulator's label of the held item, not an analysis";
+      n.notes = "demo incident; verdict, shape and confidence are simulated ground truth (scene seed " +
+                std::to_string(options.seed) + ", item angle " + std::to_string(truth.value("angle", 0.0)) +
+                " deg), not the output of a classifier";
+      n.tags = "demo,simulated-ground-truth";
+      n.vpsJson = truth["vps"].dump();
+      n.distancesJson = "{}";
+      const std::int64_t id = store.insert(*actor, n);
+      std::cout << nlohmann::json{{"committed", id}}.dump() << std::endl;  // flushed: the row is durable
+    }
+    return 0;
+  }
+
+  int list(IncidentStore& store, const Actor& actor) {
+    IncidentFilter f;
+    if (!since_.empty()) f.since = since_;
+    if (!until_.empty()) f.until = until_;
+    if (!filterCamera_.empty()) f.camera = filterCamera_;
+    if (!verdict_.empty()) f.verdict = verdict_;
+    checkInput(!(reviewed_ && !reviewState_.empty()), "give either --reviewed or --review, not both");
+    if (reviewed_) f.review = ReviewState::Reviewed;
+    if (!reviewState_.empty()) f.review = reviewStateFromString(reviewState_);
+    if (!tag_.empty()) f.tag = tag_;
+    checkInput(limit_ >= -1, "--limit must be >= 0");
+    checkInput(offset_ >= 0, "--offset must be >= 0");
+    f.limit = limit_;
+    f.offset = offset_;
+    const IncidentPage page = store.list(actor, f);
+    if (json_) {
+      nlohmann::json items = nlohmann::json::array();
+      for (const IncidentSummary& s : page.incidents) items.push_back(summaryJson(s));
+      printJsonSafe({{"total", page.total}, {"incidents", items}});
+      return 0;
+    }
+    std::cout << page.total << " incident(s)\n";
+    for (const IncidentSummary& s : page.incidents)
+      std::cout << s.id << "  " << s.time << "  " << s.camera << "  " << s.verdict << " (" << s.confidence
+                << ")  " << toString(s.review) << (s.hold ? "  HOLD" : "") << "  by " << s.operatorName << "\n";
+    std::cout << std::flush;
+    return 0;
+  }
+
+  int show(IncidentStore& store, const Actor& actor) {
+    const Incident inc = store.get(actor, id_, false);
+    nlohmann::json j = summaryJson(inc.summary);
+    j["roi"] = {inc.roi.x, inc.roi.y, inc.roi.width, inc.roi.height};
+    j["shape"] = inc.shape;
+    j["distances"] = jsonOrText(inc.distancesJson);
+    j["reason"] = inc.reason;
+    j["notes"] = inc.notes;
+    j["tags"] = inc.tags;
+    j["clusters"] = jsonOrText(inc.clustersJson);
+    j["vps"] = jsonOrText(inc.vpsJson);
+    j["record_sha256"] = inc.recordSha256;
+    nlohmann::json evidence = nlohmann::json::array();
+    for (const EvidenceBlob& b : inc.evidence)
+      evidence.push_back({{"name", b.name}, {"format", b.format}, {"width", b.width}, {"height", b.height},
+                          {"sha256", b.sha256}});
+    j["evidence"] = evidence;
+    return done(j);
+  }
+
+  int verify() {
+    const VerifyReport r = verifyFile(file_);
+    if (json_) {
+      printJsonSafe({{"file", file_}, {"kind", r.kind}, {"ok", r.ok()}, {"problems", r.problems},
+                     {"incidents", r.incidents}, {"blobs", r.blobs}, {"audit_rows", r.auditRows},
+                     {"station_key", r.stationKeyFingerprint}});
+    } else {
+      std::cout << file_ << ": " << r.kind << ", " << r.incidents << " incident(s), " << r.blobs
+                << " blob(s), " << r.auditRows << " audit row(s): " << (r.ok() ? "ok" : "MISMATCH") << "\n";
+      if (!r.stationKeyFingerprint.empty()) std::cout << "signed by station key " << r.stationKeyFingerprint << "\n";
+      for (const std::string& p : r.problems) std::cout << "  " << p << "\n";
+      std::cout << std::flush;
+    }
+    return r.ok() ? 0 : 3;
+  }
+
+  CLI::App *demo_ = nullptr, *list_ = nullptr, *show_ = nullptr, *review_ = nullptr, *hold_ = nullptr,
+           *note_ = nullptr, *export_ = nullptr, *verify_ = nullptr, *purge_ = nullptr, *users_ = nullptr,
+           *usersAdd_ = nullptr, *usersPasswd_ = nullptr, *usersRole_ = nullptr, *usersList_ = nullptr;
+  std::string db_, user_, camera_ = "sim-station-1", since_, until_, filterCamera_, verdict_, reviewState_, tag_,
+      text_, out_, pdf_, file_, name_, role_, cameras_;
+  long long seed_ = 1;
+  int count_ = 0, width_ = 320, height_ = 240, limit_ = -1, offset_ = 0;
+  std::int64_t id_ = 0;
+  double days_ = 31;
+  bool json_ = false, reviewed_ = false, release_ = false, passwordStdin_ = false;
+};
+
+std::unique_ptr<Command> makeIncidentsCommand() { return std::make_unique<IncidentsCommand>(); }
+const CommandRegistration kRegistered(makeIncidentsCommand);
+
+}  // namespace
+}  // namespace vigil::cli
