@@ -18,6 +18,10 @@ set_tests_properties(cli/segment_contract PROPERTIES TIMEOUT 300)
 add_test(NAME cli/hardware
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_hw_cli.py $<TARGET_FILE:vigil-cli>)
 set_tests_properties(cli/hardware PROPERTIES TIMEOUT 300)
+
+add_test(NAME cli/incidents_contract
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_incidents_cli.py $<TARGET_FILE:vigil-cli>)
+set_tests_properties(cli/incidents_contract PROPERTIES TIMEOUT 600)
 add_test(NAME cli/enhance
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_enhance_cli.py $<TARGET_FILE:vigil-cli>)
 set_tests_properties(cli/enhance PROPERTIES TIMEOUT 300)
