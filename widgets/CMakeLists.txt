@@ -1,7 +1,8 @@
 # widgets/: reusable Qt widgets that show things (engine results, camera frames, device
 # states). They compute nothing: algorithms live in engine/, devices in hw/.
 # One folder per concern: common/ (conversion, theme, display helpers), camera/ (the
-# picture), tools/ (QGIS-style tools of the camera view: the ROI), station/ (the rig's devices).
+# picture), tools/ (QGIS-style tools of the camera view: the ROI), analysis/ (normal
+# maps and verdict as the engine gives them), station/ (the rig's devices).
 
 vigil_add_library(vigil_widgets
   SOURCES
@@ -10,10 +11,13 @@ vigil_add_library(vigil_widgets
     include/vigil/widgets/roi_tool.h tools/roi_tool.cpp
     include/vigil/widgets/settings_entry.h
     include/vigil/widgets/dark_theme.h common/dark_theme.cpp
+    include/vigil/widgets/false_colour.h common/false_colour.cpp
+    include/vigil/widgets/normal_map_view.h analysis/normal_map_view.cpp
+    include/vigil/widgets/verdict_panel.h analysis/verdict_panel.cpp
     include/vigil/widgets/frame_rate_meter.h common/frame_rate_meter.cpp
     include/vigil/widgets/image_conversion.h common/image_conversion.cpp
     include/vigil/widgets/light_panel.h station/light_panel.cpp
     include/vigil/widgets/station_panel.h station/station_panel.cpp
-  PUBLIC_DEPS Qt6::Widgets opencv_core
+  PUBLIC_DEPS Qt6::Widgets opencv_core vigil_engine_photometric
   PRIVATE_DEPS vigil_engine_core)
 set_target_properties(vigil_widgets PROPERTIES AUTOMOC ON)

@@ -6,6 +6,7 @@ set(CMAKE_AUTOMOC ON)
 
 vigil_add_library(vigil_gui
   SOURCES
+    analysis_run.h analysis_run.cpp
     capture_worker.h capture_worker.cpp
     command_line.h command_line.cpp
     live_station.h live_station.cpp
@@ -13,7 +14,14 @@ vigil_add_library(vigil_gui
     quit_on_signal.h quit_on_signal.cpp
     screenshot_run.h screenshot_run.cpp
     translations.h translations.cpp
-  PUBLIC_DEPS vigil_widgets vigil_hw vigil_engine Qt6::Widgets)
+    workstation.h workstation.cpp
+  PUBLIC_DEPS vigil_widgets vigil_hw vigil_engine Qt6::Widgets Qt6::Concurrent)
+# The verdict comes from engine/classify when this tree has it; without it the Verdict dock
+# says that classification is not available (never a made-up verdict).
+if(TARGET vigil_engine_classify)
+  target_link_libraries(vigil_gui PUBLIC vigil_engine_classify)
+  target_compile_definitions(vigil_gui PRIVATE VIGIL_HAVE_CLASSIFY)
+endif()
 # The headers sit beside the sources (no public include/ for an application).
 target_include_directories(vigil_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -1,14 +1,41 @@
 #include "capture_worker.h"
 
+#include "vigil/core/progress.h"
+#include "vigil/hw/capture/capture_sequence.h"
+#include "vigil/hw/sim/render_set.h"
 #include "vigil/hw/sim/sim_scene.h"
 #include "vigil/widgets/image_conversion.h"
 
 #include <QMetaObject>
+
+#include <functional>
 #include <QThread>
 
 #include <exception>
 
 namespace vigil::gui {
+namespace {
+
+// The sequence's progress, reported to the GUI with the lights' states at every step.
+class SequenceProgress : public Progress {
+ public:
+  SequenceProgress(CaptureWorker* worker, quint64 id, const std::atomic<bool>& cancel,
+                   std::function<void()> lightsChanged)
+      : worker_(worker), id_(id), cancel_(cancel), lightsChanged_(std::move(lightsChanged)) {}
+  void report(double fraction, const std::string& step) override {
+    lightsChanged_();
+    emit worker_->sequenceProgress(id_, fraction, QString::fromStdString(step));
+  }
+  bool cancelled() const override { return cancel_.load(); }
+
+ private:
+  CaptureWorker* worker_;
+  quint64 id_;
+  const std::atomic<bool>& cancel_;
+  std::function<void()> lightsChanged_;
+};
+
+}  // namespace
 
 CaptureWorker::CaptureWorker(const hw::SimStationOptions& options, QObject* parent)
     : QObject(parent), options_(options) {}
@@ -94,6 +121,51 @@ void CaptureWorker::allOff() {
   if (!lights_) return;
   lights_->allOff();
   reportLights();
+}
+
+void CaptureWorker::runSequence(quint64 id, int settleMs) {
+  cancel_.store(false);
+  if (!camera_ || !lights_ || !station_) {
+    emit sequenceFailed(id, tr("the camera is not running"), false);
+    return;
+  }
+  hw::CaptureOptions options;
+  options.lights = lights_->lightCount();
+  options.settle = std::chrono::milliseconds(settleMs);
+  SequenceProgress progress(this, id, cancel_, [this] { reportLights(); });
+  try {
+    hw::CaptureResult result = hw::runCaptureSequence(*camera_, *lights_, options, progress);
+    CapturedSet set;
+    set.ambient = std::move(result.ambient);
+    set.lit = std::move(result.lit);
+    const sim::SimScene& world = station_->world();
+    set.lights = world.rig.lights;
+    set.focalPx = world.camera.intrinsics().fx;
+    if (!world.items.empty() && world.items.front().centre.z() < 0)
+      set.nearDistance = -world.items.front().centre.z();
+    set.totalMs = result.totalMs;
+    reportLights();
+    emit sequenceFinished(id, set);
+  } catch (const hw::CaptureError& e) {
+    reportLights();
+    emit sequenceFailed(id, QString::fromStdString(e.what()),
+                        e.kind() == hw::CaptureFailure::Cancelled);
+  } catch (const std::exception& e) {
+    switchAllOff();
+    reportLights();
+    emit sequenceFailed(id, QString::fromStdString(e.what()), false);
+  }
+}
+
+void CaptureWorker::findHeldItem() {
+  QRect box;
+  if (station_ && !station_->world().items.empty()) {
+    const sim::GeometryBuffers buffers = station_->buffersAt(hw::Clock::now());
+    const cv::Rect r =
+        sim::visibleBox(buffers.objectId, station_->world().items.front().objectId);
+    if (!r.empty()) box = QRect(r.x, r.y, r.width, r.height);
+  }
+  emit heldItemFound(box);
 }
 
 void CaptureWorker::reportLights() {

@@ -4,21 +4,36 @@
 // commands arrive as queued slot calls between two grabs, so the GUI thread never waits on
 // a device.
 
+#include "vigil/core/light.h"
 #include "vigil/hw/frame_source.h"
 #include "vigil/hw/light_controller.h"
 #include "vigil/hw/sim/sim_station.h"
 #include "vigil/widgets/station_panel.h"
 
 #include <QImage>
+#include <QMetaType>
 #include <QObject>
+#include <QRect>
 #include <QString>
 #include <QVector>
 
 #include <atomic>
 #include <chrono>
 #include <memory>
+#include <vector>
 
 namespace vigil::gui {
+
+// What one capture sequence brought back: the ambient frame, one frame per light, and the
+// rig's lights and camera as the photometric solve needs them.
+struct CapturedSet {
+  cv::Mat ambient;
+  std::vector<cv::Mat> lit;
+  std::vector<LightSource> lights;
+  double focalPx = 0;          // the camera's focal length, pixels
+  double nearDistance = 2.0;   // near lights: the target plane's distance (m)
+  double totalMs = 0;
+};
 
 class CaptureWorker : public QObject {
   Q_OBJECT
@@ -40,6 +55,10 @@ class CaptureWorker : public QObject {
   // switchAllOff().
   QVector<bool> lightStates() const;
 
+  // Asks the sequence in progress to stop (thread-safe); it ends with sequenceFailed(...,
+  // cancelled = true) and every light off.
+  void cancelSequence() { cancel_.store(true); }
+
  public slots:
   // Builds the station (the static scene is rendered here, off the GUI thread), reports
   // it, then starts the grab loop.
@@ -47,6 +66,12 @@ class CaptureWorker : public QObject {
   // `light` is 1-based. Reports the states read back (lightsChanged) or the failure.
   void setLight(int light, bool on);
   void allOff();
+  // Runs the capture sequence (ambient, then one frame per light) on the live camera, in
+  // this thread: the live grab loop waits meanwhile, so only one thread ever grabs. The
+  // lights' states are reported at every step. `id` comes back with the result.
+  void runSequence(quint64 id, int settleMs);
+  // The simulated station's held item, as seen now (its visible box), or an empty rect.
+  void findHeldItem();
 
  signals:
   void opened(const vigil::widgets::StationInfo& info);
@@ -56,6 +81,11 @@ class CaptureWorker : public QObject {
   void frameReady(const QImage& image, quint64 sequence, qint64 exposureNs);
   void lightsChanged(const QVector<bool>& states);
   void lightError(const QString& message);
+  void sequenceProgress(quint64 id, double fraction, const QString& step);
+  void sequenceFinished(quint64 id, const vigil::gui::CapturedSet& set);
+  // The sequence failed or was cancelled; the lights are off.
+  void sequenceFailed(quint64 id, const QString& message, bool cancelled);
+  void heldItemFound(const QRect& imageBox);
 
  private:
   void step();
@@ -66,7 +96,10 @@ class CaptureWorker : public QObject {
   std::unique_ptr<hw::FrameSource> camera_;
   std::unique_ptr<hw::LightController> lights_;
   std::atomic<int> framesInFlight_{0};
+  std::atomic<bool> cancel_{false};
   std::chrono::milliseconds grabTimeout_{200};
 };
 
 }  // namespace vigil::gui
+
+Q_DECLARE_METATYPE(vigil::gui::CapturedSet)

@@ -28,7 +28,10 @@ CommandLine::CommandLine()
       timeout_(QStringLiteral("timeout"),
                tr("With --screenshot: give up after SECONDS without a camera frame "
                   "(default: 30)."),
-               tr("SECONDS"), QStringLiteral("30")) {
+               tr("SECONDS"), QStringLiteral("30")),
+      demo_(QStringLiteral("demo"),
+            tr("Place the region on the held item of the simulated scene and run Illuminate "
+               "& analyse; with --screenshot, save the window once the result is shown.")) {
   parser_.setApplicationDescription(
       tr("Vigil, the CCTV control room workstation: the live camera, its lights and the "
          "analyses."));
@@ -40,6 +43,7 @@ CommandLine::CommandLine()
   parser_.addOption(seed_);
   parser_.addOption(screenshot_);
   parser_.addOption(timeout_);
+  parser_.addOption(demo_);
 }
 
 bool CommandLine::unknownOptionsAreQtOptions() const {
@@ -139,6 +143,7 @@ CommandLine::Action CommandLine::parse(const QStringList& arguments) {
     return Action::Error;
   }
   options_.timeoutSeconds = timeout;
+  options_.demo = parser_.isSet(demo_);
   return Action::Run;
 }
 

@@ -17,6 +17,9 @@ struct LaunchOptions {
   QString screenshotPath;  // non-empty: save the window there after the first frames, exit
   int screenshotFrames = 3;
   int timeoutSeconds = 30;  // screenshot: give up after this long without a frame
+  // Scripted demo: the region on the held item of the simulated scene, Illuminate &
+  // analyse, then (with --screenshot) the picture once the result is shown.
+  bool demo = false;
 };
 
 class CommandLine {
@@ -55,6 +58,7 @@ class CommandLine {
   QCommandLineOption seed_;
   QCommandLineOption screenshot_;
   QCommandLineOption timeout_;
+  QCommandLineOption demo_;
   LaunchOptions options_;
   QString error_;
 };

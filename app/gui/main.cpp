@@ -3,12 +3,14 @@
 // stopped, thread joined, lights off). Exit codes: 0 success, 1 the camera gave nothing (or
 // failed), 2 bad options or a screenshot file that cannot be written.
 
+#include "analysis_run.h"
 #include "command_line.h"
 #include "live_station.h"
 #include "main_window.h"
 #include "quit_on_signal.h"
 #include "screenshot_run.h"
 #include "translations.h"
+#include "workstation.h"
 #include "vigil/core/version.h"
 #include "vigil/hw/sim/sim_scene.h"
 #include "vigil/widgets/camera_view.h"
@@ -117,22 +119,8 @@ int main(int argc, char** argv) {
   // Owned here, destroyed before the window: stop() joins the thread and turns lights off.
   auto station = std::make_unique<vigil::gui::LiveStation>(stationOptions);
   vigil::gui::CaptureWorker* worker = station->worker();
-  QObject::connect(worker, &vigil::gui::CaptureWorker::opened, &window,
-                   &vigil::gui::MainWindow::showStation);
-  QObject::connect(worker, &vigil::gui::CaptureWorker::frameReady, &window,
-                   &vigil::gui::MainWindow::showFrame);
-  QObject::connect(worker, &vigil::gui::CaptureWorker::lightsChanged, &window,
-                   &vigil::gui::MainWindow::showLightStates);
-  QObject::connect(worker, &vigil::gui::CaptureWorker::failed, &window,
-                   &vigil::gui::MainWindow::showSourceError);
-  QObject::connect(worker, &vigil::gui::CaptureWorker::lightError, &window,
-                   &vigil::gui::MainWindow::showLightError);
-  QObject::connect(&window, &vigil::gui::MainWindow::frameAccepted, station.get(),
-                   &vigil::gui::LiveStation::acknowledgeFrame);
-  QObject::connect(&window, &vigil::gui::MainWindow::lightToggleRequested, station.get(),
-                   &vigil::gui::LiveStation::setLight);
-  QObject::connect(&window, &vigil::gui::MainWindow::allLightsOffRequested, station.get(),
-                   &vigil::gui::LiveStation::allOff);
+  vigil::gui::AnalysisRun analysis(worker);
+  vigil::gui::connectWorkstation(window, *station, analysis);
   QObject::connect(&app, &QCoreApplication::aboutToQuit, station.get(),
                    &vigil::gui::LiveStation::stop);
   vigil::gui::quitOnTerminationSignals(&app);
@@ -143,10 +131,21 @@ int main(int argc, char** argv) {
         &window, options.screenshotPath, options.screenshotFrames, options.timeoutSeconds);
     QObject::connect(worker, &vigil::gui::CaptureWorker::failed, screenshot.get(),
                      &vigil::gui::ScreenshotRun::sourceFailed);
+    screenshot->setDemo(options.demo);
+    QObject::connect(screenshot.get(), &vigil::gui::ScreenshotRun::demoRequested, &window,
+                     [&window, &station] { vigil::gui::startDemo(window, *station); });
+    QObject::connect(&window, &vigil::gui::MainWindow::analysisShown, screenshot.get(),
+                     &vigil::gui::ScreenshotRun::analysisShown);
     QObject::connect(
         screenshot.get(), &vigil::gui::ScreenshotRun::finished, &app,
         [](int code) { QCoreApplication::exit(code); }, Qt::QueuedConnection);
     screenshot->start();
+  }
+
+  if (options.demo && !screenshotRun) {
+    // Interactive demo: once the first frame is shown.
+    QObject::connect(window.cameraView(), &vigil::widgets::CameraView::firstFrameShown, &window,
+                     [&window, &station] { vigil::gui::startDemo(window, *station); });
   }
 
   window.show();

@@ -3,6 +3,9 @@
 #include "vigil/core/version.h"
 #include "vigil/widgets/camera_view.h"
 #include "vigil/widgets/light_panel.h"
+#include "vigil/widgets/normal_map_view.h"
+#include "vigil/widgets/roi_tool.h"
+#include "vigil/widgets/verdict_panel.h"
 
 #include <QAction>
 #include <QApplication>
@@ -19,10 +22,14 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressBar>
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QToolBar>
+#include <QToolButton>
+#include <QUndoStack>
 
 #include <chrono>
 
@@ -55,6 +62,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   cameraView_ = new widgets::CameraView(this);
   cameraView_->setObjectName(QStringLiteral("cameraView"));
   setCentralWidget(cameraView_);
+  roiTool_ = new widgets::RoiTool(cameraView_, this);
+  connect(roiTool_, &widgets::RoiTool::messageEmitted, this,
+          [this](const QString& message) { statusBar()->showMessage(message, 5000); });
+  connect(roiTool_, &widgets::RoiTool::roiChanged, this, [this] { updateAnalysisActions(); });
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
   createDocks();
@@ -84,6 +95,30 @@ void MainWindow::createDocks() {
   // The lights panel needs a few rows; the station panel takes the rest.
   resizeDocks({lightsDock_, stationDock_}, {270, 270}, Qt::Horizontal);
   resizeDocks({lightsDock_, stationDock_}, {150, 450}, Qt::Vertical);
+
+  // The analysis: maps under the picture, the verdict beside them.
+  normalMapView_ = new widgets::NormalMapView;
+  mapsDock_ = new QDockWidget(this);
+  mapsDock_->setObjectName(QStringLiteral("mapsDock"));
+  mapsDock_->setWidget(normalMapView_);
+  addDockWidget(Qt::BottomDockWidgetArea, mapsDock_);
+  verdictPanel_ = new widgets::VerdictPanel;
+  verdictDock_ = new QDockWidget(this);
+  verdictDock_->setObjectName(QStringLiteral("verdictDock"));
+  verdictDock_->setWidget(verdictPanel_);
+  splitDockWidget(mapsDock_, verdictDock_, Qt::Horizontal);
+  resizeDocks({mapsDock_, verdictDock_}, {760, 320}, Qt::Horizontal);
+  resizeDocks({mapsDock_}, {270}, Qt::Vertical);
+  setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
+  setClassificationAvailable(false);
+}
+
+void MainWindow::setClassificationAvailable(bool available) {
+  classificationAvailable_ = available;
+  if (available)
+    verdictPanel_->clear();
+  else
+    verdictPanel_->showUnavailable();
 }
 
 void MainWindow::createActions() {
@@ -112,6 +147,30 @@ void MainWindow::createActions() {
   allOffAction_->setEnabled(false);
   connect(allOffAction_, &QAction::triggered, this, &MainWindow::allLightsOffRequested);
 
+  undoAction_ = roiTool_->undoStack()->createUndoAction(this);
+  undoAction_->setShortcut(QKeySequence::Undo);
+  redoAction_ = roiTool_->undoStack()->createRedoAction(this);
+  redoAction_->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z),
+                             QKeySequence(Qt::CTRL | Qt::Key_Y)});
+  clearRoiAction_ = new QAction(this);
+  clearRoiAction_->setShortcut(QKeySequence(Qt::Key_Delete));
+  clearRoiAction_->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  cameraView_->addAction(clearRoiAction_);
+  connect(clearRoiAction_, &QAction::triggered, roiTool_, &widgets::RoiTool::clearRoi);
+  resetZoomAction_ = new QAction(this);
+  resetZoomAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_9));
+  connect(resetZoomAction_, &QAction::triggered, cameraView_, &widgets::CameraView::resetView);
+
+  analyseAction_ = new QAction(this);
+  analyseAction_->setObjectName(QStringLiteral("analyseAction"));
+  analyseAction_->setShortcuts({QKeySequence(Qt::CTRL | Qt::Key_I), QKeySequence(Qt::Key_Space)});
+  analyseAction_->setEnabled(false);
+  connect(analyseAction_, &QAction::triggered, this, &MainWindow::analyse);
+  cancelAnalysisAction_ = new QAction(this);
+  cancelAnalysisAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Period));
+  cancelAnalysisAction_->setEnabled(false);
+  connect(cancelAnalysisAction_, &QAction::triggered, this, &MainWindow::analysisCancelRequested);
+
   aboutAction_ = new QAction(this);
   aboutAction_->setMenuRole(QAction::AboutRole);
   connect(aboutAction_, &QAction::triggered, this, &MainWindow::about);
@@ -126,15 +185,37 @@ void MainWindow::createMenus() {
   fileMenu_->addSeparator();
   fileMenu_->addAction(quitAction_);
 
+  editMenu_ = menuBar()->addMenu(QString());
+  editMenu_->addAction(undoAction_);
+  editMenu_->addAction(redoAction_);
+  editMenu_->addSeparator();
+  editMenu_->addAction(clearRoiAction_);
+
   viewMenu_ = menuBar()->addMenu(QString());
   viewMenu_->addAction(lightsDock_->toggleViewAction());
   viewMenu_->addAction(stationDock_->toggleViewAction());
+  viewMenu_->addAction(mapsDock_->toggleViewAction());
+  viewMenu_->addAction(verdictDock_->toggleViewAction());
   viewMenu_->addSeparator();
+  viewMenu_->addAction(resetZoomAction_);
   viewMenu_->addAction(fullScreenAction_);
 
   lightsMenu_ = menuBar()->addMenu(QString());
   lightsSeparator_ = lightsMenu_->addSeparator();
   lightsMenu_->addAction(allOffAction_);
+
+  analysisMenu_ = menuBar()->addMenu(QString());
+  analysisMenu_->addAction(analyseAction_);
+  analysisMenu_->addAction(cancelAnalysisAction_);
+
+  operatorToolBar_ = addToolBar(QString());
+  operatorToolBar_->setObjectName(QStringLiteral("operatorToolBar"));
+  operatorToolBar_->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  operatorToolBar_->addAction(analyseAction_);
+  operatorToolBar_->addAction(cancelAnalysisAction_);
+  operatorToolBar_->addSeparator();
+  operatorToolBar_->addAction(undoAction_);
+  operatorToolBar_->addAction(redoAction_);
 
   helpMenu_ = menuBar()->addMenu(QString());
   helpMenu_->addAction(aboutAction_);
@@ -146,6 +227,17 @@ void MainWindow::createStatusBar() {
   fpsStatus_ = new QLabel(this);
   frameStatus_ = new QLabel(this);
   lightsStatus_ = new QLabel(this);
+  analysisProgress_ = new QProgressBar(this);
+  analysisProgress_->setRange(0, 100);
+  analysisProgress_->setMaximumWidth(220);
+  analysisProgress_->setTextVisible(true);
+  analysisProgress_->hide();
+  statusBar()->addPermanentWidget(analysisProgress_);
+  cancelButton_ = new QToolButton(this);
+  cancelButton_->setDefaultAction(cancelAnalysisAction_);
+  cancelButton_->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  cancelButton_->hide();
+  statusBar()->addPermanentWidget(cancelButton_);
   for (QLabel* label : {sourceStatus_, fpsStatus_, frameStatus_, lightsStatus_}) {
     label->setContentsMargins(6, 0, 6, 0);
     statusBar()->addPermanentWidget(label);
@@ -154,7 +246,9 @@ void MainWindow::createStatusBar() {
 
 void MainWindow::retranslate() {
   fileMenu_->setTitle(tr("&File"));
+  editMenu_->setTitle(tr("&Edit"));
   viewMenu_->setTitle(tr("&View"));
+  analysisMenu_->setTitle(tr("&Analysis"));
   lightsMenu_->setTitle(tr("&Lights"));
   helpMenu_->setTitle(tr("&Help"));
 
@@ -165,6 +259,20 @@ void MainWindow::retranslate() {
   fullScreenAction_->setText(tr("&Full screen"));
   allOffAction_->setText(tr("&All off"));
   allOffAction_->setStatusTip(tr("Switch every light off"));
+  undoAction_->setText(tr("&Undo region change"));
+  redoAction_->setText(tr("&Redo region change"));
+  clearRoiAction_->setText(tr("&Clear region"));
+  resetZoomAction_->setText(tr("&Fit picture"));
+  resetZoomAction_->setStatusTip(tr("Show the whole camera picture (zoom with the wheel or + and -, pan with the middle button)"));
+  analyseAction_->setText(tr("&Illuminate && analyse"));
+  analyseAction_->setToolTip(tr("Illuminate && analyse (Space, Ctrl+I): cycle the lights and compute the normals in the region"));
+  analyseAction_->setStatusTip(tr("Cycle the lights and compute the normals inside the region"));
+  cancelAnalysisAction_->setText(tr("&Cancel analysis"));
+  operatorToolBar_->setWindowTitle(tr("Operator"));
+  mapsDock_->setWindowTitle(tr("Normal maps"));
+  verdictDock_->setWindowTitle(tr("Verdict"));
+  mapsDock_->toggleViewAction()->setText(tr("&Normal maps panel"));
+  verdictDock_->toggleViewAction()->setText(tr("&Verdict panel"));
   aboutAction_->setText(tr("&About Vigil"));
   aboutQtAction_->setText(tr("About &Qt"));
 
@@ -175,6 +283,10 @@ void MainWindow::retranslate() {
 
   rebuildLightActions(static_cast<int>(lightStates_.size()));
   updateTitle();
+
+  updateAnalysisActions();
+  if (hasAnalysis_) updateAnalysisTexts();
+  else if (!lastAnalysisError_.isEmpty()) normalMapView_->setPlaceholder(lastAnalysisError_);
 
   const QLocale locale;
   if (!sourceError_.isEmpty())
@@ -244,6 +356,7 @@ QString MainWindow::statusText(const QString& key) const {
 void MainWindow::showStation(const widgets::StationInfo& info) {
   info_ = info;
   connected_ = true;
+  roiTool_->setCameraId(info.sourceName);
   sourceError_.clear();
   widgets::StationInfo shown = info;
   shown.sourceName = displayName(info.sourceName);
@@ -282,6 +395,91 @@ void MainWindow::showSourceError(const QString& message) {
   hasFrame_ = false;
   retranslate();
   statusBar()->showMessage(tr("Camera failed: %1").arg(message));
+}
+
+void MainWindow::updateAnalysisActions() {
+  analyseAction_->setEnabled(roiTool_->hasRoi() && !analysisRunning_ && connected_ &&
+                             sourceError_.isEmpty());
+  cancelAnalysisAction_->setEnabled(analysisRunning_);
+}
+
+void MainWindow::analyse() {
+  if (!roiTool_->hasRoi()) {
+    statusBar()->showMessage(tr("Draw a region on the camera first"), 5000);
+    return;
+  }
+  if (analysisRunning_) return;
+  emit analysisRequested(roiTool_->roi());
+}
+
+void MainWindow::showAnalysisStarted() {
+  analysisRunning_ = true;
+  analysisProgress_->setValue(0);
+  analysisProgress_->show();
+  cancelButton_->show();
+  if (classificationAvailable_) verdictPanel_->showPending();
+  updateAnalysisActions();
+}
+
+void MainWindow::showAnalysisProgress(double fraction, const QString& text) {
+  analysisProgress_->setValue(qRound(100.0 * fraction));
+  analysisProgress_->setFormat(text);
+  statusBar()->showMessage(text);
+}
+
+void MainWindow::updateAnalysisTexts() {
+  const AnalysisResult& result = lastResult_;
+  const QLocale locale;
+  normalMapView_->setCaption(
+      tr("Region %1 × %2 at (%3, %4) · %5 % valid · capture %6 ms, normals %7 ms")
+          .arg(result.roi.width())
+          .arg(result.roi.height())
+          .arg(result.roi.x())
+          .arg(result.roi.y())
+          .arg(locale.toString(100.0 * result.validFraction, 'f', 0))
+          .arg(locale.toString(result.captureMs, 'f', 0))
+          .arg(locale.toString(result.solveMs, 'f', 0)));
+  if (result.hasVerdict)
+    verdictPanel_->showVerdict(result.verdict, result.confidence, result.reason,
+                               result.distances);
+  else
+    verdictPanel_->showUnavailable();
+}
+
+void MainWindow::showAnalysisResult(const AnalysisResult& result) {
+  analysisRunning_ = false;
+  hasAnalysis_ = true;
+  lastResult_ = result;
+  lastAnalysisError_.clear();
+  analysisProgress_->hide();
+  cancelButton_->hide();
+  normalMapView_->setNormalMap(result.map);
+  updateAnalysisTexts();
+  const QLocale locale;
+  statusBar()->showMessage(tr("Analysis done: %1 % of the region measured")
+                               .arg(locale.toString(100.0 * result.validFraction, 'f', 0)),
+                           8000);
+  updateAnalysisActions();
+  emit analysisShown(true);
+}
+
+void MainWindow::showAnalysisFailure(const QString& message, bool cancelled) {
+  analysisRunning_ = false;
+  analysisProgress_->hide();
+  cancelButton_->hide();
+  if (!cancelled) {
+    hasAnalysis_ = false;
+    lastAnalysisError_ = message;
+    normalMapView_->clear();
+    normalMapView_->setCaption(QString());
+    normalMapView_->setPlaceholder(message);
+    if (classificationAvailable_) verdictPanel_->showFailure(message);
+  } else if (classificationAvailable_ && !hasAnalysis_) {
+    verdictPanel_->clear();
+  }
+  statusBar()->showMessage(message, 15000);
+  updateAnalysisActions();
+  emit analysisShown(false);
 }
 
 void MainWindow::showLightError(const QString& message) {

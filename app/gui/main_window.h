@@ -3,6 +3,7 @@
 // docks, the menus and the status bar. It shows what the capture worker reports and turns
 // the operator's requests into signals; it owns no device and computes nothing.
 
+#include "analysis_run.h"
 #include "vigil/widgets/frame_rate_meter.h"
 #include "vigil/widgets/station_panel.h"
 
@@ -14,11 +15,17 @@ class QAction;
 class QDockWidget;
 class QLabel;
 class QMenu;
+class QProgressBar;
 class QSettings;
+class QToolBar;
+class QToolButton;
 
 namespace vigil::widgets {
 class CameraView;
 class LightPanel;
+class NormalMapView;
+class RoiTool;
+class VerdictPanel;
 }  // namespace vigil::widgets
 
 namespace vigil::gui {
@@ -48,6 +55,17 @@ class MainWindow : public QMainWindow {
   widgets::StationPanel* stationPanel() const { return stationPanel_; }
   QDockWidget* lightsDock() const { return lightsDock_; }
   QDockWidget* stationDock() const { return stationDock_; }
+  widgets::RoiTool* roiTool() const { return roiTool_; }
+  widgets::NormalMapView* normalMapView() const { return normalMapView_; }
+  widgets::VerdictPanel* verdictPanel() const { return verdictPanel_; }
+  QDockWidget* mapsDock() const { return mapsDock_; }
+  QDockWidget* verdictDock() const { return verdictDock_; }
+  // Illuminate & analyse: enabled with a region and no analysis running.
+  QAction* analyseAction() const { return analyseAction_; }
+  QAction* cancelAnalysisAction() const { return cancelAnalysisAction_; }
+  bool analysisRunning() const { return analysisRunning_; }
+  // Whether classify results will come (false: the verdict dock says it is unavailable).
+  void setClassificationAvailable(bool available);
   // The status bar's fields, for tests: "source", "fps", "frame", "lights".
   QString statusText(const QString& key) const;
 
@@ -64,8 +82,19 @@ class MainWindow : public QMainWindow {
   // The source failed: back to "No signal", with the reason in the status bar.
   void showSourceError(const QString& message);
   void showLightError(const QString& message);
+  // Illuminate & analyse, as AnalysisRun reports it.
+  void showAnalysisStarted();
+  void showAnalysisProgress(double fraction, const QString& text);
+  void showAnalysisResult(const vigil::gui::AnalysisResult& result);
+  void showAnalysisFailure(const QString& message, bool cancelled);
+  // Starts Illuminate & analyse on the current region (as the action does).
+  void analyse();
 
  signals:
+  void analysisRequested(const QRect& imageRoi);
+  void analysisCancelRequested();
+  // showAnalysisResult() or showAnalysisFailure() has updated the window.
+  void analysisShown(bool succeeded);
   void lightToggleRequested(int light, bool on);
   void allLightsOffRequested();
   // showFrame() has handed a frame to the camera view (the worker may send the next one).
@@ -84,6 +113,8 @@ class MainWindow : public QMainWindow {
   void rebuildLightActions(int count);
   void updateLightsStatus();
   void updateTitle();
+  void updateAnalysisActions();
+  void updateAnalysisTexts();  // caption and verdict of lastResult_
   void saveScreenshotInteractively();
   void about();
 
@@ -92,6 +123,27 @@ class MainWindow : public QMainWindow {
   widgets::StationPanel* stationPanel_ = nullptr;
   QDockWidget* lightsDock_ = nullptr;
   QDockWidget* stationDock_ = nullptr;
+  widgets::RoiTool* roiTool_ = nullptr;
+  widgets::NormalMapView* normalMapView_ = nullptr;
+  widgets::VerdictPanel* verdictPanel_ = nullptr;
+  QDockWidget* mapsDock_ = nullptr;
+  QDockWidget* verdictDock_ = nullptr;
+  QToolBar* operatorToolBar_ = nullptr;
+  QMenu* editMenu_ = nullptr;
+  QMenu* analysisMenu_ = nullptr;
+  QAction* undoAction_ = nullptr;
+  QAction* redoAction_ = nullptr;
+  QAction* clearRoiAction_ = nullptr;
+  QAction* analyseAction_ = nullptr;
+  QAction* cancelAnalysisAction_ = nullptr;
+  QAction* resetZoomAction_ = nullptr;
+  QProgressBar* analysisProgress_ = nullptr;
+  QToolButton* cancelButton_ = nullptr;
+  bool analysisRunning_ = false;
+  bool classificationAvailable_ = false;
+  bool hasAnalysis_ = false;
+  QString lastAnalysisError_;
+  AnalysisResult lastResult_;
 
   QMenu* fileMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;

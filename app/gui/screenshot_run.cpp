@@ -52,7 +52,22 @@ void ScreenshotRun::start() {
 void ScreenshotRun::frameShown(quint64 count) {
   if (done_) return;
   timeout_.start();  // the time-out counts from the last frame
-  if (count >= static_cast<quint64>(framesWanted_)) save();
+  if (count < static_cast<quint64>(framesWanted_)) return;
+  if (!demo_) {
+    save();
+  } else if (!demoStarted_) {
+    demoStarted_ = true;
+    emit demoRequested();
+  } else if (analysisDone_) {
+    // One frame after the result: the docks have been laid out and painted.
+    save();
+  }
+}
+
+void ScreenshotRun::analysisShown(bool succeeded) {
+  if (!demoStarted_ || analysisDone_) return;
+  analysisDone_ = true;
+  analysisOk_ = succeeded;
 }
 
 void ScreenshotRun::timedOut() {
@@ -67,6 +82,10 @@ void ScreenshotRun::save() {
   QString error;
   if (!window_->saveScreenshot(path_, &error)) {
     finish(2, error);
+    return;
+  }
+  if (demo_ && !analysisOk_) {
+    finish(1, tr("the analysis failed (see the screenshot)"));
     return;
   }
   finish(0, {});

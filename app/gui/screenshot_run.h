@@ -2,6 +2,9 @@
 // `vigil --screenshot FILE`: once the camera view has shown enough frames, saves the whole
 // window to FILE and reports an exit code (0 saved, 1 no frame in time or source failed,
 // 2 FILE cannot be written). Every failure is one line on stderr.
+// With --demo it then asks for the demo (demoRequested: region on the held item, Illuminate
+// & analyse) and saves once the result is shown (analysisShown); a failed analysis is
+// still saved, with exit code 1.
 
 #include <QObject>
 #include <QString>
@@ -28,12 +31,16 @@ class ScreenshotRun : public QObject {
 
   // Widens the window if needed and starts watching the camera view and the clock.
   void start();
+  void setDemo(bool demo) { demo_ = demo; }
 
  public slots:
   void sourceFailed(const QString& message);
+  // The window shows the analysis result (or its failure).
+  void analysisShown(bool succeeded);
 
  signals:
   void finished(int exitCode);
+  void demoRequested();
 
  private:
   void frameShown(quint64 count);
@@ -47,6 +54,10 @@ class ScreenshotRun : public QObject {
   int timeoutSeconds_;
   QTimer timeout_;
   bool done_ = false;
+  bool demo_ = false;
+  bool demoStarted_ = false;
+  bool analysisDone_ = false;
+  bool analysisOk_ = false;
 };
 
 }  // namespace vigil::gui

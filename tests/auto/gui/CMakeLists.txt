@@ -17,3 +17,5 @@ vigil_warnings(tst_gui_app)
 add_dependencies(tst_gui_app vigil)
 add_test(NAME gui/app COMMAND tst_gui_app $<TARGET_FILE:vigil>)
 set_tests_properties(gui/app PROPERTIES TIMEOUT 180 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+vigil_add_test(gui analysis_run SOURCES tst_analysis_run.cpp
+               DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 180)

@@ -4,6 +4,9 @@
 #include "qt_test_application.h"
 #include "vigil/widgets/camera_view.h"
 #include "vigil/widgets/light_panel.h"
+#include "vigil/widgets/normal_map_view.h"
+#include "vigil/widgets/roi_tool.h"
+#include "vigil/widgets/verdict_panel.h"
 
 #include <gtest/gtest.h>
 
@@ -15,6 +18,7 @@
 #include <QMenuBar>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTemporaryDir>
 
 namespace {
@@ -165,8 +169,9 @@ TEST_F(MainWindowTest, MenusAndShortcuts) {
   MainWindow window;
   QStringList menus;
   for (QAction* menu : window.menuBar()->actions()) menus << menu->text().remove(QLatin1Char('&'));
-  EXPECT_EQ(menus, (QStringList{QStringLiteral("File"), QStringLiteral("View"),
-                                QStringLiteral("Lights"), QStringLiteral("Help")}));
+  EXPECT_EQ(menus, (QStringList{QStringLiteral("File"), QStringLiteral("Edit"),
+                                QStringLiteral("View"), QStringLiteral("Lights"),
+                                QStringLiteral("Analysis"), QStringLiteral("Help")}));
   QAction* quit = findAction(window.menuBar(), QStringLiteral("Quit"));
   ASSERT_NE(quit, nullptr);
   EXPECT_EQ(quit->shortcut(), QKeySequence(QStringLiteral("Ctrl+Q")));
@@ -223,6 +228,76 @@ TEST_F(MainWindowTest, ScreenshotIsTheWholeWindow) {
   EXPECT_FALSE(error.isEmpty());
   EXPECT_TRUE(window.saveScreenshot(dir_.filePath(QStringLiteral("x.png")), &error));
   EXPECT_EQ(QImage(dir_.filePath(QStringLiteral("x.png"))).width(), 1100);
+}
+
+}  // namespace
+
+namespace {
+
+// Illuminate & analyse waits for a region; results and failures show in the docks.
+TEST_F(MainWindowTest, AnalyseNeedsARegionAndShowsResultsAndFailures) {
+  MainWindow window;
+  window.resize(1280, 800);
+  vigil::widgets::StationInfo info;
+  info.sourceName = QStringLiteral("simulated station");
+  info.frameSize = QSize(640, 480);
+  info.lightCount = 2;
+  window.showStation(info);
+  QImage frame(640, 480, QImage::Format_RGB32);
+  frame.fill(Qt::gray);
+  window.showFrame(frame, 1, 0);
+  EXPECT_FALSE(window.analyseAction()->isEnabled());
+  QSignalSpy requested(&window, &MainWindow::analysisRequested);
+  window.analyse();
+  EXPECT_EQ(requested.count(), 0);
+
+  window.roiTool()->setRoi(QRect(100, 120, 40, 60));
+  EXPECT_TRUE(window.analyseAction()->isEnabled());
+  EXPECT_TRUE(window.analyseAction()->shortcuts().contains(QKeySequence(QStringLiteral("Ctrl+I"))));
+  window.analyseAction()->trigger();
+  ASSERT_EQ(requested.count(), 1);
+  EXPECT_EQ(requested.at(0).at(0).toRect(), QRect(100, 120, 40, 60));
+
+  window.showAnalysisStarted();
+  EXPECT_FALSE(window.analyseAction()->isEnabled());
+  EXPECT_TRUE(window.cancelAnalysisAction()->isEnabled());
+
+  // Without a classifier the verdict dock says so, and shows no verdict.
+  window.setClassificationAvailable(false);
+  vigil::gui::AnalysisResult result;
+  result.roi = QRect(100, 120, 40, 60);
+  result.map.nx = cv::Mat(60, 40, CV_32F, cv::Scalar(0.5f));
+  result.map.nz = cv::Mat(60, 40, CV_32F, cv::Scalar(0.8f));
+  result.map.albedo = cv::Mat(60, 40, CV_32F, cv::Scalar(0.6f));
+  result.map.mask = cv::Mat(60, 40, CV_8U, cv::Scalar(255));
+  result.validFraction = 1.0;
+  QSignalSpy shown(&window, &MainWindow::analysisShown);
+  window.showAnalysisResult(result);
+  ASSERT_EQ(shown.count(), 1);
+  EXPECT_TRUE(shown.at(0).at(0).toBool());
+  EXPECT_TRUE(window.normalMapView()->hasMaps());
+  EXPECT_EQ(window.normalMapView()->panelCount(), 3);
+  EXPECT_EQ(window.verdictPanel()->state(), vigil::widgets::VerdictPanel::State::Unavailable);
+  EXPECT_TRUE(window.verdictPanel()->detailText().contains(QStringLiteral("not available")));
+  EXPECT_TRUE(window.analyseAction()->isEnabled());
+
+  // With one, the verdict in its colour.
+  window.setClassificationAvailable(true);
+  result.hasVerdict = true;
+  result.verdict = QStringLiteral("knife");
+  result.confidence = 0.9;
+  result.reason = QStringLiteral("flat like a blade");
+  window.showAnalysisResult(result);
+  EXPECT_EQ(window.verdictPanel()->verdictText(), QStringLiteral("KNIFE"));
+  EXPECT_EQ(window.verdictPanel()->verdictColour(),
+            vigil::widgets::VerdictPanel::colourFor(QStringLiteral("knife")));
+
+  // A failure clears the maps and says why.
+  window.showAnalysisFailure(QStringLiteral("Capture failed: light 2 stuck"), false);
+  EXPECT_FALSE(window.normalMapView()->hasMaps());
+  EXPECT_EQ(window.normalMapView()->placeholder(), QStringLiteral("Capture failed: light 2 stuck"));
+  EXPECT_EQ(window.verdictPanel()->state(), vigil::widgets::VerdictPanel::State::Failed);
+  EXPECT_TRUE(window.statusBar()->currentMessage().contains(QStringLiteral("light 2 stuck")));
 }
 
 }  // namespace

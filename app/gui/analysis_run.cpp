@@ -1,0 +1,152 @@
+#include "analysis_run.h"
+
+#include "vigil/photometric/photometric_stereo.h"
+#ifdef VIGIL_HAVE_CLASSIFY
+#include "vigil/classify/verdict.h"
+#endif
+
+#include <QElapsedTimer>
+#include <QMetaObject>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <exception>
+
+namespace vigil::gui {
+
+bool classificationAvailable() {
+#ifdef VIGIL_HAVE_CLASSIFY
+  return true;
+#else
+  return false;
+#endif
+}
+
+AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi) {
+  AnalysisResult result;
+  result.roi = roi;
+  result.captureMs = set.totalMs;
+  try {
+    QElapsedTimer timer;
+    timer.start();
+    PhotometricOptions options;
+    options.focalPx = set.focalPx;
+    options.nearDistance = set.nearDistance;
+    const PhotometricStereo solver(set.lights, options);
+    // Solved on the whole frame (near lights are modelled through the full image's
+    // pinhole), then cut to the region.
+    const NormalMap full = solver.solveImages(set.lit, set.ambient);
+    const cv::Rect r = cv::Rect(roi.x(), roi.y(), roi.width(), roi.height()) &
+                       cv::Rect(0, 0, full.width(), full.height());
+    if (r.width < 1 || r.height < 1) {
+      result.error = AnalysisRun::tr("the region lies outside the camera picture");
+      return result;
+    }
+    auto cut = [&r](const cv::Mat& m) { return m.empty() ? cv::Mat() : m(r).clone(); };
+    result.map.nx = cut(full.nx);
+    result.map.ny = cut(full.ny);
+    result.map.nz = cut(full.nz);
+    result.map.albedo = cut(full.albedo);
+    result.map.mask = cut(full.mask);
+    result.map.completed = cut(full.completed);
+    result.validFraction = result.map.validFraction();
+#ifdef VIGIL_HAVE_CLASSIFY
+    const Verdict verdict = classifyRoi(solver, set.lit, set.ambient, r);
+    result.hasVerdict = true;
+    result.verdict = QString::fromStdString(verdict.verdict);
+    result.confidence = verdict.confidence;
+    result.reason = QString::fromStdString(verdict.reason);
+    for (const auto& [name, d] : verdict.distances)
+      result.distances.insert(QString::fromStdString(name), d);
+#endif
+    result.solveMs = timer.nsecsElapsed() / 1e6;
+  } catch (const std::exception& e) {
+    result.error = QString::fromStdString(e.what());
+  }
+  return result;
+}
+
+AnalysisRun::AnalysisRun(CaptureWorker* worker, QObject* parent)
+    : QObject(parent), worker_(worker) {
+  qRegisterMetaType<vigil::gui::CapturedSet>();
+  qRegisterMetaType<vigil::gui::AnalysisResult>();
+  connect(worker_, &CaptureWorker::sequenceProgress, this,
+          [this](quint64 id, double fraction, const QString&) {
+            if (id != id_ || !busy_ || cancelRequested_) return;
+            // The capture is the first 80 %; the solve the rest.
+            emit progress(0.8 * fraction,
+                          tr("Capturing… %1 %").arg(qRound(100.0 * fraction)));
+          });
+  connect(worker_, &CaptureWorker::sequenceFinished, this, &AnalysisRun::captured);
+  connect(worker_, &CaptureWorker::sequenceFailed, this, &AnalysisRun::captureFailed);
+  connect(&watcher_, &QFutureWatcher<AnalysisResult>::finished, this, &AnalysisRun::solved);
+}
+
+AnalysisRun::~AnalysisRun() {
+  if (worker_) worker_->cancelSequence();
+  watcher_.waitForFinished();
+}
+
+void AnalysisRun::start(const QRect& roi) {
+  if (busy_ || roi.isEmpty()) return;
+  busy_ = true;
+  cancelRequested_ = false;
+  roi_ = roi;
+  const quint64 id = ++id_;
+  emit started();
+  emit progress(0.0, tr("Capturing…"));
+  const int settle = settleMs_;
+  CaptureWorker* worker = worker_;
+  QMetaObject::invokeMethod(
+      worker_, [worker, id, settle] { worker->runSequence(id, settle); }, Qt::QueuedConnection);
+}
+
+void AnalysisRun::cancel() {
+  if (!busy_ || cancelRequested_) return;
+  cancelRequested_ = true;
+  worker_->cancelSequence();
+  // A solve already running cannot be interrupted; its result is dropped.
+  if (watcher_.isRunning()) {
+    end();
+    emit failed(tr("Analysis cancelled"), true);
+  }
+}
+
+void AnalysisRun::captured(quint64 id, const CapturedSet& set) {
+  if (id != id_ || !busy_) return;
+  if (cancelRequested_) {
+    end();
+    emit failed(tr("Analysis cancelled"), true);
+    return;
+  }
+  emit progress(0.8, tr("Computing the normals…"));
+  solveId_ = id;
+  watcher_.setFuture(QtConcurrent::run(analyseCapture, set, roi_));
+}
+
+void AnalysisRun::captureFailed(quint64 id, const QString& message, bool cancelled) {
+  if (id != id_ || !busy_) return;
+  end();
+  if (cancelled || cancelRequested_)
+    emit failed(tr("Analysis cancelled"), true);
+  else
+    emit failed(tr("Capture failed: %1").arg(message), false);
+}
+
+void AnalysisRun::solved() {
+  const AnalysisResult result = watcher_.result();
+  if (!busy_ || solveId_ != id_) return;  // cancelled meanwhile
+  end();
+  if (!result.error.isEmpty()) {
+    emit failed(tr("Analysis failed: %1").arg(result.error), false);
+    return;
+  }
+  emit progress(1.0, tr("Done"));
+  emit finished(result);
+}
+
+void AnalysisRun::end() {
+  busy_ = false;
+  cancelRequested_ = false;
+}
+
+}  // namespace vigil::gui

@@ -1,0 +1,81 @@
+#pragma once
+// Illuminate & analyse, as wiring: asks the capture worker for one capture sequence (in the
+// capture thread, which owns the camera), then runs the photometric solve (and the verdict,
+// when the build has a classifier) on a QtConcurrent worker, and reports back by signals.
+// The GUI thread only starts, cancels and receives; nothing here blocks it.
+
+#include "capture_worker.h"
+#include "vigil/photometric/normal_map.h"
+
+#include <QFutureWatcher>
+#include <QMap>
+#include <QObject>
+#include <QRect>
+#include <QString>
+
+namespace vigil::gui {
+
+struct AnalysisResult {
+  QRect roi;                 // image pixels
+  vigil::NormalMap map;      // the maps inside roi (roi-sized)
+  double validFraction = 0;  // of roi
+  double captureMs = 0;
+  double solveMs = 0;
+  bool hasVerdict = false;   // false: this build has no classifier
+  QString verdict;           // knife, umbrella, uncertain
+  double confidence = 0;
+  QString reason;
+  QMap<QString, double> distances;
+  QString error;             // non-empty: the solve failed (the rest is unset)
+};
+
+// Whether this build links the engine's classifier.
+bool classificationAvailable();
+
+// The analysis of one captured set inside roi (any thread). Never throws: failures come
+// back in AnalysisResult::error.
+AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi);
+
+class AnalysisRun : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit AnalysisRun(CaptureWorker* worker, QObject* parent = nullptr);
+  ~AnalysisRun() override;
+
+  bool busy() const { return busy_; }
+  // The settle time after each light switch (ms).
+  void setSettleMs(int ms) { settleMs_ = ms; }
+
+ public slots:
+  // Ignored while busy or for an empty roi.
+  void start(const QRect& roi);
+  void cancel();
+
+ signals:
+  void started();
+  // fraction in [0, 1]; text for a person, translated.
+  void progress(double fraction, const QString& text);
+  void finished(const vigil::gui::AnalysisResult& result);
+  // A failure, or a cancellation (cancelled = true); the lights are off either way.
+  void failed(const QString& message, bool cancelled);
+
+ private:
+  void captured(quint64 id, const vigil::gui::CapturedSet& set);
+  void captureFailed(quint64 id, const QString& message, bool cancelled);
+  void solved();
+  void end();
+
+  CaptureWorker* worker_;
+  QFutureWatcher<AnalysisResult> watcher_;
+  quint64 id_ = 0;
+  quint64 solveId_ = 0;  // id_ of the solve the watcher runs
+  bool busy_ = false;
+  bool cancelRequested_ = false;
+  int settleMs_ = 100;
+  QRect roi_;
+};
+
+}  // namespace vigil::gui
+
+Q_DECLARE_METATYPE(vigil::gui::AnalysisResult)

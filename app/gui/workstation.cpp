@@ -1,0 +1,52 @@
+#include "workstation.h"
+
+#include "analysis_run.h"
+#include "live_station.h"
+#include "main_window.h"
+#include "vigil/widgets/roi_tool.h"
+
+#include <QMetaObject>
+#include <QStatusBar>
+
+namespace vigil::gui {
+
+void connectWorkstation(MainWindow& window, LiveStation& station, AnalysisRun& analysis) {
+  CaptureWorker* worker = station.worker();
+  QObject::connect(worker, &CaptureWorker::opened, &window, &MainWindow::showStation);
+  QObject::connect(worker, &CaptureWorker::frameReady, &window, &MainWindow::showFrame);
+  QObject::connect(worker, &CaptureWorker::lightsChanged, &window, &MainWindow::showLightStates);
+  QObject::connect(worker, &CaptureWorker::failed, &window, &MainWindow::showSourceError);
+  QObject::connect(worker, &CaptureWorker::lightError, &window, &MainWindow::showLightError);
+  QObject::connect(&window, &MainWindow::frameAccepted, &station, &LiveStation::acknowledgeFrame);
+  QObject::connect(&window, &MainWindow::lightToggleRequested, &station, &LiveStation::setLight);
+  QObject::connect(&window, &MainWindow::allLightsOffRequested, &station, &LiveStation::allOff);
+
+  window.setClassificationAvailable(classificationAvailable());
+  QObject::connect(&window, &MainWindow::analysisRequested, &analysis, &AnalysisRun::start);
+  QObject::connect(&window, &MainWindow::analysisCancelRequested, &analysis,
+                   &AnalysisRun::cancel);
+  QObject::connect(&analysis, &AnalysisRun::started, &window, &MainWindow::showAnalysisStarted);
+  QObject::connect(&analysis, &AnalysisRun::progress, &window, &MainWindow::showAnalysisProgress);
+  QObject::connect(&analysis, &AnalysisRun::finished, &window, &MainWindow::showAnalysisResult);
+  QObject::connect(&analysis, &AnalysisRun::failed, &window, &MainWindow::showAnalysisFailure);
+}
+
+void startDemo(MainWindow& window, LiveStation& station) {
+  CaptureWorker* worker = station.worker();
+  auto* connection = new QMetaObject::Connection;
+  *connection = QObject::connect(
+      worker, &CaptureWorker::heldItemFound, &window, [&window, connection](const QRect& box) {
+        QObject::disconnect(*connection);
+        delete connection;
+        if (box.isEmpty()) {
+          window.showAnalysisFailure(
+              MainWindow::tr("The simulated scene holds no item to analyse"), false);
+          return;
+        }
+        window.roiTool()->setRoi(box);
+        window.analyse();
+      });
+  QMetaObject::invokeMethod(worker, &CaptureWorker::findHeldItem, Qt::QueuedConnection);
+}
+
+}  // namespace vigil::gui

@@ -1,0 +1,115 @@
+// Illuminate & analyse through the real capture thread on the simulated knife scene: the
+// sequence runs in the capture worker (live frames pause meanwhile), the solve off the GUI
+// thread, and the maps come back inside the region; cancel ends with the lights off.
+#include "analysis_run.h"
+#include "live_station.h"
+#include "qt_test_application.h"
+#include "vigil/hw/sim/sim_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QSignalSpy>
+
+namespace {
+
+using vigil::gui::AnalysisResult;
+using vigil::gui::AnalysisRun;
+using vigil::gui::LiveStation;
+
+vigil::hw::SimStationOptions knifeScene() {
+  vigil::hw::SimStationOptions options;
+  options.scene.kind = vigil::sim::SceneKind::Knife;
+  options.scene.seed = 3;
+  return options;
+}
+
+class AnalysisRunTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { vigil::test::ensureApplication(); }
+};
+
+TEST_F(AnalysisRunTest, CapturesThenSolvesInsideTheRegion) {
+  LiveStation station(knifeScene());
+  AnalysisRun analysis(station.worker());
+  QRect item;
+  QVector<bool> lastLights;
+  int lightReports = 0;
+  QObject::connect(station.worker(), &vigil::gui::CaptureWorker::heldItemFound,
+                   [&](const QRect& box) { item = box; });
+  QObject::connect(station.worker(), &vigil::gui::CaptureWorker::lightsChanged,
+                   [&](const QVector<bool>& s) { lastLights = s, ++lightReports; });
+  bool opened = false;
+  QObject::connect(station.worker(), &vigil::gui::CaptureWorker::opened, [&] { opened = true; });
+  station.start();
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return opened; }, 60000));
+  QMetaObject::invokeMethod(station.worker(), &vigil::gui::CaptureWorker::findHeldItem,
+                            Qt::QueuedConnection);
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return !item.isNull(); }, 10000));
+  EXPECT_GE(item.width(), 8);
+  EXPECT_GE(item.height(), 40);
+
+  QSignalSpy finished(&analysis, &AnalysisRun::finished);
+  QSignalSpy failed(&analysis, &AnalysisRun::failed);
+  QSignalSpy progress(&analysis, &AnalysisRun::progress);
+  const int reportsBefore = lightReports;
+  analysis.start(item);
+  EXPECT_TRUE(analysis.busy());
+  analysis.start(QRect(0, 0, 50, 50));  // ignored while busy
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return finished.count() + failed.count() > 0; }, 20000));
+  ASSERT_EQ(failed.count(), 0) << failed.at(0).at(0).toString().toStdString();
+  EXPECT_FALSE(analysis.busy());
+  EXPECT_GE(progress.count(), 3);
+  // The lights were reported at each step and end off.
+  EXPECT_GE(lightReports - reportsBefore, 3);
+  ASSERT_EQ(lastLights.size(), 2);
+  EXPECT_FALSE(lastLights[0]);
+  EXPECT_FALSE(lastLights[1]);
+
+  const auto result = finished.at(0).at(0).value<AnalysisResult>();
+  EXPECT_EQ(result.roi, item);
+  EXPECT_EQ(result.map.width(), item.width());
+  EXPECT_EQ(result.map.height(), item.height());
+  EXPECT_GT(result.validFraction, 0.5);
+  // The knife's blade faces the camera: N_z near 1 where measured.
+  EXPECT_GT(cv::mean(result.map.nz, result.map.mask)[0], 0.9);
+  EXPECT_EQ(result.hasVerdict, vigil::gui::classificationAvailable());
+  if (result.hasVerdict) EXPECT_EQ(result.verdict, QStringLiteral("knife"));
+  station.stop();
+}
+
+TEST_F(AnalysisRunTest, CancelEndsWithTheLightsOff) {
+  LiveStation station(knifeScene());
+  AnalysisRun analysis(station.worker());
+  analysis.setSettleMs(400);  // a long sequence, to cancel in the middle
+  QVector<bool> lastLights;
+  bool opened = false;
+  QObject::connect(station.worker(), &vigil::gui::CaptureWorker::opened, [&] { opened = true; });
+  QObject::connect(station.worker(), &vigil::gui::CaptureWorker::lightsChanged,
+                   [&](const QVector<bool>& s) { lastLights = s; });
+  station.start();
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return opened; }, 60000));
+  QSignalSpy failed(&analysis, &AnalysisRun::failed);
+  QSignalSpy finished(&analysis, &AnalysisRun::finished);
+  QSignalSpy progress(&analysis, &AnalysisRun::progress);
+  analysis.start(QRect(300, 200, 40, 80));
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return progress.count() >= 3; }, 10000));
+  analysis.cancel();
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return failed.count() > 0; }, 10000));
+  EXPECT_TRUE(failed.at(0).at(1).toBool());
+  EXPECT_EQ(finished.count(), 0);
+  vigil::test::processEventsFor(100);
+  ASSERT_EQ(lastLights.size(), 2);
+  EXPECT_FALSE(lastLights[0]);
+  EXPECT_FALSE(lastLights[1]);
+  EXPECT_FALSE(analysis.busy());
+  station.stop();
+}
+
+TEST_F(AnalysisRunTest, ARegionOutsideThePictureIsAClearFailure) {
+  vigil::gui::CapturedSet set;
+  const AnalysisResult result = vigil::gui::analyseCapture(set, QRect(0, 0, 10, 10));
+  EXPECT_FALSE(result.error.isEmpty());
+}
+
+}  // namespace

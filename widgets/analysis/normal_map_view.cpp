@@ -1,0 +1,166 @@
+#include "vigil/widgets/normal_map_view.h"
+
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLocale>
+#include <QPainter>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace vigil::widgets {
+
+// One map: its title, the picture (aspect kept, nearest pixels so small regions stay
+// sharp), and a legend bar with its three labels.
+class MapPanel : public QWidget {
+ public:
+  MapPanel(QString title, QImage image, ColourScale scale, QStringList labels, QWidget* parent)
+      : QWidget(parent),
+        title_(std::move(title)),
+        image_(std::move(image)),
+        scale_(scale),
+        labels_(std::move(labels)) {
+    setMinimumSize(120, 150);
+    setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+    setAccessibleName(title_);
+  }
+  QString title() const { return title_; }
+  QImage image() const { return image_; }
+
+ protected:
+  void paintEvent(QPaintEvent*) override {
+    QPainter p(this);
+    const QFontMetrics fm = fontMetrics();
+    const int line = fm.height();
+    QFont bold = font();
+    bold.setBold(true);
+    p.setFont(bold);
+    p.setPen(palette().color(QPalette::WindowText));
+    p.drawText(QRect(0, 0, width(), line), Qt::AlignHCenter | Qt::AlignVCenter, title_);
+    p.setFont(font());
+
+    const int legendH = 12;
+    const QRect pictureBounds(4, line + 4, width() - 8, height() - line - 4 - legendH - line - 10);
+    if (!image_.isNull() && !pictureBounds.isEmpty()) {
+      const QSize fitted = image_.size().scaled(pictureBounds.size(), Qt::KeepAspectRatio);
+      const QRect target(pictureBounds.x() + (pictureBounds.width() - fitted.width()) / 2,
+                         pictureBounds.y() + (pictureBounds.height() - fitted.height()) / 2,
+                         fitted.width(), fitted.height());
+      p.setRenderHint(QPainter::SmoothPixmapTransform, false);
+      p.drawImage(target, image_);
+      p.setPen(QColor(0x60, 0x64, 0x68));
+      p.drawRect(target.adjusted(0, 0, -1, -1));
+    }
+    const QRect bar(8, height() - legendH - line - 4, width() - 16, legendH);
+    p.drawImage(bar, legendBar(scale_, std::max(1, bar.width()), legendH));
+    p.setPen(palette().color(QPalette::WindowText));
+    const QRect text(bar.x(), bar.bottom() + 2, bar.width(), line);
+    if (labels_.size() == 3) {
+      p.drawText(text, Qt::AlignLeft | Qt::AlignTop, labels_[0]);
+      p.drawText(text, Qt::AlignHCenter | Qt::AlignTop, labels_[1]);
+      p.drawText(text, Qt::AlignRight | Qt::AlignTop, labels_[2]);
+    }
+  }
+
+ private:
+  QString title_;
+  QImage image_;
+  ColourScale scale_;
+  QStringList labels_;
+};
+
+NormalMapView::NormalMapView(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(6, 4, 6, 4);
+  caption_ = new QLabel(this);
+  caption_->setWordWrap(true);
+  layout->addWidget(caption_);
+  placeholderLabel_ = new QLabel(this);
+  placeholderLabel_->setAlignment(Qt::AlignCenter);
+  placeholderLabel_->setWordWrap(true);
+  layout->addWidget(placeholderLabel_, 1);
+  panelsBox_ = new QWidget(this);
+  panelsLayout_ = new QHBoxLayout(panelsBox_);
+  panelsLayout_->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(panelsBox_, 1);
+  placeholder_ = tr("No analysis yet: draw a region on the camera, then Illuminate & analyse.");
+  rebuild();
+}
+
+void NormalMapView::setNormalMap(const vigil::NormalMap& map) {
+  map_ = map;
+  hasMaps_ = !map.mask.empty();
+  rebuild();
+}
+
+void NormalMapView::clear() {
+  map_ = {};
+  hasMaps_ = false;
+  rebuild();
+}
+
+void NormalMapView::setCaption(const QString& text) {
+  caption_->setText(text);
+  caption_->setVisible(!text.isEmpty());
+}
+QString NormalMapView::caption() const { return caption_->text(); }
+
+void NormalMapView::setPlaceholder(const QString& text) {
+  placeholder_ = text;
+  placeholderLabel_->setText(text);
+}
+
+int NormalMapView::panelCount() const { return static_cast<int>(panels_.size()); }
+QString NormalMapView::panelTitle(int index) const {
+  return index >= 0 && index < panels_.size() ? panels_[index]->title() : QString();
+}
+QImage NormalMapView::panelImage(int index) const {
+  return index >= 0 && index < panels_.size() ? panels_[index]->image() : QImage();
+}
+
+void NormalMapView::rebuild() {
+  qDeleteAll(panels_);
+  panels_.clear();
+  placeholderLabel_->setText(placeholder_);
+  placeholderLabel_->setVisible(!hasMaps_);
+  panelsBox_->setVisible(hasMaps_);
+  caption_->setVisible(!caption_->text().isEmpty());
+  if (!hasMaps_) return;
+
+  const QLocale locale;
+  auto add = [this](const QString& title, const cv::Mat& values, ColourScale scale, double lo,
+                    double hi, const QStringList& labels) {
+    auto* panel = new MapPanel(title, falseColour(values, map_.mask, scale, lo, hi), scale,
+                               labels, panelsBox_);
+    panelsLayout_->addWidget(panel);
+    panels_.push_back(panel);
+  };
+  add(tr("N_x (left – right)"), map_.nx, ColourScale::Diverging, -1.0, 1.0,
+      {tr("−1 left"), QStringLiteral("0"), tr("+1 right")});
+  if (map_.full3d())
+    add(tr("N_y (down – up)"), map_.ny, ColourScale::Diverging, -1.0, 1.0,
+        {tr("−1 down"), QStringLiteral("0"), tr("+1 up")});
+  add(tr("N_z (towards the camera)"), map_.nz, ColourScale::Sequential, 0.0, 1.0,
+      {tr("0 grazing"), locale.toString(0.5, 'f', 1), tr("1 facing")});
+  // The albedo's scale runs to its largest valid value (a display choice).
+  double maxAlbedo = 1.0;
+  if (!map_.albedo.empty()) {
+    double lo = 0, hi = 0;
+    cv::minMaxLoc(map_.albedo, &lo, &hi, nullptr, nullptr, map_.mask);
+    if (hi > 0) maxAlbedo = hi;
+  }
+  add(tr("Albedo"), map_.albedo, ColourScale::Grey, 0.0, maxAlbedo,
+      {QStringLiteral("0"), locale.toString(maxAlbedo / 2, 'f', 2),
+       locale.toString(maxAlbedo, 'f', 2)});
+}
+
+void NormalMapView::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) {
+    placeholder_ = tr("No analysis yet: draw a region on the camera, then Illuminate & analyse.");
+    rebuild();
+  }
+  QWidget::changeEvent(event);
+}
+
+}  // namespace vigil::widgets
