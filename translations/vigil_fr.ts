@@ -2,6 +2,48 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr" sourcelanguage="en">
 <context>
+    <name>vigil::gui::AnalysisRun</name>
+    <message>
+        <source>the region lies outside the camera picture</source>
+        <translation>la région est en dehors de l&apos;image de la caméra</translation>
+    </message>
+    <message>
+        <source>Capturing… %1 %</source>
+        <translation>Acquisition… %1&#xa0;%</translation>
+    </message>
+    <message>
+        <source>Capturing…</source>
+        <translation>Acquisition…</translation>
+    </message>
+    <message>
+        <source>Analysis cancelled</source>
+        <translation>Analyse annulée</translation>
+    </message>
+    <message>
+        <source>Computing the normals…</source>
+        <translation>Calcul des normales…</translation>
+    </message>
+    <message>
+        <source>Capture failed: %1</source>
+        <translation>Échec de l&apos;acquisition&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Analysis failed: %1</source>
+        <translation>Échec de l&apos;analyse&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>Terminé</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::gui::CaptureWorker</name>
+    <message>
+        <source>the camera is not running</source>
+        <translation>la caméra ne fonctionne pas</translation>
+    </message>
+</context>
+<context>
     <name>vigil::gui::CommandLine</name>
     <message>
         <source>Print the version and exit.</source>
@@ -74,6 +116,10 @@
     <message>
         <source>the time-out must be from 1 to 3600 seconds, not &apos;%1&apos;</source>
         <translation>le délai doit être compris entre 1 et 3600 secondes, et non «&#xa0;%1&#xa0;»</translation>
+    </message>
+    <message>
+        <source>Place the region on the held item of the simulated scene and run Illuminate &amp; analyse; with --screenshot, save the window once the result is shown.</source>
+        <translation>Place la région sur l&apos;objet tenu dans la scène simulée et lance Éclairer et analyser&#xa0;; avec --screenshot, enregistre la fenêtre une fois le résultat affiché.</translation>
     </message>
 </context>
 <context>
@@ -258,6 +304,86 @@
         <source>nothing</source>
         <translation>rien</translation>
     </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>É&amp;dition</translation>
+    </message>
+    <message>
+        <source>&amp;Analysis</source>
+        <translation>&amp;Analyse</translation>
+    </message>
+    <message>
+        <source>&amp;Undo region change</source>
+        <translation>&amp;Annuler la modification de la région</translation>
+    </message>
+    <message>
+        <source>&amp;Redo region change</source>
+        <translation>&amp;Rétablir la modification de la région</translation>
+    </message>
+    <message>
+        <source>&amp;Clear region</source>
+        <translation>&amp;Effacer la région</translation>
+    </message>
+    <message>
+        <source>&amp;Fit picture</source>
+        <translation>&amp;Ajuster l&apos;image</translation>
+    </message>
+    <message>
+        <source>Show the whole camera picture (zoom with the wheel or + and -, pan with the middle button)</source>
+        <translation>Afficher toute l&apos;image de la caméra (zoom avec la molette ou + et -, déplacement avec le bouton du milieu)</translation>
+    </message>
+    <message>
+        <source>&amp;Illuminate &amp;&amp; analyse</source>
+        <translation>É&amp;clairer et analyser</translation>
+    </message>
+    <message>
+        <source>Illuminate &amp;&amp; analyse (Space, Ctrl+I): cycle the lights and compute the normals in the region</source>
+        <translation>Éclairer et analyser (Espace, Ctrl+I)&#xa0;: allumer les éclairages tour à tour et calculer les normales dans la région</translation>
+    </message>
+    <message>
+        <source>Cycle the lights and compute the normals inside the region</source>
+        <translation>Allumer les éclairages tour à tour et calculer les normales dans la région</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel analysis</source>
+        <translation>A&amp;nnuler l&apos;analyse</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>Opérateur</translation>
+    </message>
+    <message>
+        <source>Normal maps</source>
+        <translation>Cartes des normales</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>Verdict</translation>
+    </message>
+    <message>
+        <source>&amp;Normal maps panel</source>
+        <translation>Panneau &amp;Cartes des normales</translation>
+    </message>
+    <message>
+        <source>&amp;Verdict panel</source>
+        <translation>Panneau &amp;Verdict</translation>
+    </message>
+    <message>
+        <source>Draw a region on the camera first</source>
+        <translation>Tracez d&apos;abord une région sur l&apos;image de la caméra</translation>
+    </message>
+    <message>
+        <source>Region %1 × %2 at (%3, %4) · %5 % valid · capture %6 ms, normals %7 ms</source>
+        <translation>Région %1 × %2 en (%3, %4) · %5&#xa0;% valide · acquisition %6&#xa0;ms, normales %7&#xa0;ms</translation>
+    </message>
+    <message>
+        <source>Analysis done: %1 % of the region measured</source>
+        <translation>Analyse terminée&#xa0;: %1&#xa0;% de la région mesurée</translation>
+    </message>
+    <message>
+        <source>The simulated scene holds no item to analyse</source>
+        <translation>La scène simulée ne contient aucun objet à analyser</translation>
+    </message>
 </context>
 <context>
     <name>vigil::gui::ScreenshotRun</name>
@@ -287,6 +413,10 @@
     <message>
         <source>the camera failed (%1): screenshot not saved</source>
         <translation>la caméra est en panne (%1)&#xa0;: capture d&apos;écran non enregistrée</translation>
+    </message>
+    <message>
+        <source>the analysis failed (see the screenshot)</source>
+        <translation>l&apos;analyse a échoué (voir la capture d&apos;écran)</translation>
     </message>
 </context>
 <context>
@@ -340,6 +470,100 @@
     </message>
 </context>
 <context>
+    <name>vigil::widgets::NormalMapView</name>
+    <message>
+        <source>No analysis yet: draw a region on the camera, then Illuminate &amp; analyse.</source>
+        <translation>Pas encore d&apos;analyse&#xa0;: tracez une région sur l&apos;image de la caméra, puis Éclairer et analyser.</translation>
+    </message>
+    <message>
+        <source>N_x (left – right)</source>
+        <translation>N_x (gauche – droite)</translation>
+    </message>
+    <message>
+        <source>−1 left</source>
+        <translation>−1 gauche</translation>
+    </message>
+    <message>
+        <source>+1 right</source>
+        <translation>+1 droite</translation>
+    </message>
+    <message>
+        <source>N_y (down – up)</source>
+        <translation>N_y (bas – haut)</translation>
+    </message>
+    <message>
+        <source>−1 down</source>
+        <translation>−1 bas</translation>
+    </message>
+    <message>
+        <source>+1 up</source>
+        <translation>+1 haut</translation>
+    </message>
+    <message>
+        <source>N_z (towards the camera)</source>
+        <translation>N_z (vers la caméra)</translation>
+    </message>
+    <message>
+        <source>0 grazing</source>
+        <translation>0 rasant</translation>
+    </message>
+    <message>
+        <source>1 facing</source>
+        <translation>1 de face</translation>
+    </message>
+    <message>
+        <source>Albedo</source>
+        <translation>Albédo</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::widgets::RoiTool</name>
+    <message>
+        <source>Clear region</source>
+        <translation>Effacer la région</translation>
+    </message>
+    <message>
+        <source>Set region</source>
+        <translation>Définir la région</translation>
+    </message>
+    <message>
+        <source>Region cleared</source>
+        <translation>Région effacée</translation>
+    </message>
+    <message>
+        <source>Region %1 × %2 at (%3, %4)</source>
+        <translation>Région %1 × %2 en (%3, %4)</translation>
+    </message>
+    <message>
+        <source>Drag to draw a region first; a click then places one of the same size</source>
+        <translation>Faites d&apos;abord glisser pour tracer une région&#xa0;; un clic en place ensuite une de même taille</translation>
+    </message>
+    <message>
+        <source>Place region</source>
+        <translation>Placer la région</translation>
+    </message>
+    <message>
+        <source>Draw region</source>
+        <translation>Tracer la région</translation>
+    </message>
+    <message>
+        <source>Move region</source>
+        <translation>Déplacer la région</translation>
+    </message>
+    <message>
+        <source>Resize region</source>
+        <translation>Redimensionner la région</translation>
+    </message>
+    <message>
+        <source>Region change cancelled</source>
+        <translation>Modification de la région annulée</translation>
+    </message>
+    <message>
+        <source>Nudge region</source>
+        <translation>Décaler la région</translation>
+    </message>
+</context>
+<context>
     <name>vigil::widgets::StationPanel</name>
     <message>
         <source>Camera:</source>
@@ -372,6 +596,57 @@
     <message>
         <source>%1 fps (nominal)</source>
         <translation>%1 i/s (nominale)</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::widgets::VerdictPanel</name>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>No verdict yet.</source>
+        <translation>Pas encore de verdict.</translation>
+    </message>
+    <message>
+        <source>No verdict</source>
+        <translation>Pas de verdict</translation>
+    </message>
+    <message>
+        <source>Classification not available in this build: only the normal maps are shown.</source>
+        <translation>Classification non disponible dans cette version&#xa0;: seules les cartes des normales sont affichées.</translation>
+    </message>
+    <message>
+        <source>…</source>
+        <translation>…</translation>
+    </message>
+    <message>
+        <source>Analysing…</source>
+        <translation>Analyse en cours…</translation>
+    </message>
+    <message>
+        <source>KNIFE</source>
+        <translation>COUTEAU</translation>
+    </message>
+    <message>
+        <source>UMBRELLA</source>
+        <translation>PARAPLUIE</translation>
+    </message>
+    <message>
+        <source>UNCERTAIN</source>
+        <translation>INCERTAIN</translation>
+    </message>
+    <message>
+        <source>Confidence: %1 %</source>
+        <translation>Confiance&#xa0;: %1&#xa0;%</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>Template distances: %1</source>
+        <translation>Distances aux modèles&#xa0;: %1</translation>
     </message>
 </context>
 </TS>
