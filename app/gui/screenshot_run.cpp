@@ -3,7 +3,9 @@
 #include "main_window.h"
 #include "vigil/widgets/camera_view.h"
 
+#include <QCoreApplication>
 #include <QDir>
+#include <QEvent>
 #include <QFileInfo>
 #include <QImageWriter>
 
@@ -58,8 +60,10 @@ void ScreenshotRun::frameShown(quint64 count) {
   } else if (!demoStarted_) {
     demoStarted_ = true;
     emit demoRequested();
-  } else if (analysisDone_) {
-    // One frame after the result: the docks have been laid out and painted.
+  } else if (analysisDone_ && ++framesAfterAnalysis_ >= kFramesAfterAnalysis) {
+    // A few frames after the result (a frame queued before it may arrive first), with the
+    // docks' pending layouts done.
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
     save();
   }
 }

@@ -58,6 +58,8 @@ class ScreenshotRun : public QObject {
   bool demoStarted_ = false;
   bool analysisDone_ = false;
   bool analysisOk_ = false;
+  int framesAfterAnalysis_ = 0;
+  static constexpr int kFramesAfterAnalysis = 3;
 };
 
 }  // namespace vigil::gui

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <QCoreApplication>
+#include <cstdlib>
 #include <QDir>
 #include <QFileInfo>
 #include <QImage>
@@ -153,6 +154,33 @@ TEST_F(AppTest, ScreenshotInFrenchOfAnotherScene) {
   ASSERT_TRUE(run.finished);
   EXPECT_EQ(run.exitCode, 0) << run.err.toStdString();
   expectStationScreenshot(file);
+}
+
+// --demo: the region on the knife, Illuminate & analyse, then the picture with the maps.
+bool containsColour(const QImage& image, QRgb colour, int tolerance = 8) {
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QRgb p = image.pixel(x, y);
+      if (std::abs(qRed(p) - qRed(colour)) <= tolerance &&
+          std::abs(qGreen(p) - qGreen(colour)) <= tolerance &&
+          std::abs(qBlue(p) - qBlue(colour)) <= tolerance)
+        return true;
+    }
+  return false;
+}
+
+TEST_F(AppTest, DemoScreenshotShowsTheNormalMaps) {
+  const QString file = path(QStringLiteral("demo.png"));
+  const ProcessResult run = runApp({QStringLiteral("--screenshot"), file, QStringLiteral("--demo"),
+                                    QStringLiteral("--scene"), QStringLiteral("knife")});
+  ASSERT_TRUE(run.finished) << "vigil --screenshot --demo did not finish";
+  EXPECT_EQ(run.exitCode, 0) << run.err.toStdString();
+  const QImage shot(file);
+  ASSERT_FALSE(shot.isNull());
+  EXPECT_GE(shot.width(), 1024);
+  // The legends' end colours are drawn only once maps are shown.
+  EXPECT_TRUE(containsColour(shot, qRgb(0x21, 0x66, 0xac)));  // N_x: -1
+  EXPECT_TRUE(containsColour(shot, qRgb(0xfd, 0xe7, 0x25)));  // N_z: 1
 }
 
 TEST_F(AppTest, UnwritableScreenshotExits2) {

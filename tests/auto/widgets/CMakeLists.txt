@@ -21,3 +21,5 @@ vigil_add_test(widgets dark_theme SOURCES tst_dark_theme.cpp
                DEPS vigil_widgets vigil_qt_test_support QT)
 vigil_add_test(widgets roi_tool SOURCES tst_roi_tool.cpp support/camera_tool_driver.h
                DEPS vigil_widgets vigil_qt_test_support Qt6::Test QT)
+vigil_add_test(widgets analysis_views SOURCES tst_analysis_views.cpp
+               DEPS vigil_widgets vigil_qt_test_support QT)

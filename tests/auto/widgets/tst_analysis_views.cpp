@@ -1,0 +1,102 @@
+// The analysis views: false colour maps values onto its scales (invalid pixels dark), the
+// NormalMapView shows one panel per map of an engine NormalMap, and the VerdictPanel shows
+// the verdict in its colour, or says plainly that no classifier is built in.
+#include "qt_test_application.h"
+#include "vigil/widgets/false_colour.h"
+#include "vigil/widgets/normal_map_view.h"
+#include "vigil/widgets/verdict_panel.h"
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+
+#include <cstdlib>
+
+namespace {
+
+using namespace vigil::widgets;
+
+class AnalysisViewsTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { vigil::test::ensureApplication(); }
+};
+
+TEST_F(AnalysisViewsTest, FalseColourFollowsTheScaleAndMasksInvalidPixels) {
+  cv::Mat values(1, 4, CV_32F);
+  values.at<float>(0, 0) = -1.0f;
+  values.at<float>(0, 1) = 0.0f;
+  values.at<float>(0, 2) = 1.0f;
+  values.at<float>(0, 3) = 5.0f;  // clamped to the top
+  cv::Mat mask(1, 4, CV_8U, cv::Scalar(255));
+  QImage image = falseColour(values, mask, ColourScale::Diverging, -1.0, 1.0);
+  ASSERT_EQ(image.size(), QSize(4, 1));
+  EXPECT_EQ(QColor(image.pixel(0, 0)), scaleColour(ColourScale::Diverging, 0.0));
+  EXPECT_LT(std::abs(qGreen(image.pixel(1, 0)) - scaleColour(ColourScale::Diverging, 0.5).green()), 3);
+  EXPECT_EQ(QColor(image.pixel(2, 0)), scaleColour(ColourScale::Diverging, 1.0));
+  EXPECT_EQ(image.pixel(3, 0), image.pixel(2, 0));
+  // Blue at -1, near white at 0, red at +1.
+  EXPECT_GT(qBlue(image.pixel(0, 0)), qRed(image.pixel(0, 0)));
+  EXPECT_GT(qGray(image.pixel(1, 0)), 240);
+  EXPECT_GT(qRed(image.pixel(2, 0)), qBlue(image.pixel(2, 0)));
+
+  mask.at<uchar>(0, 1) = 0;
+  image = falseColour(values, mask, ColourScale::Grey, 0.0, 1.0);
+  EXPECT_EQ(QColor(image.pixel(1, 0)), kInvalidColour);
+  EXPECT_TRUE(falseColour(cv::Mat(2, 2, CV_8U), {}, ColourScale::Grey, 0, 1).isNull());
+  EXPECT_TRUE(falseColour(values, cv::Mat(2, 2, CV_8U), ColourScale::Grey, 0, 1).isNull());
+}
+
+vigil::NormalMap twoLightMap() {
+  vigil::NormalMap map;
+  map.nx = cv::Mat(30, 20, CV_32F, cv::Scalar(-0.6f));
+  map.nz = cv::Mat(30, 20, CV_32F, cv::Scalar(0.8f));
+  map.albedo = cv::Mat(30, 20, CV_32F, cv::Scalar(0.5f));
+  map.mask = cv::Mat(30, 20, CV_8U, cv::Scalar(255));
+  map.mask(cv::Rect(0, 0, 5, 5)).setTo(0);
+  return map;
+}
+
+TEST_F(AnalysisViewsTest, NormalMapViewShowsOnePanelPerMap) {
+  NormalMapView view;
+  view.resize(720, 260);
+  EXPECT_FALSE(view.hasMaps());
+  EXPECT_EQ(view.panelCount(), 0);
+  EXPECT_FALSE(view.placeholder().isEmpty());
+
+  view.setNormalMap(twoLightMap());
+  ASSERT_EQ(view.panelCount(), 3);
+  EXPECT_TRUE(view.panelTitle(0).startsWith(QStringLiteral("N_x")));
+  EXPECT_TRUE(view.panelTitle(1).startsWith(QStringLiteral("N_z")));
+  EXPECT_EQ(view.panelImage(0).size(), QSize(20, 30));
+  const QColor expected = scaleColour(ColourScale::Diverging, 0.2);  // -0.6 on [-1, 1]
+  const QColor shown(view.panelImage(0).pixel(10, 10));
+  EXPECT_LE(std::abs(shown.red() - expected.red()) + std::abs(shown.blue() - expected.blue()), 4);
+  EXPECT_EQ(QColor(view.panelImage(0).pixel(1, 1)), kInvalidColour);
+  EXPECT_FALSE(view.grab().isNull());
+
+  vigil::NormalMap full = twoLightMap();
+  full.ny = cv::Mat(30, 20, CV_32F, cv::Scalar(0.0f));
+  view.setNormalMap(full);
+  EXPECT_EQ(view.panelCount(), 4);
+  view.clear();
+  EXPECT_EQ(view.panelCount(), 0);
+}
+
+TEST_F(AnalysisViewsTest, VerdictPanelNeverFakesAVerdict) {
+  VerdictPanel panel;
+  panel.showUnavailable();
+  EXPECT_EQ(panel.state(), VerdictPanel::State::Unavailable);
+  EXPECT_TRUE(panel.detailText().contains(QStringLiteral("not available in this build")));
+  EXPECT_NE(panel.verdictText(), QStringLiteral("KNIFE"));
+
+  panel.showVerdict(QStringLiteral("umbrella"), 0.82, QStringLiteral("rounded"),
+                    {{QStringLiteral("half-cylinder"), 0.01}});
+  EXPECT_EQ(panel.verdictText(), QStringLiteral("UMBRELLA"));
+  EXPECT_EQ(panel.verdictColour(), VerdictPanel::colourFor(QStringLiteral("umbrella")));
+  EXPECT_TRUE(panel.detailText().contains(QStringLiteral("82")));
+  EXPECT_TRUE(panel.detailText().contains(QStringLiteral("rounded")));
+  EXPECT_NE(VerdictPanel::colourFor(QStringLiteral("knife")),
+            VerdictPanel::colourFor(QStringLiteral("uncertain")));
+}
+
+}  // namespace
