@@ -58,6 +58,44 @@ TEST_F(ScreenshotRunTest, SavesAfterTheWantedFramesAtLeast1024Wide) {
   EXPECT_GE(saved.width(), 1024);
 }
 
+// --demo: after the wanted frames it asks for the demo, and saves only a few frames after
+// the analysis is shown; a failed analysis is still saved but exits 1.
+void showFrames(MainWindow& window, quint64& sequence, int count) {
+  for (int k = 0; k < count; ++k) {
+    window.showFrame(frame(), ++sequence, 0);
+    window.cameraView()->grab();
+    QCoreApplication::processEvents();
+  }
+}
+
+TEST_F(ScreenshotRunTest, DemoWaitsForTheAnalysis) {
+  for (const bool succeeded : {true, false}) {
+    MainWindow window;
+    window.setSavesSettingsOnClose(false);
+    const QString file =
+        dir_.filePath(succeeded ? QStringLiteral("ok.png") : QStringLiteral("failed.png"));
+    ScreenshotRun run(&window, file, 2, 30);
+    run.setDemo(true);
+    QSignalSpy demo(&run, &ScreenshotRun::demoRequested);
+    QSignalSpy finished(&run, &ScreenshotRun::finished);
+    run.start();
+    window.show();
+    quint64 sequence = 0;
+    showFrames(window, sequence, 2);
+    ASSERT_EQ(demo.count(), 1);
+    showFrames(window, sequence, 5);  // no analysis yet: no picture
+    EXPECT_EQ(finished.count(), 0);
+    EXPECT_EQ(demo.count(), 1);
+    run.analysisShown(succeeded);
+    showFrames(window, sequence, 2);
+    EXPECT_EQ(finished.count(), 0);
+    showFrames(window, sequence, 2);
+    ASSERT_EQ(finished.count(), 1);
+    EXPECT_EQ(finished.at(0).at(0).toInt(), succeeded ? 0 : 1);
+    EXPECT_TRUE(QFile::exists(file));
+  }
+}
+
 TEST_F(ScreenshotRunTest, TimesOutWithoutFrames) {
   MainWindow window;
   ScreenshotRun run(&window, dir_.filePath(QStringLiteral("never.png")), 3, 1);
