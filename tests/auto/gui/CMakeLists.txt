@@ -19,3 +19,5 @@ add_test(NAME gui/app COMMAND tst_gui_app $<TARGET_FILE:vigil>)
 set_tests_properties(gui/app PROPERTIES TIMEOUT 180 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 vigil_add_test(gui analysis_run SOURCES tst_analysis_run.cpp
                DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 180)
+# The mouse helper of the widget tests (clicks in image coordinates).
+target_include_directories(tst_gui_analysis_run PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../widgets/support)

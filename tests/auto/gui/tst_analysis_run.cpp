@@ -2,14 +2,24 @@
 // sequence runs in the capture worker (live frames pause meanwhile), the solve off the GUI
 // thread, and the maps come back inside the region; cancel ends with the lights off.
 #include "analysis_run.h"
+#include "camera_tool_driver.h"
 #include "live_station.h"
+#include "main_window.h"
+#include "workstation.h"
+#include "vigil/widgets/normal_map_view.h"
+#include "vigil/widgets/roi_tool.h"
+#include "vigil/widgets/verdict_panel.h"
 #include "qt_test_application.h"
 #include "vigil/hw/sim/sim_scene.h"
 
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QAction>
+#include <QSettings>
 #include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
 
 namespace {
 
@@ -103,6 +113,51 @@ TEST_F(AnalysisRunTest, CancelEndsWithTheLightsOff) {
   EXPECT_FALSE(lastLights[0]);
   EXPECT_FALSE(lastLights[1]);
   EXPECT_FALSE(analysis.busy());
+  station.stop();
+}
+
+// The operator's flow through the real window: drag a region on the live picture, press
+// Ctrl+I, and the maps (and the verdict, or its absence) appear.
+TEST_F(AnalysisRunTest, DragThenCtrlIShowsTheMaps) {
+  QTemporaryDir settingsDir;
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir.path());
+  QSettings::setDefaultFormat(QSettings::IniFormat);
+  vigil::gui::MainWindow window;
+  window.setSavesSettingsOnClose(false);
+  window.resize(1280, 800);
+  LiveStation station(knifeScene());
+  AnalysisRun analysis(station.worker());
+  vigil::gui::connectWorkstation(window, station, analysis);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  station.start();
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return window.cameraView()->framesShown() >= 2; },
+                                     60000));
+  EXPECT_FALSE(window.analyseAction()->isEnabled());
+
+  window.cameraView()->setZoom(1.5);
+  vigil::test::CameraToolDriver driver(window.cameraView());
+  driver.drag({290, 180}, {340, 300});
+  EXPECT_EQ(window.roiTool()->roi(), QRect(290, 180, 50, 120));
+  EXPECT_TRUE(window.analyseAction()->isEnabled());
+
+  QSignalSpy shown(&window, &vigil::gui::MainWindow::analysisShown);
+  window.cameraView()->setFocus();
+  QTest::keySequence(&window, QKeySequence(QStringLiteral("Ctrl+I")));
+  EXPECT_TRUE(window.analysisRunning());
+  EXPECT_FALSE(window.analyseAction()->isEnabled());
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return shown.count() > 0; }, 20000));
+  EXPECT_TRUE(shown.at(0).at(0).toBool());
+  EXPECT_TRUE(window.normalMapView()->hasMaps());
+  EXPECT_EQ(window.normalMapView()->panelImage(0).size(), QSize(50, 120));
+  EXPECT_EQ(window.verdictPanel()->state(),
+            vigil::gui::classificationAvailable()
+                ? vigil::widgets::VerdictPanel::State::Shown
+                : vigil::widgets::VerdictPanel::State::Unavailable);
+  // The live picture carries on afterwards.
+  const quint64 before = window.cameraView()->framesShown();
+  ASSERT_TRUE(vigil::test::waitUntil(
+      [&] { return window.cameraView()->framesShown() >= before + 2; }, 10000));
   station.stop();
 }
 
