@@ -2,6 +2,8 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <cstring>
+
 #include "vigil/core/error.h"
 
 namespace vigil::incidents {
@@ -41,6 +43,12 @@ cv::Mat EvidenceBlob::decode() const {
   const std::vector<uchar> bytes(data.begin(), data.end());
   cv::Mat image = bytes.empty() ? cv::Mat() : cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
   if (image.empty()) throw InputError("evidence \"" + name + "\" does not decode as " + format);
+  if (format == "png-f32") {
+    if (image.type() != CV_8UC4) throw InputError("evidence \"" + name + "\" is not a 4-channel png-f32");
+    cv::Mat floats(image.rows, image.cols, CV_32F);
+    std::memcpy(floats.data, image.data, image.total() * 4);
+    return floats;
+  }
   return image;
 }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <future>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
@@ -54,7 +55,17 @@ EvidenceBlob encodeImage(const EvidenceImage& image) {
   bool ok = false;
   if (depth == CV_8U || depth == CV_16U) {
     blob.format = "png";
-    ok = cv::imencode(".png", image.image, bytes, {cv::IMWRITE_PNG_COMPRESSION, 1});
+    // Huffman-only deflate: on noisy camera frames as small as level 1 and faster.
+    ok = cv::imencode(".png", image.image, bytes,
+                      {cv::IMWRITE_PNG_COMPRESSION, 1, cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY});
+  } else if (depth == CV_32F && image.image.channels() == 1) {
+    // The float32 bits, little-endian, as the four 8-bit channels of a PNG: exact, and a
+    // third of the size of a raw TIFF (the I/O dominates an insert with full-size maps).
+    blob.format = "png-f32";
+    const cv::Mat continuous = image.image.isContinuous() ? image.image : image.image.clone();
+    const cv::Mat bytesView(continuous.rows, continuous.cols, CV_8UC4, const_cast<uchar*>(continuous.data));
+    ok = cv::imencode(".png", bytesView, bytes,
+                      {cv::IMWRITE_PNG_COMPRESSION, 1, cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY});
   } else if (depth == CV_32F) {
     blob.format = "tiff";
     ok = cv::imencode(".tiff", image.image, bytes);
@@ -340,12 +351,16 @@ std::int64_t IncidentStore::insert(const Actor& actor, const NewIncident& incide
   if (!maySee(actor, incident.camera))
     throw PermissionError("user \"" + actor.name() + "\" may not log incidents for camera " + incident.camera);
   // Encoding and hashing happen before the transaction: the write lock is held briefly.
+  for (size_t i = 0; i < incident.images.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      checkInput(incident.images[i].name != incident.images[j].name,
+                 "two evidence images are named \"" + incident.images[i].name + "\"");
+  // Each image is encoded and hashed on its own thread (PNG deflate dominates the insert).
+  std::vector<std::future<EvidenceBlob>> encoding;
+  for (const EvidenceImage& image : incident.images)
+    encoding.push_back(std::async(std::launch::async, [&image] { return encodeImage(image); }));
   std::vector<EvidenceBlob> blobs;
-  for (const EvidenceImage& image : incident.images) {
-    for (const EvidenceBlob& b : blobs)
-      checkInput(b.name != image.name, "two evidence images are named \"" + image.name + "\"");
-    blobs.push_back(encodeImage(image));
-  }
+  for (auto& f : encoding) blobs.push_back(f.get());
   Transaction t(db_);
   Statement ins(db_,
                 "INSERT INTO incidents (time, operator, camera, roi_x, roi_y, roi_w, roi_h, verdict, shape, "

@@ -20,8 +20,11 @@ const char* toString(ReviewState state);
 Role roleFromString(const std::string& text);
 ReviewState reviewStateFromString(const std::string& text);
 
-// An evidence image to store. Frames and masks (8/16-bit) are stored as lossless PNG,
-// float maps (normals, albedo) as uncompressed float32 TIFF (exact).
+// An evidence image to store, always lossless. Frames and masks (8/16-bit): PNG (format
+// "png"). Single-channel float maps (normals, albedo): format "png-f32", the float32 bits in
+// little-endian order as the four channels of an 8-bit PNG (pixel bytes b0 b1 b2 b3 stored
+// as OpenCV's B, G, R, A, i.e. PNG's R = b2, G = b1, B = b0, A = b3). Other float images:
+// uncompressed float32 TIFF ("tiff").
 struct EvidenceImage {
   std::string name;  // "ambient", "light1", "light2", "nx", "nz", "albedo", "mask", ...
   cv::Mat image;
@@ -46,7 +49,7 @@ struct NewIncident {
 // A stored evidence blob: its encoded bytes and the SHA-256 stored beside them.
 struct EvidenceBlob {
   std::string name;
-  std::string format;  // "png" or "tiff"
+  std::string format;  // "png", "png-f32" or "tiff"
   int width = 0, height = 0;
   std::string data;    // encoded bytes
   std::string sha256;
