@@ -337,10 +337,6 @@
         <translation>É&amp;clairer et analyser</translation>
     </message>
     <message>
-        <source>Illuminate &amp;&amp; analyse (Space, Ctrl+I): cycle the lights and compute the normals in the region</source>
-        <translation>Éclairer et analyser (Espace, Ctrl+I)&#xa0;: allumer les éclairages tour à tour et calculer les normales dans la région</translation>
-    </message>
-    <message>
         <source>Cycle the lights and compute the normals inside the region</source>
         <translation>Allumer les éclairages tour à tour et calculer les normales dans la région</translation>
     </message>
@@ -383,6 +379,10 @@
     <message>
         <source>The simulated scene holds no item to analyse</source>
         <translation>La scène simulée ne contient aucun objet à analyser</translation>
+    </message>
+    <message>
+        <source>Illuminate &amp;&amp; analyse (Ctrl+I, or Space on the camera picture): cycle the lights and compute the normals in the region</source>
+        <translation>Éclairer et analyser (Ctrl+I, ou Espace sur l&apos;image de la caméra)&#xa0;: allumer les éclairages tour à tour et calculer les normales dans la région</translation>
     </message>
 </context>
 <context>

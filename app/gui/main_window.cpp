@@ -163,9 +163,17 @@ void MainWindow::createActions() {
 
   analyseAction_ = new QAction(this);
   analyseAction_->setObjectName(QStringLiteral("analyseAction"));
-  analyseAction_->setShortcuts({QKeySequence(Qt::CTRL | Qt::Key_I), QKeySequence(Qt::Key_Space)});
+  analyseAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
   analyseAction_->setEnabled(false);
   connect(analyseAction_, &QAction::triggered, this, &MainWindow::analyse);
+  // Space too, but only on the camera picture: elsewhere Space presses the focused button.
+  auto* analyseOnSpace = new QAction(this);
+  analyseOnSpace->setShortcut(QKeySequence(Qt::Key_Space));
+  analyseOnSpace->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  cameraView_->addAction(analyseOnSpace);
+  connect(analyseOnSpace, &QAction::triggered, this, [this] {
+    if (analyseAction_->isEnabled()) analyse();
+  });
   cancelAnalysisAction_ = new QAction(this);
   cancelAnalysisAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Period));
   cancelAnalysisAction_->setEnabled(false);
@@ -265,7 +273,7 @@ void MainWindow::retranslate() {
   resetZoomAction_->setText(tr("&Fit picture"));
   resetZoomAction_->setStatusTip(tr("Show the whole camera picture (zoom with the wheel or + and -, pan with the middle button)"));
   analyseAction_->setText(tr("&Illuminate && analyse"));
-  analyseAction_->setToolTip(tr("Illuminate && analyse (Space, Ctrl+I): cycle the lights and compute the normals in the region"));
+  analyseAction_->setToolTip(tr("Illuminate && analyse (Ctrl+I, or Space on the camera picture): cycle the lights and compute the normals in the region"));
   analyseAction_->setStatusTip(tr("Cycle the lights and compute the normals inside the region"));
   cancelAnalysisAction_->setText(tr("&Cancel analysis"));
   operatorToolBar_->setWindowTitle(tr("Operator"));

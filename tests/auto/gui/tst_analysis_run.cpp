@@ -117,8 +117,8 @@ TEST_F(AnalysisRunTest, CancelEndsWithTheLightsOff) {
 }
 
 // The operator's flow through the real window: drag a region on the live picture, press
-// Ctrl+I, and the maps (and the verdict, or its absence) appear.
-TEST_F(AnalysisRunTest, DragThenCtrlIShowsTheMaps) {
+// Space on the picture, and the maps (and the verdict, or its absence) appear.
+TEST_F(AnalysisRunTest, DragThenSpaceShowsTheMaps) {
   QTemporaryDir settingsDir;
   QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir.path());
   QSettings::setDefaultFormat(QSettings::IniFormat);
@@ -143,7 +143,7 @@ TEST_F(AnalysisRunTest, DragThenCtrlIShowsTheMaps) {
 
   QSignalSpy shown(&window, &vigil::gui::MainWindow::analysisShown);
   window.cameraView()->setFocus();
-  QTest::keySequence(&window, QKeySequence(QStringLiteral("Ctrl+I")));
+  QTest::keyClick(window.cameraView(), Qt::Key_Space);
   EXPECT_TRUE(window.analysisRunning());
   EXPECT_FALSE(window.analyseAction()->isEnabled());
   ASSERT_TRUE(vigil::test::waitUntil([&] { return shown.count() > 0; }, 20000));
