@@ -17,9 +17,13 @@ SimStation::SimStation(const SimStationOptions& options)
     : options_(options), world_(sim::buildScene(options.scene)) {
   checkInput(options.fps > 0.0 && options.fps <= 120.0, "frame rate must lie in (0, 120] fps");
   staticBuffers_ = sim::renderGeometry(world_.scene, world_.camera, world_.rig);
-  start_ = Clock::now();
-  history_.push_back({start_ - std::chrono::hours(1),
+  history_.push_back({Clock::now() - std::chrono::hours(1),
                       std::vector<bool>(world_.rig.lights.size(), false)});
+  // Warm up (noise table, frame buffers) so that the first frame is as quick as the others;
+  // the frame clock starts after it.
+  start_ = Clock::now();
+  render(start_, 0);
+  start_ = Clock::now();
 }
 
 void SimStation::setLight(int index0, bool on) {
@@ -54,10 +58,12 @@ sim::GeometryBuffers SimStation::buffersAt(Clock::time_point t) const {
   return sim::renderWithDynamic(world_.scene, staticBuffers_, walkers, world_.camera, world_.rig);
 }
 
-cv::Mat SimStation::render(Clock::time_point t, std::uint64_t noiseSeed) const {
+cv::Mat SimStation::render(Clock::time_point t, std::uint64_t noiseSeed,
+                           std::vector<bool>* lightsUsed) const {
   const double s = std::max(0.0, seconds(t - start_));
   const sim::Scene walkers = sim::buildWalkers(options_.scene, s, nullptr);
   const std::vector<bool> lights = lightsAt(t);
+  if (lightsUsed) *lightsUsed = lights;
   if (walkers.size() == 0)
     return sim::composeFrame(staticBuffers_, world_.rig, lights, world_.sensor, noiseSeed);
   std::lock_guard<std::mutex> lock(workMutex_);
@@ -98,11 +104,17 @@ std::optional<Frame> SimCamera::deliver(std::uint64_t slot, std::chrono::millise
     std::this_thread::sleep_for(timeout);
     return std::nullopt;
   }
+  // Render while waiting for the exposure (people's positions at that time are known), with
+  // the lights as they are now; if a switch lands before the exposure, render again.
+  const std::uint64_t seed = sim::frameNoiseSeed(station_->options().scene.seed,
+                                                 static_cast<int>(slot % 1000000) + 16);
+  std::vector<bool> used;
+  cv::Mat image = station_->render(exposure, seed, &used);
   std::this_thread::sleep_until(exposure);
+  if (station_->lightsAt(exposure) != used) image = station_->render(exposure, seed);
   Frame frame;
   frame.exposure = exposure;
-  frame.image = station_->render(exposure, sim::frameNoiseSeed(station_->options().scene.seed,
-                                                               static_cast<int>(slot % 1000000) + 16));
+  frame.image = image;
   frame.sequence = ++sequence_;
   lastIndex_ = slot;
   return frame;

@@ -39,7 +39,9 @@ class SimStation {
   std::vector<bool> lightsNow() const;
 
   // The frame exposed at time t (thread-safe, deterministic in (seed, t, light states)).
-  cv::Mat render(Clock::time_point t, std::uint64_t noiseSeed) const;
+  // For a future t it uses the lights as they are now; *lightsUsed tells which.
+  cv::Mat render(Clock::time_point t, std::uint64_t noiseSeed,
+                 std::vector<bool>* lightsUsed = nullptr) const;
   // Ground-truth buffers at t (people moved), for tests and the training mode.
   sim::GeometryBuffers buffersAt(Clock::time_point t) const;
 
