@@ -43,7 +43,8 @@ unset(CMAKE_DISABLE_FIND_PACKAGE_VTK)
 
 if(VIGIL_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Concurrent Test LinguistTools)
-  qt_standard_project_setup()
+  # AUTOMOC is switched on per Qt target (widgets/, app/gui/), not globally: the engine and
+  # hw libraries get no Qt tooling at all.
 endif()
 
 if(VIGIL_BUILD_TESTS)
