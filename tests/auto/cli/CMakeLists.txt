@@ -1,27 +1,23 @@
 # vigil-cli tested from outside, as tshark tests Wireshark's engine: exit codes, one-line
-# errors, files written only on success.
+# errors, files written only on success. Each script uses the standard library only.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-add_test(NAME cli/render_contract
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_render_cli.py $<TARGET_FILE:vigil-cli>)
-set_tests_properties(cli/render_contract PROPERTIES TIMEOUT 300)
-add_test(NAME cli/vp_contract
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_vp_cli.py $<TARGET_FILE:vigil-cli>)
-set_tests_properties(cli/vp_contract PROPERTIES TIMEOUT 600
-                     ENVIRONMENT "VIGIL_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
-add_test(NAME cli/normals_contract
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_normals_cli.py $<TARGET_FILE:vigil-cli>)
-set_tests_properties(cli/normals_contract PROPERTIES TIMEOUT 300)
-add_test(NAME cli/segment_contract
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_segment_cli.py $<TARGET_FILE:vigil-cli>)
-set_tests_properties(cli/segment_contract PROPERTIES TIMEOUT 300)
 
-add_test(NAME cli/hardware
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_hw_cli.py $<TARGET_FILE:vigil-cli>)
-set_tests_properties(cli/hardware PROPERTIES TIMEOUT 300)
+# vigil_add_cli_test(NAME SCRIPT [TIMEOUT seconds]): CTest cli/NAME runs SCRIPT on vigil-cli.
+function(vigil_add_cli_test name script)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  add_test(NAME cli/${name}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:vigil-cli>)
+  set_tests_properties(cli/${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT}
+                       ENVIRONMENT "VIGIL_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
+endfunction()
 
-add_test(NAME cli/incidents_contract
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_incidents_cli.py $<TARGET_FILE:vigil-cli>)
-set_tests_properties(cli/incidents_contract PROPERTIES TIMEOUT 600)
-add_test(NAME cli/enhance
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_enhance_cli.py $<TARGET_FILE:vigil-cli>)
-set_tests_properties(cli/enhance PROPERTIES TIMEOUT 300)
+vigil_add_cli_test(render_contract test_render_cli.py)
+vigil_add_cli_test(vp_contract test_vp_cli.py TIMEOUT 600)
+vigil_add_cli_test(normals_contract test_normals_cli.py)
+vigil_add_cli_test(segment_contract test_segment_cli.py)
+vigil_add_cli_test(hardware test_hw_cli.py)
+vigil_add_cli_test(incidents_contract test_incidents_cli.py TIMEOUT 600)
+vigil_add_cli_test(enhance test_enhance_cli.py)
