@@ -6,14 +6,18 @@
 // table: 'manifest' (JSON: the SHA-256 of every record field, of every blob with its format
 // and size, of every audit row, the record hash, who exported it and when, the station's
 // public key), 'signature' (Ed25519 over the manifest text, hex) and 'public_key' (hex).
-// A verifier recomputes everything from the rows and names each field that differs.
+// A verifier recomputes everything from the rows and names each field that differs. After
+// the last page follows a whole-file signature (Ed25519 over the SHA-256 of the database
+// bytes), so a change in bytes no field covers (free space inside pages) is detected too.
 
+#include <fcntl.h>
 #include <sodium.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -47,6 +51,68 @@ std::string fieldsText(const std::vector<std::pair<std::string, std::string>>& r
   std::string text;
   for (size_t c = 0; c < count && c < row.size(); ++c) text += row[c].first + "=" + row[c].second + "\n";
   return text;
+}
+
+// The whole-file signature after the database's last page, so that a change to any byte
+// (also the free space inside pages, which no field covers) is detected. SQLite ignores
+// bytes past the size its header records.
+const std::string kTrailerMagic = "\nVIGIL-EVIDENCE-FILE-SIGNATURE/1\n";
+const std::string kFileContext = "vigil-evidence-file/1 sha256 ";
+
+// Size of the database proper from its header (page size × page count), 0 when unknown.
+std::int64_t databaseBytes(const std::string& bytes) {
+  if (bytes.size() < 100) return 0;
+  const auto* h = reinterpret_cast<const unsigned char*>(bytes.data());
+  const std::int64_t pageSize = h[16] == 0 && h[17] == 1 ? 65536 : (h[16] << 8 | h[17]);
+  const std::int64_t pages = (std::int64_t{h[28]} << 24) | (h[29] << 16) | (h[30] << 8) | h[31];
+  return pageSize * pages;
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void appendFileSignature(const std::string& path, const StationKey& key) {
+  const std::string bytes = readAll(path);
+  const std::int64_t size = databaseBytes(bytes);
+  if (size <= 0 || static_cast<std::int64_t>(bytes.size()) != size)
+    throw std::runtime_error("the evidence file's size does not match its header");
+  const std::string signature = key.sign(kFileContext + sha256Hex(bytes));
+  const std::string trailer =
+      kTrailerMagic + toHex(reinterpret_cast<const unsigned char*>(key.publicKey().data()), key.publicKey().size()) +
+      "\n" + toHex(reinterpret_cast<const unsigned char*>(signature.data()), signature.size()) + "\n";
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd < 0) throw OutputError("cannot sign " + path);
+  const bool ok = ::write(fd, trailer.data(), trailer.size()) == static_cast<ssize_t>(trailer.size()) && ::fsync(fd) == 0;
+  ::close(fd);
+  if (!ok) throw OutputError("cannot write the signature of " + path);
+}
+
+// Problems with the whole-file signature (empty when it holds). publicKeyHex: the
+// manifest's key, which must be the one that signed the file.
+std::vector<std::string> checkFileSignature(const std::string& path, const std::string& publicKeyHex) {
+  const std::string bytes = readAll(path);
+  const std::int64_t size = databaseBytes(bytes);
+  if (size <= 0 || static_cast<std::int64_t>(bytes.size()) <= size)
+    return {"file: the whole-file signature is missing"};
+  const std::string trailer = bytes.substr(static_cast<size_t>(size));
+  const size_t keyAt = kTrailerMagic.size();
+  if (trailer.size() != keyAt + 64 + 1 + 128 + 1 || trailer.compare(0, keyAt, kTrailerMagic) != 0 ||
+      trailer[keyAt + 64] != '\n' || trailer.back() != '\n')
+    return {"file: the whole-file signature is damaged"};
+  const std::string keyHex = trailer.substr(keyAt, 64);
+  std::vector<std::string> problems;
+  try {
+    const std::string signature = fromHex(trailer.substr(keyAt + 65, 128));
+    if (!StationKey::verify(fromHex(keyHex), kFileContext + sha256Hex(bytes.substr(0, static_cast<size_t>(size))),
+                            signature))
+      problems.push_back("file: its bytes differ from the signed evidence file (or the file signature was altered)");
+  } catch (const std::exception&) {
+    problems.push_back("file: the whole-file signature is damaged");
+  }
+  if (keyHex != publicKeyHex) problems.push_back("file: signed by another key than the manifest's station key");
+  return problems;
 }
 
 }  // namespace
@@ -154,6 +220,9 @@ ExportResult IncidentStore::exportIncident(const Actor& actor, std::int64_t id, 
     t.commit();
     exec(out.db, "DETACH DATABASE src", "closing the source");
     exec(out.db, "VACUUM", "compacting the evidence file");
+    sqlite3_close(out.db);
+    out.db = nullptr;
+    appendFileSignature(outFile, key);
     result.manifestSha256 = sha256Hex(text);
     result.stationKeyFingerprint = key.fingerprint();
   } catch (...) {
@@ -320,7 +389,16 @@ VerifyReport verifyFile(const std::string& path) {
     const std::string integrity = detail::integrityCheck(c.db);
     if (integrity != "ok") throw SchemaError(path + " is damaged: " + integrity);
     if (hasTable("manifest") && hasTable("incidents") && hasTable("evidence") && hasTable("audit"))
-      return verifyEvidence(c.db);
+    {
+      VerifyReport report = verifyEvidence(c.db);
+      std::string publicKey;
+      {
+        Statement q(c.db, "SELECT value FROM manifest WHERE key = 'public_key'");
+        if (q.step()) publicKey = q.text(0);
+      }
+      for (std::string& p : checkFileSignature(path, publicKey)) report.problems.push_back(std::move(p));
+      return report;
+    }
     if (hasTable("schema_version")) {
       const int version = detail::schemaVersion(c.db);
       if (version > IncidentStore::kSchemaVersion)

@@ -45,28 +45,6 @@ struct Exported {
   }
 };
 
-// Every cell of the evidence file's tables, to compare content.
-std::vector<std::string> allCells(const std::string& path) {
-  std::vector<std::string> cells;
-  RawDb raw(path);
-  for (const char* table : {"incidents", "evidence", "audit", "manifest"}) {
-    sqlite3_stmt* stmt = nullptr;
-    if (sqlite3_prepare_v2(raw.db, (std::string("SELECT * FROM ") + table + " ORDER BY rowid").c_str(), -1, &stmt,
-                           nullptr) != SQLITE_OK)
-      return {"unreadable"};
-    int rc;
-    while ((rc = sqlite3_step(stmt)) == SQLITE_ROW)
-      for (int c = 0; c < sqlite3_column_count(stmt); ++c) {
-        const auto* p = static_cast<const char*>(sqlite3_column_blob(stmt, c));
-        cells.push_back(std::to_string(sqlite3_column_type(stmt, c)) + ":" +
-                        std::string(p ? p : "", static_cast<size_t>(sqlite3_column_bytes(stmt, c))));
-      }
-    sqlite3_finalize(stmt);
-    if (rc != SQLITE_DONE) return {"unreadable"};
-  }
-  return cells;
-}
-
 // True when verifyFile reports a problem or refuses the file.
 bool detected(const std::string& path, std::string* message = nullptr) {
   try {
@@ -222,29 +200,42 @@ TEST(EvidenceExport, HundredRandomFlipsInFieldsAreAllDetected) {
   EXPECT_EQ(caught, 100);
 }
 
-TEST(EvidenceExport, RawByteFlipsAreDetectedOrChangeNoEvidence) {
+TEST(EvidenceExport, HundredRandomRawByteFlipsAnywhereInTheFileAreAllDetected) {
   Exported e;
   const std::string original = vigil::test::readFileBytes(e.file);
-  const auto reference = allCells(e.file);
   std::mt19937 rng(7);
-  int caught = 0, harmless = 0;
+  int caught = 0, outsideFields = 0;
   for (int k = 0; k < 100; ++k) {
     TempDir t;
     const std::string copy = t.file("copy.sqlite");
     std::string bytes = original;
-    bytes[rng() % bytes.size()] ^= static_cast<char>(1 + rng() % 255);
+    const size_t at = rng() % bytes.size();
+    bytes[at] ^= static_cast<char>(1 + rng() % 255);
     vigil::test::writeFileBytes(copy, bytes);
-    if (detected(copy)) {
+    std::string message;
+    if (detected(copy, &message)) {
       ++caught;
+      outsideFields += message.rfind("file:", 0) == 0;  // only the whole-file signature saw it
     } else {
-      // Undetected only where the byte carries no evidence (free space inside a page).
-      EXPECT_EQ(allCells(copy), reference) << "an undetected flip changed the evidence";
-      ++harmless;
+      ADD_FAILURE() << "undetected flip at byte " << at << " of " << bytes.size();
     }
   }
-  std::cout << "raw byte flips: " << caught << " detected, " << harmless
-            << " in bytes that hold no evidence (page slack), of 100" << std::endl;
-  EXPECT_EQ(caught + harmless, 100);
+  std::cout << "raw byte flips: " << caught << " of 100 detected (" << outsideFields
+            << " outside any field, caught by the whole-file signature)" << std::endl;
+  EXPECT_EQ(caught, 100);
+}
+
+TEST(EvidenceExport, MissingOrForeignFileSignatureIsReported) {
+  Exported e;
+  const std::string bytes = vigil::test::readFileBytes(e.file);
+  TempDir t;
+  const std::string bare = t.file("bare.sqlite");
+  const size_t magic = bytes.rfind("\nVIGIL-EVIDENCE-FILE-SIGNATURE/1\n");
+  ASSERT_NE(magic, std::string::npos);
+  vigil::test::writeFileBytes(bare, bytes.substr(0, magic));
+  std::string message;
+  EXPECT_TRUE(detected(bare, &message));
+  EXPECT_NE(message.find("whole-file signature is missing"), std::string::npos) << message;
 }
 
 TEST(EvidenceExport, StationKeySignsAndRejectsOtherKeys) {
@@ -266,9 +257,17 @@ TEST(EvidenceExport, TruncatedFilesAreRefused) {
   Exported e;
   const std::string bytes = vigil::test::readFileBytes(e.file);
   TempDir t;
-  for (size_t size : {size_t{0}, size_t{50}, size_t{4096}, bytes.size() / 2, bytes.size() - 1}) {
+  const size_t database = bytes.rfind("\nVIGIL-EVIDENCE-FILE-SIGNATURE/1\n");
+  ASSERT_NE(database, std::string::npos);
+  for (size_t size : {size_t{0}, size_t{50}, size_t{4096}, database / 2, database - 1}) {
     const std::string copy = t.file("cut" + std::to_string(size));
     vigil::test::writeFileBytes(copy, bytes.substr(0, size));
     EXPECT_THROW(verifyFile(copy), SchemaError) << size;
   }
+  // Cut inside the file signature: the database reads, the signature does not.
+  const std::string copy = t.file("cut-signature");
+  vigil::test::writeFileBytes(copy, bytes.substr(0, bytes.size() - 1));
+  std::string message;
+  EXPECT_TRUE(detected(copy, &message));
+  EXPECT_NE(message.find("whole-file signature is damaged"), std::string::npos) << message;
 }
