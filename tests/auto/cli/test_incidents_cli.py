@@ -88,7 +88,7 @@ class Incidents(unittest.TestCase):
         keys = {"id", "time", "operator", "camera", "verdict", "confidence", "review", "hold"}
         for item in listing["incidents"]:
             self.assertEqual(set(item), keys)
-            self.assertIn(item["verdict"], ("knife", "umbrella"))
+            self.assertIn(item["verdict"], ("knife", "umbrella", "uncertain"))
             self.assertEqual(item["review"], "new")
             self.assertTrue(item["time"].endswith("Z"))
         self.assertEqual([i["id"] for i in listing["incidents"]], [3, 2, 1])  # newest first
@@ -101,8 +101,11 @@ class Incidents(unittest.TestCase):
         self.assertEqual(json.loads(self.ok("incidents", "list", "--db", self.db, "--reviewed", "--json"))["total"], 0)
         shown = json.loads(self.ok("incidents", "show", "2", "--db", self.db, "--json"))
         self.assertEqual(shown["id"], 2)
-        self.assertIn("simulated ground truth", shown["notes"])
-        self.assertIn("simulated ground truth", shown["reason"])
+        # Incident 2 is the umbrella close-up: the verdict comes from the classifier, and
+        # the notes keep the scene's ground-truth label for the supervisor.
+        self.assertIn("ground-truth label is umbrella", shown["notes"])
+        self.assertIn(shown["verdict"], ("umbrella", "uncertain"))
+        self.assertNotEqual(shown["reason"], "")
         names = [e["name"] for e in shown["evidence"]]
         for n in ("ambient", "light1", "light2", "nx", "nz", "mask"):
             self.assertIn(n, names)
