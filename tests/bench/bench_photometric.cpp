@@ -141,7 +141,7 @@ void BM_Classify200(benchmark::State& state) {
     return vigil::sim::renderSet(o);
   }();
   const auto& r = set.truth["roi"];
-  const cv::Point centre(int(r[0]) + int(r[2]) / 2, int(r[1]) + int(r[3]) / 2);
+  const cv::Point centre(r[0].get<int>() + r[2].get<int>() / 2, r[1].get<int>() + r[3].get<int>() / 2);
   const cv::Rect roi(centre.x - 100, centre.y - 100, 200, 200);
   const vigil::PhotometricStereo ps(set.sim.rig.lights);
   for (auto _ : state) {

@@ -84,7 +84,9 @@ TEST_F(AnalysisRunTest, CapturesThenSolvesInsideTheRegion) {
   // The knife's blade faces the camera: N_z near 1 where measured.
   EXPECT_GT(cv::mean(result.map.nz, result.map.mask)[0], 0.9);
   EXPECT_EQ(result.hasVerdict, vigil::gui::classificationAvailable());
-  if (result.hasVerdict) EXPECT_EQ(result.verdict, QStringLiteral("knife"));
+  if (result.hasVerdict) {
+    EXPECT_EQ(result.verdict, QStringLiteral("knife"));
+  }
   station.stop();
 }
 

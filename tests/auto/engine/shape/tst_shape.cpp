@@ -67,8 +67,12 @@ TEST(Shape, EachTemplateIsItsOwnBestFit) {
       // is steep at its edges.
       EXPECT_LT(fit.distances.at(kind), 0.12) << toString(kind) << " at " << angle;
       EXPECT_GT(fit.margin, 0.3);
-      if (kind == ShapeKind::HalfCylinder) EXPECT_NEAR(fit.curvature, 1.0, 0.2);
-      if (kind == ShapeKind::Cuboid) EXPECT_NEAR(fit.curvature, 0.0, 0.05);
+      if (kind == ShapeKind::HalfCylinder) {
+        EXPECT_NEAR(fit.curvature, 1.0, 0.2);
+      }
+      if (kind == ShapeKind::Cuboid) {
+        EXPECT_NEAR(fit.curvature, 0.0, 0.05);
+      }
     }
   }
 }
