@@ -43,6 +43,42 @@ TEST(CaptureSequence, SimulatedRigGivesAmbientAndOneFramePerLight) {
   std::cout << "sequence took " << r.totalMs << " ms (settle 50 ms, 30 fps)\n";
 }
 
+// The simulated rig's lights behind a read-back that lies about light 2 (a board fault):
+// the sequence must fail while light 2 is physically on, and leave every light off.
+class LyingReadback : public LightController {
+ public:
+  explicit LyingReadback(LightController& inner) : inner_(inner) {}
+  std::string name() const override { return "lying read-back"; }
+  int lightCount() const override { return inner_.lightCount(); }
+  void set(int light, bool on) override { inner_.set(light, on); }
+  void allOff() noexcept override { inner_.allOff(); }
+  std::vector<bool> states() const override {
+    std::vector<bool> s = inner_.states();
+    s[1] = false;
+    return s;
+  }
+
+ private:
+  LightController& inner_;
+};
+
+TEST(CaptureSequence, SimulatedRigFailureEndsWithLightsOff) {
+  auto station = rig();
+  SimCamera camera(station);
+  SimLights lights(station);
+  LyingReadback faulty(lights);
+  CaptureOptions o;
+  o.settle = std::chrono::milliseconds(10);
+  try {
+    runCaptureSequence(camera, faulty, o);
+    FAIL() << "light 2's read-back is wrong";
+  } catch (const CaptureError& e) {
+    EXPECT_EQ(e.kind(), CaptureFailure::WrongState);
+  }
+  EXPECT_EQ(lights.states(), (std::vector<bool>{false, false})) << "the rig's lights are off";
+  EXPECT_EQ(station->lightsNow(), (std::vector<bool>{false, false}));
+}
+
 // A camera that can deliver old frames (a buffering driver) or none at all.
 class ScriptedCamera : public FrameSource {
  public:
