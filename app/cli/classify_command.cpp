@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "command.h"
+#include "photometric_inputs.h"
 #include "vigil/classify/verdict.h"
 #include "vigil/core/error.h"
 #include "vigil/photometric/photometric_files.h"
@@ -35,24 +36,17 @@ class ClassifyCommand : public Command {
   }
 
   void define(CLI::App& app) override {
-    app.add_option("--image", images_, "Image under light k (repeat, in light order)")->required();
-    app.add_option("--light", lights_, "Light k: x,y,z direction or pos:x,y,z near position (m)")
-        ->required();
-    app.add_option("--ambient", ambient_, "Frame with every light off (subtracted)");
+    inputs_.define(app);
     app.add_option("--roi", roi_, "The operator's rectangle x,y,w,h (pixels)")->required();
-    app.add_option("--distance", distance_, "Near lights: target distance in m (default 2)");
-    app.add_option("--focal", focal_, "Near lights: focal length in pixels (default: width)");
     app.add_flag("--json", json_, "Print the verdict as JSON");
   }
 
   int run() override {
     const long long start = nowNanoseconds();
     const cv::Rect roi = parseRoi(roi_);
-    PhotometricOptions options;
-    options.nearDistance = distance_;
-    options.focalPx = focal_;
+    const PhotometricOptions options = inputs_.options();
     options.check();
-    const PhotometricSet set = loadPhotometricSet(images_, lights_, ambient_, distance_);
+    const PhotometricSet set = inputs_.load();
     const PhotometricStereo ps(set.lights, options);
     const Verdict v = classifyRoi(ps, set.images, set.ambient, roi);
     nlohmann::json distances = nlohmann::json::object();
@@ -72,9 +66,8 @@ class ClassifyCommand : public Command {
   }
 
  private:
-  std::vector<std::string> images_, lights_;
-  std::string ambient_, roi_;
-  double distance_ = 2.0, focal_ = 0.0;
+  PhotometricInputs inputs_;
+  std::string roi_;
   bool json_ = false;
 };
 

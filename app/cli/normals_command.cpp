@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "command.h"
+#include "photometric_inputs.h"
 #include "vigil/core/error.h"
 #include "vigil/core/output_folder.h"
 #include "vigil/photometric/photometric_files.h"
@@ -19,15 +20,8 @@ class NormalsCommand : public Command {
   }
 
   void define(CLI::App& app) override {
-    app.add_option("--image", images_, "Image under light k (repeat, in light order)")->required();
-    app.add_option("--light", lights_,
-                   "Light k: direction x,y,z (surface to light) or near position pos:x,y,z (m); "
-                   "camera frame x right, y up, z towards the camera")
-        ->required();
-    app.add_option("--ambient", ambient_, "Frame with every light off (subtracted)");
+    inputs_.define(app);
     app.add_option("--out", out_, "Output folder (created if needed)")->required();
-    app.add_option("--distance", distance_, "Near lights: target distance in m (default 2)");
-    app.add_option("--focal", focal_, "Near lights: focal length in pixels (default: width)");
     app.add_option("--dark", dark_, "Dark/shadow threshold, fraction of full scale (default 0.02)");
     app.add_option("--smooth", smooth_, "Edge-preserving smoothing sigma in px before the solve (default 1.5, 0 = none)");
     app.add_flag("--json", json_, "Print a JSON summary");
@@ -35,13 +29,11 @@ class NormalsCommand : public Command {
 
   int run() override {
     const long long start = nowNanoseconds();
-    PhotometricOptions options;
-    options.nearDistance = distance_;
-    options.focalPx = focal_;
+    PhotometricOptions options = inputs_.options();
     options.darkThreshold = dark_;
     options.smoothSigma = smooth_;
     options.check();
-    const PhotometricSet set = loadPhotometricSet(images_, lights_, ambient_, distance_);
+    const PhotometricSet set = inputs_.load();
     const PhotometricStereo ps(set.lights, options);
     const NormalMap map = ps.solveImages(set.images, set.ambient);
 
@@ -65,9 +57,9 @@ class NormalsCommand : public Command {
   }
 
  private:
-  std::vector<std::string> images_, lights_;
-  std::string ambient_, out_;
-  double distance_ = 2.0, focal_ = 0.0, dark_ = 0.02, smooth_ = 1.5;
+  PhotometricInputs inputs_;
+  std::string out_;
+  double dark_ = 0.02, smooth_ = 1.5;
   bool json_ = false;
 };
 
