@@ -77,6 +77,7 @@ nlohmann::json truthJson(const SimScene& sim, const GeometryBuffers& buffers) {
   for (const PersonTruth& p : sim.people) {
     const auto px = sim.camera.project(p.foot);
     people.push_back({{"id", p.objectId}, {"foot", vec(p.foot)}, {"walking", p.walking},
+                      {"on_band", p.onBand},
                       {"foot_pixel", px ? json{px->x(), px->y()} : json(nullptr)}});
   }
   t["people"] = people;

@@ -61,6 +61,17 @@ struct PersonTruth {
   int objectId = 0;
   Eigen::Vector3d foot;  // world, m
   bool walking = false;
+  bool onBand = false;   // station: the foot point is on the yellow band
+};
+
+// Station: one stretch of consecutive frames during which a walking person's foot point is
+// on the yellow band. lastFrame = -1 (leave = -1) when the person is still on it at the end.
+struct BandVisit {
+  int objectId = 0;
+  long firstFrame = 0;
+  double enter = 0.0;  // s, = firstFrame / fps
+  long lastFrame = -1;
+  double leave = -1.0;
 };
 
 struct SimScene {
@@ -83,5 +94,20 @@ SimScene buildScene(const SceneOptions& options);
 // Station: the walking people of a scene built with `options`, at time t (s), and their
 // ground truth. Cheap: the live stream calls it for every frame.
 Scene buildWalkers(const SceneOptions& options, double t, std::vector<PersonTruth>* people);
+
+// Station: whether a foot point (world, m) stands on the yellow band (world X from 0.1 to
+// 0.7 m from the platform edge, on the platform).
+bool onYellowBand(const Eigen::Vector3d& foot);
+
+// Station: every visit of a walking person to the yellow band over frames k = 0 ..
+// floor(seconds * fps) exposed at t = k / fps, in order of entry; empty for other scenes.
+// Walkers 0 and 1 step onto the band near the camera every 24 s from t = 22 s and 34 s on
+// (sim_scene.cpp); the others never do.
+// Station: the yellow band (widened by `margin` m on both long sides) as seen by the
+// camera, from 1 m in front of it to its far end: four image points (pixels, convex, not
+// clipped to the image). Empty for other scenes.
+std::vector<Eigen::Vector2d> bandInImage(const SimScene& scene, double margin = 0.0);
+
+std::vector<BandVisit> bandVisits(const SceneOptions& options, double seconds, double fps);
 
 }  // namespace vigil::sim
