@@ -39,7 +39,14 @@ std::vector<std::string> splitList(const std::string& text) {
   return items;
 }
 
-// Encodes one evidence image losslessly: 8/16-bit as PNG (fast deflate), float as TIFF.
+// Fast lossless PNG: giving OpenCV no IMWRITE_PNG_COMPRESSION keeps its speed path (the SUB
+// filter on every row, zlib level 1) and RLE matching. An explicit level makes libpng try
+// all five filters per row: measured on 1280x960 station frames, 2 to 3 times slower for a
+// file only 5 % smaller (frames) or 50 % larger (float maps, with Huffman-only).
+const std::vector<int> kFastPng = {cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_RLE};
+
+// Encodes one evidence image losslessly: 8/16-bit as PNG, single-channel float as png-f32,
+// other float as TIFF.
 EvidenceBlob encodeImage(const EvidenceImage& image) {
   checkInput(!image.name.empty() && image.name.size() <= 64, "an evidence image needs a name of 1 to 64 characters");
   for (unsigned char c : image.name)
@@ -55,17 +62,14 @@ EvidenceBlob encodeImage(const EvidenceImage& image) {
   bool ok = false;
   if (depth == CV_8U || depth == CV_16U) {
     blob.format = "png";
-    // Huffman-only deflate: on noisy camera frames as small as level 1 and faster.
-    ok = cv::imencode(".png", image.image, bytes,
-                      {cv::IMWRITE_PNG_COMPRESSION, 1, cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY});
+    ok = cv::imencode(".png", image.image, bytes, kFastPng);
   } else if (depth == CV_32F && image.image.channels() == 1) {
     // The float32 bits, little-endian, as the four 8-bit channels of a PNG: exact, and a
     // third of the size of a raw TIFF (the I/O dominates an insert with full-size maps).
     blob.format = "png-f32";
     const cv::Mat continuous = image.image.isContinuous() ? image.image : image.image.clone();
     const cv::Mat bytesView(continuous.rows, continuous.cols, CV_8UC4, const_cast<uchar*>(continuous.data));
-    ok = cv::imencode(".png", bytesView, bytes,
-                      {cv::IMWRITE_PNG_COMPRESSION, 1, cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY});
+    ok = cv::imencode(".png", bytesView, bytes, kFastPng);
   } else if (depth == CV_32F) {
     blob.format = "tiff";
     ok = cv::imencode(".tiff", image.image, bytes);

@@ -139,7 +139,11 @@ void openSchema(sqlite3* db, const std::string& path, bool created, int targetVe
     throw SchemaError(path + " has schema version " + std::to_string(current) +
                       ", newer than this Vigil understands (" +
                       std::to_string(IncidentStore::kSchemaVersion) + "); use a newer Vigil");
-  if (tables == 0) exec(db, "PRAGMA auto_vacuum = INCREMENTAL", "setting auto_vacuum");
+  // A new file gets 64 KiB pages: an incident is megabytes of blobs in overflow pages, and
+  // with 4 KiB pages its commit (WAL frames, then the checkpoint) costs 3 to 4 times more
+  // writes and time. Only possible before the first table; older files keep theirs.
+  if (tables == 0)
+    exec(db, "PRAGMA page_size = 65536; PRAGMA auto_vacuum = INCREMENTAL", "setting page size and auto_vacuum");
   (void)created;
   const std::string mode = single(db, "PRAGMA journal_mode = WAL");
   if (mode != "wal") throw OutputError("cannot switch " + path + " to WAL mode (got " + mode + ")");

@@ -3,6 +3,9 @@
 // synchronous=FULL, against a naive insert (OpenCV's default PNG level, every blob in its own
 // autocommit transaction); and listing a page of 100 of 10,000 incidents with a filter,
 // against the same query forced to scan the table (NOT INDEXED).
+// The insert benchmarks report process CPU time (every encoding thread): on a shared machine
+// the real time depends on the load, the CPU time does not; on two idle cores an insert takes
+// about half its CPU time plus the commit's I/O.
 #include <benchmark/benchmark.h>
 #include <sqlite3.h>
 #include <unistd.h>
@@ -63,7 +66,7 @@ void BM_IncidentInsert(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(store.insert(op, n));
   state.SetLabel("3 frames 1280x960 + nx, nz, albedo, mask");
 }
-BENCHMARK(BM_IncidentInsert)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(20);
+BENCHMARK(BM_IncidentInsert)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Iterations(20);
 
 // The same frames with the maps and mask cropped to the ROI plus a 32-pixel margin (what
 // the verdict is computed on).
@@ -77,7 +80,7 @@ void BM_IncidentInsertRoiMaps(benchmark::State& state) {
   for (size_t k = 3; k < n.images.size(); ++k) n.images[k].image = n.images[k].image(box).clone();
   for (auto _ : state) benchmark::DoNotOptimize(store.insert(op, n));
 }
-BENCHMARK(BM_IncidentInsertRoiMaps)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(20);
+BENCHMARK(BM_IncidentInsertRoiMaps)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Iterations(20);
 
 // Where the time goes: the record alone (0 images), the three frames (3), everything (7).
 void BM_IncidentInsertParts(benchmark::State& state) {
@@ -89,7 +92,7 @@ void BM_IncidentInsertParts(benchmark::State& state) {
   n.images.resize(static_cast<size_t>(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(store.insert(op, n));
 }
-BENCHMARK(BM_IncidentInsertParts)->Arg(0)->Arg(3)->Arg(7)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
+BENCHMARK(BM_IncidentInsertParts)->Arg(0)->Arg(3)->Arg(7)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Iterations(10);
 
 void BM_IncidentInsert_Baseline(benchmark::State& state) {
   const std::string path = tempPath("naive.db");
@@ -114,7 +117,7 @@ void BM_IncidentInsert_Baseline(benchmark::State& state) {
   sqlite3_finalize(st);
   sqlite3_close(db);
 }
-BENCHMARK(BM_IncidentInsert_Baseline)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(20);
+BENCHMARK(BM_IncidentInsert_Baseline)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Iterations(20);
 
 // 10,000 incidents over 10 cameras and 30 days, each with one small frame.
 const std::string& tenThousand() {
@@ -142,6 +145,7 @@ const std::string& tenThousand() {
       n.verdict = k % 3 == 0 ? "knife" : k % 3 == 1 ? "umbrella" : "uncertain";
       n.confidence = 0.5;
       n.images = {{"ambient", frame}};
+      n.tags = k % 7 == 0 ? "bench,seen" : "seen";
       store.insert(op, n);
     }
     return p;
@@ -166,6 +170,32 @@ void BM_IncidentList100Of10000(benchmark::State& state) {
   state.SetLabel("camera + since filter, " + std::to_string(total) + " matches, page of 100");
 }
 BENCHMARK(BM_IncidentList100Of10000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Every other filter of the review screen, one at a time, and all at once (arg 5); the last
+// page of the unfiltered list (arg 6) for the OFFSET cost.
+void BM_IncidentListFilters(benchmark::State& state) {
+  const std::string& path = tenThousand();
+  IncidentStore store(path);
+  const Actor op = store.login("op", kPw);
+  IncidentFilter f;
+  f.limit = 100;
+  const char* labels[] = {"no filter", "verdict", "review state", "tag", "until", "all filters", "last page"};
+  const int which = static_cast<int>(state.range(0));
+  if (which == 1 || which == 5) f.verdict = "umbrella";
+  if (which == 2 || which == 5) f.review = ReviewState::New;
+  if (which == 3 || which == 5) f.tag = "bench";
+  if (which == 4 || which == 5) f.until = "2026-01-20";
+  if (which == 5) f.camera = "cam-4";
+  if (which == 6) f.offset = 9900;
+  std::int64_t total = 0;
+  for (auto _ : state) {
+    const IncidentPage page = store.list(op, f);
+    total = page.total;
+    benchmark::DoNotOptimize(page.incidents.data());
+  }
+  state.SetLabel(std::string(labels[which]) + ", " + std::to_string(total) + " matches");
+}
+BENCHMARK(BM_IncidentListFilters)->DenseRange(0, 6)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_IncidentList100Of10000_Baseline(benchmark::State& state) {
   const std::string& path = tenThousand();
