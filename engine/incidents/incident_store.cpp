@@ -461,9 +461,17 @@ IncidentPage IncidentStore::list(const Actor& actor, const IncidentFilter& filte
     count.step();
     page.total = count.integer(0);
   }
+  // The column comes from a fixed table, never from the caller's text.
+  static const std::map<SortKey, const char*> kSortColumns = {
+      {SortKey::Time, "time"},       {SortKey::Id, "id"},
+      {SortKey::Operator, "operator"}, {SortKey::Camera, "camera"},
+      {SortKey::Verdict, "verdict"},   {SortKey::Confidence, "confidence"},
+      {SortKey::Review, "review"},     {SortKey::Hold, "hold"}};
+  const std::string order = std::string(" ORDER BY ") + kSortColumns.at(filter.sortBy) +
+                            (filter.ascending ? " ASC" : " DESC") + ", time DESC, id DESC";
   Statement q(db_,
               "SELECT id, time, operator, camera, verdict, confidence, review, hold FROM incidents" + where +
-                  " ORDER BY time DESC, id DESC LIMIT ? OFFSET ?");
+                  order + " LIMIT ? OFFSET ?");
   int k = 1;
   for (const std::string& p : params) q.bind(k++, p);
   q.bind(k++, static_cast<std::int64_t>(filter.limit));

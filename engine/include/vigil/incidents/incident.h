@@ -77,6 +77,9 @@ struct Incident {
   std::vector<EvidenceBlob> evidence;  // without data unless asked for
 };
 
+// The column a list is ordered by (ties: newest first, then highest id).
+enum class SortKey { Time, Id, Operator, Camera, Verdict, Confidence, Review, Hold };
+
 struct IncidentFilter {
   std::optional<std::string> since;   // ISO 8601 UTC, inclusive ("2026-12-01" or full)
   std::optional<std::string> until;   // exclusive
@@ -86,11 +89,13 @@ struct IncidentFilter {
   std::optional<std::string> tag;     // one tag of the comma-separated list
   int limit = -1;                     // -1: every match
   int offset = 0;
+  SortKey sortBy = SortKey::Time;
+  bool ascending = false;             // default: newest (largest) first
 };
 
 struct IncidentPage {
   std::int64_t total = 0;  // matches without limit/offset
-  std::vector<IncidentSummary> incidents;  // newest first
+  std::vector<IncidentSummary> incidents;  // in the filter's order (default newest first)
 };
 
 struct AuditRow {

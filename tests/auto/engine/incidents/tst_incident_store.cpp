@@ -58,6 +58,7 @@ TEST(IncidentStore, NewDatabaseIsOwnerOnlyWalAndCurrentSchema) {
   EXPECT_EQ(raw.scalar("SELECT journal_mode = 'wal' FROM pragma_journal_mode"), 1);
   EXPECT_EQ(raw.scalar("SELECT max(version) FROM schema_version"), IncidentStore::kSchemaVersion);
   EXPECT_EQ(raw.scalar("SELECT auto_vacuum FROM pragma_auto_vacuum"), 2);  // incremental
+  EXPECT_EQ(raw.scalar("SELECT page_size FROM pragma_page_size"), 65536);
 }
 
 TEST(IncidentStore, MigratesAnOlderSchemaKeepingItsData) {
@@ -366,6 +367,34 @@ TEST(IncidentStore, ListFiltersPagesAndCountsEveryMatch) {
   f = {};
   f.since = "yesterday";
   EXPECT_THROW(s.store.list(op, f), vigil::InputError);
+}
+
+TEST(IncidentStore, ListSortsByAnyColumnBothWays) {
+  TempDir dir;
+  Station s(dir.file("log.db"));
+  Actor op = s.as("op");
+  for (int k = 0; k < 12; ++k) s.store.insert(op, makeIncident(k * 7 % 12, 16, 12, "cam-" + std::to_string(k % 3)));
+  IncidentFilter f;
+  f.sortBy = SortKey::Confidence;
+  f.ascending = true;
+  auto page = s.store.list(op, f).incidents;
+  ASSERT_EQ(page.size(), 12u);
+  for (size_t i = 1; i < page.size(); ++i) EXPECT_LE(page[i - 1].confidence, page[i].confidence);
+  f.ascending = false;
+  page = s.store.list(op, f).incidents;
+  for (size_t i = 1; i < page.size(); ++i) EXPECT_GE(page[i - 1].confidence, page[i].confidence);
+  f.sortBy = SortKey::Camera;
+  f.ascending = true;
+  f.limit = 5;
+  f.offset = 3;
+  page = s.store.list(op, f).incidents;
+  ASSERT_EQ(page.size(), 5u);
+  EXPECT_EQ(page.front().camera, "cam-0");  // 4 on cam-0, the 4th of them
+  EXPECT_EQ(page.back().camera, "cam-1");
+  f = {};
+  f.sortBy = SortKey::Id;
+  f.ascending = true;
+  EXPECT_EQ(s.store.list(op, f).incidents.front().id, 1);
 }
 
 TEST(IncidentStore, PurgeKeepsHeldIncidentsAuditsAndReclaimsSpace) {
