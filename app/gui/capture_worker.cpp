@@ -11,6 +11,7 @@
 #include <functional>
 #include <QThread>
 
+#include <algorithm>
 #include <exception>
 
 namespace vigil::gui {
@@ -88,17 +89,13 @@ void CaptureWorker::step() {
   // One grab per event-loop turn: queued light commands and QThread::quit() are handled
   // between two grabs (at most grabTimeout_ apart).
   if (!camera_ || QThread::currentThread()->isInterruptionRequested()) return;
+  if (cycling_) {
+    stepCycling();
+    if (camera_) QMetaObject::invokeMethod(this, &CaptureWorker::step, Qt::QueuedConnection);
+    return;
+  }
   try {
-    if (std::optional<hw::Frame> frame = camera_->grab(grabTimeout_)) {
-      if (framesInFlight_.load() < kMaxFramesInFlight) {
-        QImage image = widgets::toQImage(frame->image);
-        ++framesInFlight_;
-        emit frameReady(
-            image, frame->sequence,
-            std::chrono::duration_cast<std::chrono::nanoseconds>(frame->exposure.time_since_epoch())
-                .count());
-      }
-    }
+    if (std::optional<hw::Frame> frame = camera_->grab(grabTimeout_)) deliver(*frame);
   } catch (const std::exception& e) {
     camera_.reset();
     emit failed(QString::fromStdString(e.what()));
@@ -107,8 +104,96 @@ void CaptureWorker::step() {
   QMetaObject::invokeMethod(this, &CaptureWorker::step, Qt::QueuedConnection);
 }
 
+void CaptureWorker::deliver(const hw::Frame& frame) {
+  if (framesInFlight_.load() >= kMaxFramesInFlight) return;
+  QImage image = widgets::toQImage(frame.image);
+  ++framesInFlight_;
+  emit frameReady(
+      image, frame.sequence,
+      std::chrono::duration_cast<std::chrono::nanoseconds>(frame.exposure.time_since_epoch())
+          .count());
+}
+
+void CaptureWorker::setLiveCycling(bool on, int settleMs) {
+  cycleSettle_ = std::chrono::milliseconds(std::max(0, settleMs));
+  if (on == cycling_) return;
+  if (on && (!lights_ || lights_->lightCount() < 2)) return;
+  if (!on) {
+    stopCycling();
+    return;
+  }
+  cycling_ = true;
+  phase_ = 0;
+  phaseFrames_.assign(static_cast<std::size_t>(lights_->lightCount()) + 1, cv::Mat());
+}
+
+void CaptureWorker::stopCycling() {
+  cycling_ = false;
+  phaseFrames_.clear();
+  if (lights_) {
+    lights_->allOff();
+    reportLights();
+  }
+}
+
+void CaptureWorker::stepCycling() {
+  const int n = lights_->lightCount();
+  try {
+    // Only the lights whose state changes are switched (each switch is a device command).
+    const std::vector<bool> now = lights_->states();
+    bool changed = false;
+    for (int k = 1; k <= n; ++k) {
+      const bool wanted = k == phase_;
+      if (k - 1 < static_cast<int>(now.size()) && now[k - 1] == wanted) continue;
+      lights_->set(k, wanted);
+      changed = true;
+    }
+    if (changed) reportLights();
+  } catch (const std::exception& e) {
+    emit lightError(QString::fromStdString(e.what()));
+    stopCycling();
+    return;
+  }
+  const hw::Clock::time_point notBefore = hw::Clock::now() + cycleSettle_;
+  std::optional<hw::Frame> frame;
+  try {
+    int discarded = 0;
+    frame = camera_->grabExposedAfter(notBefore, grabTimeout_ + cycleSettle_, &discarded);
+  } catch (const std::exception& e) {
+    stopCycling();
+    camera_.reset();
+    emit failed(QString::fromStdString(e.what()));
+    return;
+  }
+  if (!frame) return;  // time-out: the same phase again
+  deliver(*frame);
+  phaseFrames_[static_cast<std::size_t>(phase_)] = frame->image;
+  phase_ = (phase_ + 1) % (n + 1);
+  for (const cv::Mat& m : phaseFrames_)
+    if (m.empty()) return;
+  CapturedSet set;
+  set.ambient = phaseFrames_[0];
+  set.lit.assign(phaseFrames_.begin() + 1, phaseFrames_.end());
+  describeRig(set);
+  emit liveSetReady(set, ++liveSerial_);
+}
+
+void CaptureWorker::describeRig(CapturedSet& set) const {
+  const sim::SimScene& world = station_->world();
+  set.lights = world.rig.lights;
+  set.focalPx = world.camera.intrinsics().fx;
+  if (!world.items.empty() && world.items.front().centre.z() < 0)
+    set.nearDistance = -world.items.front().centre.z();
+}
+
 void CaptureWorker::setLight(int light, bool on) {
   if (!lights_) return;
+  if (cycling_) {
+    emit lightError(tr("the lights are cycling for the live normals: switch Live normals off to "
+                       "control them by hand"));
+    reportLights();
+    return;
+  }
   try {
     lights_->set(light, on);
   } catch (const std::exception& e) {
@@ -129,6 +214,11 @@ void CaptureWorker::runSequence(quint64 id, int settleMs) {
     emit sequenceFailed(id, tr("the camera is not running"), false);
     return;
   }
+  // The sequence switches the lights itself: the live cycle starts again after it.
+  if (cycling_) {
+    std::fill(phaseFrames_.begin(), phaseFrames_.end(), cv::Mat());
+    phase_ = 0;
+  }
   hw::CaptureOptions options;
   options.lights = lights_->lightCount();
   options.settle = std::chrono::milliseconds(settleMs);
@@ -138,11 +228,7 @@ void CaptureWorker::runSequence(quint64 id, int settleMs) {
     CapturedSet set;
     set.ambient = std::move(result.ambient);
     set.lit = std::move(result.lit);
-    const sim::SimScene& world = station_->world();
-    set.lights = world.rig.lights;
-    set.focalPx = world.camera.intrinsics().fx;
-    if (!world.items.empty() && world.items.front().centre.z() < 0)
-      set.nearDistance = -world.items.front().centre.z();
+    describeRig(set);
     set.totalMs = result.totalMs;
     reportLights();
     emit sequenceFinished(id, set);

@@ -72,6 +72,11 @@ class CaptureWorker : public QObject {
   void runSequence(quint64 id, int settleMs);
   // The simulated station's held item, as seen now (its visible box), or an empty rect.
   void findHeldItem();
+  // Live normals: while on, the grab loop cycles the lights (all off, light 1 alone, light
+  // 2 alone, ...), one frame per state, each exposed at least `settleMs` after its switch.
+  // Every frame is still sent to the GUI; once each state has a frame, every new frame
+  // completes a set sent by liveSetReady(). Off: every light off, no more sets.
+  void setLiveCycling(bool on, int settleMs);
 
  signals:
   void opened(const vigil::widgets::StationInfo& info);
@@ -86,9 +91,17 @@ class CaptureWorker : public QObject {
   // The sequence failed or was cancelled; the lights are off.
   void sequenceFailed(quint64 id, const QString& message, bool cancelled);
   void heldItemFound(const QRect& imageBox);
+  // A complete set of the latest frames in each light state (see setLiveCycling).
+  void liveSetReady(const vigil::gui::CapturedSet& set, quint64 serial);
 
  private:
   void step();
+  void stepCycling();
+  void stopCycling();
+  // Sends a grabbed frame to the GUI unless kMaxFramesInFlight are waiting there.
+  void deliver(const hw::Frame& frame);
+  // The rig's lights and camera as the photometric solve needs them.
+  void describeRig(CapturedSet& set) const;
   void reportLights();
 
   hw::SimStationOptions options_;
@@ -98,6 +111,11 @@ class CaptureWorker : public QObject {
   std::atomic<int> framesInFlight_{0};
   std::atomic<bool> cancel_{false};
   std::chrono::milliseconds grabTimeout_{200};
+  bool cycling_ = false;
+  std::chrono::milliseconds cycleSettle_{0};
+  int phase_ = 0;                       // 0: all off, k: light k alone
+  std::vector<cv::Mat> phaseFrames_;    // the latest frame of each phase (empty: none yet)
+  quint64 liveSerial_ = 0;
 };
 
 }  // namespace vigil::gui

@@ -5,16 +5,29 @@
 namespace vigil::gui {
 
 LiveStation::LiveStation(const hw::SimStationOptions& options, QObject* parent)
-    : QObject(parent), worker_(std::make_unique<CaptureWorker>(options)) {
+    : QObject(parent),
+      worker_(std::make_unique<CaptureWorker>(options)),
+      maps_(std::make_unique<LiveMapsWorker>()) {
   qRegisterMetaType<vigil::widgets::StationInfo>();
+  qRegisterMetaType<vigil::gui::CapturedSet>();
   thread_.setObjectName(QStringLiteral("vigil-capture"));
   worker_->moveToThread(&thread_);
   connect(&thread_, &QThread::started, worker_.get(), &CaptureWorker::open);
+  mapsThread_.setObjectName(QStringLiteral("vigil-maps"));
+  maps_->moveToThread(&mapsThread_);
+  LiveMapsWorker* maps = maps_.get();
+  // Direct: runs in the capture thread; submit() only stores the set and wakes the maps
+  // thread.
+  connect(
+      worker_.get(), &CaptureWorker::liveSetReady, maps,
+      [maps](const CapturedSet& set, quint64 serial) { maps->submit(set, serial); },
+      Qt::DirectConnection);
 }
 
 LiveStation::~LiveStation() { stop(); }
 
 void LiveStation::start() {
+  if (!mapsThread_.isRunning() && maps_) mapsThread_.start();
   if (!thread_.isRunning() && worker_) thread_.start();
 }
 
@@ -23,6 +36,11 @@ void LiveStation::stop() {
     thread_.requestInterruption();
     thread_.quit();
     thread_.wait();
+  }
+  if (mapsThread_.isRunning()) {
+    maps_->setRoi(QRect());
+    mapsThread_.quit();
+    mapsThread_.wait();
   }
   // The worker's thread has finished: calling it directly from here is safe.
   if (worker_) worker_->switchAllOff();
@@ -39,6 +57,34 @@ void LiveStation::setLight(int light, bool on) {
 
 void LiveStation::allOff() {
   QMetaObject::invokeMethod(worker_.get(), &CaptureWorker::allOff, Qt::QueuedConnection);
+}
+
+}  // namespace vigil::gui
+
+namespace vigil::gui {
+
+void LiveStation::setLiveRegion(const QRect& roi) {
+  maps_->setRoi(roi);
+  const bool live = !roi.isEmpty();
+  if (live == live_) return;
+  live_ = live;
+  const int settle = liveSettleMs_;
+  CaptureWorker* worker = worker_.get();
+  QMetaObject::invokeMethod(
+      worker, [worker, live, settle] { worker->setLiveCycling(live, settle); },
+      Qt::QueuedConnection);
+}
+
+void LiveStation::setLiveSettleMs(int ms) {
+  liveSettleMs_ = ms;
+  if (!live_) return;
+  CaptureWorker* worker = worker_.get();
+  QMetaObject::invokeMethod(
+      worker, [worker, ms] { worker->setLiveCycling(true, ms); }, Qt::QueuedConnection);
+}
+
+void LiveStation::acknowledgeMap() {
+  if (maps_) maps_->acknowledge();
 }
 
 }  // namespace vigil::gui

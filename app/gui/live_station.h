@@ -1,9 +1,12 @@
 #pragma once
-// Owns the capture thread and its worker: start() opens the station in the worker, stop()
-// ends the grab loop, joins the thread and switches every light off. The GUI talks to the
-// worker only through the queued connections set up here.
+// Owns the capture thread and its worker, and the live-maps thread and its worker:
+// start() opens the station in the capture worker, stop() ends the grab loop, joins both
+// threads and switches every light off. The GUI talks to the workers only through the
+// queued connections set up here; the capture worker hands its light-cycle sets to the
+// maps worker directly (thread-safe submit), never through the GUI thread.
 
 #include "capture_worker.h"
+#include "live_maps.h"
 
 #include <QObject>
 #include <QThread>
@@ -21,6 +24,7 @@ class LiveStation : public QObject {
 
   // The worker, to connect its signals (they arrive queued in the receiver's thread).
   CaptureWorker* worker() const { return worker_.get(); }
+  LiveMapsWorker* mapsWorker() const { return maps_.get(); }
   bool isRunning() const { return thread_.isRunning(); }
 
  public slots:
@@ -32,10 +36,20 @@ class LiveStation : public QObject {
   // Queued to the worker.
   void setLight(int light, bool on);
   void allOff();
+  // Live normals inside `roi` (image pixels); an empty roi stops the light cycle.
+  void setLiveRegion(const QRect& roi);
+  // The settle time of the live light cycle (ms), from the next cycle on.
+  void setLiveSettleMs(int ms);
+  // The GUI has shown a map from mapsWorker()->mapReady (thread-safe).
+  void acknowledgeMap();
 
  private:
   QThread thread_;
+  QThread mapsThread_;
   std::unique_ptr<CaptureWorker> worker_;
+  std::unique_ptr<LiveMapsWorker> maps_;
+  int liveSettleMs_ = 0;
+  bool live_ = false;
 };
 
 }  // namespace vigil::gui

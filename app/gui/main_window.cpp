@@ -3,6 +3,7 @@
 #include "vigil/core/version.h"
 #include "vigil/widgets/camera_view.h"
 #include "vigil/widgets/light_panel.h"
+#include "vigil/widgets/needle_overlay.h"
 #include "vigil/widgets/normal_map_view.h"
 #include "vigil/widgets/roi_tool.h"
 #include "vigil/widgets/verdict_panel.h"
@@ -65,7 +66,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   roiTool_ = new widgets::RoiTool(cameraView_, this);
   connect(roiTool_, &widgets::RoiTool::messageEmitted, this,
           [this](const QString& message) { statusBar()->showMessage(message, 5000); });
-  connect(roiTool_, &widgets::RoiTool::roiChanged, this, [this] { updateAnalysisActions(); });
+  connect(roiTool_, &widgets::RoiTool::roiChanged, this, [this] {
+    updateAnalysisActions();
+    updateLiveRegion();
+  });
+  needles_ = new widgets::NeedleOverlay(this);
+  cameraView_->addOverlay(needles_);
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
   createDocks();
@@ -77,11 +83,19 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 }
 
 void MainWindow::createDocks() {
+  // The right column: the verdict on top (what the operator reads first), the lights and
+  // the station under it. Under the picture: the live normals and the analysis maps.
+  verdictPanel_ = new widgets::VerdictPanel;
+  verdictDock_ = new QDockWidget(this);
+  verdictDock_->setObjectName(QStringLiteral("verdictDock"));
+  verdictDock_->setWidget(verdictPanel_);
+  addDockWidget(Qt::RightDockWidgetArea, verdictDock_);
+
   lightPanel_ = new widgets::LightPanel;
   lightsDock_ = new QDockWidget(this);
   lightsDock_->setObjectName(QStringLiteral("lightsDock"));
   lightsDock_->setWidget(lightPanel_);
-  addDockWidget(Qt::RightDockWidgetArea, lightsDock_);
+  splitDockWidget(verdictDock_, lightsDock_, Qt::Vertical);
   connect(lightPanel_, &widgets::LightPanel::toggleRequested, this,
           &MainWindow::lightToggleRequested);
   connect(lightPanel_, &widgets::LightPanel::allOffRequested, this,
@@ -91,25 +105,26 @@ void MainWindow::createDocks() {
   stationDock_ = new QDockWidget(this);
   stationDock_->setObjectName(QStringLiteral("stationDock"));
   stationDock_->setWidget(stationPanel_);
-  addDockWidget(Qt::RightDockWidgetArea, stationDock_);
-  // The lights panel needs a few rows; the station panel takes the rest.
-  resizeDocks({lightsDock_, stationDock_}, {270, 270}, Qt::Horizontal);
-  resizeDocks({lightsDock_, stationDock_}, {150, 450}, Qt::Vertical);
+  splitDockWidget(lightsDock_, stationDock_, Qt::Vertical);
 
-  // The analysis: maps under the picture, the verdict beside them.
+  liveMapView_ = new widgets::NormalMapView;
+  liveMapView_->setObjectName(QStringLiteral("liveMapView"));
+  liveDock_ = new QDockWidget(this);
+  liveDock_->setObjectName(QStringLiteral("liveDock"));
+  liveDock_->setWidget(liveMapView_);
+  addDockWidget(Qt::BottomDockWidgetArea, liveDock_);
   normalMapView_ = new widgets::NormalMapView;
   mapsDock_ = new QDockWidget(this);
   mapsDock_->setObjectName(QStringLiteral("mapsDock"));
   mapsDock_->setWidget(normalMapView_);
-  addDockWidget(Qt::BottomDockWidgetArea, mapsDock_);
-  verdictPanel_ = new widgets::VerdictPanel;
-  verdictDock_ = new QDockWidget(this);
-  verdictDock_->setObjectName(QStringLiteral("verdictDock"));
-  verdictDock_->setWidget(verdictPanel_);
-  splitDockWidget(mapsDock_, verdictDock_, Qt::Horizontal);
-  resizeDocks({mapsDock_, verdictDock_}, {760, 320}, Qt::Horizontal);
-  resizeDocks({mapsDock_}, {270}, Qt::Vertical);
-  setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
+  splitDockWidget(liveDock_, mapsDock_, Qt::Horizontal);
+
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+  setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
+  resizeDocks({verdictDock_}, {420}, Qt::Horizontal);
+  resizeDocks({verdictDock_, lightsDock_, stationDock_}, {560, 120, 200}, Qt::Vertical);
+  resizeDocks({liveDock_, mapsDock_}, {500, 500}, Qt::Horizontal);
+  resizeDocks({liveDock_}, {280}, Qt::Vertical);
   setClassificationAvailable(false);
 }
 
@@ -174,6 +189,18 @@ void MainWindow::createActions() {
   connect(analyseOnSpace, &QAction::triggered, this, [this] {
     if (analyseAction_->isEnabled()) analyse();
   });
+  liveAction_ = new QAction(this);
+  liveAction_->setObjectName(QStringLiteral("liveAction"));
+  liveAction_->setCheckable(true);
+  liveAction_->setChecked(true);
+  liveAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
+  connect(liveAction_, &QAction::toggled, this, [this] { updateLiveRegion(); });
+  needlesAction_ = new QAction(this);
+  needlesAction_->setCheckable(true);
+  needlesAction_->setChecked(true);
+  needlesAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
+  connect(needlesAction_, &QAction::toggled, needles_, &widgets::CameraOverlay::setVisible);
+
   cancelAnalysisAction_ = new QAction(this);
   cancelAnalysisAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Period));
   cancelAnalysisAction_->setEnabled(false);
@@ -204,6 +231,10 @@ void MainWindow::createMenus() {
   viewMenu_->addAction(stationDock_->toggleViewAction());
   viewMenu_->addAction(mapsDock_->toggleViewAction());
   viewMenu_->addAction(verdictDock_->toggleViewAction());
+  viewMenu_->addAction(liveDock_->toggleViewAction());
+  viewMenu_->addSeparator();
+  overlaysMenu_ = viewMenu_->addMenu(QString());
+  overlaysMenu_->addAction(needlesAction_);
   viewMenu_->addSeparator();
   viewMenu_->addAction(resetZoomAction_);
   viewMenu_->addAction(fullScreenAction_);
@@ -215,12 +246,15 @@ void MainWindow::createMenus() {
   analysisMenu_ = menuBar()->addMenu(QString());
   analysisMenu_->addAction(analyseAction_);
   analysisMenu_->addAction(cancelAnalysisAction_);
+  analysisMenu_->addSeparator();
+  analysisMenu_->addAction(liveAction_);
 
   operatorToolBar_ = addToolBar(QString());
   operatorToolBar_->setObjectName(QStringLiteral("operatorToolBar"));
   operatorToolBar_->setToolButtonStyle(Qt::ToolButtonTextOnly);
   operatorToolBar_->addAction(analyseAction_);
   operatorToolBar_->addAction(cancelAnalysisAction_);
+  operatorToolBar_->addAction(liveAction_);
   operatorToolBar_->addSeparator();
   operatorToolBar_->addAction(undoAction_);
   operatorToolBar_->addAction(redoAction_);
@@ -235,6 +269,7 @@ void MainWindow::createStatusBar() {
   fpsStatus_ = new QLabel(this);
   frameStatus_ = new QLabel(this);
   lightsStatus_ = new QLabel(this);
+  mapsStatus_ = new QLabel(this);
   analysisProgress_ = new QProgressBar(this);
   analysisProgress_->setRange(0, 100);
   analysisProgress_->setMaximumWidth(220);
@@ -246,7 +281,7 @@ void MainWindow::createStatusBar() {
   cancelButton_->setToolButtonStyle(Qt::ToolButtonTextOnly);
   cancelButton_->hide();
   statusBar()->addPermanentWidget(cancelButton_);
-  for (QLabel* label : {sourceStatus_, fpsStatus_, frameStatus_, lightsStatus_}) {
+  for (QLabel* label : {sourceStatus_, fpsStatus_, mapsStatus_, frameStatus_, lightsStatus_}) {
     label->setContentsMargins(6, 0, 6, 0);
     statusBar()->addPermanentWidget(label);
   }
@@ -277,9 +312,20 @@ void MainWindow::retranslate() {
   analyseAction_->setStatusTip(tr("Cycle the lights and compute the normals inside the region"));
   cancelAnalysisAction_->setText(tr("&Cancel analysis"));
   operatorToolBar_->setWindowTitle(tr("Operator"));
-  mapsDock_->setWindowTitle(tr("Normal maps"));
+  mapsDock_->setWindowTitle(tr("Analysis maps"));
+  liveDock_->setWindowTitle(tr("Live normals"));
+  liveDock_->toggleViewAction()->setText(tr("L&ive normals panel"));
+  liveAction_->setText(tr("&Live normals"));
+  liveAction_->setToolTip(tr("Live normals (Ctrl+L): cycle the lights while a region is set and show its normal maps live"));
+  liveAction_->setStatusTip(tr("Cycle the lights and show the region's normals live"));
+  needlesAction_->setText(tr("&Needles of the live normals"));
+  overlaysMenu_->setTitle(tr("&Overlays"));
+  if (!liveMapsShown_ || liveRegion_.isEmpty())
+    liveMapView_->setPlaceholder(liveRegion_.isEmpty()
+                                     ? tr("Live normals: draw a region on the camera (Live normals on, Ctrl+L).")
+                                     : tr("Live normals: cycling the lights…"));
   verdictDock_->setWindowTitle(tr("Verdict"));
-  mapsDock_->toggleViewAction()->setText(tr("&Normal maps panel"));
+  mapsDock_->toggleViewAction()->setText(tr("A&nalysis maps panel"));
   verdictDock_->toggleViewAction()->setText(tr("&Verdict panel"));
   aboutAction_->setText(tr("&About Vigil"));
   aboutQtAction_->setText(tr("About &Qt"));
@@ -306,6 +352,9 @@ void MainWindow::retranslate() {
   fpsStatus_->setText(hasFrame_ ? tr("%1 fps").arg(locale.toString(meter_.fps(), 'f', 1))
                                 : tr("— fps"));
   frameStatus_->setText(hasFrame_ ? tr("Frame %1").arg(lastSequence_) : tr("Frame —"));
+  mapsStatus_->setText(liveMapsShown_ && !liveRegion_.isEmpty()
+                           ? tr("%1 maps/s").arg(locale.toString(mapsMeter_.fps(), 'f', 1))
+                           : tr("— maps/s"));
   updateLightsStatus();
 }
 
@@ -358,6 +407,7 @@ QString MainWindow::statusText(const QString& key) const {
   if (key == QLatin1String("fps")) return fpsStatus_->text();
   if (key == QLatin1String("frame")) return frameStatus_->text();
   if (key == QLatin1String("lights")) return lightsStatus_->text();
+  if (key == QLatin1String("maps")) return mapsStatus_->text();
   return {};
 }
 
@@ -372,6 +422,7 @@ void MainWindow::showStation(const widgets::StationInfo& info) {
   stationPanel_->setInfo(shown);
   statusBar()->showMessage(tr("Connected to %1").arg(shown.sourceName), 5000);
   retranslate();
+  updateLiveRegion();
 }
 
 void MainWindow::showFrame(const QImage& image, quint64 sequence, qint64 exposureNs) {
@@ -398,6 +449,7 @@ void MainWindow::showLightStates(const QVector<bool>& states) {
 
 void MainWindow::showSourceError(const QString& message) {
   sourceError_ = message;
+  updateLiveRegion();
   cameraView_->clear();
   meter_.reset();
   hasFrame_ = false;
@@ -409,6 +461,47 @@ void MainWindow::updateAnalysisActions() {
   analyseAction_->setEnabled(roiTool_->hasRoi() && !analysisRunning_ && connected_ &&
                              sourceError_.isEmpty());
   cancelAnalysisAction_->setEnabled(analysisRunning_);
+}
+
+void MainWindow::updateLiveRegion() {
+  const bool usable = connected_ && sourceError_.isEmpty() && info_.lightCount >= 2;
+  const QRect wanted = liveAction_->isChecked() && usable ? roiTool_->roi() : QRect();
+  if (wanted == liveRegion_) return;
+  liveRegion_ = wanted;
+  if (wanted.isEmpty()) {
+    needles_->clear();
+    liveMapView_->clear();
+    liveMapView_->setCaption(QString());
+    mapsMeter_.reset();
+    liveMapsShown_ = 0;
+  }
+  retranslate();
+  emit liveRegionChanged(wanted);
+}
+
+void MainWindow::showLiveMap(const LiveMap& map) {
+  // A map of a region given up meanwhile is dropped (but acknowledged).
+  if (!liveRegion_.isEmpty() && map.roi == (liveRegion_ & QRect(QPoint(0, 0), map.frameSize))) {
+    liveMapView_->setNormalMap(map.map);
+    needles_->setNormalMap(map.map, map.roi.topLeft());
+    mapsMeter_.addFrame(widgets::FrameRateMeter::Clock::now());
+    ++liveMapsShown_;
+    lastSolveMs_ = map.solveMs;
+    const QLocale locale;
+    const QString rate = tr("%1 maps/s").arg(locale.toString(mapsMeter_.fps(), 'f', 1));
+    mapsStatus_->setText(rate);
+    liveMapView_->setCaption(tr("Live · region %1 × %2 · %3 % valid · %4 · solve %5 ms")
+                                 .arg(map.roi.width())
+                                 .arg(map.roi.height())
+                                 .arg(locale.toString(100.0 * map.map.validFraction(), 'f', 0))
+                                 .arg(rate)
+                                 .arg(locale.toString(map.solveMs, 'f', 0)));
+  }
+  emit liveMapAccepted();
+}
+
+void MainWindow::showLiveMapError(const QString& message) {
+  statusBar()->showMessage(tr("Live normals: %1").arg(message), 10000);
 }
 
 void MainWindow::analyse() {

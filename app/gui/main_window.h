@@ -4,6 +4,7 @@
 // the operator's requests into signals; it owns no device and computes nothing.
 
 #include "analysis_run.h"
+#include "live_maps.h"
 #include "vigil/widgets/frame_rate_meter.h"
 #include "vigil/widgets/station_panel.h"
 
@@ -23,6 +24,7 @@ class QToolButton;
 namespace vigil::widgets {
 class CameraView;
 class LightPanel;
+class NeedleOverlay;
 class NormalMapView;
 class RoiTool;
 class VerdictPanel;
@@ -59,6 +61,17 @@ class MainWindow : public QMainWindow {
   widgets::NormalMapView* normalMapView() const { return normalMapView_; }
   widgets::VerdictPanel* verdictPanel() const { return verdictPanel_; }
   QDockWidget* mapsDock() const { return mapsDock_; }
+  // Live normals: the maps of the light cycle inside the region, and their needles.
+  widgets::NormalMapView* liveMapView() const { return liveMapView_; }
+  QDockWidget* liveDock() const { return liveDock_; }
+  widgets::NeedleOverlay* needleOverlay() const { return needles_; }
+  QAction* liveAction() const { return liveAction_; }
+  QAction* needlesAction() const { return needlesAction_; }
+  // Live maps shown per second (over the last two seconds).
+  double liveMapsPerSecond() const { return mapsMeter_.fps(); }
+  quint64 liveMapsShown() const { return liveMapsShown_; }
+  // The region the live normals are asked for (empty: none).
+  QRect liveRegion() const { return liveRegion_; }
   QDockWidget* verdictDock() const { return verdictDock_; }
   // Illuminate & analyse: enabled with a region and no analysis running.
   QAction* analyseAction() const { return analyseAction_; }
@@ -87,6 +100,9 @@ class MainWindow : public QMainWindow {
   void showAnalysisProgress(double fraction, const QString& text);
   void showAnalysisResult(const vigil::gui::AnalysisResult& result);
   void showAnalysisFailure(const QString& message, bool cancelled);
+  // One live map from the maps worker.
+  void showLiveMap(const vigil::gui::LiveMap& map);
+  void showLiveMapError(const QString& message);
   // Starts Illuminate & analyse on the current region (as the action does).
   void analyse();
 
@@ -99,6 +115,10 @@ class MainWindow : public QMainWindow {
   void allLightsOffRequested();
   // showFrame() has handed a frame to the camera view (the worker may send the next one).
   void frameAccepted();
+  // The live normals are wanted inside this region (empty: stop the light cycle).
+  void liveRegionChanged(const QRect& imageRoi);
+  // showLiveMap() has shown a map (the maps worker may send the next one).
+  void liveMapAccepted();
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -114,6 +134,7 @@ class MainWindow : public QMainWindow {
   void updateLightsStatus();
   void updateTitle();
   void updateAnalysisActions();
+  void updateLiveRegion();
   void updateAnalysisTexts();  // caption and verdict of lastResult_
   void saveScreenshotInteractively();
   void about();
@@ -128,6 +149,16 @@ class MainWindow : public QMainWindow {
   widgets::VerdictPanel* verdictPanel_ = nullptr;
   QDockWidget* mapsDock_ = nullptr;
   QDockWidget* verdictDock_ = nullptr;
+  widgets::NormalMapView* liveMapView_ = nullptr;
+  QDockWidget* liveDock_ = nullptr;
+  widgets::NeedleOverlay* needles_ = nullptr;
+  QAction* liveAction_ = nullptr;
+  QAction* needlesAction_ = nullptr;
+  QMenu* overlaysMenu_ = nullptr;
+  QRect liveRegion_;
+  widgets::FrameRateMeter mapsMeter_;
+  quint64 liveMapsShown_ = 0;
+  double lastSolveMs_ = 0;
   QToolBar* operatorToolBar_ = nullptr;
   QMenu* editMenu_ = nullptr;
   QMenu* analysisMenu_ = nullptr;
@@ -162,6 +193,7 @@ class MainWindow : public QMainWindow {
   QLabel* fpsStatus_ = nullptr;
   QLabel* frameStatus_ = nullptr;
   QLabel* lightsStatus_ = nullptr;
+  QLabel* mapsStatus_ = nullptr;
 
   widgets::StationInfo info_;
   bool connected_ = false;

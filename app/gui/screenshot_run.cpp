@@ -8,6 +8,7 @@
 #include <QEvent>
 #include <QFileInfo>
 #include <QImageWriter>
+#include <QScreen>
 
 #include <cstdio>
 
@@ -46,8 +47,12 @@ QString ScreenshotRun::checkTarget(const QString& path) {
 }
 
 void ScreenshotRun::start() {
-  if (window_->width() < kMinimumWidth)
-    window_->resize(kMinimumWidth, qMax(window_->height(), kMinimumWidth * 5 / 8));
+  // The whole screen (the picture shows the layout an operator gets maximised), and never
+  // narrower than kMinimumWidth.
+  QSize size = window_->size();
+  if (const QScreen* screen = window_->screen()) size = size.expandedTo(screen->availableGeometry().size());
+  if (size.width() < kMinimumWidth) size = QSize(kMinimumWidth, qMax(size.height(), kMinimumWidth * 5 / 8));
+  window_->resize(size);
   timeout_.start();
 }
 
@@ -60,7 +65,10 @@ void ScreenshotRun::frameShown(quint64 count) {
   } else if (!demoStarted_) {
     demoStarted_ = true;
     emit demoRequested();
-  } else if (analysisDone_ && ++framesAfterAnalysis_ >= kFramesAfterAnalysis) {
+  } else if (analysisDone_ && ++framesAfterAnalysis_ >= kFramesAfterAnalysis &&
+             (window_->liveRegion().isEmpty() ||
+              window_->liveMapsShown() >= kLiveMapsWanted ||
+              framesAfterAnalysis_ >= kMaxFramesForLiveMaps)) {
     // A few frames after the result (a frame queued before it may arrive first), with the
     // docks' pending layouts done.
     QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);

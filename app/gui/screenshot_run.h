@@ -3,8 +3,8 @@
 // window to FILE and reports an exit code (0 saved, 1 no frame in time or source failed,
 // 2 FILE cannot be written). Every failure is one line on stderr.
 // With --demo it then asks for the demo (demoRequested: region on the held item, Illuminate
-// & analyse) and saves once the result is shown (analysisShown); a failed analysis is
-// still saved, with exit code 1.
+// & analyse) and saves once the result is shown (analysisShown) and, with live normals on,
+// a few live maps have come; a failed analysis is still saved, with exit code 1.
 
 #include <QObject>
 #include <QString>
@@ -60,6 +60,10 @@ class ScreenshotRun : public QObject {
   bool analysisOk_ = false;
   int framesAfterAnalysis_ = 0;
   static constexpr int kFramesAfterAnalysis = 3;
+  // With live normals on, the picture waits for a few live maps too (at most this many
+  // frames: a rig that cannot cycle its lights still gets its screenshot).
+  static constexpr quint64 kLiveMapsWanted = 3;
+  static constexpr int kMaxFramesForLiveMaps = 90;
 };
 
 }  // namespace vigil::gui

@@ -20,6 +20,11 @@ void connectWorkstation(MainWindow& window, LiveStation& station, AnalysisRun& a
   QObject::connect(&window, &MainWindow::frameAccepted, &station, &LiveStation::acknowledgeFrame);
   QObject::connect(&window, &MainWindow::lightToggleRequested, &station, &LiveStation::setLight);
   QObject::connect(&window, &MainWindow::allLightsOffRequested, &station, &LiveStation::allOff);
+  LiveMapsWorker* maps = station.mapsWorker();
+  QObject::connect(maps, &LiveMapsWorker::mapReady, &window, &MainWindow::showLiveMap);
+  QObject::connect(maps, &LiveMapsWorker::failed, &window, &MainWindow::showLiveMapError);
+  QObject::connect(&window, &MainWindow::liveMapAccepted, &station, &LiveStation::acknowledgeMap);
+  QObject::connect(&window, &MainWindow::liveRegionChanged, &station, &LiveStation::setLiveRegion);
 
   window.setClassificationAvailable(classificationAvailable());
   QObject::connect(&window, &MainWindow::analysisRequested, &analysis, &AnalysisRun::start);

@@ -21,12 +21,20 @@ class MapPanel : public QWidget {
         image_(std::move(image)),
         scale_(scale),
         labels_(std::move(labels)) {
-    setMinimumSize(120, 150);
+    setMinimumSize(64, 110);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
     setAccessibleName(title_);
   }
   QString title() const { return title_; }
   QImage image() const { return image_; }
+  // A new picture of the same kind (the live maps replace them many times a second).
+  void update(QString title, QImage image, QStringList labels) {
+    title_ = std::move(title);
+    image_ = std::move(image);
+    labels_ = std::move(labels);
+    setAccessibleName(title_);
+    QWidget::update();
+  }
 
  protected:
   void paintEvent(QPaintEvent*) override {
@@ -120,21 +128,27 @@ QImage NormalMapView::panelImage(int index) const {
 }
 
 void NormalMapView::rebuild() {
-  qDeleteAll(panels_);
-  panels_.clear();
   placeholderLabel_->setText(placeholder_);
   placeholderLabel_->setVisible(!hasMaps_);
   panelsBox_->setVisible(hasMaps_);
   caption_->setVisible(!caption_->text().isEmpty());
-  if (!hasMaps_) return;
+  if (!hasMaps_) {
+    qDeleteAll(panels_);
+    panels_.clear();
+    return;
+  }
 
+  struct Shown {
+    QString title;
+    QImage image;
+    ColourScale scale;
+    QStringList labels;
+  };
+  QVector<Shown> shown;
   const QLocale locale;
-  auto add = [this](const QString& title, const cv::Mat& values, ColourScale scale, double lo,
-                    double hi, const QStringList& labels) {
-    auto* panel = new MapPanel(title, falseColour(values, map_.mask, scale, lo, hi), scale,
-                               labels, panelsBox_);
-    panelsLayout_->addWidget(panel);
-    panels_.push_back(panel);
+  auto add = [this, &shown](const QString& title, const cv::Mat& values, ColourScale scale,
+                            double lo, double hi, const QStringList& labels) {
+    shown.push_back({title, falseColour(values, map_.mask, scale, lo, hi), scale, labels});
   };
   add(tr("N_x (left – right)"), map_.nx, ColourScale::Diverging, -1.0, 1.0,
       {tr("−1 left"), QStringLiteral("0"), tr("+1 right")});
@@ -153,6 +167,19 @@ void NormalMapView::rebuild() {
   add(tr("Albedo"), map_.albedo, ColourScale::Grey, 0.0, maxAlbedo,
       {QStringLiteral("0"), locale.toString(maxAlbedo / 2, 'f', 2),
        locale.toString(maxAlbedo, 'f', 2)});
+
+  if (panels_.size() != shown.size()) {
+    qDeleteAll(panels_);
+    panels_.clear();
+    for (const Shown& s : shown) {
+      auto* panel = new MapPanel(s.title, s.image, s.scale, s.labels, panelsBox_);
+      panelsLayout_->addWidget(panel);
+      panels_.push_back(panel);
+    }
+    return;
+  }
+  for (int i = 0; i < shown.size(); ++i)
+    panels_[i]->update(shown[i].title, shown[i].image, shown[i].labels);
 }
 
 void NormalMapView::changeEvent(QEvent* event) {

@@ -1,8 +1,12 @@
 #include "vigil/widgets/verdict_panel.h"
 
+#include "vigil/widgets/distance_chart.h"
+
+#include <QAction>
 #include <QEvent>
 #include <QLabel>
 #include <QLocale>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 namespace vigil::widgets {
@@ -20,11 +24,28 @@ VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent) {
     big.setPixelSize(qRound(big.pixelSize() * 2.2));
   big.setBold(true);
   title_->setFont(big);
+  title_->setAutoFillBackground(true);
+  title_->setMargin(6);
   layout->addWidget(title_);
   detail_ = new QLabel(this);
   detail_->setAlignment(Qt::AlignHCenter | Qt::AlignTop);
   detail_->setWordWrap(true);
-  layout->addWidget(detail_, 1);
+  layout->addWidget(detail_);
+  distanceChart_ = new DistanceChart(this);
+  layout->addWidget(distanceChart_, 2);
+  profileChart_ = new ProfileChart(this);
+  layout->addWidget(profileChart_, 3);
+  auto* row = new QHBoxLayout;
+  raiseButton_ = new QToolButton(this);
+  raiseButton_->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  raiseButton_->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+  raiseButton_->hide();
+  row->addWidget(raiseButton_, 1);
+  incident_ = new QLabel(this);
+  incident_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  incident_->hide();
+  row->addWidget(incident_, 1);
+  layout->addLayout(row);
   refresh();
 }
 
@@ -65,15 +86,29 @@ void VerdictPanel::clear() {
   refresh();
 }
 
+void VerdictPanel::setProfiles(const ProfileSet& profiles) { profileChart_->setProfiles(profiles); }
+
+void VerdictPanel::showNoProfile(const QString& why) { profileChart_->showNone(why); }
+
+void VerdictPanel::setRaiseAction(QAction* action) {
+  raiseButton_->setDefaultAction(action);
+  raiseButton_->setVisible(action != nullptr);
+}
+
+void VerdictPanel::setIncidentText(const QString& text) {
+  incident_->setText(text);
+  incident_->setVisible(!text.isEmpty());
+}
+
+QString VerdictPanel::incidentText() const { return incident_->text(); }
+
 QString VerdictPanel::verdictText() const { return title_->text(); }
 QString VerdictPanel::detailText() const { return detail_->text(); }
 
-QColor VerdictPanel::verdictColour() const {
-  return title_->palette().color(QPalette::WindowText);
-}
+QColor VerdictPanel::verdictColour() const { return colour_; }
 
 void VerdictPanel::refresh() {
-  QColor colour = palette().color(QPalette::WindowText);
+  QColor colour = QColor(0x3a, 0x3e, 0x44);
   QString title, detail;
   switch (state_) {
     case State::Empty:
@@ -106,19 +141,18 @@ void VerdictPanel::refresh() {
       QStringList lines;
       lines << tr("Confidence: %1 %").arg(locale.toString(confidence_ * 100.0, 'f', 0));
       if (!reason_.isEmpty()) lines << reason_;
-      if (!distances_.isEmpty()) {
-        QStringList parts;
-        for (auto it = distances_.cbegin(); it != distances_.cend(); ++it)
-          parts << tr("%1 %2").arg(it.key(), locale.toString(it.value(), 'f', 3));
-        lines << tr("Template distances: %1").arg(parts.join(QStringLiteral(", ")));
-      }
       detail = lines.join(QLatin1Char('\n'));
       break;
     }
   }
+  // A band of the verdict's colour with black or white text, whichever reads better.
+  colour_ = colour;
   QPalette p = title_->palette();
-  p.setColor(QPalette::WindowText, colour);
+  p.setColor(QPalette::Window, colour);
+  p.setColor(QPalette::WindowText, qGray(colour.rgb()) > 140 ? Qt::black : Qt::white);
   title_->setPalette(p);
+  distanceChart_->setDistances(state_ == State::Shown ? distances_ : QMap<QString, double>());
+  distanceChart_->setVisible(state_ == State::Shown && !distances_.isEmpty());
   title_->setText(title);
   detail_->setText(detail);
 }

@@ -117,6 +117,26 @@ void CameraView::setTool(CameraTool* tool) {
   update();
 }
 
+void CameraView::addOverlay(CameraOverlay* overlay) {
+  if (!overlay || overlays().contains(overlay)) return;
+  overlays_.push_back(overlay);
+  connect(overlay, &CameraOverlay::changed, this, qOverload<>(&QWidget::update));
+  connect(overlay, &QObject::destroyed, this, [this](QObject* gone) {
+    overlays_.removeIf([gone](const QPointer<CameraOverlay>& o) {
+      return o.isNull() || static_cast<QObject*>(o.data()) == gone;
+    });
+    update();
+  });
+  update();
+}
+
+QVector<CameraOverlay*> CameraView::overlays() const {
+  QVector<CameraOverlay*> list;
+  for (const QPointer<CameraOverlay>& o : overlays_)
+    if (o) list.push_back(o.data());
+  return list;
+}
+
 void CameraView::setImage(const QImage& image) {
   if (image.isNull()) {
     clear();
@@ -242,7 +262,10 @@ void CameraView::paintEvent(QPaintEvent* /*event*/) {
 
   if (image_.isNull()) {
     QFont font = painter.font();
-    font.setPointSizeF(font.pointSizeF() * 1.6);
+    if (font.pointSizeF() > 0)
+      font.setPointSizeF(font.pointSizeF() * 1.6);
+    else
+      font.setPixelSize(qRound(font.pixelSize() * 1.6));
     font.setBold(true);
     painter.setFont(font);
     painter.setPen(kNoSignalText);
@@ -252,6 +275,12 @@ void CameraView::paintEvent(QPaintEvent* /*event*/) {
 
   painter.setRenderHint(QPainter::SmoothPixmapTransform, zoom_ <= 1.0);
   painter.drawImage(displayRect(), image_);
+  for (const QPointer<CameraOverlay>& overlay : overlays_) {
+    if (!overlay || !overlay->isVisible() || !overlay->hasContent()) continue;
+    painter.save();
+    overlay->paint(painter, *this);
+    painter.restore();
+  }
   if (tool_) {
     painter.save();
     tool_->paint(painter, *this);

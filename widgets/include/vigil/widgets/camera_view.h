@@ -6,12 +6,14 @@
 // placed; widgetToImage()/imageToWidget() convert between the two frames. A CameraTool
 // (the ROI tool, for instance) gets the mouse and key events and draws its overlay.
 
+#include "vigil/widgets/camera_overlay.h"
 #include "vigil/widgets/camera_tool.h"
 
 #include <QImage>
 #include <QPointF>
 #include <QPointer>
 #include <QRectF>
+#include <QVector>
 #include <QWidget>
 
 namespace vigil::widgets {
@@ -61,6 +63,9 @@ class CameraView : public QWidget {
   // The tool that receives the mouse and key events (not owned; null: none).
   void setTool(CameraTool* tool);
   CameraTool* tool() const { return tool_; }
+  // Decorations drawn over the picture, in this order (not owned; removed when destroyed).
+  void addOverlay(CameraOverlay* overlay);
+  QVector<CameraOverlay*> overlays() const;
 
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
@@ -100,6 +105,7 @@ class CameraView : public QWidget {
   QPointF panStart_;
   QPointF panAtStart_;
   QPointer<CameraTool> tool_;
+  QVector<QPointer<CameraOverlay>> overlays_;
   quint64 imageSerial_ = 0;    // increases with every setImage()
   quint64 paintedSerial_ = 0;  // serial of the last frame painted
   quint64 framesShown_ = 0;

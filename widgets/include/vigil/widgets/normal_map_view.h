@@ -42,7 +42,7 @@ class NormalMapView : public QWidget {
   QImage panelImage(int index) const;
 
   QSize sizeHint() const override { return {720, 260}; }
-  QSize minimumSizeHint() const override { return {320, 180}; }
+  QSize minimumSizeHint() const override { return {220, 150}; }
 
  protected:
   void changeEvent(QEvent* event) override;

@@ -1,6 +1,9 @@
 #pragma once
-// The verdict of an analysis in large type, in a colour readable across a control room
-// (knife: red, umbrella: green, uncertain: amber), with the confidence and the reason.
+// The verdict of an analysis in large type on a band of a colour readable across a control
+// room (knife: red, umbrella: green, uncertain: amber), with the confidence and the reason,
+// the template distances as a bar chart and the normals' profile across the item against
+// the templates' (when the engine gives it). Under them the "Raise incident" button (an
+// action of the window) and the id of the incident raised.
 // It shows what the engine decided; when the build has no classifier it says so instead
 // of showing anything that could pass for a verdict.
 
@@ -8,9 +11,15 @@
 #include <QString>
 #include <QWidget>
 
+#include "vigil/widgets/profile_chart.h"
+
+class QAction;
 class QLabel;
+class QToolButton;
 
 namespace vigil::widgets {
+
+class DistanceChart;
 
 class VerdictPanel : public QWidget {
   Q_OBJECT
@@ -38,6 +47,18 @@ class VerdictPanel : public QWidget {
 
   static QColor colourFor(const QString& verdict);
 
+  // The profile across the item, or why there is none.
+  void setProfiles(const ProfileSet& profiles);
+  void showNoProfile(const QString& why);
+  DistanceChart* distanceChart() const { return distanceChart_; }
+  ProfileChart* profileChart() const { return profileChart_; }
+
+  // The button under the verdict triggers `action` (not owned).
+  void setRaiseAction(QAction* action);
+  // "Incident 12 raised" and the like (empty: hidden).
+  void setIncidentText(const QString& text);
+  QString incidentText() const;
+
  protected:
   void changeEvent(QEvent* event) override;
 
@@ -50,6 +71,11 @@ class VerdictPanel : public QWidget {
   QMap<QString, double> distances_;
   QLabel* title_ = nullptr;
   QLabel* detail_ = nullptr;
+  DistanceChart* distanceChart_ = nullptr;
+  ProfileChart* profileChart_ = nullptr;
+  QToolButton* raiseButton_ = nullptr;
+  QLabel* incident_ = nullptr;
+  QColor colour_;
 };
 
 }  // namespace vigil::widgets

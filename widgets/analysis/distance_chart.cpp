@@ -1,0 +1,101 @@
+#include "vigil/widgets/distance_chart.h"
+
+#include "vigil/widgets/chart_style.h"
+
+#include <QBarCategoryAxis>
+#include <QBarSet>
+#include <QCoreApplication>
+#include <QEvent>
+#include <QHorizontalBarSeries>
+#include <QValueAxis>
+
+#include <algorithm>
+
+namespace vigil::widgets {
+
+DistanceChart::DistanceChart(QWidget* parent) : QChartView(parent) {
+  setRenderHint(QPainter::Antialiasing);
+  setChart(new QChart);
+  styleChart(chart(), palette());
+  rebuild();
+}
+
+QString DistanceChart::displayName(const QString& engineName) {
+  if (engineName == QLatin1String("half-cylinder")) return tr("half-cylinder");
+  if (engineName == QLatin1String("prism")) return tr("prism");
+  if (engineName == QLatin1String("cuboid")) return tr("cuboid");
+  return engineName;
+}
+
+void DistanceChart::setDistances(const QMap<QString, double>& distances) {
+  distances_ = distances;
+  rebuild();
+}
+
+QString DistanceChart::bestTemplate() const {
+  QString best;
+  double lowest = 0;
+  for (auto it = distances_.cbegin(); it != distances_.cend(); ++it)
+    if (best.isEmpty() || it.value() < lowest) {
+      best = it.key();
+      lowest = it.value();
+    }
+  return best;
+}
+
+void DistanceChart::rebuild() {
+  QChart* c = chart();
+  c->removeAllSeries();
+  for (QAbstractAxis* axis : c->axes()) {
+    c->removeAxis(axis);
+    delete axis;
+  }
+  c->setTitle(tr("Template distance d (lower fits better)"));
+  if (distances_.isEmpty()) return;
+
+  // Two sets on the same categories: the best template in the accent colour, the others
+  // grey; each category has a value in only one of them.
+  auto* best = new QBarSet(tr("fitted shape"));
+  auto* others = new QBarSet(tr("other templates"));
+  best->setColor(QColor(0x4d, 0xd0, 0xe1));
+  others->setColor(QColor(0x78, 0x80, 0x88));
+  best->setBorderColor(Qt::transparent);
+  others->setBorderColor(Qt::transparent);
+  QStringList categories;
+  const QString bestName = bestTemplate();
+  double top = 0.0;
+  for (auto it = distances_.cbegin(); it != distances_.cend(); ++it) {
+    categories << displayName(it.key());
+    const bool isBest = it.key() == bestName;
+    *best << (isBest ? it.value() : 0.0);
+    *others << (isBest ? 0.0 : it.value());
+    top = std::max(top, it.value());
+  }
+  auto* series = new QHorizontalBarSeries;
+  series->append(others);
+  series->append(best);
+  series->setBarWidth(0.9);
+  series->setLabelsVisible(true);
+  series->setLabelsFormat(QStringLiteral("@value"));
+  series->setLabelsPrecision(3);
+  c->addSeries(series);
+  auto* names = new QBarCategoryAxis;
+  names->append(categories);
+  c->addAxis(names, Qt::AlignLeft);
+  series->attachAxis(names);
+  auto* values = new QValueAxis;
+  values->setRange(0.0, std::max(0.5, top * 1.25));
+  values->setLabelFormat(QStringLiteral("%.2f"));
+  values->setTickCount(3);
+  c->addAxis(values, Qt::AlignBottom);
+  series->attachAxis(values);
+  styleAxes(c, palette());
+  c->legend()->setVisible(false);
+}
+
+void DistanceChart::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) rebuild();
+  QChartView::changeEvent(event);
+}
+
+}  // namespace vigil::widgets

@@ -1,0 +1,120 @@
+#include "vigil/widgets/profile_chart.h"
+
+#include "vigil/widgets/chart_style.h"
+#include "vigil/widgets/distance_chart.h"
+
+#include <QChartView>
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineSeries>
+#include <QValueAxis>
+
+namespace vigil::widgets {
+namespace {
+
+QLineSeries* curve(const QVector<QPointF>& points, const QString& name, const QPen& pen) {
+  auto* series = new QLineSeries;
+  series->setName(name);
+  series->append(points);
+  series->setPen(pen);
+  return series;
+}
+
+}  // namespace
+
+ProfileChart::ProfileChart(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QHBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(2);
+  for (QChartView** view : {&nxView_, &nzView_}) {
+    *view = new QChartView(new QChart, this);
+    (*view)->setRenderHint(QPainter::Antialiasing);
+    (*view)->setMinimumHeight(70);
+    styleChart((*view)->chart(), palette());
+    layout->addWidget(*view, 1);
+  }
+  noneLabel_ = new QLabel(this);
+  noneLabel_->setAlignment(Qt::AlignCenter);
+  noneLabel_->setWordWrap(true);
+  layout->addWidget(noneLabel_, 1);
+  rebuild();
+}
+
+QColor ProfileChart::templateColour(const QString& engineName) {
+  if (engineName == QLatin1String("half-cylinder")) return {0x43, 0xa0, 0x47};
+  if (engineName == QLatin1String("prism")) return {0xab, 0x47, 0xbc};
+  if (engineName == QLatin1String("cuboid")) return {0xe5, 0x39, 0x35};
+  return {0x9e, 0x9e, 0x9e};
+}
+
+void ProfileChart::setProfiles(const ProfileSet& profiles) {
+  profiles_ = profiles;
+  none_.clear();
+  rebuild();
+}
+
+void ProfileChart::showNone(const QString& why) {
+  profiles_ = {};
+  none_ = why;
+  rebuild();
+}
+
+QString ProfileChart::noneText() const { return noneLabel_->isVisible() ? noneLabel_->text() : QString(); }
+
+int ProfileChart::seriesCount(int chart) const {
+  const QChartView* view = chart == 0 ? nxView_ : nzView_;
+  return static_cast<int>(view->chart()->series().size());
+}
+
+void ProfileChart::rebuild() {
+  const bool shown = !profiles_.isEmpty();
+  nxView_->setVisible(shown);
+  nzView_->setVisible(shown);
+  noneLabel_->setVisible(!shown);
+  noneLabel_->setText(none_.isEmpty() ? tr("No profile yet.") : none_);
+
+  const QColor text = palette().color(QPalette::WindowText);
+  auto fill = [&](QChartView* view, const QString& title, const QVector<QPointF>& measured,
+                  const QMap<QString, QVector<QPointF>>& templates, double low) {
+    QChart* c = view->chart();
+    c->removeAllSeries();
+    for (QAbstractAxis* axis : c->axes()) {
+      c->removeAxis(axis);
+      delete axis;
+    }
+    c->setTitle(title);
+    if (!shown) return;
+    for (auto it = templates.cbegin(); it != templates.cend(); ++it) {
+      QPen pen(templateColour(it.key()), 1.6, Qt::DashLine);
+      c->addSeries(curve(it.value(), DistanceChart::displayName(it.key()), pen));
+    }
+    c->addSeries(curve(measured, tr("measured"), QPen(text, 2.6)));
+    auto* x = new QValueAxis;
+    x->setRange(-1.0, 1.0);
+    x->setTickCount(3);
+    x->setLabelFormat(QStringLiteral("%.0f"));
+    auto* y = new QValueAxis;
+    y->setRange(low, 1.0);
+    y->setTickCount(3);
+    y->setLabelFormat(QStringLiteral("%.1f"));
+    c->addAxis(x, Qt::AlignBottom);
+    c->addAxis(y, Qt::AlignLeft);
+    for (QAbstractSeries* s : c->series()) {
+      s->attachAxis(x);
+      s->attachAxis(y);
+    }
+    styleAxes(c, palette());
+    c->legend()->setVisible(view == nzView_);
+    c->legend()->setAlignment(Qt::AlignRight);
+  };
+  fill(nxView_, tr("N_x across the item"), profiles_.measuredNx, profiles_.templateNx, -1.0);
+  fill(nzView_, tr("N_z across the item"), profiles_.measuredNz, profiles_.templateNz, 0.0);
+}
+
+void ProfileChart::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange && nxView_) rebuild();
+  QWidget::changeEvent(event);
+}
+
+}  // namespace vigil::widgets

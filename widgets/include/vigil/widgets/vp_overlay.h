@@ -1,0 +1,40 @@
+#pragma once
+// The vanishing points the engine found in a frame, over the camera picture: each VP's
+// support lines in its own colour, the finite VPs as rings (a VP outside the picture is
+// marked by an arrow at the picture's edge), and the horizon through the horizontal VPs
+// (tracks, horizontal, other; never the vertical one).
+
+#include "vigil/vp/vp_detector.h"
+#include "vigil/widgets/camera_overlay.h"
+
+#include <QColor>
+#include <QLineF>
+#include <optional>
+
+namespace vigil::widgets {
+
+class VpOverlay : public CameraOverlay {
+  Q_OBJECT
+
+ public:
+  explicit VpOverlay(QObject* parent = nullptr) : CameraOverlay(parent) {}
+
+  void setResult(const vigil::VpResult& result);
+  void clear();
+  bool hasContent() const override { return hasResult_; }
+  const vigil::VpResult& result() const { return result_; }
+  void paint(QPainter& painter, const CameraView& view) const override;
+
+  // The colour of VP number `index` (strongest first) and its lines.
+  static QColor colourFor(int index);
+  // The horizon in image pixels, as a point and a direction: through the first two
+  // non-vertical VPs (a VP at infinity gives the direction). None with fewer than two, or
+  // with two at infinity.
+  std::optional<QLineF> horizon() const;
+
+ private:
+  vigil::VpResult result_;
+  bool hasResult_ = false;
+};
+
+}  // namespace vigil::widgets
