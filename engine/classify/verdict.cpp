@@ -124,7 +124,10 @@ Verdict classifyRoi(const PhotometricStereo& solver, const std::vector<cv::Mat>&
   }
   const cv::Rect local(roi.x - patch.x, roi.y - patch.y, roi.width, roi.height);
   const ItemRegion item = findItem(colour8, normals, local);
-  return decide(item, fitShapes(normals, item), options);
+  Verdict v = decide(item, fitShapes(normals, item), options);
+  v.patch = patch;
+  v.normals = normals;
+  return v;
 }
 
 }  // namespace vigil

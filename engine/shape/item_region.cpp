@@ -10,22 +10,302 @@
 namespace vigil {
 namespace {
 
-// The connected component of mask with the most pixels near the rectangle's centre.
-cv::Mat centralComponent(const cv::Mat& mask, const cv::Rect& roi) {
+// The items Vigil analyses (the thesis's shapes, blades, folded umbrellas) are bars: a band
+// of nearly constant colour, lit by the lights, that crosses the operator's rectangle and
+// differs from what lies on both sides of it (clothing, wall, board). The search scores oriented bands through the rectangle's middle
+// on a reduced feature image: for every axis angle the features are rotated so the axis is
+// vertical and band / side-strip statistics come from integral images.
+constexpr int kSmallSize = 64;       // the rectangle's longer side in the reduced image (px)
+constexpr double kAngleStep = 4.0;   // coarse angle step (degrees), then refined by 1°
+constexpr size_t kScoredPlanes = 3;  // B, G, R: the planes the band's contrast is scored on
+
+struct Planes {
+  std::vector<cv::Mat> f;  // CV_32F features, normalised to unit spread
+  cv::Mat coverage;        // CV_32F 1 inside the patch
+};
+
+struct Bar {
+  double angleDeg = 0.0, cross = 0.0, halfWidth = 0.0;  // reduced-image units
+  double score = -1.0;
+  std::vector<double> inside, left, right;  // feature means
+};
+
+// Robust spread (1.4826 × median absolute deviation) of a plane, with a floor.
+double spread(const cv::Mat& p) {
+  std::vector<float> v(p.begin<float>(), p.end<float>());
+  if (v.empty()) return 1.0;
+  auto median = [](std::vector<float>& a) {
+    std::nth_element(a.begin(), a.begin() + a.size() / 2, a.end());
+    return a[a.size() / 2];
+  };
+  const float m = median(v);
+  for (float& x : v) x = std::abs(x - m);
+  return std::max(1.4826 * median(v), 0.02);
+}
+
+// Features per pixel of the patch: colour (BGR of `colour`), albedo relative to the patch's
+// typical albedo, and validity (shadowed or dark pixels are 0), each divided by its spread.
+std::vector<cv::Mat> featurePlanes(const cv::Mat& colour, const NormalMap& normals) {
+  std::vector<cv::Mat> planes;
+  cv::Mat c;
+  colour.convertTo(c, CV_32FC3, 1.0 / 255.0);
+  cv::split(c, planes);
+  cv::Mat albedo = normals.albedo.clone();
+  double hi = 0.0;
+  cv::minMaxLoc(albedo, nullptr, &hi);
+  if (hi > 0.0) albedo /= hi;
+  planes.push_back(albedo);
+  cv::Mat valid;
+  normals.mask.convertTo(valid, CV_32F, 1.0 / 255.0);
+  planes.push_back(valid);
+  for (cv::Mat& p : planes) p /= spread(p);
+  // Validity is binary: its "spread" is meaningless, weigh it as one unit of contrast.
+  planes.back() = valid;
+  return planes;
+}
+
+// Chord half-length of a line through the centre of a box of half sizes (hx, hy) at angle θ
+// from the vertical.
+double chord(double hx, double hy, double thetaDeg) {
+  const double t = thetaDeg * M_PI / 180.0;
+  const double s = std::abs(std::sin(t)), c = std::abs(std::cos(t));
+  return std::min(s > 1e-6 ? hx / s : 1e300, c > 1e-6 ? hy / c : 1e300);
+}
+
+// Rotation mapping the reduced patch so the axis at thetaDeg is vertical, about `centre`, into
+// a square of side `side` (inverse map: source = A · dest + b).
+cv::Mat rotationMap(double thetaDeg, const cv::Point2d& centre, int side) {
+  const double t = thetaDeg * M_PI / 180.0;
+  const double ct = std::cos(t), st = std::sin(t);
+  // Columns: the across direction (cos θ, −sin θ) and down the axis (sin θ, cos θ).
+  const double h = side / 2.0;
+  cv::Mat m = (cv::Mat_<double>(2, 3) << ct, st, centre.x - ct * h - st * h, -st, ct,
+               centre.y + st * h - ct * h);
+  return m;
+}
+
+class BarSearch {
+ public:
+  BarSearch(const Planes& planes, const cv::Rect2d& roi) : planes_(planes), roi_(roi) {
+    side_ = static_cast<int>(std::ceil(std::hypot(planes.coverage.cols, planes.coverage.rows))) + 2;
+    centre_ = cv::Point2d(roi.x + roi.width / 2.0, roi.y + roi.height / 2.0);
+  }
+
+  Bar search() {
+    Bar best;
+    for (double a = -90.0; a < 90.0; a += kAngleStep) consider(a, best);
+    const double coarse = best.angleDeg;
+    for (double d : {-3.0, -2.0, -1.0, 1.0, 2.0, 3.0}) consider(coarse + d, best);
+    return best;
+  }
+
+ private:
+  struct Sums {
+    double cov = 0.0;
+    std::vector<double> s, q;
+  };
+
+  Sums box(int x0, int x1, int y0, int y1) const {
+    Sums r;
+    x0 = std::clamp(x0, 0, side_), x1 = std::clamp(x1, 0, side_);
+    y0 = std::clamp(y0, 0, side_), y1 = std::clamp(y1, 0, side_);
+    auto at = [&](const cv::Mat& ii) {
+      if (x1 <= x0 || y1 <= y0) return 0.0;
+      return ii.at<double>(y1, x1) - ii.at<double>(y0, x1) - ii.at<double>(y1, x0) + ii.at<double>(y0, x0);
+    };
+    r.cov = at(cov_);
+    for (size_t k = 0; k < sum_.size(); ++k) r.s.push_back(at(sum_[k])), r.q.push_back(at(sq_[k]));
+    return r;
+  }
+
+  void consider(double angleDeg, Bar& best) {
+    const cv::Mat map = rotationMap(angleDeg, centre_, side_);
+    const cv::Size size(side_, side_);
+    cv::Mat cov;
+    cv::warpAffine(planes_.coverage, cov, map, size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                   cv::BORDER_CONSTANT, 0.0);
+    cv::integral(cov, cov_, CV_64F);
+    sum_.resize(planes_.f.size());
+    sq_.resize(planes_.f.size());
+    for (size_t k = 0; k < planes_.f.size(); ++k) {
+      cv::Mat r;
+      cv::warpAffine(planes_.f[k], r, map, size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                     cv::BORDER_CONSTANT, 0.0);
+      cv::integral(r, sum_[k], sq_[k], CV_64F, CV_64F);
+    }
+    // The item's bounding box is the rectangle less its margin (10–25 % a side): its chord
+    // along the axis bounds the band's length; the middle 70 % of it is scored, away from
+    // handles and hands at the ends.
+    const double hx = roi_.width / 2.0 / 1.35, hy = roi_.height / 2.0 / 1.35;
+    const double halfLen = std::max(2.0, 0.7 * chord(hx, hy, angleDeg));
+    // Band widths up to the box's extent across the axis at this angle (for the smallest
+    // margin, 10 %), and at most half the item's length: bars are elongated, and a fat band
+    // across a bar would otherwise tie with the bar itself.
+    const double maxHalfWidth =
+        std::min(1.0 + chord(roi_.width / 2.0 / 1.2, roi_.height / 2.0 / 1.2, angleDeg + 90.0),
+                 std::max(1.5, 0.5 * chord(hx, hy, angleDeg)));
+    const double shiftRange = 0.1 * std::max(roi_.width, roi_.height);
+    const int c = side_ / 2;
+    const int y0 = static_cast<int>(std::round(c - halfLen)), y1 = static_cast<int>(std::round(c + halfLen));
+    const size_t n = planes_.f.size();
+    for (int shift = static_cast<int>(-shiftRange); shift <= static_cast<int>(shiftRange); ++shift) {
+      for (int hw = 1; hw <= static_cast<int>(std::ceil(maxHalfWidth)); ++hw) {
+        const int bx0 = c + shift - hw, bx1 = c + shift + hw;
+        const int strip = std::max(2, hw / 2 + 1), gap = 1;
+        const Sums in = box(bx0, bx1, y0, y1);
+        const Sums l = box(bx0 - gap - strip, bx0 - gap, y0, y1);
+        const Sums r = box(bx1 + gap, bx1 + gap + strip, y0, y1);
+        const double area = (bx1 - bx0) * double(y1 - y0), stripArea = strip * double(y1 - y0);
+        if (in.cov < 0.9 * area || l.cov < 0.5 * stripArea || r.cov < 0.5 * stripArea) continue;
+        // Contrast with the weaker side over the band's own spread. Only colour is scored:
+        // albedo and validity change inside a lit cylinder (attached shadows at its edges) and
+        // made slivers of it win; a band mostly in shadow is rejected outright.
+        double vi = 0.0, dl = 0.0, dr = 0.0;
+        for (size_t k = 0; k < kScoredPlanes; ++k) {
+          const double mi = in.s[k] / in.cov, ml = l.s[k] / l.cov, mr = r.s[k] / r.cov;
+          vi += std::max(0.0, in.q[k] / in.cov - mi * mi);
+          dl += (mi - ml) * (mi - ml);
+          dr += (mi - mr) * (mi - mr);
+        }
+        // The item is measured: a band mostly in shadow is a shadow (validity is the last plane).
+        if (in.s[n - 1] < 0.6 * in.cov) continue;
+        const double score = std::sqrt(std::min(dl, dr) / (vi + 0.05));
+        if (score <= best.score) continue;
+        best.score = score;
+        best.angleDeg = angleDeg;
+        best.cross = shift;
+        best.halfWidth = hw;
+        best.inside.assign(n, 0.0), best.left.assign(n, 0.0), best.right.assign(n, 0.0);
+        for (size_t k = 0; k < n; ++k) {
+          best.inside[k] = in.s[k] / in.cov;
+          best.left[k] = l.s[k] / l.cov;
+          best.right[k] = r.s[k] / r.cov;
+        }
+      }
+    }
+  }
+
+  const Planes& planes_;
+  cv::Rect2d roi_;
+  int side_ = 0;
+  cv::Point2d centre_;
+  cv::Mat cov_;
+  std::vector<cv::Mat> sum_, sq_;
+};
+
+// The connected component of mask with the most pixels near `centre`.
+cv::Mat centralComponent(const cv::Mat& mask, const cv::Point2d& centre, double diag) {
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
   if (n <= 1) return mask.clone();
-  const cv::Point2d c(roi.x + roi.width / 2.0, roi.y + roi.height / 2.0);
-  const double diag = std::hypot(roi.width, roi.height);
   int best = 1;
   double bestScore = -1.0;
   for (int i = 1; i < n; ++i) {
     const double area = stats.at<int>(i, cv::CC_STAT_AREA);
-    const double d = std::hypot(centroids.at<double>(i, 0) - c.x, centroids.at<double>(i, 1) - c.y);
+    const double d = std::hypot(centroids.at<double>(i, 0) - centre.x, centroids.at<double>(i, 1) - centre.y);
     const double score = area / (1.0 + 4.0 * d / diag);
     if (score > bestScore) bestScore = score, best = i;
   }
   return labels == best;
+}
+
+double wrapAngle(double theta) {
+  while (theta > 90.0) theta -= 180.0;
+  while (theta <= -90.0) theta += 180.0;
+  return theta;
+}
+
+// Axis (degrees from the vertical, counter-clockwise), from the mask's second moments.
+bool momentAxis(const cv::Mat& mask, cv::Point2d& centre, double& theta) {
+  const cv::Moments m = cv::moments(mask, true);
+  if (m.m00 < 3) return false;
+  centre = cv::Point2d(m.m10 / m.m00, m.m01 / m.m00);
+  const double phi = 0.5 * std::atan2(2.0 * m.mu11, m.mu20 - m.mu02);  // major axis from image +x
+  theta = wrapAngle(std::atan2(-std::cos(phi), -std::sin(phi)) * 180.0 / M_PI);
+  return true;
+}
+
+// Extent of a bar-like mask along its axis, slice by slice (1 px slices across the axis):
+// width and centre offset are the medians over the slices, robust to blobs at the ends.
+// With trim, only the longest run of slices whose width and centre agree with the medians is
+// kept (gaps of a few pixels bridged).
+struct SliceExtent {
+  cv::Mat mask;
+  double length = 0.0, width = 0.0, offset = 0.0;
+};
+
+SliceExtent sliceExtent(const cv::Mat& mask, const cv::Point2d& centre, double thetaDeg, bool trim) {
+  const double t = thetaDeg * M_PI / 180.0;
+  const cv::Point2d along(-std::sin(t), -std::cos(t)), across(std::cos(t), -std::sin(t));
+  const int reach = static_cast<int>(std::ceil(std::hypot(mask.cols, mask.rows)));
+  std::vector<int> count(2 * reach + 1, 0);
+  std::vector<double> lo(2 * reach + 1, 1e300), hi(2 * reach + 1, -1e300);
+  std::vector<cv::Point> pts;
+  std::vector<int> bins;
+  for (int y = 0; y < mask.rows; ++y)
+    for (int x = 0; x < mask.cols; ++x)
+      if (mask.at<std::uint8_t>(y, x)) {
+        const cv::Point2d d(x - centre.x, y - centre.y);
+        const int b = std::clamp(static_cast<int>(std::lround(d.dot(along))), -reach, reach) + reach;
+        ++count[b];
+        lo[b] = std::min(lo[b], d.dot(across)), hi[b] = std::max(hi[b], d.dot(across));
+        pts.emplace_back(x, y), bins.push_back(b);
+      }
+  SliceExtent e;
+  std::vector<double> widths, centres;
+  for (size_t b = 0; b < count.size(); ++b)
+    if (count[b] > 0) widths.push_back(hi[b] - lo[b] + 1.0), centres.push_back(0.5 * (lo[b] + hi[b]));
+  if (widths.empty()) {
+    e.mask = mask.clone();
+    return e;
+  }
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  const double w = median(widths), c = median(centres);
+  std::vector<bool> keep(count.size(), false);
+  for (size_t b = 0; b < count.size(); ++b)
+    keep[b] = count[b] > 0 && (!trim || (std::abs(hi[b] - lo[b] + 1.0 - w) <= 0.3 * w + 1.0 &&
+                                          std::abs(0.5 * (lo[b] + hi[b]) - c) <= 0.3 * w + 1.0));
+  int first = 0, final = -1;  // the kept run with the most slices
+  if (trim) {
+    const int gap = std::max(3, static_cast<int>(0.1 * w));
+    int bestSlices = 0;
+    for (size_t b = 0; b < keep.size();) {
+      if (!keep[b]) { ++b; continue; }
+      size_t end = b, last = b;
+      int slices = 0;
+      while (end < keep.size() && end - last <= static_cast<size_t>(gap)) {
+        if (keep[end]) last = end, ++slices;
+        ++end;
+      }
+      if (slices > bestSlices) bestSlices = slices, first = static_cast<int>(b), final = static_cast<int>(last);
+      b = last + 1;
+    }
+  } else {
+    first = 0, final = static_cast<int>(count.size()) - 1;
+  }
+  e.mask = cv::Mat::zeros(mask.size(), CV_8U);
+  std::vector<double> keptWidths, keptCentres;
+  int begin = -1, last = -1;
+  for (int b = first; b <= final; ++b) {
+    if (!keep[b]) continue;
+    keptWidths.push_back(hi[b] - lo[b] + 1.0), keptCentres.push_back(0.5 * (lo[b] + hi[b]));
+    if (begin < 0) begin = b;
+    last = b;
+  }
+  for (size_t i = 0; i < pts.size(); ++i)
+    if (bins[i] >= first && bins[i] <= final && keep[bins[i]]) e.mask.at<std::uint8_t>(pts[i]) = 255;
+  if (keptWidths.empty()) {
+    e.mask = mask.clone();
+    e.width = w, e.offset = c, e.length = 1.0;
+    return e;
+  }
+  e.width = median(keptWidths);
+  e.offset = median(keptCentres);
+  e.length = last - begin + 1.0;
+  return e;
 }
 
 }  // namespace
@@ -39,82 +319,81 @@ ItemRegion findItem(const cv::Mat& colour, const NormalMap& normals, const cv::R
   ItemRegion item;
   item.roi = roi;
 
-  // GrabCut on a reduced patch (about 100 px across the rectangle): outside = background.
-  const double scale = std::min(1.0, 100.0 / std::max(roi.width, roi.height));
-  cv::Mat small;
-  cv::resize(colour, small, cv::Size(), scale, scale, cv::INTER_AREA);
-  cv::Rect r(cvRound(roi.x * scale), cvRound(roi.y * scale), cvRound(roi.width * scale),
-             cvRound(roi.height * scale));
-  r &= cv::Rect(0, 0, small.cols, small.rows);
-  cv::Mat fg;
-  const bool ring = r.x > 1 || r.y > 1 || r.br().x < small.cols - 1 || r.br().y < small.rows - 1;
-  if (ring && r.width >= 4 && r.height >= 4) {
-    cv::Mat gc(small.size(), CV_8U, cv::Scalar(cv::GC_BGD)), bgd, fgd;
-    try {
-      cv::grabCut(small, gc, r, bgd, fgd, 3, cv::GC_INIT_WITH_RECT);
-      cv::Mat f = (gc == cv::GC_FGD) | (gc == cv::GC_PR_FGD);
-      cv::resize(f, fg, colour.size(), 0, 0, cv::INTER_NEAREST);
-    } catch (const cv::Exception&) {
-      fg.release();  // degenerate colour statistics: fall back below
+  // The bar search on the reduced features.
+  const double scale = std::min(1.0, kSmallSize / static_cast<double>(std::max(roi.width, roi.height)));
+  const cv::Size small(std::max(1, cvRound(colour.cols * scale)), std::max(1, cvRound(colour.rows * scale)));
+  const std::vector<cv::Mat> full = featurePlanes(colour, normals);
+  Planes planes;
+  for (const cv::Mat& p : full) {
+    cv::Mat r;
+    cv::resize(p, r, small, 0, 0, cv::INTER_AREA);
+    planes.f.push_back(r);
+  }
+  planes.coverage = cv::Mat::ones(small, CV_32F);
+  const cv::Rect2d smallRoi(roi.x * scale, roi.y * scale, roi.width * scale, roi.height * scale);
+  const Bar bar = BarSearch(planes, smallRoi).search();
+
+  cv::Mat fg = cv::Mat::zeros(colour.size(), CV_8U);
+  const cv::Point2d roiCentre(roi.x + roi.width / 2.0, roi.y + roi.height / 2.0);
+  if (bar.score > 0.0) {
+    // Full resolution: the pixels of a band a little wider than the bar, along the rectangle's
+    // chord, whose features are nearer the bar's than either side's.
+    const double t = bar.angleDeg * M_PI / 180.0;
+    const cv::Point2d along(-std::sin(t), -std::cos(t)), across(std::cos(t), -std::sin(t));
+    const double cross = bar.cross / scale, half = (bar.halfWidth + 1.5) / scale;
+    const double halfLen = chord(roi.width / 2.0, roi.height / 2.0, bar.angleDeg);
+    for (int y = roi.y; y < roi.br().y; ++y) {
+      for (int x = roi.x; x < roi.br().x; ++x) {
+        const cv::Point2d d(x - roiCentre.x, y - roiCentre.y);
+        if (std::abs(d.dot(across) - cross) > half || std::abs(d.dot(along)) > halfLen) continue;
+        double di = 0.0, dl = 0.0, dr = 0.0;
+        for (size_t k = 0; k < full.size(); ++k) {
+          const double v = full[k].at<float>(y, x);
+          di += (v - bar.inside[k]) * (v - bar.inside[k]);
+          dl += (v - bar.left[k]) * (v - bar.left[k]);
+          dr += (v - bar.right[k]) * (v - bar.right[k]);
+        }
+        if (di < dl && di < dr) fg.at<std::uint8_t>(y, x) = 255;
+      }
     }
-  }
-  cv::Mat inRoi = cv::Mat::zeros(colour.size(), CV_8U);
-  inRoi(roi).setTo(255);
-  const double roiArea = roi.area();
-  if (!fg.empty()) {
-    fg &= inRoi;
-    fg &= normals.mask;
     cv::morphologyEx(fg, fg, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
-    if (cv::countNonZero(fg) > 0) fg = centralComponent(fg, roi);
+    cv::morphologyEx(fg, fg, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {5, 5}));
+    const cv::Point2d barCentre = roiCentre + across * cross;
+    if (cv::countNonZero(fg) > 0) fg = centralComponent(fg, barCentre, std::hypot(roi.width, roi.height));
+    item.axisAngleDeg = bar.angleDeg;
   }
-  const int count = fg.empty() ? 0 : cv::countNonZero(fg);
+  const double roiArea = roi.area();
+  const int count = cv::countNonZero(fg);
   if (count < 0.02 * roiArea || count > 0.92 * roiArea) {
-    // Segmentation failed: the rectangle's inner part (its margin removed).
+    // No bar stands out: the rectangle's inner part (its margin removed).
     item.fallback = true;
     fg = cv::Mat::zeros(colour.size(), CV_8U);
     const int mx = roi.width * 15 / 100, my = roi.height * 15 / 100;
     fg(cv::Rect(roi.x + mx, roi.y + my, roi.width - 2 * mx, roi.height - 2 * my)).setTo(255);
-    fg &= normals.mask;
   }
-  item.mask = fg;
-
-  // Principal axis from the pixels' second moments.
-  const cv::Moments m = cv::moments(fg, true);
-  if (m.m00 < 3) {
-    item.centre = cv::Point2d(roi.x + roi.width / 2.0, roi.y + roi.height / 2.0);
+  cv::Point2d centre;
+  double theta = 0.0;
+  if (!momentAxis(fg, centre, theta)) {
+    item.mask = fg;
+    item.centre = roiCentre;
     item.axisAngleDeg = roi.height >= roi.width ? 0.0 : 90.0;
     item.length = std::max(roi.width, roi.height);
     item.width = std::min(roi.width, roi.height);
     return item;
   }
-  item.centre = cv::Point2d(m.m10 / m.m00, m.m01 / m.m00);
-  const double mu20 = m.mu20 / m.m00, mu02 = m.mu02 / m.m00, mu11 = m.mu11 / m.m00;
-  const double phi = 0.5 * std::atan2(2.0 * mu11, mu20 - mu02);  // major axis from image +x
-  const double ax = std::cos(phi), ay = std::sin(phi);            // image coords (y down)
-  // Counter-clockwise from the vertical: axis (ax, ay) = (-sin θ, -cos θ) up to sign.
-  double theta = std::atan2(-ax, -ay) * 180.0 / M_PI;
-  while (theta > 90.0) theta -= 180.0;
-  while (theta <= -90.0) theta += 180.0;
-  item.axisAngleDeg = theta;
-  const double t = theta * M_PI / 180.0;
-  const cv::Point2d along(-std::sin(t), -std::cos(t)), across(std::cos(t), -std::sin(t));
-  std::vector<double> a, c;
-  for (int y = 0; y < fg.rows; ++y)
-    for (int x = 0; x < fg.cols; ++x)
-      if (fg.at<std::uint8_t>(y, x)) {
-        const cv::Point2d d(x - item.centre.x, y - item.centre.y);
-        a.push_back(d.dot(along));
-        c.push_back(d.dot(across));
-      }
-  auto pct = [](std::vector<double>& v, double q) {
-    const size_t k = static_cast<size_t>(q * (v.size() - 1));
-    std::nth_element(v.begin(), v.begin() + k, v.end());
-    return v[k];
-  };
-  const double a0 = pct(a, 0.02), a1 = pct(a, 0.98), c0 = pct(c, 0.02), c1 = pct(c, 0.98);
-  item.length = a1 - a0 + 1.0;
-  item.width = c1 - c0 + 1.0;
-  item.crossOffset = 0.5 * (c0 + c1);
+  if (item.fallback) item.axisAngleDeg = theta;
+  // Hands, handles and bits of clothing at the ends are not the bar: keep the longest run of
+  // slices as wide as the bar, then refine the axis on what is left.
+  SliceExtent e = sliceExtent(fg, centre, item.axisAngleDeg, !item.fallback);
+  if (momentAxis(e.mask, centre, theta) && std::abs(wrapAngle(theta - item.axisAngleDeg)) < 5.0) {
+    item.axisAngleDeg = theta;
+    e = sliceExtent(e.mask, centre, theta, false);
+  }
+  item.mask = e.mask;
+  item.centre = centre;
+  item.length = e.length;
+  item.width = e.width;
+  item.crossOffset = e.offset;
   return item;
 }
 

@@ -33,6 +33,10 @@ struct Verdict {
   std::string reason;
   ItemRegion item;
   ShapeFit fit;
+  // classifyRoi: the analysed patch (the rectangle with context, image coordinates) and its
+  // normals; item.mask and item.roi are in this patch's coordinates.
+  cv::Rect patch;
+  NormalMap normals;
 };
 
 // The verdict from a fitted shape (pure decision rules).

@@ -1,0 +1,164 @@
+// vigil-cli classify-eval: shape recognition and the knife/umbrella verdict scored on
+// randomised simulated renders (sim_cases.h): per-shape recognition rate on the board,
+// knife/umbrella correct rate within 45° of the vertical, wrong-class rate at any angle, and
+// the mean normal error on the valid pixels of the curved items (half-cylinder, canopy).
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "command.h"
+#include "sim_cases.h"
+#include "vigil/classify/verdict.h"
+#include "vigil/core/error.h"
+
+namespace vigil::cli {
+namespace {
+
+struct Rate {
+  int count = 0, hits = 0;
+  void add(bool hit) { ++count, hits += hit ? 1 : 0; }
+  double rate() const { return count ? static_cast<double>(hits) / count : 0.0; }
+  nlohmann::json json() const { return {{"count", count}, {"hits", hits}, {"rate", rate()}}; }
+};
+
+class ClassifyEvalCommand : public Command {
+ public:
+  const char* name() const override { return "classify-eval"; }
+  const char* description() const override {
+    return "Score shape recognition and the knife/umbrella verdict on randomised simulated renders";
+  }
+
+  void define(CLI::App& app) override {
+    app.add_option("--count", count_, "Renders of each of board, knife, umbrella (default 20)");
+    app.add_option("--seed", seed_, "Seed of the case list, 0..4294967295 (default 1)");
+    app.add_option("--lights", lights_, "Lights of the rig, 2..8 (default 2)");
+    app.add_option("--width", width_, "Render width (default 640)");
+    app.add_option("--height", height_, "Render height (default 480)");
+    app.add_option("--ambient", ambient_, "Ambient level, fraction of full scale (default 0.2)");
+    app.add_option("--noise", noise_, "Sensor noise sigma, grey levels (default 2)");
+    app.add_option("--show-failures", showFailures_, "List at most this many failures (default 20)");
+    app.add_flag("--json", json_, "Print the scores as JSON");
+  }
+
+  int run() override {
+    const long long start = nowNanoseconds();
+    checkInput(count_ >= 1 && count_ <= 10000, "--count must lie in 1..10000, got " + std::to_string(count_));
+    checkInput(seed_ >= 0 && seed_ <= 4294967295LL,
+               "--seed must lie in 0..4294967295, got " + std::to_string(seed_));
+    checkInput(showFailures_ >= 0, "--show-failures must be >= 0");
+    const std::vector<SimCase> cases = makeSimCases(static_cast<std::uint32_t>(seed_), count_);
+    sceneOptions(cases[0], width_, height_, lights_, ambient_, noise_).check();
+
+    std::map<std::string, Rate> shapes, nearVertical, heldAll;
+    Rate wrong, uncertainAll;
+    std::vector<double> curvedErrors;
+    nlohmann::json failures = nlohmann::json::array();
+    double classifyMs = 0.0;
+    int classified = 0;
+    auto fail = [&](const SimCase& c, const std::string& truth, const Verdict& v) {
+      if (static_cast<int>(failures.size()) >= showFailures_) return;
+      failures.push_back({{"case", c.index}, {"scene", sim::toString(c.kind)},
+                          {"scene_seed", c.sceneSeed}, {"angle", c.angleDeg}, {"truth", truth},
+                          {"shape", toString(v.shape)}, {"verdict", v.verdict},
+                          {"axis_deg", v.item.axisAngleDeg}, {"reason", v.reason}});
+    };
+    for (const SimCase& c : cases) {
+      const sim::RenderedSet set =
+          sim::renderSet(sceneOptions(c, width_, height_, lights_, ambient_, noise_));
+      const PhotometricStereo ps(set.sim.rig.lights);
+      std::mt19937 rng(c.rectSeed);
+      for (const sim::ItemTruth& truth : set.sim.items) {
+        const cv::Rect box = sim::visibleBox(set.buffers.objectId, truth.objectId);
+        if (box.width < 8 || box.height < 8) continue;
+        const cv::Rect roi = looseRectangle(box, rng, set.ambient.size());
+        const long long t0 = nowNanoseconds();
+        const Verdict v = classifyRoi(ps, set.lit, set.ambient, roi);
+        classifyMs += millisecondsSince(t0);
+        ++classified;
+        const bool curved = truth.label == "half-cylinder" || truth.label == "umbrella";
+        if (curved) {
+          const double e = meanNormalErrorDeg(v.normals, v.patch, set, truth.objectId);
+          if (e >= 0.0) curvedErrors.push_back(e);
+        }
+        if (c.kind == sim::SceneKind::Board) {
+          const bool ok = truth.label == toString(v.shape);
+          shapes[truth.label].add(ok);
+          if (!ok) fail(c, truth.label, v);
+          continue;
+        }
+        const bool correct = v.verdict == truth.label;
+        const bool isWrong = v.verdict != "uncertain" && !correct;
+        heldAll[truth.label].add(correct);
+        wrong.add(isWrong);
+        uncertainAll.add(v.verdict == "uncertain");
+        if (std::abs(c.angleDeg) <= 45.0) {
+          nearVertical[truth.label].add(correct);
+          nearVertical["all"].add(correct);
+          if (!correct) fail(c, truth.label, v);
+        } else if (isWrong) {
+          fail(c, truth.label, v);
+        }
+      }
+    }
+    double meanError = 0.0;
+    for (double e : curvedErrors) meanError += e;
+    meanError = curvedErrors.empty() ? -1.0 : meanError / curvedErrors.size();
+    const double worstError =
+        curvedErrors.empty() ? -1.0 : *std::max_element(curvedErrors.begin(), curvedErrors.end());
+
+    nlohmann::json shapeJson = nlohmann::json::object(), nearJson = nlohmann::json::object(),
+                   heldJson = nlohmann::json::object();
+    double minShape = 1.0;
+    for (const auto& [k, r] : shapes) shapeJson[k] = r.json(), minShape = std::min(minShape, r.rate());
+    for (const auto& [k, r] : nearVertical) nearJson[k] = r.json();
+    for (const auto& [k, r] : heldAll) heldJson[k] = r.json();
+    const double nearRate = nearVertical["all"].rate();
+    const nlohmann::json targets = {
+        {"shapes_ge_0.95", minShape >= 0.95},
+        {"near_vertical_ge_0.95", nearRate >= 0.95},
+        {"wrong_class_le_0.02", wrong.rate() <= 0.02},
+        {"normal_error_le_2deg", meanError >= 0.0 && meanError <= 2.0}};
+    const nlohmann::json out = {
+        {"seed", seed_}, {"count", count_}, {"lights", lights_},
+        {"size", {width_, height_}}, {"ambient", ambient_}, {"noise", noise_},
+        {"shapes", shapeJson},
+        {"knife_umbrella_within_45deg", nearJson},
+        {"knife_umbrella_all_angles", heldJson},
+        {"wrong_class", wrong.json()}, {"uncertain", uncertainAll.json()},
+        {"curved_normal_error_deg", {{"items", curvedErrors.size()}, {"mean", meanError},
+                                     {"worst", worstError}}},
+        {"classify_ms_mean", classified ? classifyMs / classified : 0.0},
+        {"targets", targets}, {"failures", failures}, {"ms", millisecondsSince(start)}};
+    if (json_) {
+      printJson(out);
+      return 0;
+    }
+    for (const auto& [k, r] : shapes)
+      std::cout << k << ": " << r.hits << "/" << r.count << " recognised" << std::endl;
+    for (const auto& [k, r] : nearVertical)
+      std::cout << k << " within 45 deg of vertical: " << r.hits << "/" << r.count << " correct"
+                << std::endl;
+    std::cout << "wrong class at any angle: " << wrong.hits << "/" << wrong.count
+              << "; uncertain: " << uncertainAll.hits << "/" << uncertainAll.count << std::endl;
+    std::cout << "curved items, mean normal error: " << meanError << " deg (worst " << worstError
+              << ", " << curvedErrors.size() << " items)" << std::endl;
+    for (const auto& f : failures)
+      std::cout << "  " << f["scene"].get<std::string>() << " seed " << f["scene_seed"] << " angle "
+                << f["angle"] << ": " << f["truth"].get<std::string>() << " -> "
+                << f["verdict"].get<std::string>() << "/" << f["shape"].get<std::string>() << " ("
+                << f["reason"].get<std::string>() << ")" << std::endl;
+    return 0;
+  }
+
+ private:
+  int count_ = 20, lights_ = 2, width_ = 640, height_ = 480, showFailures_ = 20;
+  long long seed_ = 1;
+  double ambient_ = 0.2, noise_ = 2.0;
+  bool json_ = false;
+};
+
+std::unique_ptr<Command> makeClassifyEvalCommand() { return std::make_unique<ClassifyEvalCommand>(); }
+const CommandRegistration kRegistered(makeClassifyEvalCommand);
+
+}  // namespace
+}  // namespace vigil::cli
