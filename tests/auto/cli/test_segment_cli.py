@@ -161,6 +161,54 @@ class Segment(unittest.TestCase):
         write_png(deep, 8, 8, lambda x, y: x * 8000, depth=16, colour=False)
         self.assertBadInput("threshold", deep, "--method", "otsu", "--json", mentions="8-bit")
 
+    def test_segment_valleys_fixed_and_methods(self):
+        grey = os.path.join(self.dir, "levels.png")
+        # Three grey levels (50, 120, 200, +-4 dither) in vertical bands: two valleys.
+        write_png(grey, 120, 40, lambda x, y: (50, 120, 200)[x // 40] + ((x * 7 + y * 3) % 9) - 4, colour=False)
+        out_png = os.path.join(self.dir, "regions.png")
+        code, out, err = run("segment", grey, "--threshold", "valleys", "--out", out_png, "--json")
+        self.assertEqual(code, 0, err)
+        d = json.loads(out)
+        self.assertEqual(len(d["peaks"]["grey"]), 3, d)
+        t = d["thresholds"]["grey"]
+        self.assertEqual(len(t), 2, d)
+        self.assertTrue(54 < t[0] < 116 and 124 < t[1] < 196, d)
+        self.assertEqual(d["regions"], 2)  # the two upper levels; the darkest is background
+        with open(out_png, "rb") as f:
+            self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+        d = json.loads(run("segment", grey, "--json")[1])  # thesis: t = 75 on grey
+        self.assertEqual(d["thresholds"]["grey"], [75])
+        self.assertEqual(d["regions"], 1)
+        d = json.loads(run("segment", self.img, "--channels", "rgb", "--fixed", "110,80,80", "--json")[1])
+        self.assertEqual(d["thresholds"], {"b": [80], "g": [80], "r": [110]})
+        self.assertEqual(d["regions"], 4, d)  # 4 blocks, each its own above/below pattern
+        d = json.loads(run("segment", self.img, "--channels", "rgb", "--threshold", "otsu", "--json")[1])
+        self.assertEqual(sorted(d["thresholds"]), ["b", "g", "r"])
+
+    def test_segment_bad_input(self):
+        never = os.path.join(self.dir, "never.png")
+        self.assertBadInput("segment", self.img, "--threshold", "no-such", "--out", never, "--json")
+        self.assertBadInput("segment", self.img, "--fixed", "300", "--out", never, "--json")
+        self.assertBadInput("segment", self.img, "--fixed", "a,b", "--json")
+        self.assertBadInput("segment", self.img, "--channels", "rgb", "--fixed", "75", "--json")
+        self.assertBadInput("segment", self.img, "--channels", "hsv", "--json")
+        self.assertBadInput("segment", self.img, "--iterations", "-1", "--json")
+        self.assertBadInput("segment", self.img, "--filter", "box", "--json")
+        self.assertBadInput("segment", os.path.join(self.dir, "missing.png"), "--json", mentions="no such file")
+        self.assertBadInput("segment", self.img, "--out", self.dir, "--json")
+        grey = os.path.join(self.dir, "g.png")
+        write_png(grey, 8, 8, lambda x, y: x * 30, colour=False)
+        self.assertBadInput("segment", grey, "--channels", "rgb", "--out", never, "--json")
+        deep = os.path.join(self.dir, "deep.png")
+        write_png(deep, 8, 8, lambda x, y: x * 8000, depth=16, colour=False)
+        self.assertBadInput("segment", deep, "--threshold", "valleys", "--json", mentions="8-bit")
+        self.assertFalse(os.path.exists(never))
+        one = os.path.join(self.dir, "one.png")
+        write_png(one, 1, 1, lambda x, y: (1, 2, 3))
+        code, out, err = run("segment", one, "--threshold", "valleys", "--channels", "rgb", "--json")
+        self.assertEqual(code, 0, err)
+        self.assertEqual(json.loads(out)["regions"], 0)
+
 
 if __name__ == "__main__":
     unittest.main()

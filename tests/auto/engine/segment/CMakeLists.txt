@@ -23,3 +23,4 @@ vigil_add_test(engine segment_threshold_skimage SOURCES tst_threshold_skimage.cp
 target_compile_definitions(tst_engine_segment_threshold_skimage PRIVATE
   VIGIL_SKIMAGE_PYTHON="${VIGIL_SKIMAGE_PYTHON}"
   VIGIL_SKIMAGE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/skimage_thresholds.py")
+vigil_add_test(engine segment_peaks SOURCES tst_histogram_peaks.cpp DEPS vigil_engine opencv_imgproc)
