@@ -1,11 +1,13 @@
 # app/: the composition root. vigil-cli (headless, no Qt) and vigil (the workstation).
 # Wiring only: every algorithm lives in engine/ or hw/.
 
+add_subdirectory(common)
+
 # Every cli/*.cpp is part of vigil-cli; each *_command.cpp registers itself (command.h).
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(vigil-cli ${cli_sources})
 target_include_directories(vigil-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(vigil-cli PRIVATE vigil_engine vigil_hw CLI11::CLI11
+target_link_libraries(vigil-cli PRIVATE vigil_engine vigil_hw vigil_app_common CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 vigil_warnings(vigil-cli)
 

@@ -17,12 +17,10 @@
 #include <optional>
 
 #include "command.h"
+#include "demo_incidents.h"
 #include "vigil/core/error.h"
-#include "vigil/hw/sim/render_set.h"
 #include "vigil/incidents/incident_store.h"
 #include "vigil/incidents/station_key.h"
-#include "vigil/classify/verdict.h"
-#include "vigil/photometric/photometric_stereo.h"
 
 namespace vigil::cli {
 namespace {
@@ -231,64 +229,13 @@ class IncidentsCommand : public Command {
                                   env ? env : kDemoPassword);
     else
       actor = login(store);
-    // The simulated station's views in turn: close-ups of a person holding a knife or an
-    // umbrella at varied angles, and the platform camera.
-    const sim::SceneKind scenes[] = {sim::SceneKind::Knife, sim::SceneKind::Umbrella,
-                                     sim::SceneKind::Station};
+    app::DemoIncidentOptions demo;
+    demo.firstSeed = static_cast<std::uint32_t>(seed_);
+    demo.width = width_;
+    demo.height = height_;
+    demo.camera = camera_;
     for (int i = 0; i < count_; ++i) {
-      sim::SceneOptions options;
-      options.kind = scenes[i % 3];
-      options.seed = static_cast<std::uint32_t>(seed_ + i);
-      options.width = width_;
-      options.height = height_;
-      options.timeSeconds = 2.0 * i;
-      if (options.kind != sim::SceneKind::Station)
-        options.angleDeg = static_cast<double>((options.seed * 37u) % 81u) - 40.0;
-      options.check();
-      const sim::RenderedSet set = sim::renderSet(options);
-      const nlohmann::json& truth = set.truth;
-      NewIncident n;
-      n.camera = camera_;
-      n.images.push_back({"ambient", set.ambient});
-      for (size_t k = 0; k < set.lit.size(); ++k) n.images.push_back({"light" + std::to_string(k + 1), set.lit[k]});
-      PhotometricOptions po;
-      po.nearDistance = set.sim.items.empty() ? 2.0 : -set.sim.items.front().centre.z();
-      po.focalPx = set.sim.camera.intrinsics().fx;
-      const PhotometricStereo solver(set.sim.rig.lights, po);
-      const NormalMap normals = solver.solveImages(set.lit, set.ambient);
-      n.images.push_back({"nx", normals.nx});
-      n.images.push_back({"nz", normals.nz});
-      n.images.push_back({"albedo", normals.albedo});
-      n.images.push_back({"mask", normals.mask});
-      // The operator's rectangle: the held item with a 20 % margin, as drawn by hand.
-      Verdict verdict;
-      if (truth["roi"].is_array() && truth["roi"].size() == 4) {
-        const cv::Rect item(truth["roi"][0].get<int>(), truth["roi"][1].get<int>(),
-                            truth["roi"][2].get<int>(), truth["roi"][3].get<int>());
-        const int mx = std::max(2, item.width / 5), my = std::max(2, item.height / 5);
-        n.roi = cv::Rect(item.x - mx, item.y - my, item.width + 2 * mx, item.height + 2 * my) &
-                cv::Rect(0, 0, set.ambient.cols, set.ambient.rows);
-        try {
-          verdict = classifyRoi(solver, set.lit, set.ambient, n.roi);
-        } catch (const InputError& e) {
-          verdict.reason = std::string("not analysed: ") + e.what();
-        }
-      } else {
-        verdict.reason = "no held item in view";
-      }
-      n.verdict = verdict.verdict;
-      n.shape = verdict.verdict == "uncertain" ? "" : toString(verdict.fit.best);
-      n.confidence = verdict.confidence;
-      n.reason = verdict.reason;
-      nlohmann::json distances = nlohmann::json::object();
-      for (const auto& [name, d] : verdict.distances) distances[name] = d;
-      n.distancesJson = distances.dump();
-      const std::string label = truth["label"].is_string() ? truth["label"].get<std::string>() : "none";
-      n.notes = "demo incident from the simulated station (scene " + std::string(sim::toString(options.kind)) +
-                ", seed " + std::to_string(options.seed) + ", item angle " +
-                std::to_string(truth.value("angle", 0.0)) + " deg); the scene's ground-truth label is " + label;
-      n.tags = "demo,simulated";
-      n.vpsJson = truth["vps"].dump();
+      const NewIncident n = app::makeDemoIncident(i, demo);
       const std::int64_t id = store.insert(*actor, n);
       std::cout << nlohmann::json{{"committed", id}}.dump() << std::endl;  // flushed: the row is durable
     }

@@ -637,6 +637,26 @@ std::vector<AuditRow> IncidentStore::audit(const Actor& actor, std::optional<std
   return rows;
 }
 
+std::vector<std::string> IncidentStore::cameras(const Actor& actor) const {
+  requireRole(actor, Role::Operator, "list cameras");
+  std::vector<std::string> out;
+  Statement q(db_, "SELECT DISTINCT camera FROM incidents ORDER BY camera");
+  while (q.step())
+    if (maySee(actor, q.text(0))) out.push_back(q.text(0));
+  return out;
+}
+
+void IncidentStore::recordReport(const Actor& actor, std::int64_t id, const std::string& file,
+                                 const std::string& sha256) {
+  requireRole(actor, Role::Supervisor, "make incident reports");
+  Transaction t(db_);
+  Statement q(db_, "SELECT record_sha256 FROM incidents WHERE id = ?");
+  q.bind(1, id);
+  if (!q.step()) throw InputError("no incident " + std::to_string(id));
+  appendAudit(actor.name(), "report", id, "record=" + q.text(0) + "; PDF " + file + " sha256=" + sha256);
+  t.commit();
+}
+
 VerifyReport IncidentStore::verify() const { return detail::verifyDatabase(db_); }
 
 }  // namespace vigil::incidents

@@ -240,8 +240,13 @@ class Incidents(unittest.TestCase):
             reported += ids
             con = sqlite3.connect(self.db)
             self.assertEqual(con.execute("PRAGMA integrity_check").fetchone()[0], "ok", "after kill %d" % k)
-            present = {r[0] for r in con.execute("SELECT id FROM incidents")}
+            created = con.execute("SELECT count(*) FROM sqlite_master WHERE name = 'incidents'").fetchone()[0]
+            present = {r[0] for r in con.execute("SELECT id FROM incidents")} if created else set()
             con.close()
+            if not created:
+                # Killed before the schema's first transaction committed (a loaded machine).
+                self.assertEqual(reported, [], "after kill %d: commits reported, no schema" % k)
+                continue
             missing = [i for i in reported if i not in present]
             self.assertEqual(missing, [], "after kill %d: committed incidents lost" % k)
             code, stdout, err = run("incidents", "verify", self.db, "--json")

@@ -128,6 +128,11 @@ class IncidentStore {
   PurgeResult purge(const Actor& actor, double days);
   std::vector<AuditRow> audit(const Actor& actor,
                               std::optional<std::int64_t> incidentId = std::nullopt) const;
+  // The cameras that have incidents the actor may see, sorted (for the review filters).
+  std::vector<std::string> cameras(const Actor& actor) const;
+  // Audits a report (PDF) made from incident `id`: its file name and SHA-256. Supervisor or
+  // admin, like an export.
+  void recordReport(const Actor& actor, std::int64_t id, const std::string& file, const std::string& sha256);
 
   // Writes one incident as a standalone SQLite evidence file (mode 600) with a signed
   // manifest. Supervisor or admin. Throws InputError for an unknown id or an existing file.

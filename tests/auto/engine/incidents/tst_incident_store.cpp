@@ -428,3 +428,22 @@ TEST(IncidentStore, PurgeKeepsHeldIncidentsAuditsAndReclaimsSpace) {
   RawDb raw(path);
   EXPECT_EQ(raw.scalar("SELECT count(*) FROM evidence"), 2 * 6);  // cascaded
 }
+
+TEST(IncidentStore, CamerasAndReportsFollowTheRoles) {
+  TempDir dir;
+  Station s(dir.file("log.db"));
+  Actor op = s.as("op");
+  Actor sup = s.as("sup");
+  const auto id = s.store.insert(op, makeIncident(1, 16, 12, "cam-b"));
+  s.store.insert(op, makeIncident(2, 16, 12, "cam-a"));
+  s.store.insert(op, makeIncident(3, 16, 12, "cam-b"));
+  EXPECT_EQ(s.store.cameras(op), (std::vector<std::string>{"cam-a", "cam-b"}));
+  EXPECT_THROW(s.store.recordReport(op, id, "r.pdf", std::string(64, 'a')), PermissionError);
+  EXPECT_THROW(s.store.recordReport(sup, 99, "r.pdf", std::string(64, 'a')), vigil::InputError);
+  s.store.recordReport(sup, id, "r.pdf", std::string(64, 'a'));
+  const auto rows = s.store.audit(sup, id);
+  ASSERT_FALSE(rows.empty());
+  EXPECT_EQ(rows.back().action, "report");
+  EXPECT_NE(rows.back().detail.find("r.pdf"), std::string::npos);
+  EXPECT_TRUE(s.store.verify().ok());
+}
