@@ -9,6 +9,7 @@ vigil_add_library(vigil_gui
     analysis_run.h analysis_run.cpp
     capture_worker.h capture_worker.cpp
     command_line.h command_line.cpp
+    incident_recorder.h incident_recorder.cpp
     live_maps.h live_maps.cpp
     live_station.h live_station.cpp
     main_window.h main_window.cpp

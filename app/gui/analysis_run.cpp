@@ -25,6 +25,7 @@ AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi) {
   AnalysisResult result;
   result.roi = roi;
   result.captureMs = set.totalMs;
+  result.capture = set;
   try {
     QElapsedTimer timer;
     timer.start();
@@ -53,6 +54,7 @@ AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi) {
     const Verdict verdict = classifyRoi(solver, set.lit, set.ambient, r);
     result.hasVerdict = true;
     result.verdict = QString::fromStdString(verdict.verdict);
+    result.shape = QString::fromLatin1(toString(verdict.shape));
     result.confidence = verdict.confidence;
     result.reason = QString::fromStdString(verdict.reason);
     for (const auto& [name, d] : verdict.distances)

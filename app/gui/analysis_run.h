@@ -23,10 +23,12 @@ struct AnalysisResult {
   double solveMs = 0;
   bool hasVerdict = false;   // false: this build has no classifier
   QString verdict;           // knife, umbrella, uncertain
+  QString shape;             // the fitted template: half-cylinder, prism, cuboid
   double confidence = 0;
   QString reason;
   QMap<QString, double> distances;
   QString error;             // non-empty: the solve failed (the rest is unset)
+  CapturedSet capture;       // the frames analysed (whole pictures), kept for the evidence
 };
 
 // Whether this build links the engine's classifier.

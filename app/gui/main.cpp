@@ -5,6 +5,7 @@
 
 #include "analysis_run.h"
 #include "command_line.h"
+#include "incident_recorder.h"
 #include "live_station.h"
 #include "main_window.h"
 #include "quit_on_signal.h"
@@ -121,6 +122,15 @@ int main(int argc, char** argv) {
   vigil::gui::CaptureWorker* worker = station->worker();
   vigil::gui::AnalysisRun analysis(worker);
   vigil::gui::connectWorkstation(window, *station, analysis);
+  vigil::gui::IncidentRecorder recorder;
+  vigil::gui::connectIncidents(window, recorder);
+  if (options.demo) {
+    // The demo runs as the simulated station's demo operator.
+    QString error;
+    if (!recorder.useDemoOperator(vigil::gui::IncidentRecorder::databasePath(), &error))
+      printLine(stderr, QStringLiteral("vigil: ") +
+                            QCoreApplication::translate("main", "incidents cannot be raised: %1").arg(error));
+  }
   QObject::connect(&app, &QCoreApplication::aboutToQuit, station.get(),
                    &vigil::gui::LiveStation::stop);
   vigil::gui::quitOnTerminationSignals(&app);

@@ -201,6 +201,13 @@ void MainWindow::createActions() {
   needlesAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
   connect(needlesAction_, &QAction::toggled, needles_, &widgets::CameraOverlay::setVisible);
 
+  raiseIncidentAction_ = new QAction(this);
+  raiseIncidentAction_->setObjectName(QStringLiteral("raiseIncidentAction"));
+  raiseIncidentAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  raiseIncidentAction_->setEnabled(false);
+  connect(raiseIncidentAction_, &QAction::triggered, this, &MainWindow::raiseIncident);
+  verdictPanel_->setRaiseAction(raiseIncidentAction_);
+
   cancelAnalysisAction_ = new QAction(this);
   cancelAnalysisAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Period));
   cancelAnalysisAction_->setEnabled(false);
@@ -246,6 +253,7 @@ void MainWindow::createMenus() {
   analysisMenu_ = menuBar()->addMenu(QString());
   analysisMenu_->addAction(analyseAction_);
   analysisMenu_->addAction(cancelAnalysisAction_);
+  analysisMenu_->addAction(raiseIncidentAction_);
   analysisMenu_->addSeparator();
   analysisMenu_->addAction(liveAction_);
 
@@ -254,6 +262,7 @@ void MainWindow::createMenus() {
   operatorToolBar_->setToolButtonStyle(Qt::ToolButtonTextOnly);
   operatorToolBar_->addAction(analyseAction_);
   operatorToolBar_->addAction(cancelAnalysisAction_);
+  operatorToolBar_->addAction(raiseIncidentAction_);
   operatorToolBar_->addAction(liveAction_);
   operatorToolBar_->addSeparator();
   operatorToolBar_->addAction(undoAction_);
@@ -311,6 +320,8 @@ void MainWindow::retranslate() {
   analyseAction_->setToolTip(tr("Illuminate && analyse (Ctrl+I, or Space on the camera picture): cycle the lights and compute the normals in the region"));
   analyseAction_->setStatusTip(tr("Cycle the lights and compute the normals inside the region"));
   cancelAnalysisAction_->setText(tr("&Cancel analysis"));
+  raiseIncidentAction_->setText(tr("&Raise incident"));
+  updateIncidentTexts();
   operatorToolBar_->setWindowTitle(tr("Operator"));
   mapsDock_->setWindowTitle(tr("Analysis maps"));
   liveDock_->setWindowTitle(tr("Live normals"));
@@ -463,6 +474,56 @@ void MainWindow::updateAnalysisActions() {
   cancelAnalysisAction_->setEnabled(analysisRunning_);
 }
 
+void MainWindow::updateIncidentTexts() {
+  const bool can = !incidentUser_.isEmpty() && hasAnalysis_ && !raising_ && !raisedThisAnalysis_;
+  raiseIncidentAction_->setEnabled(can);
+  if (incidentUser_.isEmpty())
+    raiseIncidentAction_->setToolTip(tr("Raise incident (Ctrl+R): log in first"));
+  else
+    raiseIncidentAction_->setToolTip(
+        tr("Raise incident (Ctrl+R): store this analysis in the incident log as %1").arg(incidentUser_));
+  raiseIncidentAction_->setStatusTip(raiseIncidentAction_->toolTip());
+  if (raising_)
+    verdictPanel_->setIncidentText(tr("Storing the incident…"));
+  else if (raisedThisAnalysis_ && lastIncidentId_ > 0)
+    verdictPanel_->setIncidentText(tr("Incident #%1 raised").arg(lastIncidentId_));
+  else
+    verdictPanel_->setIncidentText(QString());
+}
+
+IncidentContext MainWindow::incidentContext() const {
+  IncidentContext context;
+  context.camera = info_.sourceName;
+  return context;
+}
+
+void MainWindow::setIncidentUser(const QString& user) {
+  incidentUser_ = user;
+  updateIncidentTexts();
+}
+
+void MainWindow::raiseIncident() {
+  if (!raiseIncidentAction_->isEnabled()) return;
+  raising_ = true;
+  updateIncidentTexts();
+  emit incidentRequested(lastResult_, incidentContext());
+}
+
+void MainWindow::showIncidentRaised(qint64 id) {
+  raising_ = false;
+  raisedThisAnalysis_ = true;
+  lastIncidentId_ = id;
+  updateIncidentTexts();
+  statusBar()->showMessage(tr("Incident #%1 raised").arg(id), 10000);
+}
+
+void MainWindow::showIncidentFailure(const QString& message) {
+  raising_ = false;
+  updateIncidentTexts();
+  verdictPanel_->setIncidentText(tr("Not raised: %1").arg(message));
+  statusBar()->showMessage(tr("Incident not raised: %1").arg(message), 15000);
+}
+
 void MainWindow::updateLiveRegion() {
   const bool usable = connected_ && sourceError_.isEmpty() && info_.lightCount >= 2;
   const QRect wanted = liveAction_->isChecked() && usable ? roiTool_->roi() : QRect();
@@ -551,6 +612,7 @@ void MainWindow::showAnalysisResult(const AnalysisResult& result) {
   analysisRunning_ = false;
   hasAnalysis_ = true;
   lastResult_ = result;
+  raisedThisAnalysis_ = false;
   lastAnalysisError_.clear();
   analysisProgress_->hide();
   cancelButton_->hide();
@@ -561,6 +623,7 @@ void MainWindow::showAnalysisResult(const AnalysisResult& result) {
                                .arg(locale.toString(100.0 * result.validFraction, 'f', 0)),
                            8000);
   updateAnalysisActions();
+  updateIncidentTexts();
   emit analysisShown(true);
 }
 
@@ -570,6 +633,9 @@ void MainWindow::showAnalysisFailure(const QString& message, bool cancelled) {
   cancelButton_->hide();
   if (!cancelled) {
     hasAnalysis_ = false;
+    lastResult_ = {};
+    raisedThisAnalysis_ = false;
+    updateIncidentTexts();
     lastAnalysisError_ = message;
     normalMapView_->clear();
     normalMapView_->setCaption(QString());

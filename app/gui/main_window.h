@@ -4,6 +4,7 @@
 // the operator's requests into signals; it owns no device and computes nothing.
 
 #include "analysis_run.h"
+#include "incident_recorder.h"
 #include "live_maps.h"
 #include "vigil/widgets/frame_rate_meter.h"
 #include "vigil/widgets/station_panel.h"
@@ -72,6 +73,10 @@ class MainWindow : public QMainWindow {
   quint64 liveMapsShown() const { return liveMapsShown_; }
   // The region the live normals are asked for (empty: none).
   QRect liveRegion() const { return liveRegion_; }
+  // Raise incident: enabled with a logged-in user and an analysis not raised yet.
+  QAction* raiseIncidentAction() const { return raiseIncidentAction_; }
+  // The last incident raised from this window (0: none).
+  qint64 lastIncidentId() const { return lastIncidentId_; }
   QDockWidget* verdictDock() const { return verdictDock_; }
   // Illuminate & analyse: enabled with a region and no analysis running.
   QAction* analyseAction() const { return analyseAction_; }
@@ -105,12 +110,20 @@ class MainWindow : public QMainWindow {
   void showLiveMapError(const QString& message);
   // Starts Illuminate & analyse on the current region (as the action does).
   void analyse();
+  // Whether incidents can be raised, and as whom (from the incident recorder).
+  void setIncidentUser(const QString& user);
+  void showIncidentRaised(qint64 id);
+  void showIncidentFailure(const QString& message);
+  // Asks for the shown analysis to be stored as an incident (as the action does).
+  void raiseIncident();
 
  signals:
   void analysisRequested(const QRect& imageRoi);
   void analysisCancelRequested();
   // showAnalysisResult() or showAnalysisFailure() has updated the window.
   void analysisShown(bool succeeded);
+  void incidentRequested(const vigil::gui::AnalysisResult& result,
+                         const vigil::gui::IncidentContext& context);
   void lightToggleRequested(int light, bool on);
   void allLightsOffRequested();
   // showFrame() has handed a frame to the camera view (the worker may send the next one).
@@ -135,6 +148,9 @@ class MainWindow : public QMainWindow {
   void updateTitle();
   void updateAnalysisActions();
   void updateLiveRegion();
+  void updateIncidentTexts();
+  // What an incident records beyond the analysis (camera, VPs, clusters).
+  IncidentContext incidentContext() const;
   void updateAnalysisTexts();  // caption and verdict of lastResult_
   void saveScreenshotInteractively();
   void about();
@@ -153,6 +169,11 @@ class MainWindow : public QMainWindow {
   QDockWidget* liveDock_ = nullptr;
   widgets::NeedleOverlay* needles_ = nullptr;
   QAction* liveAction_ = nullptr;
+  QAction* raiseIncidentAction_ = nullptr;
+  QString incidentUser_;
+  bool raising_ = false;
+  bool raisedThisAnalysis_ = false;
+  qint64 lastIncidentId_ = 0;
   QAction* needlesAction_ = nullptr;
   QMenu* overlaysMenu_ = nullptr;
   QRect liveRegion_;

@@ -1,6 +1,7 @@
 #include "workstation.h"
 
 #include "analysis_run.h"
+#include "incident_recorder.h"
 #include "live_station.h"
 #include "main_window.h"
 #include "vigil/widgets/roi_tool.h"
@@ -34,6 +35,17 @@ void connectWorkstation(MainWindow& window, LiveStation& station, AnalysisRun& a
   QObject::connect(&analysis, &AnalysisRun::progress, &window, &MainWindow::showAnalysisProgress);
   QObject::connect(&analysis, &AnalysisRun::finished, &window, &MainWindow::showAnalysisResult);
   QObject::connect(&analysis, &AnalysisRun::failed, &window, &MainWindow::showAnalysisFailure);
+}
+
+void connectIncidents(MainWindow& window, IncidentRecorder& recorder) {
+  QObject::connect(&window, &MainWindow::incidentRequested, &recorder, &IncidentRecorder::raise);
+  QObject::connect(&recorder, &IncidentRecorder::raised, &window, &MainWindow::showIncidentRaised);
+  QObject::connect(&recorder, &IncidentRecorder::failed, &window, &MainWindow::showIncidentFailure);
+  auto session = [&window, &recorder] {
+    window.setIncidentUser(recorder.hasSession() ? recorder.userName() : QString());
+  };
+  QObject::connect(&recorder, &IncidentRecorder::sessionChanged, &window, session);
+  session();
 }
 
 void startDemo(MainWindow& window, LiveStation& station) {

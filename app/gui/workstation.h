@@ -6,10 +6,13 @@
 namespace vigil::gui {
 
 class AnalysisRun;
+class IncidentRecorder;
 class LiveStation;
 class MainWindow;
 
 void connectWorkstation(MainWindow& window, LiveStation& station, AnalysisRun& analysis);
+// Raise incident: the window's requests to the recorder, its results and session back.
+void connectIncidents(MainWindow& window, IncidentRecorder& recorder);
 
 // Scripted demo: asks the station for its held item, puts the region on it and starts
 // Illuminate & analyse (once the camera shows a picture). Without an item, an error in the

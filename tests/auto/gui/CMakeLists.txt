@@ -23,3 +23,5 @@ vigil_add_test(gui analysis_run SOURCES tst_analysis_run.cpp
 target_include_directories(tst_gui_analysis_run PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../widgets/support)
 vigil_add_test(gui live_maps SOURCES tst_live_maps.cpp
                DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 180)
+vigil_add_test(gui incident_recorder SOURCES tst_incident_recorder.cpp
+               DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 180)

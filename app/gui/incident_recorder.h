@@ -1,0 +1,84 @@
+#pragma once
+// "Raise incident": stores an analysis (the frames, the maps inside the region, the verdict)
+// in the station's incident log (engine/incidents IncidentStore) as the logged-in user, on a
+// worker thread of its own (one at a time, in order), and reports the incident id. The
+// store and the user come from the login (setSession); without a session nothing can be
+// raised. The database lives under the application's data folder unless the setting
+// kDatabasePath names another file.
+
+#include "analysis_run.h"
+#include "vigil/incidents/incident_store.h"
+#include "vigil/widgets/settings_entry.h"
+
+#include <QFutureWatcher>
+#include <QObject>
+#include <QString>
+#include <QThreadPool>
+
+#include <memory>
+#include <optional>
+
+namespace vigil::gui {
+
+// What an incident records beyond the analysis itself.
+struct IncidentContext {
+  QString camera;        // the camera's name
+  QString vpsJson;       // [{"x","y","w","label","vote"}] of the last VP detection, or "[]"
+  QString clustersJson;  // [{"b","g","r","share"}] of the last clustering, or "[]"
+};
+
+// Turns an analysis into the store's NewIncident (evidence: ambient, light1..N, nx, ny when
+// measured, nz, albedo, mask). Any thread.
+incidents::NewIncident makeIncident(const AnalysisResult& result, const IncidentContext& context);
+
+class IncidentRecorder : public QObject {
+  Q_OBJECT
+
+ public:
+  // The incident database file (empty: defaultDatabasePath()).
+  static const widgets::SettingsEntry<QString> kDatabasePath;
+  // <application data folder>/incidents.sqlite
+  static QString defaultDatabasePath();
+  // kDatabasePath's value, or the default.
+  static QString databasePath();
+
+  explicit IncidentRecorder(QObject* parent = nullptr);
+  ~IncidentRecorder() override;  // waits for a raise in progress
+
+  // The logged-in user of `store` (from the login). Replaces any previous session.
+  void setSession(std::shared_ptr<incidents::IncidentStore> store, const incidents::Actor& actor);
+  void clearSession();
+  bool hasSession() const { return store_ != nullptr; }
+  QString userName() const;
+  bool busy() const { return watcher_.isRunning(); }
+
+  // The simulated station's demo operator ("demo", as `vigil-cli incidents demo` makes it):
+  // opens the database at `path`, creates the operator when the log has no user yet, and
+  // logs in. On failure returns false with the reason in `error`.
+  bool useDemoOperator(const QString& path, QString* error);
+
+ public slots:
+  // Ignored (failed() says why) without a session or while a raise is in progress.
+  void raise(const vigil::gui::AnalysisResult& result, const vigil::gui::IncidentContext& context);
+
+ signals:
+  void raised(qint64 id);
+  void failed(const QString& message);
+  void sessionChanged();
+
+ private:
+  struct Outcome {
+    qint64 id = 0;
+    QString error;
+  };
+  void done();
+
+  QThreadPool pool_;  // one thread: the store is used by one thread at a time
+  std::shared_ptr<incidents::IncidentStore> store_;
+  std::optional<incidents::Actor> actor_;
+  QFutureWatcher<Outcome> watcher_;
+};
+
+}  // namespace vigil::gui
+
+Q_DECLARE_METATYPE(vigil::gui::IncidentContext)
