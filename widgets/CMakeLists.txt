@@ -30,3 +30,5 @@ vigil_add_library(vigil_widgets
               vigil_engine_segment
   PRIVATE_DEPS vigil_engine_core)
 set_target_properties(vigil_widgets PROPERTIES AUTOMOC ON)
+
+add_subdirectory(review)

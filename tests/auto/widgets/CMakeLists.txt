@@ -23,3 +23,7 @@ vigil_add_test(widgets roi_tool SOURCES tst_roi_tool.cpp support/camera_tool_dri
                DEPS vigil_widgets vigil_qt_test_support Qt6::Test QT)
 vigil_add_test(widgets analysis_views SOURCES tst_analysis_views.cpp
                DEPS vigil_widgets vigil_qt_test_support QT)
+vigil_add_test(widgets incident_filter_bar SOURCES tst_incident_filter_bar.cpp
+               DEPS vigil_widgets_review vigil_qt_test_support Qt6::Test QT)
+vigil_add_test(widgets incident_view SOURCES tst_incident_view.cpp
+               DEPS vigil_widgets_review vigil_qt_test_support Qt6::Test QT)
