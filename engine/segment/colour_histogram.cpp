@@ -53,37 +53,60 @@ cv::Mat toBgr8(const cv::Mat& image, const char* what) {
   }
 }
 
+namespace {
+
+// The bins of one histogram pass, kept per thread between calls: a fresh 6 MB table (bits =
+// 6) costs more in page faults than the whole pass over a 1280x960 frame. Every bin is back
+// to zero when a pass ends (compaction clears the occupied ones).
+std::vector<BinSums>& binWorkspace(std::size_t binCount) {
+  thread_local std::vector<BinSums> bins;
+  if (bins.size() < binCount) bins.assign(binCount, BinSums{0, 0, 0, 0, 0});
+  return bins;
+}
+
+// The pass over the pixels with the bin shifts known at compile time.
+template <int kBits>
+void accumulateBins(const cv::Mat& bgr, BinSums* bins) {
+  constexpr int kShift = 8 - kBits;
+  constexpr std::uint32_t kMask = (1u << kShift) - 1u;
+  for (int y = 0; y < bgr.rows; ++y) {
+    const std::uint8_t* p = bgr.ptr<std::uint8_t>(y);
+    for (int x = 0; x < bgr.cols; ++x, p += 3) {
+      const std::uint32_t b = p[0], g = p[1], r = p[2];
+      const std::uint32_t key = ((b >> kShift) << (2 * kBits)) | ((g >> kShift) << kBits) | (r >> kShift);
+      const std::uint32_t lb = b & kMask, lg = g & kMask, lr = r & kMask;
+      BinSums& s = bins[key];
+      s.n += 1;
+      s.b += lb;
+      s.g += lg;
+      s.r += lr;
+      s.sq += lb * lb + lg * lg + lr * lr;
+    }
+  }
+}
+
+}  // namespace
+
 ColourHistogram buildColourHistogram(const cv::Mat& image, int bits) {
   checkInput(bits >= 4 && bits <= 7,
              "histogram bits must lie in 4..7, got " + std::to_string(bits));
   const cv::Mat bgr = toBgr8(image);
   const int shift = 8 - bits;
-  const std::uint32_t mask = (1u << shift) - 1u;
   const std::size_t binCount = std::size_t{1} << (3 * bits);
-  std::vector<BinSums> bins(binCount, BinSums{0, 0, 0, 0, 0});
-
-  for (int y = 0; y < bgr.rows; ++y) {
-    const std::uint8_t* p = bgr.ptr<std::uint8_t>(y);
-    for (int x = 0; x < bgr.cols; ++x, p += 3) {
-      const std::uint32_t b = p[0], g = p[1], r = p[2];
-      const std::uint32_t key = ((b >> shift) << (2 * bits)) | ((g >> shift) << bits) | (r >> shift);
-      BinSums& s = bins[key];
-      s.n += 1;
-      s.b += b & mask;
-      s.g += g & mask;
-      s.r += r & mask;
-      s.sq += (b & mask) * (b & mask) + (g & mask) * (g & mask) + (r & mask) * (r & mask);
-    }
+  std::vector<BinSums>& bins = binWorkspace(binCount);
+  switch (bits) {
+    case 4: accumulateBins<4>(bgr, bins.data()); break;
+    case 5: accumulateBins<5>(bgr, bins.data()); break;
+    case 6: accumulateBins<6>(bgr, bins.data()); break;
+    default: accumulateBins<7>(bgr, bins.data()); break;
   }
 
   ColourHistogram h;
   h.bits = bits;
   h.totalWeight = static_cast<double>(bgr.total());
-  std::vector<std::int32_t> compact(binCount, -1);
   for (std::size_t key = 0; key < binCount; ++key) {
-    const BinSums& s = bins[key];
+    BinSums& s = bins[key];
     if (s.n == 0) continue;
-    compact[key] = static_cast<std::int32_t>(h.colours.size());
     const double n = s.n;
     const float base = static_cast<float>(1u << shift);
     const float qb = static_cast<float>(key >> (2 * bits));
@@ -96,8 +119,12 @@ ColourHistogram buildColourHistogram(const cv::Mat& image, int bits) {
     h.scatter.push_back(std::max(0.0, static_cast<double>(s.sq) -
                                           (double(s.b) * s.b + double(s.g) * s.g + double(s.r) * s.r) / n));
     h.keys.push_back(static_cast<std::uint32_t>(key));
+    s = BinSums{0, 0, 0, 0, 0};
   }
+  const std::uint32_t mask = (1u << shift) - 1u;
   if (h.size() > kExactColourLimit) return h;
+  std::vector<std::int32_t> compact(binCount, -1);
+  for (int i = 0; i < h.size(); ++i) compact[h.keys[static_cast<std::size_t>(i)]] = i;
 
   // Few colours: count the exact colours inside the occupied bins (at most 2^(3*shift) each).
   const std::uint32_t sub = 1u << (3 * shift);

@@ -71,6 +71,32 @@ std::vector<cv::Vec3d> kmeansPlusPlus(const detail::Points& p, int clusters, std
   return centres;
 }
 
+// The per-pixel pass of labelImage with the bin shifts known at compile time: lut entry
+// < 256 a label, kUnsetBin outside the histogram, else 256 + the offset of the bin's table of
+// exact colours in `exact`.
+constexpr std::uint32_t kUnsetBin = 0xffffffffu;
+
+template <int kBits, class Nearest>
+void labelPixels(const cv::Mat& bgr, const std::vector<std::uint32_t>& lut,
+                 const std::vector<std::uint8_t>& exact, const Nearest& nearest, cv::Mat& labels) {
+  constexpr int kShift = 8 - kBits;
+  constexpr std::uint32_t kMask = (1u << kShift) - 1u;
+  for (int y = 0; y < bgr.rows; ++y) {
+    const std::uint8_t* p = bgr.ptr<std::uint8_t>(y);
+    std::uint8_t* out = labels.ptr<std::uint8_t>(y);
+    for (int x = 0; x < bgr.cols; ++x, p += 3) {
+      const std::uint32_t b = p[0], g = p[1], r = p[2];
+      const std::uint32_t entry = lut[((b >> kShift) << (2 * kBits)) | ((g >> kShift) << kBits) | (r >> kShift)];
+      if (entry < 256u)
+        out[x] = static_cast<std::uint8_t>(entry);
+      else if (entry != kUnsetBin)
+        out[x] = exact[entry - 256u + (((b & kMask) << (2 * kShift)) | ((g & kMask) << kShift) | (r & kMask))];
+      else  // a colour outside the histogram (none when it was built from bgr)
+        out[x] = nearest(b, g, r);
+    }
+  }
+}
+
 }  // namespace
 
 void FcmOptions::check() const {
@@ -166,37 +192,47 @@ void detail::labelImage(const cv::Mat& bgr, const ColourHistogram& histogram, Fc
     return best;
   };
   // Label per bin when the whole bin box lies in one Voronoi cell (its 8 corners do: cells
-  // are convex); 255 = decide per pixel.
-  constexpr std::uint8_t kPerPixel = 255, kUnset = 254;
-  std::vector<std::uint8_t> lut(std::size_t{1} << (3 * bits), kUnset);
+  // are convex); a bin that straddles cells gets a table of its 2^(3*shift) exact colours
+  // instead, so no pixel needs a distance computation. lut: < 256 a label, else 256 + the
+  // offset of the bin's table in `exact`.
+  const std::uint32_t sub = 1u << (3 * shift), mask = (1u << shift) - 1u;
+  std::vector<std::uint32_t> lut(std::size_t{1} << (3 * bits), kUnsetBin);
+  std::vector<std::uint8_t> exact;
   const int top = (1 << shift) - 1;
   for (const cv::Vec3f& colour : histogram.colours) {
     const int qb = static_cast<int>(colour[0]) >> shift, qg = static_cast<int>(colour[1]) >> shift,
               qr = static_cast<int>(colour[2]) >> shift;
     const std::size_t key = (static_cast<std::size_t>(qb) << (2 * bits)) |
                             (static_cast<std::size_t>(qg) << bits) | static_cast<std::size_t>(qr);
-    if (lut[key] != kUnset) continue;
+    if (lut[key] != kUnsetBin) continue;
     int label = -1;
-    for (int corner = 0; corner < 8 && label != kPerPixel; ++corner) {
+    bool straddles = false;
+    for (int corner = 0; corner < 8 && !straddles; ++corner) {
       const int l = nearestTo((qb << shift) + ((corner & 1) ? top : 0),
                               (qg << shift) + ((corner & 2) ? top : 0),
                               (qr << shift) + ((corner & 4) ? top : 0));
       if (label < 0) label = l;
-      else if (l != label) label = kPerPixel;
+      else straddles = l != label;
     }
-    lut[key] = static_cast<std::uint8_t>(label);
+    if (!straddles) {
+      lut[key] = static_cast<std::uint32_t>(label);
+      continue;
+    }
+    lut[key] = 256u + static_cast<std::uint32_t>(exact.size());
+    for (std::uint32_t low = 0; low < sub; ++low)
+      exact.push_back(static_cast<std::uint8_t>(nearestTo((qb << shift) | (low >> (2 * shift)),
+                                                          (qg << shift) | ((low >> shift) & mask),
+                                                          (qr << shift) | (low & mask))));
   }
   result.labels.create(bgr.rows, bgr.cols, CV_8U);
-  for (int y = 0; y < bgr.rows; ++y) {
-    const std::uint8_t* p = bgr.ptr<std::uint8_t>(y);
-    std::uint8_t* out = result.labels.ptr<std::uint8_t>(y);
-    for (int x = 0; x < bgr.cols; ++x, p += 3) {
-      const std::size_t key = (static_cast<std::size_t>(p[0] >> shift) << (2 * bits)) |
-                              (static_cast<std::size_t>(p[1] >> shift) << bits) |
-                              static_cast<std::size_t>(p[2] >> shift);
-      const std::uint8_t l = lut[key];
-      out[x] = l < kUnset ? l : static_cast<std::uint8_t>(nearestTo(p[0], p[1], p[2]));
-    }
+  auto nearestLabel = [&](std::uint32_t b, std::uint32_t g, std::uint32_t r) {
+    return static_cast<std::uint8_t>(nearestTo(b, g, r));
+  };
+  switch (bits) {
+    case 4: labelPixels<4>(bgr, lut, exact, nearestLabel, result.labels); break;
+    case 5: labelPixels<5>(bgr, lut, exact, nearestLabel, result.labels); break;
+    case 6: labelPixels<6>(bgr, lut, exact, nearestLabel, result.labels); break;
+    default: labelPixels<7>(bgr, lut, exact, nearestLabel, result.labels); break;
   }
   if (!memberships) return;
   result.memberships.assign(static_cast<std::size_t>(c), cv::Mat());
