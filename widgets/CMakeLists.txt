@@ -32,3 +32,4 @@ vigil_add_library(vigil_widgets
 set_target_properties(vigil_widgets PROPERTIES AUTOMOC ON)
 
 add_subdirectory(review)
+add_subdirectory(commissioning)

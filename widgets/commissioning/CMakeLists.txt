@@ -1,0 +1,7 @@
+# The technician's commissioning tools: outlining danger zones on the camera picture. They
+# collect what the technician draws; the engine checks and stores the zones.
+vigil_add_library(vigil_widgets_commissioning
+  SOURCES
+    ../include/vigil/widgets/polygon_tool.h polygon_tool.cpp
+  PUBLIC_DEPS vigil_widgets)
+set_target_properties(vigil_widgets_commissioning PROPERTIES AUTOMOC ON)
