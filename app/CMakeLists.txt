@@ -12,5 +12,9 @@ target_link_libraries(vigil-cli PRIVATE vigil_engine vigil_hw vigil_app_common C
 vigil_warnings(vigil-cli)
 
 if(VIGIL_BUILD_GUI)
+  # The PDF report (Qt Gui only); vigil-cli links it for `incidents export --pdf` alone.
+  add_subdirectory(report)
+  target_link_libraries(vigil-cli PRIVATE vigil_report)
+  target_compile_definitions(vigil-cli PRIVATE VIGIL_HAVE_REPORT)
   add_subdirectory(gui)
 endif()

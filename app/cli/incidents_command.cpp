@@ -22,6 +22,16 @@
 #include "vigil/incidents/incident_store.h"
 #include "vigil/incidents/station_key.h"
 
+#ifdef VIGIL_HAVE_REPORT
+#include <QGuiApplication>
+#include <QString>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "report_from_store.h"
+#endif
+
 namespace vigil::cli {
 namespace {
 
@@ -112,7 +122,7 @@ class IncidentsCommand : public Command {
     db(export_);
     export_->add_option("ID", id_, "Incident id")->required();
     export_->add_option("--out", out_, "Evidence file to create (never overwritten)")->required();
-    export_->add_option("--pdf", pdf_, "PDF report: made by the vigil app, not by vigil-cli");
+    export_->add_option("--pdf", pdf_, "Also write a PDF report (never overwritten; audited)");
 
     verify_ = app.add_subcommand("verify", "Verify an evidence file or an incident database (exit 3 on a mismatch)");
     verify_->add_option("FILE", file_, "Evidence file or incident database")->required();
@@ -163,14 +173,7 @@ class IncidentsCommand : public Command {
       store.addNote(actor, id_, text_);
       return done({{"id", id_}, {"noted", text_.size()}});
     }
-    if (export_->parsed()) {
-      checkInput(pdf_.empty(), "--pdf: PDF reports are made by the vigil app (Qt's QPdfWriter); "
-                               "vigil-cli writes the evidence file only");
-      const StationKey key = StationKey::loadOrCreate(StationKey::pathForDatabase(db_));
-      const ExportResult r = store.exportIncident(actor, id_, out_, key);
-      return done({{"incident", id_}, {"file", r.file}, {"manifest_sha256", r.manifestSha256},
-                   {"station_key", r.stationKeyFingerprint}});
-    }
+    if (export_->parsed()) return exportIncident(store, actor);
     if (purge_->parsed()) {
       const PurgeResult r = store.purge(actor, days_);
       return done({{"purged", r.purged}, {"kept_on_hold", r.keptOnHold}, {"bytes_before", r.bytesBefore},
@@ -216,6 +219,54 @@ class IncidentsCommand : public Command {
     if (env) return store.login(user_, env);
     return store.login(user_, readStdinLine("password"));
   }
+
+  // The evidence file, and with --pdf the report. Every check on the PDF's path comes first;
+  // should the PDF still fail, the evidence file made by this call is removed again.
+  int exportIncident(IncidentStore& store, const Actor& actor) {
+    if (!pdf_.empty()) checkPdfTarget();
+    const StationKey key = StationKey::loadOrCreate(StationKey::pathForDatabase(db_));
+    const ExportResult r = store.exportIncident(actor, id_, out_, key);
+    nlohmann::json result = {{"incident", id_}, {"file", r.file}, {"manifest_sha256", r.manifestSha256},
+                             {"station_key", r.stationKeyFingerprint}};
+    if (!pdf_.empty()) {
+      try {
+        writePdf(store, actor, r, result);
+      } catch (...) {
+        std::remove(r.file.c_str());
+        throw;
+      }
+    }
+    return done(result);
+  }
+
+#ifdef VIGIL_HAVE_REPORT
+  void checkPdfTarget() {
+    checkInput(std::filesystem::absolute(pdf_) != std::filesystem::absolute(out_),
+               "--pdf and --out name the same file");
+    report::checkReportTarget(QString::fromStdString(pdf_));
+  }
+  // Qt's PDF writer needs a QGuiApplication: one on the offscreen platform, made only here.
+  void writePdf(IncidentStore& store, const Actor& actor, const ExportResult& r, nlohmann::json& result) {
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    // Qt's own notes (no runtime folder, font fallbacks) would break the one-line error
+    // rule; every failure that matters reaches the user as an exception.
+    qInstallMessageHandler([](QtMsgType type, const QMessageLogContext&, const QString& text) {
+      if (type == QtCriticalMsg || type == QtFatalMsg) std::fprintf(stderr, "vigil-cli: %s\n", qPrintable(text.simplified()));
+    });
+    static int argc = 1;
+    static char name[] = "vigil-cli";
+    static char* argv[] = {name, nullptr};
+    QGuiApplication app(argc, argv);
+    const report::ReportResult pdf =
+        report::writeReportFromStore(store, actor, id_, QString::fromStdString(pdf_), r);
+    result["pdf"] = pdf.file.toStdString();
+    result["pdf_sha256"] = pdf.sha256.toStdString();
+    result["pdf_pages"] = pdf.pages;
+  }
+#else
+  void checkPdfTarget() { throw InputError("--pdf: this vigil-cli was built without Qt (no PDF writer)"); }
+  void writePdf(IncidentStore&, const Actor&, const ExportResult&, nlohmann::json&) {}
+#endif
 
   int demo(IncidentStore& store) {
     checkInput(count_ >= 1 && count_ <= 100000, "--count must lie in 1..100000, got " + std::to_string(count_));

@@ -161,8 +161,6 @@ class Incidents(unittest.TestCase):
     def test_export_and_verify_name_what_changed(self):
         self.station(2)
         out = self.path("evidence.sqlite")
-        self.one_line_exit_2("incidents", "export", "2", "--db", self.db, "--out", out, "--pdf", self.path("r.pdf"),
-                             "--user", "sup", password=SUP_PW, mentions="PDF")
         res = json.loads(self.ok("incidents", "export", "2", "--db", self.db, "--out", out, "--json",
                                  "--user", "sup", password=SUP_PW))
         self.assertEqual(stat.S_IMODE(os.stat(out).st_mode), 0o600)
@@ -183,6 +181,41 @@ class Incidents(unittest.TestCase):
         problems = json.loads(stdout)["problems"]
         self.assertTrue(any("incident 2: field notes" in p for p in problems), problems)
         self.assertTrue(any("incident 2: evidence light1: field data" in p for p in problems), problems)
+
+    def test_export_with_pdf_report(self):
+        self.station(2)
+        out, pdf = self.path("evidence.sqlite"), self.path("report.pdf")
+        # A PDF in a folder that does not exist, or the same file as --out: exit 2, nothing left.
+        for bad in (self.path("no/such/folder/r.pdf"), out):
+            self.one_line_exit_2("incidents", "export", "1", "--db", self.db, "--out", out, "--pdf", bad,
+                                 "--user", "sup", password=SUP_PW)
+            self.assertFalse(os.path.exists(out))
+            self.assertFalse([n for n in os.listdir(self.tmp.name) if n.endswith(".pdf") or "evidence" in n])
+        # Operators never export.
+        self.one_line_exit_2("incidents", "export", "1", "--db", self.db, "--out", out, "--pdf", pdf,
+                             "--user", "op", password=OP_PW, mentions="may not export")
+        self.assertFalse(os.path.exists(out) or os.path.exists(pdf))
+        res = json.loads(self.ok("incidents", "export", "1", "--db", self.db, "--out", out, "--pdf", pdf,
+                                 "--json", "--user", "sup", password=SUP_PW))
+        with open(pdf, "rb") as f:
+            data = f.read()
+        self.assertTrue(data.startswith(b"%PDF"), data[:16])
+        self.assertGreater(len(data), 20000)  # frames and maps are drawn, not only text
+        self.assertGreaterEqual(res["pdf_pages"], 1)
+        import hashlib
+        self.assertEqual(res["pdf_sha256"], hashlib.sha256(data).hexdigest())
+        self.assertTrue(json.loads(self.ok("incidents", "verify", out, "--json"))["ok"])
+        # The report is audited with its hash; the log still verifies.
+        con = sqlite3.connect(self.db)
+        details = [r[0] for r in con.execute("SELECT detail FROM audit WHERE action = 'report'")]
+        con.close()
+        self.assertTrue(any(res["pdf_sha256"] in d for d in details), details)
+        self.assertEqual(run("incidents", "verify", self.db)[0], 0)
+        # An existing PDF is never overwritten, and the new evidence file is not kept.
+        out2 = self.path("evidence2.sqlite")
+        self.one_line_exit_2("incidents", "export", "1", "--db", self.db, "--out", out2, "--pdf", pdf,
+                             "--user", "sup", password=SUP_PW, mentions="already exists")
+        self.assertFalse(os.path.exists(out2))
 
     def test_bad_input(self):
         bad = self.path("bad.pcd")
