@@ -1,10 +1,13 @@
-// vigil-cli calibrate: focal length, principal point and rotation from two or three VPs.
+// vigil-cli calibrate: focal length, principal point and rotation from two or three VPs,
+// given (--vp) or detected on an image (--image).
 #include <cmath>
 #include <sstream>
 
 #include "command.h"
+#include "quiet_stderr.h"
 #include "vigil/calib/vp_calibration.h"
 #include "vigil/core/error.h"
+#include "vigil/vp/vp_detector.h"
 
 namespace vigil::cli {
 namespace {
@@ -43,10 +46,11 @@ class CalibrateCommand : public Command {
     return "Focal length, principal point and rotation from two or three orthogonal VPs";
   }
   void define(CLI::App& app) override {
-    app.add_option("--vp", vps_, "A vanishing point x,y (or x,y,w; w = 0 at infinity), 2 or 3 times")
-        ->required();
-    app.add_option("--width", width_, "Image width (px)")->required();
-    app.add_option("--height", height_, "Image height (px)")->required();
+    app.add_option("--vp", vps_, "A vanishing point x,y (or x,y,w; w = 0 at infinity), 2 or 3 times");
+    app.add_option("--width", width_, "Image width (px), with --vp");
+    app.add_option("--height", height_, "Image height (px), with --vp");
+    app.add_option("--image", image_, "Detect the VPs on this image instead of --vp");
+    app.add_option("--method", method_, "VP method with --image: manhattan (default), station");
     app.add_option("--camera-height", cameraHeight_,
                    "Camera height above the floor (m), to measure --floor-point's distance");
     app.add_option("--floor-point", floorPoint_, "Pixel x,y of a floor point");
@@ -54,21 +58,47 @@ class CalibrateCommand : public Command {
   }
   int run() override {
     const long long start = nowNanoseconds();
+    checkInput(vps_.empty() != image_.empty(), "give two or three --vp, or --image (not both)");
     std::vector<VanishingPoint> vps;
-    for (const auto& t : vps_) vps.push_back(parseVp(t));
-    const VpCalibration k = calibrateFromVps(vps, width_, height_);
+    VpCalibration k;
+    nlohmann::json detected;
+    if (!image_.empty()) {
+      checkInput(width_ == 0 && height_ == 0, "--width and --height come from --image");
+      cv::Mat image;
+      {
+        QuietStderr quiet;
+        image = readVpImage(image_);
+      }
+      const VpResult r = detectVanishingPoints(image, {vpMethodFromString(method_), std::nullopt});
+      width_ = image.cols, height_ = image.rows;
+      k = calibrateFromDetectedVps(r.vps, width_, height_, &vps);
+      detected = nlohmann::json::array();
+      for (const VanishingPoint& v : vps)
+        detected.push_back({{"x", v.x}, {"y", v.y}, {"w", v.w}, {"label", toString(v.label)}});
+    } else {
+      checkInput(width_ > 0 && height_ > 0, "--vp needs --width and --height (positive)");
+      for (const auto& t : vps_) vps.push_back(parseVp(t));
+      k = calibrateFromVps(vps, width_, height_);
+    }
     nlohmann::json rotation = nlohmann::json::array();
     for (int r = 0; r < 3; ++r)
       rotation.push_back({k.rotation(r, 0), k.rotation(r, 1), k.rotation(r, 2)});
     nlohmann::json out = {{"focal", k.focal}, {"cx", k.cx}, {"cy", k.cy}, {"rotation", rotation},
                           {"vps_used", k.vpsUsed}, {"focal_spread", k.focalSpread}};
+    if (!detected.is_null()) out["vps"] = detected;
     if (!floorPoint_.empty() || cameraHeight_) {
       checkInput(!floorPoint_.empty() && cameraHeight_.has_value(),
                  "--floor-point and --camera-height go together");
       const VanishingPoint p = parseVp(floorPoint_);
-      checkInput(vps.size() == 3, "the floor distance needs three VPs (the third vertical)");
-      // The vertical VP's direction is the third column; up is against the image's down.
-      Eigen::Vector3d up = k.rotation.col(2);
+      // The vertical VP's column: the third of three given VPs, or the detected vertical.
+      int vertical = vps.size() == 3 ? 2 : -1;
+      if (!image_.empty())
+        for (size_t i = 0; i < vps.size(); ++i)
+          if (vps[i].label == VpLabel::Vertical) vertical = int(i);
+      checkInput(vertical >= 0, "the floor distance needs three VPs (the third vertical), or "
+                                "--image with a detected vertical VP");
+      // Up is against the image's down.
+      Eigen::Vector3d up = k.rotation.col(vertical);
       if (up.y() > 0) up = -up;
       out["floor_distance"] = floorDistance(k, up, *cameraHeight_, p.x, p.y);
     }
@@ -85,7 +115,7 @@ class CalibrateCommand : public Command {
   std::vector<std::string> vps_;
   int width_ = 0, height_ = 0;
   std::optional<double> cameraHeight_;
-  std::string floorPoint_;
+  std::string floorPoint_, image_, method_ = "manhattan";
   bool json_ = false;
 };
 

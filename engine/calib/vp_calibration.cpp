@@ -92,6 +92,32 @@ VpCalibration calibrateFromVps(const std::vector<VanishingPoint>& vps, int width
   return out;
 }
 
+VpCalibration calibrateFromDetectedVps(const std::vector<VanishingPoint>& detected, int width,
+                                       int height, std::vector<VanishingPoint>* used) {
+  checkInput(width > 0 && height > 0, "image size must be positive, got " +
+                                          sizeToString(width, height));
+  auto find = [&](VpLabel label) -> const VanishingPoint* {
+    for (const VanishingPoint& v : detected)
+      if (v.label == label && !v.atInfinity() && std::isfinite(v.x) && std::isfinite(v.y)) return &v;
+    return nullptr;
+  };
+  const Eigen::Vector2d c((width - 1) / 2.0, (height - 1) / 2.0);
+  const std::pair<VpLabel, VpLabel> pairs[] = {{VpLabel::Tracks, VpLabel::Vertical},
+                                               {VpLabel::Horizontal, VpLabel::Vertical},
+                                               {VpLabel::Tracks, VpLabel::Horizontal}};
+  for (const auto& [la, lb] : pairs) {
+    const VanishingPoint* a = find(la);
+    const VanishingPoint* b = find(lb);
+    if (!a || !b) continue;
+    const Eigen::Vector2d pa(a->x, a->y), pb(b->x, b->y);
+    if (!(focalSquared(pa, pb, c) > 1.0)) continue;
+    if (used) *used = {*a, *b};
+    return calibrateFromVps({*a, *b}, width, height);
+  }
+  throw InputError("the detected vanishing points hold no finite pair of orthogonal directions "
+                   "(tracks, horizontal or vertical): no focal length can be measured");
+}
+
 double floorDistance(const VpCalibration& k, const Eigen::Vector3d& up, double height, double x,
                      double y) {
   checkInput(height > 0.0 && std::isfinite(height), "camera height must be positive (metres)");

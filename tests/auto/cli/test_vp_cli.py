@@ -128,6 +128,26 @@ class VpCli(unittest.TestCase):
         self.assertEqual(d["images"], 1)
         self.assertEqual(d["hits"]["all"]["count"], 3)
 
+    def test_calibrate_from_the_image(self):
+        code, out, err = run("calibrate", "--image", os.path.join(self.dir, "light1.png"), "--json")
+        self.assertEqual(code, 0, err)
+        d = json.loads(out)
+        truth = self.truth["K"][0][0]
+        self.assertLess(abs(d["focal"] - truth) / truth, 0.02, d["focal"])
+        self.assertEqual([v["label"] for v in d["vps"]], ["tracks", "vertical"])
+        for key in ("cx", "cy", "rotation", "vps_used"):
+            self.assertIn(key, d)
+
+    def test_calibrate_bad_input(self):
+        black = os.path.join(self.dir, "black_cal.pgm")
+        with open(black, "wb") as f:
+            f.write(b"P5 64 48 255\n" + bytes(64 * 48))
+        self.assertIn("orthogonal", self.assertBadInput("calibrate", "--image", black, "--json"))
+        self.assertBadInput("calibrate", "--image", os.path.join(self.dir, "no-such.png"), "--json")
+        self.assertBadInput("calibrate", "--image", os.path.join(self.dir, "light1.png"),
+                            "--vp", "100,100", "--vp", "200,900", "--json")
+        self.assertBadInput("calibrate", "--vp", "1640,480", "--vp", "-360,480", "--json")
+
     def test_eval_on_ecd_when_present(self):
         data = os.environ.get("VIGIL_SHARED_DATA", "")
         ecd = os.path.join(data, "vp", "ecd")

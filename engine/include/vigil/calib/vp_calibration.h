@@ -34,6 +34,17 @@ struct VpCalibration {
 // image size that is not positive, a principal point outside the image.
 VpCalibration calibrateFromVps(const std::vector<VanishingPoint>& vps, int width, int height);
 
+// Calibration from a detector's labelled VPs (tracks, horizontal, vertical; `other` is
+// never used): the first pair of finite VPs among (tracks, vertical), (horizontal,
+// vertical), (tracks, horizontal) that can be orthogonal, principal point at the image
+// centre. Why two and not three: a station camera's horizontal VP lies far outside the
+// image, and the orthocentre of a triangle with one far corner moves by tens of pixels for
+// a tenth of a degree, while the zenith and the tracks VP are the best-supported VPs of the
+// view (poles, walls, rails). `used` receives the two VPs. Throws InputError when no pair
+// qualifies.
+VpCalibration calibrateFromDetectedVps(const std::vector<VanishingPoint>& detected, int width,
+                                       int height, std::vector<VanishingPoint>* used = nullptr);
+
 // Distance (m) from the camera centre to the floor point seen at pixel (x, y), for a camera
 // `height` metres above the floor. `up` is the floor's normal in OpenCV's camera frame
 // (pointing up). Throws InputError when the pixel looks at or above the horizon.

@@ -1,11 +1,15 @@
 // Calibration from VPs against cameras with known intrinsics and pose: the simulated
 // station's ground truth, synthetic cameras, and the degenerate cases.
 #include <gtest/gtest.h>
+#include <algorithm>
+#include <cstdio>
 #include <Eigen/Geometry>
 
 #include "vigil/calib/vp_calibration.h"
 #include "vigil/core/error.h"
+#include "vigil/hw/sim/render_set.h"
 #include "vigil/hw/sim/sim_scene.h"
+#include "vigil/vp/vp_detector.h"
 
 namespace vigil {
 namespace {
@@ -63,6 +67,50 @@ TEST(VpCalibration, DegenerateInputsAreRejectedWithAReason) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("infinity"), std::string::npos);
   }
+}
+
+// The whole chain on pixels: VPs detected (focal unknown) on station renders lit and dark,
+// noise 1-4, people walking (the scenes of vp-eval --station), then calibrated. The test
+// prints the errors; the bounds are the 2 % per scene and 1.5 % for the median.
+TEST(VpCalibration, FocalFromDetectedVpsOfStationRendersWithinTwoPercent) {
+  std::vector<double> errors;
+  for (int seed = 1; seed <= 8; ++seed) {
+    sim::SceneOptions o;
+    o.seed = std::uint32_t(seed);
+    o.timeSeconds = 2.5 * seed;
+    o.noiseSigma = 1.0 + (seed % 4);
+    o.ambient = (seed % 3 == 0) ? 0.08 : 0.2;
+    const sim::RenderedSet set = sim::renderSet(o);
+    const cv::Mat& frame = seed % 2 == 0 ? set.ambient : set.lit.front();
+    const VpResult r = detectVanishingPoints(frame);
+    std::vector<VanishingPoint> used;
+    const VpCalibration k = calibrateFromDetectedVps(r.vps, frame.cols, frame.rows, &used);
+    ASSERT_EQ(used.size(), 2u);
+    const double truth = set.sim.camera.intrinsics().fx;
+    errors.push_back(std::abs(k.focal - truth) / truth);
+    EXPECT_LT(errors.back(), 0.02) << "seed " << seed << ": focal " << k.focal << " px, truth " << truth;
+  }
+  std::sort(errors.begin(), errors.end());
+  std::printf("focal error from detected VPs, sorted (%%):");
+  for (double e : errors) std::printf(" %.2f", 100 * e);
+  std::printf("\n");
+  EXPECT_LT(errors[errors.size() / 2], 0.015);
+}
+
+TEST(VpCalibration, DetectedVpsWithoutAnOrthogonalPairAreRejected) {
+  auto vp = [](double x, double y, VpLabel l, double w = 1) { return VanishingPoint{x, y, w, l, 0}; };
+  EXPECT_THROW(calibrateFromDetectedVps({}, 1280, 960), InputError);
+  // Only `other` VPs, or the tracks VP alone, or a vertical VP at infinity: no pair.
+  EXPECT_THROW(calibrateFromDetectedVps({vp(1640, 480, VpLabel::Other), vp(-360, 480, VpLabel::Other)}, 1280, 960),
+               InputError);
+  EXPECT_THROW(calibrateFromDetectedVps({vp(700, 400, VpLabel::Tracks), vp(0, 1, VpLabel::Vertical, 0)}, 1280, 960),
+               InputError);
+  std::vector<VanishingPoint> used;
+  const VpCalibration k = calibrateFromDetectedVps(
+      {vp(5, 5, VpLabel::Other), vp(1640, 480, VpLabel::Tracks), vp(-360, 480, VpLabel::Horizontal)}, 1280, 960, &used);
+  EXPECT_NEAR(k.focal, 1000.0, 1.0);
+  ASSERT_EQ(used.size(), 2u);
+  EXPECT_EQ(used[0].label, VpLabel::Tracks);
 }
 
 TEST(VpCalibration, FloorDistanceFromCameraHeight) {
