@@ -2,8 +2,9 @@
 # states). They compute nothing: algorithms live in engine/, devices in hw/.
 # One folder per concern: common/ (conversion, theme, display helpers), camera/ (the
 # picture), tools/ (QGIS-style tools of the camera view: the ROI), overlays/ (MeshLab-style
-# decorations over the picture: needles, VPs, clusters), analysis/ (normal maps, verdict,
-# its charts as the engine gives them), station/ (the rig's devices).
+# decorations over the picture: needles, VPs, clusters, danger zones), alarms/ (the zone
+# alarms' status and list), analysis/ (normal maps, verdict, its charts as the engine gives
+# them), station/ (the rig's devices).
 
 vigil_add_library(vigil_widgets
   SOURCES
@@ -14,6 +15,8 @@ vigil_add_library(vigil_widgets
     include/vigil/widgets/needle_overlay.h overlays/needle_overlay.cpp
     include/vigil/widgets/vp_overlay.h overlays/vp_overlay.cpp
     include/vigil/widgets/cluster_overlay.h overlays/cluster_overlay.cpp
+    include/vigil/widgets/zone_overlay.h overlays/zone_overlay.cpp
+    include/vigil/widgets/zone_alarm_list.h alarms/zone_alarm_list.cpp
     include/vigil/widgets/settings_entry.h
     include/vigil/widgets/dark_theme.h common/dark_theme.cpp
     include/vigil/widgets/false_colour.h common/false_colour.cpp

@@ -9,14 +9,17 @@ vigil_add_library(vigil_gui
     analysis_run.h analysis_run.cpp
     capture_worker.h capture_worker.cpp
     command_line.h command_line.cpp
+    frame_studies.h frame_studies.cpp
     incident_recorder.h incident_recorder.cpp
     live_maps.h live_maps.cpp
     live_station.h live_station.cpp
     main_window.h main_window.cpp
     quit_on_signal.h quit_on_signal.cpp
+    scene_overlays.h scene_overlays.cpp
     screenshot_run.h screenshot_run.cpp
     translations.h translations.cpp
     workstation.h workstation.cpp
+    zone_watch.h zone_watch.cpp
   PUBLIC_DEPS vigil_widgets vigil_hw vigil_engine Qt6::Widgets Qt6::Concurrent)
 # The verdict comes from engine/classify when this tree has it; without it the Verdict dock
 # says that classification is not available (never a made-up verdict).

@@ -81,6 +81,7 @@ void CaptureWorker::open() {
   info.nominalFps = camera_->nominalFps();
   info.lightCount = lights_->lightCount();
   emit opened(info);
+  emit zonesFound(stationZones());
   reportLights();
   QMetaObject::invokeMethod(this, &CaptureWorker::step, Qt::QueuedConnection);
 }
@@ -95,7 +96,7 @@ void CaptureWorker::step() {
     return;
   }
   try {
-    if (std::optional<hw::Frame> frame = camera_->grab(grabTimeout_)) deliver(*frame);
+    if (std::optional<hw::Frame> frame = camera_->grab(grabTimeout_)) deliver(*frame, true);
   } catch (const std::exception& e) {
     camera_.reset();
     emit failed(QString::fromStdString(e.what()));
@@ -104,7 +105,9 @@ void CaptureWorker::step() {
   QMetaObject::invokeMethod(this, &CaptureWorker::step, Qt::QueuedConnection);
 }
 
-void CaptureWorker::deliver(const hw::Frame& frame) {
+void CaptureWorker::deliver(const hw::Frame& frame, bool ambient) {
+  if (ambient && station_)
+    emit sceneFrame(frame.image, std::chrono::duration<double>(frame.exposure - station_->start()).count());
   if (framesInFlight_.load() >= kMaxFramesInFlight) return;
   QImage image = widgets::toQImage(frame.image);
   ++framesInFlight_;
@@ -166,7 +169,7 @@ void CaptureWorker::stepCycling() {
     return;
   }
   if (!frame) return;  // time-out: the same phase again
-  deliver(*frame);
+  deliver(*frame, phase_ == 0);
   phaseFrames_[static_cast<std::size_t>(phase_)] = frame->image;
   phase_ = (phase_ + 1) % (n + 1);
   for (const cv::Mat& m : phaseFrames_)
@@ -176,6 +179,21 @@ void CaptureWorker::stepCycling() {
   set.lit.assign(phaseFrames_.begin() + 1, phaseFrames_.end());
   describeRig(set);
   emit liveSetReady(set, ++liveSerial_);
+}
+
+zones::CameraZones CaptureWorker::stationZones() const {
+  zones::CameraZones z;
+  z.camera = camera_ ? camera_->name() : std::string();
+  z.imageSize = cv::Size(options_.scene.width, options_.scene.height);
+  const std::vector<Eigen::Vector2d> band = sim::bandInImage(station_->world(), 0.0);
+  if (band.empty()) return z;
+  std::vector<cv::Point2d> quad;
+  for (const Eigen::Vector2d& p : band) quad.emplace_back(p.x(), p.y());
+  zones::Zone painted;
+  painted.name = "yellow band";  // the name `vigil-cli zones init` gives it
+  painted.polygon = zones::clipToImage(quad, z.imageSize);
+  if (painted.polygon.size() >= 3) z.zones.push_back(painted);
+  return z;
 }
 
 void CaptureWorker::describeRig(CapturedSet& set) const {

@@ -9,6 +9,7 @@
 #include "vigil/hw/light_controller.h"
 #include "vigil/hw/sim/sim_station.h"
 #include "vigil/widgets/station_panel.h"
+#include "vigil/zones/zone.h"
 
 #include <QImage>
 #include <QMetaType>
@@ -93,13 +94,23 @@ class CaptureWorker : public QObject {
   void heldItemFound(const QRect& imageBox);
   // A complete set of the latest frames in each light state (see setLiveCycling).
   void liveSetReady(const vigil::gui::CapturedSet& set, quint64 serial);
+  // Every frame under the scene's own light (all rig lights off while they cycle; as the
+  // operator set them otherwise), `seconds` after the stream started, whether or not the
+  // GUI takes it: for the zone watch and the overlays' detections. Connect it directly (it
+  // is emitted in the capture thread; the frame is shared, never written afterwards).
+  void sceneFrame(const cv::Mat& frame, double seconds);
+  // After opened(): the camera's danger zones (the simulated station: its yellow band, as
+  // `vigil-cli zones init` paints it). No zone for another scene. Connect it directly.
+  void zonesFound(const vigil::zones::CameraZones& zones);
 
  private:
   void step();
   void stepCycling();
   void stopCycling();
-  // Sends a grabbed frame to the GUI unless kMaxFramesInFlight are waiting there.
-  void deliver(const hw::Frame& frame);
+  // Sends a grabbed frame to the GUI unless kMaxFramesInFlight are waiting there, and to
+  // sceneFrame() when it was exposed under the scene's own light (`ambient`).
+  void deliver(const hw::Frame& frame, bool ambient);
+  vigil::zones::CameraZones stationZones() const;
   // The rig's lights and camera as the photometric solve needs them.
   void describeRig(CapturedSet& set) const;
   void reportLights();

@@ -7,7 +7,9 @@ namespace vigil::gui {
 LiveStation::LiveStation(const hw::SimStationOptions& options, QObject* parent)
     : QObject(parent),
       worker_(std::make_unique<CaptureWorker>(options)),
-      maps_(std::make_unique<LiveMapsWorker>()) {
+      maps_(std::make_unique<LiveMapsWorker>()),
+      zones_(std::make_unique<ZoneWatch>()),
+      studies_(std::make_unique<FrameStudies>()) {
   qRegisterMetaType<vigil::widgets::StationInfo>();
   qRegisterMetaType<vigil::gui::CapturedSet>();
   thread_.setObjectName(QStringLiteral("vigil-capture"));
@@ -22,12 +24,32 @@ LiveStation::LiveStation(const hw::SimStationOptions& options, QObject* parent)
       worker_.get(), &CaptureWorker::liveSetReady, maps,
       [maps](const CapturedSet& set, quint64 serial) { maps->submit(set, serial); },
       Qt::DirectConnection);
+  // The same for the scene's frames and zones: stored under a mutex, processed in the zone
+  // watch's and the studies' threads.
+  zonesThread_.setObjectName(QStringLiteral("vigil-zones"));
+  zones_->moveToThread(&zonesThread_);
+  studiesThread_.setObjectName(QStringLiteral("vigil-studies"));
+  studies_->moveToThread(&studiesThread_);
+  ZoneWatch* watch = zones_.get();
+  FrameStudies* studies = studies_.get();
+  connect(
+      worker_.get(), &CaptureWorker::sceneFrame, watch,
+      [watch, studies](const cv::Mat& frame, double seconds) {
+        watch->submit(frame, seconds);
+        studies->setFrame(frame);
+      },
+      Qt::DirectConnection);
+  connect(
+      worker_.get(), &CaptureWorker::zonesFound, watch,
+      [watch](const zones::CameraZones& z) { watch->setZones(z); }, Qt::DirectConnection);
 }
 
 LiveStation::~LiveStation() { stop(); }
 
 void LiveStation::start() {
   if (!mapsThread_.isRunning() && maps_) mapsThread_.start();
+  if (!zonesThread_.isRunning() && zones_) zonesThread_.start();
+  if (!studiesThread_.isRunning() && studies_) studiesThread_.start();
   if (!thread_.isRunning() && worker_) thread_.start();
 }
 
@@ -41,6 +63,11 @@ void LiveStation::stop() {
     maps_->setRoi(QRect());
     mapsThread_.quit();
     mapsThread_.wait();
+  }
+  for (QThread* thread : {&zonesThread_, &studiesThread_}) {
+    if (!thread->isRunning()) continue;
+    thread->quit();
+    thread->wait();
   }
   // The worker's thread has finished: calling it directly from here is safe.
   if (worker_) worker_->switchAllOff();

@@ -1,12 +1,15 @@
 #pragma once
-// Owns the capture thread and its worker, and the live-maps thread and its worker:
-// start() opens the station in the capture worker, stop() ends the grab loop, joins both
-// threads and switches every light off. The GUI talks to the workers only through the
+// Owns the capture thread and its worker, the live-maps thread and its worker, the zone
+// watch's thread and the frame studies' thread (VPs, clusters): start() opens the station
+// in the capture worker, stop() ends the grab loop, joins every thread and switches every
+// light off. The GUI talks to the workers only through the
 // queued connections set up here; the capture worker hands its light-cycle sets to the
 // maps worker directly (thread-safe submit), never through the GUI thread.
 
 #include "capture_worker.h"
+#include "frame_studies.h"
 #include "live_maps.h"
+#include "zone_watch.h"
 
 #include <QObject>
 #include <QThread>
@@ -25,6 +28,8 @@ class LiveStation : public QObject {
   // The worker, to connect its signals (they arrive queued in the receiver's thread).
   CaptureWorker* worker() const { return worker_.get(); }
   LiveMapsWorker* mapsWorker() const { return maps_.get(); }
+  ZoneWatch* zoneWatch() const { return zones_.get(); }
+  FrameStudies* frameStudies() const { return studies_.get(); }
   bool isRunning() const { return thread_.isRunning(); }
 
  public slots:
@@ -46,8 +51,12 @@ class LiveStation : public QObject {
  private:
   QThread thread_;
   QThread mapsThread_;
+  QThread zonesThread_;
+  QThread studiesThread_;
   std::unique_ptr<CaptureWorker> worker_;
   std::unique_ptr<LiveMapsWorker> maps_;
+  std::unique_ptr<ZoneWatch> zones_;
+  std::unique_ptr<FrameStudies> studies_;
   int liveSettleMs_ = 0;
   bool live_ = false;
 };

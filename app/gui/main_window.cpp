@@ -7,6 +7,7 @@
 #include "vigil/widgets/normal_map_view.h"
 #include "vigil/widgets/roi_tool.h"
 #include "vigil/widgets/verdict_panel.h"
+#include "vigil/widgets/zone_alarm_list.h"
 
 #include <QAction>
 #include <QApplication>
@@ -72,6 +73,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   needles_ = new widgets::NeedleOverlay(this);
   cameraView_->addOverlay(needles_);
+  sceneOverlays_ = new SceneOverlays(cameraView_, this);
+  connect(sceneOverlays_, &SceneOverlays::message, this,
+          [this](const QString& text, int ms) { statusBar()->showMessage(text, ms); });
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
   createDocks();
@@ -106,6 +110,12 @@ void MainWindow::createDocks() {
   stationDock_->setObjectName(QStringLiteral("stationDock"));
   stationDock_->setWidget(stationPanel_);
   splitDockWidget(lightsDock_, stationDock_, Qt::Vertical);
+  // The zone alarms share the station's place, in front: a night shift watches them.
+  alarmsDock_ = new QDockWidget(this);
+  alarmsDock_->setObjectName(QStringLiteral("alarmsDock"));
+  alarmsDock_->setWidget(sceneOverlays_->alarmList());
+  tabifyDockWidget(stationDock_, alarmsDock_);
+  alarmsDock_->raise();
 
   liveMapView_ = new widgets::NormalMapView;
   liveMapView_->setObjectName(QStringLiteral("liveMapView"));
@@ -239,9 +249,16 @@ void MainWindow::createMenus() {
   viewMenu_->addAction(mapsDock_->toggleViewAction());
   viewMenu_->addAction(verdictDock_->toggleViewAction());
   viewMenu_->addAction(liveDock_->toggleViewAction());
+  viewMenu_->addAction(alarmsDock_->toggleViewAction());
   viewMenu_->addSeparator();
   overlaysMenu_ = viewMenu_->addMenu(QString());
+  overlaysMenu_->setObjectName(QStringLiteral("overlaysMenu"));
   overlaysMenu_->addAction(needlesAction_);
+  overlaysMenu_->addAction(sceneOverlays_->vanishingPointsAction());
+  overlaysMenu_->addAction(sceneOverlays_->clustersAction());
+  overlaysMenu_->addAction(sceneOverlays_->zonesAction());
+  overlaysMenu_->addSeparator();
+  overlaysMenu_->addAction(sceneOverlays_->refreshAction());
   viewMenu_->addSeparator();
   viewMenu_->addAction(resetZoomAction_);
   viewMenu_->addAction(fullScreenAction_);
@@ -290,7 +307,8 @@ void MainWindow::createStatusBar() {
   cancelButton_->setToolButtonStyle(Qt::ToolButtonTextOnly);
   cancelButton_->hide();
   statusBar()->addPermanentWidget(cancelButton_);
-  for (QLabel* label : {sourceStatus_, fpsStatus_, mapsStatus_, frameStatus_, lightsStatus_}) {
+  for (QLabel* label : {sceneOverlays_->zoneStatusLabel(), sourceStatus_, fpsStatus_, mapsStatus_,
+                        frameStatus_, lightsStatus_}) {
     label->setContentsMargins(6, 0, 6, 0);
     statusBar()->addPermanentWidget(label);
   }
@@ -331,6 +349,9 @@ void MainWindow::retranslate() {
   liveAction_->setStatusTip(tr("Cycle the lights and show the region's normals live"));
   needlesAction_->setText(tr("&Needles of the live normals"));
   overlaysMenu_->setTitle(tr("&Overlays"));
+  sceneOverlays_->retranslate();
+  alarmsDock_->setWindowTitle(tr("Zone alarms"));
+  alarmsDock_->toggleViewAction()->setText(tr("&Zone alarms panel"));
   if (!liveMapsShown_ || liveRegion_.isEmpty())
     liveMapView_->setPlaceholder(liveRegion_.isEmpty()
                                      ? tr("Live normals: draw a region on the camera (Live normals on, Ctrl+L).")
@@ -494,6 +515,8 @@ void MainWindow::updateIncidentTexts() {
 IncidentContext MainWindow::incidentContext() const {
   IncidentContext context;
   context.camera = info_.sourceName;
+  context.vpsJson = sceneOverlays_->vanishingPointsJson();
+  context.clustersJson = sceneOverlays_->clustersJson();
   return context;
 }
 
@@ -659,12 +682,14 @@ bool MainWindow::restoreSettings(const QSettings& settings) {
   const bool geometryOk = !geometry.isEmpty() && restoreGeometry(geometry);
   if (!geometryOk) resize(defaultSize());
   const bool stateOk = !state.isEmpty() && restoreState(state, kStateVersion);
+  sceneOverlays_->restoreSettings(settings, needlesAction_);
   return geometryOk && stateOk;
 }
 
 void MainWindow::saveSettings(QSettings& settings) const {
   settings.setValue(kGeometryKey, saveGeometry());
   settings.setValue(kStateKey, saveState(kStateVersion));
+  sceneOverlays_->saveSettings(settings, needlesAction_);
 }
 
 QImage MainWindow::screenshot() { return grab().toImage(); }

@@ -6,6 +6,7 @@
 #include "analysis_run.h"
 #include "incident_recorder.h"
 #include "live_maps.h"
+#include "scene_overlays.h"
 #include "vigil/widgets/frame_rate_meter.h"
 #include "vigil/widgets/station_panel.h"
 
@@ -68,6 +69,10 @@ class MainWindow : public QMainWindow {
   widgets::NeedleOverlay* needleOverlay() const { return needles_; }
   QAction* liveAction() const { return liveAction_; }
   QAction* needlesAction() const { return needlesAction_; }
+  // VPs, clusters and danger zones over the picture, and the zone alarms.
+  SceneOverlays* sceneOverlays() const { return sceneOverlays_; }
+  QDockWidget* alarmsDock() const { return alarmsDock_; }
+  QMenu* overlaysMenu() const { return overlaysMenu_; }
   // Live maps shown per second (over the last two seconds).
   double liveMapsPerSecond() const { return mapsMeter_.fps(); }
   quint64 liveMapsShown() const { return liveMapsShown_; }
@@ -176,6 +181,8 @@ class MainWindow : public QMainWindow {
   qint64 lastIncidentId_ = 0;
   QAction* needlesAction_ = nullptr;
   QMenu* overlaysMenu_ = nullptr;
+  SceneOverlays* sceneOverlays_ = nullptr;
+  QDockWidget* alarmsDock_ = nullptr;
   QRect liveRegion_;
   widgets::FrameRateMeter mapsMeter_;
   quint64 liveMapsShown_ = 0;

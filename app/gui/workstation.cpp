@@ -27,6 +27,24 @@ void connectWorkstation(MainWindow& window, LiveStation& station, AnalysisRun& a
   QObject::connect(&window, &MainWindow::liveMapAccepted, &station, &LiveStation::acknowledgeMap);
   QObject::connect(&window, &MainWindow::liveRegionChanged, &station, &LiveStation::setLiveRegion);
 
+  // The scene overlays: the zone watch reports on its own, VPs and clusters when asked.
+  SceneOverlays* overlays = window.sceneOverlays();
+  ZoneWatch* zones = station.zoneWatch();
+  QObject::connect(zones, &ZoneWatch::statusChanged, overlays, &SceneOverlays::showZoneStatus);
+  QObject::connect(zones, &ZoneWatch::alarm, overlays, &SceneOverlays::showZoneAlarm);
+  QObject::connect(zones, &ZoneWatch::failed, overlays, &SceneOverlays::showStudyError);
+  QObject::connect(overlays, &SceneOverlays::zoneStatusAccepted, zones,
+                   [zones] { zones->acknowledgeStatus(); }, Qt::DirectConnection);
+  FrameStudies* studies = station.frameStudies();
+  QObject::connect(studies, &FrameStudies::vanishingPointsFound, overlays,
+                   &SceneOverlays::showVanishingPoints);
+  QObject::connect(studies, &FrameStudies::clustersFound, overlays, &SceneOverlays::showClusters);
+  QObject::connect(studies, &FrameStudies::failed, overlays, &SceneOverlays::showStudyError);
+  QObject::connect(overlays, &SceneOverlays::vanishingPointsRequested, studies,
+                   [studies] { studies->requestVanishingPoints(); }, Qt::DirectConnection);
+  QObject::connect(overlays, &SceneOverlays::clustersRequested, studies,
+                   [studies] { studies->requestClusters(); }, Qt::DirectConnection);
+
   window.setClassificationAvailable(classificationAvailable());
   QObject::connect(&window, &MainWindow::analysisRequested, &analysis, &AnalysisRun::start);
   QObject::connect(&window, &MainWindow::analysisCancelRequested, &analysis,

@@ -25,3 +25,5 @@ vigil_add_test(gui live_maps SOURCES tst_live_maps.cpp
                DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 180)
 vigil_add_test(gui incident_recorder SOURCES tst_incident_recorder.cpp
                DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 180)
+vigil_add_test(gui scene_overlays SOURCES tst_scene_overlays.cpp
+               DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 180)
