@@ -18,3 +18,7 @@ if(VIGIL_BUILD_GUI)
   target_compile_definitions(vigil-cli PRIVATE VIGIL_HAVE_REPORT)
   add_subdirectory(gui)
 endif()
+# The technician's commissioning screens (their own folder under gui/, linked into vigil).
+if(VIGIL_BUILD_GUI)
+  add_subdirectory(gui/commissioning)
+endif()

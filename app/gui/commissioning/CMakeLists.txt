@@ -1,0 +1,9 @@
+# The technician's commissioning screens: the danger-zone editor (zones drawn and clustered
+# on a still picture, checked and stored by engine/zones).
+vigil_add_library(vigil_gui_commissioning
+  SOURCES
+    zones_file.h zones_file.cpp
+    zone_editor.h zone_editor.cpp
+  PUBLIC_DEPS vigil_widgets_commissioning vigil_widgets vigil_engine Qt6::Widgets Qt6::Concurrent)
+target_include_directories(vigil_gui_commissioning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(vigil_gui_commissioning PROPERTIES AUTOMOC ON)
