@@ -3,3 +3,4 @@ vigil_add_test(engine vp_metrics SOURCES tst_vp_metrics.cpp DEPS vigil_engine)
 # The Eurasian Cities ground truth is outside the project; its test skips when it is absent.
 target_compile_definitions(tst_engine_vp_metrics PRIVATE
                            VIGIL_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+vigil_add_test(engine vp_manual SOURCES tst_manual_vp.cpp DEPS vigil_engine)
