@@ -101,7 +101,10 @@ Verdict classifyRoi(const PhotometricStereo& solver, const std::vector<cv::Mat>&
   o.principalY = (o.principalY >= 0.0 ? o.principalY : (whole.height - 1) / 2.0) - patch.y;
   if (o.focalPx <= 0.0) o.focalPx = whole.width;
   const PhotometricStereo cropSolver(solver.lights(), o);
-  const NormalMap normals = cropSolver.solveImages(crops, ambientCrop);
+  // Smoothing (the costliest step) only where the item is measured: inside the rectangle. The
+  // context around it feeds the item search's reduced (area-averaged) features only.
+  const cv::Rect local(roi.x - patch.x, roi.y - patch.y, roi.width, roi.height);
+  const NormalMap normals = cropSolver.solveImages(crops, ambientCrop, local);
 
   // The item search looks at colour without cast shadows: the ambient frame (lights off) when
   // there is one, stretched to full range and smoothed against noise; else the mean lit frame.
@@ -122,7 +125,6 @@ Verdict classifyRoi(const PhotometricStereo& solver, const std::vector<cv::Mat>&
     }
     colour.convertTo(colour8, CV_8UC3, 1.0 / static_cast<double>(crops.size()));
   }
-  const cv::Rect local(roi.x - patch.x, roi.y - patch.y, roi.width, roi.height);
   const ItemRegion item = findItem(colour8, normals, local);
   Verdict v = decide(item, fitShapes(normals, item), options);
   v.patch = patch;

@@ -1,10 +1,43 @@
 #include "vigil/photometric/luminance.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <opencv2/imgproc.hpp>
 
 #include "vigil/core/error.h"
 
 namespace vigil {
+namespace {
+
+// 8/16-bit, 1/3/4 channels, no channel scaling: one pass per pixel (the general path below
+// splits, converts and compares whole planes: a quarter of a rectangle's classification time).
+// Agrees with the general path to the last bit of a float (OpenCV may fuse its multiply-adds).
+template <typename T>
+cv::Mat luminanceOnePass(const cv::Mat& image, double saturationLevel, double fullScale) {
+  const int cn = image.channels();
+  const float scale = static_cast<float>(1.0 / fullScale);
+  const float sat = static_cast<float>(saturationLevel);
+  const float wb = 0.114f, wg = 0.587f, wr = 0.299f;
+  cv::Mat grey(image.size(), CV_32F);
+  for (int y = 0; y < image.rows; ++y) {
+    const T* p = image.ptr<T>(y);
+    float* g = grey.ptr<float>(y);
+    for (int x = 0; x < image.cols; ++x, p += cn) {
+      if (cn == 1) {
+        const float v = static_cast<float>(p[0]) * scale;
+        g[x] = v >= sat ? 1.0f : v;
+        continue;
+      }
+      const float b = static_cast<float>(p[0]) * scale, gr = static_cast<float>(p[1]) * scale,
+                  r = static_cast<float>(p[2]) * scale;
+      const float v = ((0.0f + b * wb) + gr * wg) + r * wr;
+      g[x] = std::max(std::max(b, gr), r) >= sat ? 1.0f : v;
+    }
+  }
+  return grey;
+}
+
+}  // namespace
 
 cv::Mat toLuminance(const cv::Mat& image, double saturationLevel, const cv::Scalar& channelScale) {
   checkInput(!image.empty(), "the image is empty");
@@ -15,6 +48,10 @@ cv::Mat toLuminance(const cv::Mat& image, double saturationLevel, const cv::Scal
   checkInput(channels == 1 || channels == 3 || channels == 4,
              "images must have 1, 3 or 4 channels, got " + std::to_string(channels));
   const double fullScale = depth == CV_8U ? 255.0 : depth == CV_16U ? 65535.0 : 1.0;
+  if (channelScale == cv::Scalar() && depth == CV_8U)
+    return luminanceOnePass<std::uint8_t>(image, saturationLevel, fullScale);
+  if (channelScale == cv::Scalar() && depth == CV_16U)
+    return luminanceOnePass<std::uint16_t>(image, saturationLevel, fullScale);
 
   cv::Mat f;
   image.convertTo(f, CV_32F, 1.0 / fullScale);

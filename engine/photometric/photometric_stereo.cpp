@@ -5,6 +5,10 @@
 #include <cstdint>
 #include <sstream>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <opencv2/imgproc.hpp>
 
 #include "vigil/core/error.h"
@@ -128,21 +132,31 @@ void PhotometricStereo::checkFrames(const std::vector<cv::Mat>& frames, const cv
 
 NormalMap PhotometricStereo::solveImages(const std::vector<cv::Mat>& images,
                                          const cv::Mat& ambient) const {
+  checkInput(!images.empty() && !images[0].empty(), "no images to solve");
+  return solveImages(images, ambient, cv::Rect(0, 0, images[0].cols, images[0].rows));
+}
+
+NormalMap PhotometricStereo::solveImages(const std::vector<cv::Mat>& images, const cv::Mat& ambient,
+                                         const cv::Rect& smoothRegion) const {
   checkInput(images.size() == lights_.size(),
              std::to_string(images.size()) + " images for " + std::to_string(lights_.size()) +
                  " lights: give one image per light");
   checkSameSize(images, ambient);
   const double sigma = options_.smoothSigma;
+  const cv::Rect region = smoothRegion & cv::Rect(0, 0, images[0].cols, images[0].rows);
   auto prepare = [&](const cv::Mat& im) {
     cv::Mat f = toLuminance(im, options_.saturationLevel);
-    if (sigma > 0.0) {
+    if (sigma > 0.0 && !region.empty()) {
       // Saturated pixels stay saturated (1.0) after smoothing: smooth, then put them back.
-      const cv::Mat saturated = f >= static_cast<float>(options_.saturationLevel);
+      // On a sub-rectangle the filter's border comes from the pixels around it (OpenCV's ROI
+      // borders), so the smoothed values match the whole-image filter there (to rounding).
+      cv::Mat part = f(region);
+      const cv::Mat saturated = part >= static_cast<float>(options_.saturationLevel);
       cv::Mat smooth;
-      cv::bilateralFilter(f, smooth, 2 * static_cast<int>(std::ceil(2.0 * sigma)) + 1,
+      cv::bilateralFilter(part, smooth, 2 * static_cast<int>(std::ceil(2.0 * sigma)) + 1,
                           options_.smoothRange, sigma, cv::BORDER_REPLICATE);
-      f = smooth;
-      f.setTo(1.0f, saturated);
+      smooth.setTo(1.0f, saturated);
+      smooth.copyTo(part);
     }
     return f;
   };
@@ -162,6 +176,9 @@ void PhotometricStereo::solve(const std::vector<cv::Mat>& frames, const cv::Mat&
                               NormalMap& out) const {
   checkFrames(frames, ambient);
   const cv::Size size = frames[0].size();
+  const bool reused = out.nx.size() == size && out.nx.type() == CV_32F && out.nz.size() == size &&
+                      out.nz.type() == CV_32F && out.albedo.size() == size &&
+                      out.albedo.type() == CV_32F;
   out.nx.create(size, CV_32F);
   out.nz.create(size, CV_32F);
   out.albedo.create(size, CV_32F);
@@ -173,50 +190,121 @@ void PhotometricStereo::solve(const std::vector<cv::Mat>& frames, const cv::Mat&
   }
   out.completed.release();
   if (lights_.size() == 2 && !anyNear_) {
-    solveTwoDistant(frames, ambient, out);
+    solveTwoDistant(frames, ambient, out, reused);
     if (options_.completeShadows) completeShadows(frames, ambient, out);
   } else {
     solveGeneral(frames, ambient, out);
   }
 }
 
-// The hot path: two distant lights, a fixed 2×2 inverse, branch-free arithmetic per pixel.
+namespace {
+
+// One row of the two-light solve: a fixed 2×2 inverse, branch-free arithmetic per pixel.
+struct TwoLightRow {
+  float a00, a01, a10, a11, sat, dark, minAlbedo2;
+};
+
+// Pixels [x0, x1) of a row in plain C++ (the ends of a streamed row, and other CPUs).
+inline void solveTwoLightPixels(const TwoLightRow& k, int x0, int x1, const float* __restrict p1,
+                                const float* __restrict p2, const float* __restrict pa,
+                                float* __restrict nx, float* __restrict nz,
+                                float* __restrict alb, std::uint8_t* __restrict mask) {
+  for (int x = x0; x < x1; ++x) {
+    const float r1 = p1[x], r2 = p2[x];
+    const float i1 = r1 - pa[x], i2 = r2 - pa[x];
+    const float mx = k.a00 * i1 + k.a01 * i2;
+    const float mz = k.a10 * i1 + k.a11 * i2;
+    const float len2 = mx * mx + mz * mz;
+    // Every test as a comparison (NaN compares false, so a NaN input is invalid).
+    const bool ok = (r1 < k.sat) & (r2 < k.sat) & (i1 > k.dark) & (i2 > k.dark) & (mz > 0.0f) &
+                    (len2 > k.minAlbedo2);
+    // Computed unconditionally then selected: no conditional (possibly trapping) arithmetic,
+    // so the loop vectorises; the select also keeps a NaN input from leaking through 0 · NaN.
+    const float len = std::sqrt(len2 + 1e-30f);
+    const float inv = 1.0f / len;
+    nx[x] = ok ? mx * inv : 0.0f;
+    nz[x] = ok ? mz * inv : 0.0f;
+    alb[x] = ok ? len : 0.0f;
+  }
+  for (int x = x0; x < x1; ++x) mask[x] = alb[x] > 0.0f ? 255 : 0;
+}
+
+// A whole frame's outputs (nx, nz, albedo: 12 bytes a pixel, 15 MB at 1280×960) do not stay in
+// the caches, and ordinary stores first read every output line from memory: the solve is
+// bound by memory traffic, not arithmetic (AVX2 was measured no faster than SSE2). Streaming
+// (non-temporal) stores skip that read: 1280×960 in 1.9 ms instead of 4.9 ms in a
+// stand-alone test. Small maps (a rectangle's crop) are read again right away from the cache,
+// and fresh buffers take a page fault per page anyway, so both keep ordinary stores.
+constexpr size_t kStreamBytes = 4u << 20;
+
+void solveTwoLightRow(const TwoLightRow& k, int cols, bool stream, const float* __restrict p1,
+                      const float* __restrict p2, const float* __restrict pa,
+                      float* __restrict nx, float* __restrict nz, float* __restrict alb,
+                      std::uint8_t* __restrict mask) {
+#if defined(__SSE2__)
+  if (stream) {
+    // Outputs share one alignment (same column count, 64-byte aligned buffers): scalar until
+    // 16-byte aligned, 4 pixels at a time, scalar tail. The same operations in the same order
+    // as the scalar code, so the results are bit-identical.
+    int x = 0;
+    while (x < cols && (reinterpret_cast<std::uintptr_t>(nx + x) & 15u)) ++x;
+    const bool aligned = ((reinterpret_cast<std::uintptr_t>(nz + x) |
+                           reinterpret_cast<std::uintptr_t>(alb + x)) & 15u) == 0;
+    if (aligned) {
+      solveTwoLightPixels(k, 0, x, p1, p2, pa, nx, nz, alb, mask);
+      const __m128 a00 = _mm_set1_ps(k.a00), a01 = _mm_set1_ps(k.a01);
+      const __m128 a10 = _mm_set1_ps(k.a10), a11 = _mm_set1_ps(k.a11);
+      const __m128 sat = _mm_set1_ps(k.sat), dark = _mm_set1_ps(k.dark);
+      const __m128 minAlbedo2 = _mm_set1_ps(k.minAlbedo2), zero = _mm_setzero_ps();
+      const __m128 eps = _mm_set1_ps(1e-30f), one = _mm_set1_ps(1.0f);
+      for (; x + 4 <= cols; x += 4) {
+        const __m128 r1 = _mm_loadu_ps(p1 + x), r2 = _mm_loadu_ps(p2 + x), am = _mm_loadu_ps(pa + x);
+        const __m128 i1 = _mm_sub_ps(r1, am), i2 = _mm_sub_ps(r2, am);
+        const __m128 mx = _mm_add_ps(_mm_mul_ps(a00, i1), _mm_mul_ps(a01, i2));
+        const __m128 mz = _mm_add_ps(_mm_mul_ps(a10, i1), _mm_mul_ps(a11, i2));
+        const __m128 len2 = _mm_add_ps(_mm_mul_ps(mx, mx), _mm_mul_ps(mz, mz));
+        const __m128 lit = _mm_and_ps(_mm_and_ps(_mm_cmplt_ps(r1, sat), _mm_cmplt_ps(r2, sat)),
+                                      _mm_and_ps(_mm_cmpgt_ps(i1, dark), _mm_cmpgt_ps(i2, dark)));
+        const __m128 ok = _mm_and_ps(lit, _mm_and_ps(_mm_cmpgt_ps(mz, zero), _mm_cmpgt_ps(len2, minAlbedo2)));
+        const __m128 len = _mm_sqrt_ps(_mm_add_ps(len2, eps));
+        const __m128 inv = _mm_div_ps(one, len);
+        _mm_stream_ps(nx + x, _mm_and_ps(ok, _mm_mul_ps(mx, inv)));
+        _mm_stream_ps(nz + x, _mm_and_ps(ok, _mm_mul_ps(mz, inv)));
+        _mm_stream_ps(alb + x, _mm_and_ps(ok, len));
+        const int bits = _mm_movemask_ps(ok);
+        for (int j = 0; j < 4; ++j) mask[x + j] = (bits >> j) & 1 ? 255 : 0;
+      }
+      solveTwoLightPixels(k, x, cols, p1, p2, pa, nx, nz, alb, mask);
+      return;
+    }
+  }
+#else
+  (void)stream;
+#endif
+  solveTwoLightPixels(k, 0, cols, p1, p2, pa, nx, nz, alb, mask);
+}
+
+}  // namespace
+
+// The hot path: two distant lights, row by row.
 void PhotometricStereo::solveTwoDistant(const std::vector<cv::Mat>& f, const cv::Mat& ambient,
-                                        NormalMap& out) const {
-  const float a00 = static_cast<float>(inv2_[0][0]), a01 = static_cast<float>(inv2_[0][1]);
-  const float a10 = static_cast<float>(inv2_[1][0]), a11 = static_cast<float>(inv2_[1][1]);
-  const float sat = static_cast<float>(options_.saturationLevel);
-  const float dark = static_cast<float>(options_.darkThreshold);
-  const float minAlbedo2 = static_cast<float>(options_.minAlbedo * options_.minAlbedo);
+                                        NormalMap& out, bool reused) const {
+  const TwoLightRow k{static_cast<float>(inv2_[0][0]), static_cast<float>(inv2_[0][1]),
+                      static_cast<float>(inv2_[1][0]), static_cast<float>(inv2_[1][1]),
+                      static_cast<float>(options_.saturationLevel),
+                      static_cast<float>(options_.darkThreshold),
+                      static_cast<float>(options_.minAlbedo * options_.minAlbedo)};
   const int cols = f[0].cols;
   const std::vector<float> zeros(static_cast<size_t>(cols), 0.0f);
-  for (int y = 0; y < f[0].rows; ++y) {
-    const float* __restrict p1 = f[0].ptr<float>(y);
-    const float* __restrict p2 = f[1].ptr<float>(y);
-    const float* __restrict pa = ambient.empty() ? zeros.data() : ambient.ptr<float>(y);
-    float* __restrict nx = out.nx.ptr<float>(y);
-    float* __restrict nz = out.nz.ptr<float>(y);
-    float* __restrict alb = out.albedo.ptr<float>(y);
-    std::uint8_t* __restrict mask = out.mask.ptr<std::uint8_t>(y);
-    for (int x = 0; x < cols; ++x) {
-      const float r1 = p1[x], r2 = p2[x];
-      const float i1 = r1 - pa[x], i2 = r2 - pa[x];
-      const float mx = a00 * i1 + a01 * i2;
-      const float mz = a10 * i1 + a11 * i2;
-      const float len2 = mx * mx + mz * mz;
-      // Every test as a comparison (NaN compares false, so a NaN input is invalid).
-      const bool ok = (r1 < sat) & (r2 < sat) & (i1 > dark) & (i2 > dark) & (mz > 0.0f) &
-                      (len2 > minAlbedo2);
-      // Computed unconditionally then selected: no conditional (possibly trapping) arithmetic,
-      // so the loop vectorises; the select also keeps a NaN input from leaking through 0 · NaN.
-      const float len = std::sqrt(len2 + 1e-30f);
-      const float inv = 1.0f / len;
-      nx[x] = ok ? mx * inv : 0.0f;
-      nz[x] = ok ? mz * inv : 0.0f;
-      alb[x] = ok ? len : 0.0f;
-    }
-    for (int x = 0; x < cols; ++x) mask[x] = alb[x] > 0.0f ? 255 : 0;
-  }
+  const bool stream = reused && out.nx.total() * 12 > kStreamBytes;
+  for (int y = 0; y < f[0].rows; ++y)
+    solveTwoLightRow(k, cols, stream, f[0].ptr<float>(y), f[1].ptr<float>(y),
+                     ambient.empty() ? zeros.data() : ambient.ptr<float>(y), out.nx.ptr<float>(y),
+                     out.nz.ptr<float>(y), out.albedo.ptr<float>(y),
+                     out.mask.ptr<std::uint8_t>(y));
+#if defined(__SSE2__)
+  if (stream) _mm_sfence();  // streamed stores visible before the map is used
+#endif
 }
 
 // A pixel lit by one light and dark under the other lies in the dark light's attached shadow:

@@ -1,6 +1,7 @@
 #include "vigil/shape/item_region.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <vector>
@@ -16,7 +17,7 @@ namespace {
 // on a reduced feature image: for every axis angle the features are rotated so the axis is
 // vertical and band / side-strip statistics come from integral images.
 constexpr int kSmallSize = 64;       // the rectangle's longer side in the reduced image (px)
-constexpr double kAngleStep = 4.0;   // coarse angle step (degrees), then refined by 1°
+constexpr double kAngleStep = 6.0;   // coarse angle step (degrees), then refined by 1° (±3)
 constexpr size_t kScoredPlanes = 3;  // B, G, R: the planes the band's contrast is scored on
 
 struct Planes {
@@ -30,9 +31,16 @@ struct Bar {
   std::vector<double> inside, left, right;  // feature means
 };
 
-// Robust spread (1.4826 × median absolute deviation) of a plane, with a floor.
+// Robust spread (1.4826 × median absolute deviation) of a plane, with a floor. From every
+// second pixel of every second row: the same statistic within its noise, a quarter of the
+// selection work (it was a tenth of a rectangle's classification time).
 double spread(const cv::Mat& p) {
-  std::vector<float> v(p.begin<float>(), p.end<float>());
+  std::vector<float> v;
+  v.reserve(static_cast<size_t>((p.rows + 1) / 2) * ((p.cols + 1) / 2));
+  for (int y = 0; y < p.rows; y += 2) {
+    const float* row = p.ptr<float>(y);
+    for (int x = 0; x < p.cols; x += 2) v.push_back(row[x]);
+  }
   if (v.empty()) return 1.0;
   auto median = [](std::vector<float>& a) {
     std::nth_element(a.begin(), a.begin() + a.size() / 2, a.end());
@@ -58,9 +66,8 @@ std::vector<cv::Mat> featurePlanes(const cv::Mat& colour, const NormalMap& norma
   cv::Mat valid;
   normals.mask.convertTo(valid, CV_32F, 1.0 / 255.0);
   planes.push_back(valid);
-  for (cv::Mat& p : planes) p /= spread(p);
-  // Validity is binary: its "spread" is meaningless, weigh it as one unit of contrast.
-  planes.back() = valid;
+  // Validity is binary: its "spread" is meaningless, it weighs as one unit of contrast.
+  for (size_t k = 0; k + 1 < planes.size(); ++k) planes[k] /= spread(planes[k]);
   return planes;
 }
 
@@ -86,9 +93,15 @@ cv::Mat rotationMap(double thetaDeg, const cv::Point2d& centre, int side) {
 
 class BarSearch {
  public:
-  BarSearch(const Planes& planes, const cv::Rect2d& roi) : planes_(planes), roi_(roi) {
+  BarSearch(const Planes& planes, const cv::Rect2d& roi) : roi_(roi) {
     side_ = static_cast<int>(std::ceil(std::hypot(planes.coverage.cols, planes.coverage.rows))) + 2;
     centre_ = cv::Point2d(roi.x + roi.width / 2.0, roi.y + roi.height / 2.0);
+    // One multi-channel image (coverage first, then the features): one warp and one integral
+    // per angle instead of one per plane.
+    std::vector<cv::Mat> all{planes.coverage};
+    all.insert(all.end(), planes.f.begin(), planes.f.end());
+    cv::merge(all, merged_);
+    n_ = planes.f.size();
   }
 
   Bar search() {
@@ -100,39 +113,34 @@ class BarSearch {
   }
 
  private:
+  static constexpr size_t kMaxPlanes = 8;
   struct Sums {
     double cov = 0.0;
-    std::vector<double> s, q;
+    std::array<double, kMaxPlanes> s{}, q{};
   };
 
+  // Sums over [x0, x1) × [y0, y1) of the rotated square (clamped to it), read from the
+  // integral images of the window that was warped.
   Sums box(int x0, int x1, int y0, int y1) const {
     Sums r;
-    x0 = std::clamp(x0, 0, side_), x1 = std::clamp(x1, 0, side_);
-    y0 = std::clamp(y0, 0, side_), y1 = std::clamp(y1, 0, side_);
-    auto at = [&](const cv::Mat& ii) {
-      if (x1 <= x0 || y1 <= y0) return 0.0;
-      return ii.at<double>(y1, x1) - ii.at<double>(y0, x1) - ii.at<double>(y1, x0) + ii.at<double>(y0, x0);
+    x0 = std::clamp(x0, 0, side_) - win_.x, x1 = std::clamp(x1, 0, side_) - win_.x;
+    y0 = std::clamp(y0, 0, side_) - win_.y, y1 = std::clamp(y1, 0, side_) - win_.y;
+    if (x1 <= x0 || y1 <= y0) return r;
+    const int cn = static_cast<int>(n_) + 1;
+    const double* s0 = sum_.ptr<double>(y0);
+    const double* s1 = sum_.ptr<double>(y1);
+    const double* q0 = sq_.ptr<double>(y0);
+    const double* q1 = sq_.ptr<double>(y1);
+    auto at = [&](const double* a, const double* b, int k) {
+      return b[x1 * cn + k] - a[x1 * cn + k] - b[x0 * cn + k] + a[x0 * cn + k];
     };
-    r.cov = at(cov_);
-    for (size_t k = 0; k < sum_.size(); ++k) r.s.push_back(at(sum_[k])), r.q.push_back(at(sq_[k]));
+    r.cov = at(s0, s1, 0);
+    for (size_t k = 0; k < n_; ++k) r.s[k] = at(s0, s1, static_cast<int>(k) + 1);
+    for (size_t k = 0; k < kScoredPlanes; ++k) r.q[k] = at(q0, q1, static_cast<int>(k) + 1);
     return r;
   }
 
   void consider(double angleDeg, Bar& best) {
-    const cv::Mat map = rotationMap(angleDeg, centre_, side_);
-    const cv::Size size(side_, side_);
-    cv::Mat cov;
-    cv::warpAffine(planes_.coverage, cov, map, size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                   cv::BORDER_CONSTANT, 0.0);
-    cv::integral(cov, cov_, CV_64F);
-    sum_.resize(planes_.f.size());
-    sq_.resize(planes_.f.size());
-    for (size_t k = 0; k < planes_.f.size(); ++k) {
-      cv::Mat r;
-      cv::warpAffine(planes_.f[k], r, map, size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                     cv::BORDER_CONSTANT, 0.0);
-      cv::integral(r, sum_[k], sq_[k], CV_64F, CV_64F);
-    }
     // The item's bounding box is the rectangle less its margin (10–25 % a side): its chord
     // along the axis bounds the band's length; the middle 70 % of it is scored, away from
     // handles and hands at the ends.
@@ -144,14 +152,31 @@ class BarSearch {
     const double maxHalfWidth =
         std::min(1.0 + chord(roi_.width / 2.0 / 1.2, roi_.height / 2.0 / 1.2, angleDeg + 90.0),
                  std::max(1.5, 0.5 * chord(hx, hy, angleDeg)));
-    const double shiftRange = 0.1 * std::max(roi_.width, roi_.height);
-    const int c = side_ / 2;
+    const int shiftRange = static_cast<int>(0.1 * std::max(roi_.width, roi_.height));
+    const int maxHw = static_cast<int>(std::ceil(maxHalfWidth));
+    const int c = side_ / 2, gap = 1;
     const int y0 = static_cast<int>(std::round(c - halfLen)), y1 = static_cast<int>(std::round(c + halfLen));
-    const size_t n = planes_.f.size();
-    for (int shift = static_cast<int>(-shiftRange); shift <= static_cast<int>(shiftRange); ++shift) {
-      for (int hw = 1; hw <= static_cast<int>(std::ceil(maxHalfWidth)); ++hw) {
+
+    // Only the window the boxes below read is rotated (a fraction of the whole square): the
+    // widest band at the largest shift with its side strip, over the scored length.
+    const int reach = shiftRange + maxHw + gap + std::max(2, maxHw / 2 + 1);
+    const int wx0 = std::clamp(c - reach, 0, side_), wx1 = std::clamp(c + reach, 0, side_);
+    const int wy0 = std::clamp(y0, 0, side_), wy1 = std::clamp(y1, 0, side_);
+    if (wx1 <= wx0 || wy1 <= wy0) return;
+    win_ = cv::Rect(wx0, wy0, wx1 - wx0, wy1 - wy0);
+    cv::Mat map = rotationMap(angleDeg, centre_, side_);
+    // Destination (u, v) of the window is (u + wx0, v + wy0) of the square.
+    map.at<double>(0, 2) += map.at<double>(0, 0) * wx0 + map.at<double>(0, 1) * wy0;
+    map.at<double>(1, 2) += map.at<double>(1, 0) * wx0 + map.at<double>(1, 1) * wy0;
+    cv::warpAffine(merged_, warped_, map, win_.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                   cv::BORDER_CONSTANT, 0.0);
+    cv::integral(warped_, sum_, sq_, CV_64F, CV_64F);
+
+    const size_t n = n_;
+    for (int shift = -shiftRange; shift <= shiftRange; ++shift) {
+      for (int hw = 1; hw <= maxHw; ++hw) {
         const int bx0 = c + shift - hw, bx1 = c + shift + hw;
-        const int strip = std::max(2, hw / 2 + 1), gap = 1;
+        const int strip = std::max(2, hw / 2 + 1);
         const Sums in = box(bx0, bx1, y0, y1);
         const Sums l = box(bx0 - gap - strip, bx0 - gap, y0, y1);
         const Sums r = box(bx1 + gap, bx1 + gap + strip, y0, y1);
@@ -185,12 +210,13 @@ class BarSearch {
     }
   }
 
-  const Planes& planes_;
   cv::Rect2d roi_;
   int side_ = 0;
   cv::Point2d centre_;
-  cv::Mat cov_;
-  std::vector<cv::Mat> sum_, sq_;
+  cv::Mat merged_;  // CV_32FC(1 + planes): coverage, then the features
+  size_t n_ = 0;
+  cv::Rect win_;
+  cv::Mat warped_, sum_, sq_;
 };
 
 // The connected component of mask with the most pixels near `centre`.

@@ -14,7 +14,10 @@ const char* toString(ShapeKind kind) {
   return "cuboid";
 }
 
-cv::Vec3d templateNormal(ShapeKind kind, double t, double axisAngleDeg, bool full3d) {
+namespace {
+
+// templateNormal with the axis's cosine and sine given (the per-pixel loops compute them once).
+cv::Vec3d templateNormalCS(ShapeKind kind, double t, double cosTh, double sinTh, bool full3d) {
   t = std::clamp(t, -1.0, 1.0);
   double s = 0.0;
   switch (kind) {
@@ -23,15 +26,21 @@ cv::Vec3d templateNormal(ShapeKind kind, double t, double axisAngleDeg, bool ful
     case ShapeKind::Cuboid: s = 0.0; break;
   }
   const double c = std::sqrt(std::max(0.0, 1.0 - s * s));
-  const double th = axisAngleDeg * M_PI / 180.0;
   // Cross direction in the Vigil frame (x right, y up): (cos θ, sin θ, 0).
-  cv::Vec3d n(s * std::cos(th), s * std::sin(th), c);
+  cv::Vec3d n(s * cosTh, s * sinTh, c);
   if (!full3d) {
     n[1] = 0.0;
     const double len = std::hypot(n[0], n[2]);
     n = len > 0.0 ? n / len : cv::Vec3d(0, 0, 1);
   }
   return n;
+}
+
+}  // namespace
+
+cv::Vec3d templateNormal(ShapeKind kind, double t, double axisAngleDeg, bool full3d) {
+  const double th = axisAngleDeg * M_PI / 180.0;
+  return templateNormalCS(kind, t, std::cos(th), std::sin(th), full3d);
 }
 
 ShapeFit fitShapes(const NormalMap& normals, const ItemRegion& item) {
@@ -41,6 +50,7 @@ ShapeFit fitShapes(const NormalMap& normals, const ItemRegion& item) {
   const cv::Point2d across(std::cos(th), -std::sin(th));  // image coordinates (y down)
   const double half = std::max(1.0, item.width / 2.0);
   fit.observability = d3 ? 1.0 : std::abs(std::cos(th));
+  const double cosTh = std::cos(th), sinTh = std::sin(th);
   const ShapeKind kinds[3] = {ShapeKind::HalfCylinder, ShapeKind::Prism, ShapeKind::Cuboid};
   double sum[3] = {0, 0, 0};
   double sqq = 0.0, sqt = 0.0, stt = 0.0;
@@ -57,7 +67,7 @@ ShapeFit fitShapes(const NormalMap& normals, const ItemRegion& item) {
       const cv::Vec3d n(normals.nx.at<float>(y, x), d3 ? normals.ny.at<float>(y, x) : 0.0f,
                         normals.nz.at<float>(y, x));
       for (int k = 0; k < 3; ++k) {
-        const cv::Vec3d g = templateNormal(kinds[k], t, item.axisAngleDeg, d3);
+        const cv::Vec3d g = templateNormalCS(kinds[k], t, cosTh, sinTh, d3);
         sum[k] += cv::norm(n - g);
       }
       ++fit.samples;

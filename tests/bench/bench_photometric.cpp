@@ -1,6 +1,8 @@
 // Photometric stereo: the two-light solve for a 1280×960 frame (precomputed 2×2 inverse,
-// branch-free row loop) against a per-pixel cv::solve of the same system; the whole prepared
-// path from 8-bit frames (conversion and edge-preserving smoothing) for reference.
+// branch-free row loop, streaming stores) against a per-pixel cv::solve of the same system;
+// the whole prepared path from 8-bit frames (conversion and edge-preserving smoothing) for
+// reference. Targets (issue 3): BM_TwoLightNormals <= 3 ms and >= 20x the baseline,
+// BM_Classify200 <= 10 ms. Run: vigil_bench --benchmark_filter='TwoLight|Classify'.
 #include <benchmark/benchmark.h>
 #include <opencv2/core.hpp>
 #include <cmath>
@@ -127,28 +129,70 @@ BENCHMARK(BM_FourLightNormals)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-// The verdict for a 200×200 rectangle (crop with context, normals, item search, templates).
+// The verdict for a 200×200 rectangle (crop with context, normals, item search, templates),
+// and its two costliest stages alone, for profiling (1280×960 umbrella render).
 #include "vigil/classify/verdict.h"
+#include "vigil/shape/item_region.h"
 
 namespace {
 
+struct ClassifyFixture {
+  vigil::sim::RenderedSet set;
+  cv::Rect roi;
+
+  static const ClassifyFixture& get() {
+    static const ClassifyFixture f = [] {
+      ClassifyFixture c;
+      vigil::sim::SceneOptions o;
+      o.kind = vigil::sim::SceneKind::Umbrella;
+      o.width = 1280;
+      o.height = 960;
+      c.set = vigil::sim::renderSet(o);
+      const auto& r = c.set.truth["roi"];
+      const cv::Point centre(r[0].get<int>() + r[2].get<int>() / 2, r[1].get<int>() + r[3].get<int>() / 2);
+      c.roi = cv::Rect(centre.x - 100, centre.y - 100, 200, 200);
+      return c;
+    }();
+    return f;
+  }
+};
+
 void BM_Classify200(benchmark::State& state) {
-  static const vigil::sim::RenderedSet set = [] {
-    vigil::sim::SceneOptions o;
-    o.kind = vigil::sim::SceneKind::Umbrella;
-    o.width = 1280;
-    o.height = 960;
-    return vigil::sim::renderSet(o);
-  }();
-  const auto& r = set.truth["roi"];
-  const cv::Point centre(r[0].get<int>() + r[2].get<int>() / 2, r[1].get<int>() + r[3].get<int>() / 2);
-  const cv::Rect roi(centre.x - 100, centre.y - 100, 200, 200);
-  const vigil::PhotometricStereo ps(set.sim.rig.lights);
+  const ClassifyFixture& f = ClassifyFixture::get();
+  const vigil::PhotometricStereo ps(f.set.sim.rig.lights);
   for (auto _ : state) {
-    const vigil::Verdict v = vigil::classifyRoi(ps, set.lit, set.ambient, roi);
+    const vigil::Verdict v = vigil::classifyRoi(ps, f.set.lit, f.set.ambient, f.roi);
     benchmark::DoNotOptimize(v.confidence);
   }
 }
 BENCHMARK(BM_Classify200)->Unit(benchmark::kMillisecond);
+
+// Stage: normals of the 300×300 patch, smoothing inside the rectangle only (as classifyRoi).
+void BM_Classify200StageNormals(benchmark::State& state) {
+  const ClassifyFixture& f = ClassifyFixture::get();
+  const vigil::PhotometricStereo ps(f.set.sim.rig.lights);
+  const cv::Rect patch(f.roi.x - 50, f.roi.y - 50, 300, 300);
+  std::vector<cv::Mat> crops;
+  for (const cv::Mat& im : f.set.lit) crops.push_back(im(patch));
+  for (auto _ : state) {
+    const vigil::NormalMap m = ps.solveImages(crops, f.set.ambient(patch), cv::Rect(50, 50, 200, 200));
+    benchmark::DoNotOptimize(m.nx.data);
+  }
+}
+BENCHMARK(BM_Classify200StageNormals)->Unit(benchmark::kMillisecond);
+
+// Stage: the item search (bar search on rotated integral images, full-resolution mask, ends).
+void BM_Classify200StageFindItem(benchmark::State& state) {
+  const ClassifyFixture& f = ClassifyFixture::get();
+  const vigil::PhotometricStereo ps(f.set.sim.rig.lights);
+  const vigil::Verdict v = vigil::classifyRoi(ps, f.set.lit, f.set.ambient, f.roi);
+  cv::Mat colour;
+  f.set.ambient(v.patch).copyTo(colour);
+  for (auto _ : state) {
+    const vigil::ItemRegion item = vigil::findItem(colour, v.normals, v.item.roi);
+    benchmark::DoNotOptimize(item.axisAngleDeg);
+  }
+}
+BENCHMARK(BM_Classify200StageFindItem)->Unit(benchmark::kMillisecond);
 
 }  // namespace

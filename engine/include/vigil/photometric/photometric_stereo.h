@@ -83,10 +83,19 @@ class PhotometricStereo {
   // The same from camera or file images (8/16-bit, grey or colour): converted by toLuminance.
   NormalMap solveImages(const std::vector<cv::Mat>& images,
                         const cv::Mat& ambient = cv::Mat()) const;
+  // The same with the edge-preserving smoothing applied only inside smoothRegion (clipped to
+  // the images; the filter still reads the real pixels around it, so the normals there equal
+  // those of the whole-image call to float rounding, 1e-5): a caller that measures only a rectangle but wants context
+  // around it pays the smoothing for the rectangle alone.
+  NormalMap solveImages(const std::vector<cv::Mat>& images, const cv::Mat& ambient,
+                        const cv::Rect& smoothRegion) const;
 
  private:
   void checkFrames(const std::vector<cv::Mat>& frames, const cv::Mat& ambient) const;
-  void solveTwoDistant(const std::vector<cv::Mat>& f, const cv::Mat& ambient, NormalMap& out) const;
+  // reused: out's buffers were there already (a live stream's), which is when streaming stores
+  // pay off; into fresh pages they were measured twice as slow.
+  void solveTwoDistant(const std::vector<cv::Mat>& f, const cv::Mat& ambient, NormalMap& out,
+                       bool reused) const;
   void completeShadows(const std::vector<cv::Mat>& f, const cv::Mat& ambient, NormalMap& out) const;
   void solveGeneral(const std::vector<cv::Mat>& f, const cv::Mat& ambient, NormalMap& out) const;
 

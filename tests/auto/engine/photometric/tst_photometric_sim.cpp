@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "vigil/hw/sim/render_set.h"
+#include "vigil/photometric/luminance.h"
 #include "vigil/photometric/photometric_stereo.h"
 
 namespace vigil {
@@ -114,6 +115,54 @@ TEST(PhotometricSim, NearLightsAndFourLights) {
     EXPECT_LE(e.mean, 2.0);
     EXPECT_GT(e.validFraction, 0.8);
   }
+}
+
+// A full frame solved again into its own buffers streams its stores (SSE2); a crop's solve
+// does not. Both must give the same bits: 1280×960 and a 101-column crop of it.
+TEST(PhotometricSim, StreamedFrameEqualsTheCropSolve) {
+  sim::SceneOptions o = scene(sim::SceneKind::Board, 0.0);
+  o.width = 1280;
+  o.height = 960;
+  const sim::RenderedSet set = sim::renderSet(o);
+  PhotometricOptions raw;
+  raw.smoothSigma = 0.0;
+  const PhotometricStereo ps(set.sim.rig.lights, raw);
+  std::vector<cv::Mat> frames;
+  for (const cv::Mat& im : set.lit) frames.push_back(toLuminance(im));
+  const cv::Mat ambient = toLuminance(set.ambient);
+  NormalMap whole;
+  ps.solve(frames, ambient, whole);
+  ps.solve(frames, ambient, whole);  // into its own buffers again: the streamed path
+  const cv::Rect crop(333, 211, 101, 77);
+  std::vector<cv::Mat> parts;
+  for (const cv::Mat& im : set.lit) parts.push_back(im(crop).clone());
+  std::vector<cv::Mat> partFrames;
+  for (const cv::Mat& im : parts) partFrames.push_back(toLuminance(im));
+  const NormalMap part = ps.solve(partFrames, toLuminance(set.ambient(crop).clone()));
+  EXPECT_EQ(cv::norm(whole.nx(crop), part.nx, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(whole.nz(crop), part.nz, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(whole.albedo(crop), part.albedo, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(whole.mask(crop), part.mask, cv::NORM_INF), 0.0);
+  EXPECT_GT(whole.validFraction(), 0.5);
+}
+
+// Smoothing restricted to a region: the same normals there as smoothing everything (the
+// filter reads the real pixels around the region; its range table spans the region's values,
+// hence float rounding), unsmoothed ones outside it.
+TEST(PhotometricSim, SmoothingRegionMatchesTheWholeImageInside) {
+  const sim::RenderedSet set = sim::renderSet(scene(sim::SceneKind::Umbrella, 0.0));
+  const PhotometricStereo ps(set.sim.rig.lights);
+  PhotometricOptions raw;
+  raw.smoothSigma = 0.0;
+  const NormalMap all = ps.solveImages(set.lit, set.ambient);
+  const NormalMap none = PhotometricStereo(set.sim.rig.lights, raw).solveImages(set.lit, set.ambient);
+  const cv::Rect region(200, 120, 160, 200);
+  const NormalMap some = ps.solveImages(set.lit, set.ambient, region);
+  EXPECT_LT(cv::norm(all.nx(region), some.nx(region), cv::NORM_INF), 1e-5);
+  EXPECT_LT(cv::norm(all.nz(region), some.nz(region), cv::NORM_INF), 1e-5);
+  const cv::Rect outside(0, 0, 150, 100);
+  EXPECT_EQ(cv::norm(none.nx(outside), some.nx(outside), cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::norm(all.nx(outside), some.nx(outside), cv::NORM_INF), 0.0);
 }
 
 }  // namespace
