@@ -5,8 +5,10 @@
 
 #include "command.h"
 #include "quiet_stderr.h"
+#include "vigil/calib/radial_from_lines.h"
 #include "vigil/calib/vp_calibration.h"
 #include "vigil/core/error.h"
+#include "vigil/enhance/multi_frame.h"
 #include "vigil/vp/vp_detector.h"
 
 namespace vigil::cli {
@@ -51,6 +53,9 @@ class CalibrateCommand : public Command {
     app.add_option("--height", height_, "Image height (px), with --vp");
     app.add_option("--image", image_, "Detect the VPs on this image instead of --vp");
     app.add_option("--method", method_, "VP method with --image: manhattan (default), station");
+    app.add_flag("--estimate-k1", estimateK1_,
+                 "With --image: estimate radial distortion k1 from line straightness and remove it "
+                 "before detecting the VPs");
     app.add_option("--camera-height", cameraHeight_,
                    "Camera height above the floor (m), to measure --floor-point's distance");
     app.add_option("--floor-point", floorPoint_, "Pixel x,y of a floor point");
@@ -61,13 +66,20 @@ class CalibrateCommand : public Command {
     checkInput(vps_.empty() != image_.empty(), "give two or three --vp, or --image (not both)");
     std::vector<VanishingPoint> vps;
     VpCalibration k;
-    nlohmann::json detected;
+    nlohmann::json detected, lens;
+    checkInput(!estimateK1_ || !image_.empty(), "--estimate-k1 needs --image");
     if (!image_.empty()) {
       checkInput(width_ == 0 && height_ == 0, "--width and --height come from --image");
       cv::Mat image;
       {
         QuietStderr quiet;
         image = readVpImage(image_);
+      }
+      if (estimateK1_) {
+        const RadialEstimate e = estimateRadialK1(image);
+        lens = {{"k1", e.k1}, {"chains", e.chains}, {"points", e.points},
+                {"rms_before", e.rmsBefore}, {"rms_after", e.rmsAfter}};
+        if (e.k1 != 0.0) image = undistortRadial(image, e.k1);  // VPs of the undistorted view
       }
       const VpResult r = detectVanishingPoints(image, {vpMethodFromString(method_), std::nullopt});
       width_ = image.cols, height_ = image.rows;
@@ -86,6 +98,7 @@ class CalibrateCommand : public Command {
     nlohmann::json out = {{"focal", k.focal}, {"cx", k.cx}, {"cy", k.cy}, {"rotation", rotation},
                           {"vps_used", k.vpsUsed}, {"focal_spread", k.focalSpread}};
     if (!detected.is_null()) out["vps"] = detected;
+    if (!lens.is_null()) out["k1"] = lens["k1"], out["k1_fit"] = lens;
     if (!floorPoint_.empty() || cameraHeight_) {
       checkInput(!floorPoint_.empty() && cameraHeight_.has_value(),
                  "--floor-point and --camera-height go together");
@@ -116,7 +129,7 @@ class CalibrateCommand : public Command {
   int width_ = 0, height_ = 0;
   std::optional<double> cameraHeight_;
   std::string floorPoint_, image_, method_ = "manhattan";
-  bool json_ = false;
+  bool json_ = false, estimateK1_ = false;
 };
 
 std::unique_ptr<Command> makeCalibrateCommand() { return std::make_unique<CalibrateCommand>(); }

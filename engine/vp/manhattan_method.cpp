@@ -17,7 +17,7 @@
 
 #include <Eigen/Dense>
 
-#include "segment_refine.h"
+#include "vigil/vp/segment_refine.h"
 #include "vigil/vp/vp_detector.h"
 
 namespace vigil {
@@ -272,7 +272,7 @@ VpResult detectManhattan(const cv::Mat& grey8, std::optional<double> knownFocal)
   // exactly axis-aligned pieces between the pixel steps, which biases far VPs towards
   // infinity. Pieces that continue each other are joined first.
   raw = joinCollinear(raw, std::max(1.0, 1.2 * diag / 1600.0));
-  vp_detail::refineSegments(vp_detail::edgeGradient(grey), raw);
+  refineSegments(edgeGradient(grey), raw);
   const double minLen = std::max(12.0, 0.012 * diag);
   std::vector<Segment> segs;
   for (const cv::Vec4f& v : raw) {

@@ -138,6 +138,16 @@ class VpCli(unittest.TestCase):
         for key in ("cx", "cy", "rotation", "vps_used"):
             self.assertIn(key, d)
 
+    def test_calibrate_with_k1_estimate(self):
+        # The render has no lens distortion: the estimate stays near 0 and the focal right.
+        code, out, err = run("calibrate", "--image", os.path.join(self.dir, "light1.png"),
+                             "--estimate-k1", "--json")
+        self.assertEqual(code, 0, err)
+        d = json.loads(out)
+        self.assertLess(abs(d["k1"]), 0.006)
+        self.assertGreaterEqual(d["k1_fit"]["chains"], 8)
+        self.assertLess(abs(d["focal"] - self.truth["K"][0][0]) / self.truth["K"][0][0], 0.02)
+
     def test_calibrate_bad_input(self):
         black = os.path.join(self.dir, "black_cal.pgm")
         with open(black, "wb") as f:
@@ -147,6 +157,9 @@ class VpCli(unittest.TestCase):
         self.assertBadInput("calibrate", "--image", os.path.join(self.dir, "light1.png"),
                             "--vp", "100,100", "--vp", "200,900", "--json")
         self.assertBadInput("calibrate", "--vp", "1640,480", "--vp", "-360,480", "--json")
+        self.assertIn("k1", self.assertBadInput("calibrate", "--image", black, "--estimate-k1", "--json"))
+        self.assertBadInput("calibrate", "--vp", "1640,480", "--vp", "-360,480", "--width", "1280",
+                            "--height", "960", "--estimate-k1", "--json")
 
     def test_eval_on_ecd_when_present(self):
         data = os.environ.get("VIGIL_SHARED_DATA", "")
