@@ -1,7 +1,9 @@
-# The technician's commissioning tools: outlining danger zones on the camera picture. They
+# The technician's commissioning tools: outlining danger zones and drawing check lines for
+# the vanishing points on the camera picture. They
 # collect what the technician draws; the engine checks and stores the zones.
 vigil_add_library(vigil_widgets_commissioning
   SOURCES
     ../include/vigil/widgets/polygon_tool.h polygon_tool.cpp
+    ../include/vigil/widgets/line_tool.h line_tool.cpp
   PUBLIC_DEPS vigil_widgets)
 set_target_properties(vigil_widgets_commissioning PROPERTIES AUTOMOC ON)

@@ -1,9 +1,11 @@
 # The technician's commissioning screens: the danger-zone editor (zones drawn and clustered
-# on a still picture, checked and stored by engine/zones).
+# on a still picture, checked and stored by engine/zones) and the check of the vanishing
+# points against lines drawn by hand.
 vigil_add_library(vigil_gui_commissioning
   SOURCES
     zones_file.h zones_file.cpp
     zone_editor.h zone_editor.cpp
+    vp_check.h vp_check.cpp
   PUBLIC_DEPS vigil_widgets_commissioning vigil_widgets vigil_engine Qt6::Widgets Qt6::Concurrent)
 target_include_directories(vigil_gui_commissioning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(vigil_gui_commissioning PROPERTIES AUTOMOC ON)

@@ -1,6 +1,6 @@
-// PolygonTool, tested like the ROI tool: the handlers with hand-built events, then QTest
-// clicks and keys through a real CameraView at two zoom levels, asserting the vertices in
-// image pixels.
+// The commissioning tools of the camera view (polygon tool for zones, line tool for VP
+// checks), tested like the ROI tool: the handlers with hand-built events, then QTest clicks,
+// drags and keys through a real CameraView, asserting the geometry in image pixels.
 #include "camera_tool_driver.h"
 #include "qt_test_application.h"
 #include "vigil/widgets/camera_view.h"
@@ -129,5 +129,67 @@ TEST_P(PolygonToolInView, QTestClicksLandOnTheImagePixels) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Zoom, PolygonToolInView, ::testing::Values(1.0, 2.5));
+
+}  // namespace
+
+#include "vigil/widgets/line_tool.h"
+
+namespace {
+
+using vigil::widgets::LineTool;
+
+CameraToolEvent lineAt(double x, double y, double widgetScale = 1.0) {
+  CameraToolEvent e;
+  e.imagePos = QPointF(x, y);
+  e.widgetPos = QPointF(x, y) * widgetScale;
+  e.button = Qt::LeftButton;
+  e.buttons = Qt::LeftButton;
+  return e;
+}
+
+TEST(LineTool, DragsDrawLinesClicksDoNotBackspaceRemovesEscAbandons) {
+  vigil::test::ensureApplication();
+  LineTool tool;
+  tool.setImageSize(QSize(200, 100));
+  QSignalSpy changed(&tool, &LineTool::linesChanged);
+  tool.mousePress(lineAt(10, 90));
+  tool.mouseMove(lineAt(50, 60));
+  tool.mouseRelease(lineAt(300, 20));  // outside: clamped
+  ASSERT_EQ(tool.lines().size(), 1);
+  EXPECT_EQ(tool.lines()[0].p2(), QPointF(200, 20));
+  tool.mousePress(lineAt(40, 40));
+  tool.mouseRelease(lineAt(41, 41));  // a click
+  EXPECT_EQ(tool.lines().size(), 1);
+  tool.mousePress(lineAt(40, 40));
+  tool.mouseMove(lineAt(80, 40));
+  QKeyEvent esc(QEvent::KeyPress, Qt::Key_Escape, Qt::NoModifier);
+  EXPECT_TRUE(tool.keyPress(&esc));
+  EXPECT_FALSE(tool.dragging());
+  tool.mouseRelease(lineAt(80, 40));
+  EXPECT_EQ(tool.lines().size(), 1);
+  QKeyEvent back(QEvent::KeyPress, Qt::Key_Backspace, Qt::NoModifier);
+  EXPECT_TRUE(tool.keyPress(&back));
+  EXPECT_TRUE(tool.lines().isEmpty());
+  EXPECT_FALSE(tool.keyPress(&back));
+  EXPECT_EQ(changed.count(), 2);
+}
+
+TEST(LineTool, QTestDragsThroughTheViewLandOnImagePixels) {
+  vigil::test::ensureApplication();
+  CameraView view;
+  view.resize(640, 480);
+  QImage picture(320, 240, QImage::Format_RGB32);
+  picture.fill(Qt::darkGray);
+  view.setImage(picture);
+  view.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+  LineTool tool;
+  view.setTool(&tool);
+  vigil::test::CameraToolDriver driver(&view);
+  driver.drag(QPointF(20, 200), QPointF(150, 100));
+  ASSERT_EQ(tool.lines().size(), 1);
+  EXPECT_NEAR(tool.lines()[0].x1(), 20, 0.5);
+  EXPECT_NEAR(tool.lines()[0].y2(), 100, 0.5);
+}
 
 }  // namespace

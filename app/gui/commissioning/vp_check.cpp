@@ -1,0 +1,271 @@
+#include "vp_check.h"
+
+#include "vigil/core/error.h"
+#include "vigil/vp/vp_detector.h"
+#include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/image_conversion.h"
+#include "vigil/widgets/line_tool.h"
+#include "vigil/widgets/vp_overlay.h"
+
+#include <QCryptographicHash>
+#include <QDateTime>
+#include <QDir>
+#include <QEvent>
+#include <QFile>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLabel>
+#include <QPushButton>
+#include <QStandardPaths>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+
+namespace vigil::gui {
+
+namespace {
+
+QString defaultLogFile(const QString& camera) {
+  QString safe;
+  for (const QChar c : camera)
+    safe += (c.isLetterOrNumber() && c.unicode() < 128) || c == u'-' || c == u'_' ? c : u'_';
+  const QByteArray hash = QCryptographicHash::hash(camera.toUtf8(), QCryptographicHash::Sha256).toHex().left(8);
+  const QString folder =
+      QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath(QStringLiteral("commissioning"));
+  return QDir(folder).filePath(safe.left(64) + u'-' + QString::fromLatin1(hash) + QStringLiteral("-vp-checks.jsonl"));
+}
+
+QJsonObject toJson(const VanishingPoint& v) {
+  return {{QStringLiteral("x"), v.x}, {QStringLiteral("y"), v.y}, {QStringLiteral("w"), v.w},
+          {QStringLiteral("label"), QString::fromLatin1(toString(v.label))}};
+}
+
+cv::Mat toBgr(const QImage& frame) {
+  const QImage rgb = frame.convertToFormat(QImage::Format_RGB888);
+  const cv::Mat view(rgb.height(), rgb.width(), CV_8UC3, const_cast<uchar*>(rgb.constBits()),
+                     static_cast<size_t>(rgb.bytesPerLine()));
+  cv::Mat bgr;
+  cv::cvtColor(view, bgr, cv::COLOR_RGB2BGR);
+  return bgr;
+}
+
+}  // namespace
+
+VpCheck::VpCheck(QWidget* parent) : QWidget(parent) {
+  setObjectName(QStringLiteral("vpCheck"));
+  view_ = new widgets::CameraView(this);
+  overlay_ = new widgets::VpOverlay(this);
+  view_->addOverlay(overlay_);
+  lineTool_ = new widgets::LineTool(this);
+  view_->setTool(lineTool_);
+  help_ = new QLabel(this);
+  help_->setWordWrap(true);
+  result_ = new QLabel(this);
+  result_->setObjectName(QStringLiteral("vpCheckResult"));
+  result_->setWordWrap(true);
+  result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  pictureButton_ = new QPushButton(this);
+  detectButton_ = new QPushButton(this);
+  clearButton_ = new QPushButton(this);
+  recordButton_ = new QPushButton(this);
+  auto* side = new QVBoxLayout;
+  side->addWidget(help_);
+  side->addWidget(pictureButton_);
+  side->addWidget(detectButton_);
+  side->addWidget(clearButton_);
+  side->addWidget(result_, 1);
+  side->addWidget(recordButton_);
+  auto* layout = new QHBoxLayout(this);
+  layout->addWidget(view_, 3);
+  layout->addLayout(side, 1);
+
+  connect(pictureButton_, &QPushButton::clicked, this, &VpCheck::takePicture);
+  connect(detectButton_, &QPushButton::clicked, this, &VpCheck::detect);
+  connect(clearButton_, &QPushButton::clicked, this, &VpCheck::clearLines);
+  connect(recordButton_, &QPushButton::clicked, this, &VpCheck::recordCheck);
+  connect(lineTool_, &widgets::LineTool::linesChanged, this, [this] { recompute(); });
+  connect(lineTool_, &widgets::CameraTool::messageEmitted, this, [this](const QString& m) { showText(m); });
+  connect(&watcher_, &QFutureWatcher<VpResult>::finished, this, &VpCheck::detected);
+  retranslate();
+  recompute();
+}
+
+VpCheck::~VpCheck() { watcher_.waitForFinished(); }
+
+void VpCheck::retranslate() {
+  help_->setText(tr("Take a still picture, detect the vanishing points, then drag two or more lines by hand "
+                    "along edges that run to one of them (rails, platform edge). Vigil compares the point "
+                    "where your lines meet with the nearest detection."));
+  pictureButton_->setText(tr("Take &picture"));
+  detectButton_->setText(tr("&Detect vanishing points"));
+  clearButton_->setText(tr("C&lear lines"));
+  recordButton_->setText(tr("&Record check"));
+  recordButton_->setToolTip(tr("Append this check to the camera's commissioning log"));
+  recompute();
+}
+
+void VpCheck::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(event);
+}
+
+void VpCheck::setCamera(const QString& camera, const QString& logFile) {
+  camera_ = camera;
+  logFile_ = logFile.isEmpty() ? defaultLogFile(camera) : logFile;
+}
+
+void VpCheck::showLiveFrame(const QImage& frame) {
+  latestFrame_ = frame;
+  if (!hasPicture()) view_->setImage(frame);
+}
+
+void VpCheck::takePicture() {
+  if (latestFrame_.isNull()) {
+    showText(tr("No live frame yet"), true);
+    return;
+  }
+  setPicture(toBgr(latestFrame_));
+}
+
+void VpCheck::setPicture(const cv::Mat& bgr) {
+  if (bgr.empty() || bgr.type() != CV_8UC3) {
+    showText(tr("The picture must be an 8-bit colour image"), true);
+    return;
+  }
+  picture_ = bgr.clone();
+  detection_.reset();
+  overlay_->clear();
+  view_->setImage(widgets::toQImage(picture_));
+  lineTool_->clear();
+  recompute();
+}
+
+void VpCheck::detect() {
+  if (!hasPicture()) takePicture();
+  if (!hasPicture() || detecting()) return;
+  showText(tr("Detecting the vanishing points…"));
+  const cv::Mat picture = picture_;
+  watcher_.setFuture(QtConcurrent::run([picture] { return detectVanishingPoints(picture); }));
+  detectButton_->setEnabled(false);
+}
+
+void VpCheck::detected() {
+  detectButton_->setEnabled(true);
+  try {
+    detection_ = watcher_.result();
+    overlay_->setResult(*detection_);
+  } catch (const std::exception& e) {
+    detection_.reset();
+    overlay_->clear();
+    showText(tr("Detection failed: %1").arg(QString::fromStdString(e.what())), true);
+    emit detectionReady();
+    return;
+  }
+  recompute();
+  emit detectionReady();
+}
+
+void VpCheck::clearLines() { lineTool_->clear(); }
+
+void VpCheck::recompute() {
+  check_.reset();
+  const QVector<QLineF> lines = lineTool_->lines();
+  QString detectionText;
+  if (detection_) {
+    detectionText = tr("%n vanishing point(s) detected", nullptr, static_cast<int>(detection_->vps.size()));
+    if (detection_->focal) detectionText += tr(" (focal length %1 px)").arg(QLocale().toString(*detection_->focal, 'f', 0));
+    detectionText += u'.';
+  } else {
+    detectionText = hasPicture() ? tr("Not detected yet.") : tr("No picture yet.");
+  }
+  recordButton_->setEnabled(false);
+  if (!hasPicture() || lines.size() < 2) {
+    showText(detectionText + u' ' + tr("Lines drawn: %1 (at least 2 needed).").arg(lines.size()));
+    return;
+  }
+  std::vector<cv::Vec4d> segments;
+  // Tool coordinates are continuous (pixel i covers [i, i + 1)); the engine's pixel i is at i.
+  for (const QLineF& l : lines) segments.emplace_back(l.x1() - 0.5, l.y1() - 0.5, l.x2() - 0.5, l.y2() - 0.5);
+  VpCheckResult r;
+  try {
+    r.manual = vpFromSegments(segments, picture_.cols, picture_.rows);
+  } catch (const InputError& e) {
+    showText(detectionText + u' ' + tr("Your lines give no vanishing point: %1").arg(QString::fromStdString(e.what())), true);
+    return;
+  }
+  QString text = detectionText + u' ';
+  const VanishingPoint& m = r.manual.vp;
+  text += m.atInfinity() ? tr("Your lines are parallel in the picture (direction %1, %2).")
+                                .arg(QLocale().toString(m.x, 'f', 3), QLocale().toString(m.y, 'f', 3))
+                         : tr("Your lines meet at (%1, %2), within %3 px of every line.")
+                               .arg(QLocale().toString(m.x, 'f', 1), QLocale().toString(m.y, 'f', 1),
+                                    QLocale().toString(r.manual.residualPx, 'f', 1));
+  if (detection_ && !detection_->vps.empty() && detection_->focal) {
+    const auto [index, angle] = nearestVp(m, detection_->vps, *detection_->focal, picture_.cols, picture_.rows);
+    r.nearest = index;
+    r.angleDeg = angle;
+    const VanishingPoint& d = detection_->vps[static_cast<size_t>(index)];
+    if (!m.atInfinity() && !d.atInfinity()) r.pixels = std::hypot(m.x - d.x, m.y - d.y);
+    text += u' ' + tr("Nearest detection: the %1 vanishing point, %2° away%3.")
+                       .arg(QString::fromLatin1(toString(d.label)), QLocale().toString(angle, 'f', 2),
+                            r.pixels ? tr(" (%1 px)").arg(QLocale().toString(*r.pixels, 'f', 1)) : QString());
+  } else if (detection_) {
+    text += u' ' + tr("No detection to compare with (no focal length or no vanishing point).");
+  }
+  check_ = r;
+  recordButton_->setEnabled(true);
+  showText(text);
+}
+
+bool VpCheck::recordCheck() {
+  if (!check_) {
+    showText(tr("Nothing to record: draw at least two lines first"), true);
+    return false;
+  }
+  QJsonArray lines;
+  for (const QLineF& l : lineTool_->lines()) lines.append(QJsonArray{l.x1(), l.y1(), l.x2(), l.y2()});
+  QJsonObject entry{{QStringLiteral("time"), QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs)},
+                    {QStringLiteral("camera"), camera_},
+                    {QStringLiteral("technician"), technician_},
+                    {QStringLiteral("image_size"), QJsonArray{picture_.cols, picture_.rows}},
+                    {QStringLiteral("lines"), lines},
+                    {QStringLiteral("manual_vp"), toJson(check_->manual.vp)},
+                    {QStringLiteral("residual_px"), check_->manual.residualPx}};
+  if (detection_) {
+    QJsonArray vps;
+    for (const VanishingPoint& v : detection_->vps) vps.append(toJson(v));
+    entry.insert(QStringLiteral("detected_vps"), vps);
+    if (detection_->focal) entry.insert(QStringLiteral("focal_px"), *detection_->focal);
+    if (check_->nearest >= 0) {
+      entry.insert(QStringLiteral("nearest"), check_->nearest);
+      entry.insert(QStringLiteral("angle_deg"), check_->angleDeg);
+    }
+  }
+  QDir().mkpath(QFileInfo(logFile_).absolutePath());
+  QFile f(logFile_);
+  const QByteArray line = QJsonDocument(entry).toJson(QJsonDocument::Compact) + '\n';
+  if (!f.open(QIODevice::Append | QIODevice::WriteOnly) || f.write(line) != line.size() || !f.flush()) {
+    showText(tr("The check was not recorded: %1").arg(f.errorString()), true);
+    return false;
+  }
+  f.close();
+  showText(text_ + u' ' + tr("Recorded in %1.").arg(QFileInfo(logFile_).fileName()));
+  emit checkRecorded(logFile_);
+  return true;
+}
+
+void VpCheck::showText(const QString& text, bool error) {
+  text_ = text;
+  result_->setText(text);
+  result_->setStyleSheet(error ? QStringLiteral("color: #ff6b6b;") : QString());
+}
+
+QString VpCheck::resultText() const { return text_; }
+
+}  // namespace vigil::gui

@@ -1,0 +1,101 @@
+#pragma once
+// The technician's check of the vanishing points (commissioning): on a still picture from
+// the live camera, Vigil detects the VPs (off the GUI thread) and shows them with their
+// support lines; the technician drags lines by hand along edges that run to one VP (the
+// rails, the platform edge). The engine intersects them (vp/manual_vp.h) and the panel says
+// how far the hand-drawn VP lies from the nearest detection, as an angle between viewing rays
+// (with the detection's focal length) and in pixels. "Record check" appends the check to
+// the camera's commissioning log (<application data folder>/commissioning/<camera>-vp-checks
+// .jsonl, one JSON object per line: time, camera, technician, both VPs, lines, angle).
+
+#include "vigil/vp/manual_vp.h"
+#include "vigil/vp/vp_detector.h"
+
+#include <QFutureWatcher>
+#include <QImage>
+#include <QWidget>
+
+#include <opencv2/core.hpp>
+#include <optional>
+
+class QLabel;
+class QPushButton;
+
+namespace vigil::widgets {
+class CameraView;
+class LineTool;
+class VpOverlay;
+}  // namespace vigil::widgets
+
+namespace vigil::gui {
+
+// What one check found.
+struct VpCheckResult {
+  ManualVp manual;
+  int nearest = -1;              // index into the detection's vps (-1: none)
+  double angleDeg = 0.0;         // between the manual VP and the nearest detection
+  std::optional<double> pixels;  // their distance when both are finite
+};
+
+class VpCheck : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit VpCheck(QWidget* parent = nullptr);
+  ~VpCheck() override;
+
+  // The camera being checked and the technician recorded with each check.
+  void setCamera(const QString& camera, const QString& logFile = QString());
+  void setTechnician(const QString& name) { technician_ = name; }
+  QString logFile() const { return logFile_; }
+
+  void setPicture(const cv::Mat& bgr);
+  bool hasPicture() const { return !picture_.empty(); }
+  bool detecting() const { return watcher_.isRunning(); }
+  const std::optional<VpResult>& detection() const { return detection_; }
+  const std::optional<VpCheckResult>& check() const { return check_; }
+  QString resultText() const;
+  widgets::CameraView* view() const { return view_; }
+  widgets::LineTool* lineTool() const { return lineTool_; }
+
+ public slots:
+  void showLiveFrame(const QImage& frame);
+  void takePicture();
+  void detect();
+  void clearLines();
+  // Appends the current check to the log; false (reason shown) without a check or on error.
+  bool recordCheck();
+
+ signals:
+  void detectionReady();
+  void checkRecorded(const QString& file);
+
+ protected:
+  void changeEvent(QEvent* event) override;
+
+ private:
+  void retranslate();
+  void detected();
+  void recompute();
+  void showText(const QString& text, bool error = false);
+
+  QString camera_, logFile_, technician_;
+  cv::Mat picture_;
+  QImage latestFrame_;
+  std::optional<VpResult> detection_;
+  std::optional<VpCheckResult> check_;
+  QFutureWatcher<VpResult> watcher_;
+  QString text_;
+
+  widgets::CameraView* view_ = nullptr;
+  widgets::LineTool* lineTool_ = nullptr;
+  widgets::VpOverlay* overlay_ = nullptr;
+  QLabel* help_ = nullptr;
+  QLabel* result_ = nullptr;
+  QPushButton* pictureButton_ = nullptr;
+  QPushButton* detectButton_ = nullptr;
+  QPushButton* clearButton_ = nullptr;
+  QPushButton* recordButton_ = nullptr;
+};
+
+}  // namespace vigil::gui

@@ -1,0 +1,113 @@
+// The technician's VP check on a rendered station: detection off the GUI thread, two lines
+// dragged by hand (QTest) towards the true tracks VP meet within a fraction of a degree of
+// the detected tracks VP, and the check is appended to a real log file as one JSON line;
+// without two lines nothing is recorded.
+#include "vp_check.h"
+
+#include "camera_tool_driver.h"
+#include "qt_test_application.h"
+#include "vigil/hw/sim/render_set.h"
+#include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/line_tool.h"
+
+#include <gtest/gtest.h>
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+namespace {
+
+using vigil::gui::VpCheck;
+
+class VpCheckTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { vigil::test::ensureApplication(); }
+  QTemporaryDir dir_;
+};
+
+TEST_F(VpCheckTest, HandDrawnRailsMeetTheDetectedTracksVpAndTheCheckIsLogged) {
+  vigil::sim::SceneOptions o;
+  o.kind = vigil::sim::SceneKind::Station;
+  o.seed = 4;
+  o.width = 640;
+  o.height = 480;
+  const vigil::sim::RenderedSet set = vigil::sim::renderSet(o);
+  double tx = 0, ty = 0;
+  bool found = false;
+  for (const auto& v : set.truth["vps"])
+    if (v["label"] == "tracks" && v["w"].get<double>() == 1.0) tx = v["x"], ty = v["y"], found = true;
+  ASSERT_TRUE(found);
+
+  VpCheck check;
+  check.resize(1200, 700);
+  const QString log = dir_.filePath(QStringLiteral("checks.jsonl"));
+  check.setCamera(QStringLiteral("platform 1"), log);
+  check.setTechnician(QStringLiteral("tech"));
+  check.setPicture(set.ambient);
+  check.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&check));
+  QSignalSpy ready(&check, &VpCheck::detectionReady);
+  check.detect();
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return ready.count() == 1; }, 60000));
+  ASSERT_TRUE(check.detection().has_value()) << check.resultText().toStdString();
+  EXPECT_FALSE(check.recordCheck());  // no lines yet
+
+  // Two lines from the bottom of the picture towards the true VP (engine pixel centres are
+  // at +0.5 in the tool's continuous coordinates).
+  vigil::test::CameraToolDriver driver(check.view());
+  for (double x0 : {120.0, 520.0}) {
+    const QPointF a(x0, 470.0), vp(tx + 0.5, ty + 0.5);
+    driver.drag(a, a + (vp - a) * 0.6);
+  }
+  ASSERT_EQ(check.lineTool()->lines().size(), 2);
+  ASSERT_TRUE(check.check().has_value()) << check.resultText().toStdString();
+  const auto& r = *check.check();
+  ASSERT_GE(r.nearest, 0);
+  EXPECT_EQ(check.detection()->vps[static_cast<size_t>(r.nearest)].label, vigil::VpLabel::Tracks);
+  EXPECT_LT(r.angleDeg, 0.5) << check.resultText().toStdString();
+  EXPECT_NEAR(r.manual.vp.x, tx, 6.0);
+  EXPECT_NEAR(r.manual.vp.y, ty, 6.0);
+
+  ASSERT_TRUE(check.recordCheck()) << check.resultText().toStdString();
+  ASSERT_TRUE(check.recordCheck());
+  QFile f(log);
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  const QList<QByteArray> lines = f.readAll().split('\n');
+  ASSERT_EQ(lines.size(), 3);  // two entries and the final newline
+  const QJsonObject e = QJsonDocument::fromJson(lines[0]).object();
+  EXPECT_EQ(e.value(QStringLiteral("camera")).toString(), QStringLiteral("platform 1"));
+  EXPECT_EQ(e.value(QStringLiteral("technician")).toString(), QStringLiteral("tech"));
+  EXPECT_TRUE(e.contains(QStringLiteral("angle_deg")));
+  EXPECT_EQ(e.value(QStringLiteral("lines")).toArray().size(), 2);
+}
+
+TEST_F(VpCheckTest, LinesOnOneLineGiveAReasonAndAnUnwritableLogAnError) {
+  VpCheck check;
+  check.setCamera(QStringLiteral("cam"), QStringLiteral("/proc/vigil-no-such/checks.jsonl"));
+  check.setPicture(cv::Mat(240, 320, CV_8UC3, cv::Scalar(90, 90, 90)));
+  vigil::widgets::CameraToolEvent e;
+  e.button = Qt::LeftButton;
+  auto line = [&](QPointF a, QPointF b) {
+    e.imagePos = a, e.widgetPos = a * 2.0;
+    check.lineTool()->mousePress(e);
+    e.imagePos = b, e.widgetPos = b * 2.0;
+    check.lineTool()->mouseRelease(e);
+  };
+  line({10, 10}, {50, 50});
+  line({60, 60}, {100, 100});
+  EXPECT_FALSE(check.check().has_value());
+  EXPECT_TRUE(check.resultText().contains(QStringLiteral("one line"))) << check.resultText().toStdString();
+  line({10, 100}, {100, 10});
+  ASSERT_TRUE(check.check().has_value());
+  EXPECT_FALSE(check.recordCheck());
+  EXPECT_TRUE(check.resultText().contains(QStringLiteral("not recorded"))) << check.resultText().toStdString();
+}
+
+}  // namespace
