@@ -17,6 +17,8 @@ if(VIGIL_BUILD_GUI)
   target_link_libraries(vigil-cli PRIVATE vigil_report)
   target_compile_definitions(vigil-cli PRIVATE VIGIL_HAVE_REPORT)
   add_subdirectory(gui)
+  # The review screen and the login (their own folders under gui/, linked into vigil).
+  add_subdirectory(gui/review)
 endif()
 # The technician's commissioning screens (their own folder under gui/, linked into vigil).
 if(VIGIL_BUILD_GUI)

@@ -9,6 +9,7 @@ add_subdirectory(cli)
 if(VIGIL_BUILD_GUI)
   add_subdirectory(widgets)
   add_subdirectory(gui)
+  add_subdirectory(review)
 endif()
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
