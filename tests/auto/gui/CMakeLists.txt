@@ -29,4 +29,5 @@ vigil_add_test(gui scene_overlays SOURCES tst_scene_overlays.cpp
                DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 180)
 vigil_add_test(gui zone_editor SOURCES tst_zone_editor.cpp
                DEPS vigil_gui_commissioning vigil_qt_test_support Qt6::Test QT TIMEOUT 120)
-vigil_add_test(gui zone_editor SOURCES tst_zone_editor.cpp
+vigil_add_test(gui vp_check SOURCES tst_vp_check.cpp
+               DEPS vigil_gui_commissioning vigil_hw vigil_qt_test_support Qt6::Test QT TIMEOUT 120)
