@@ -6,6 +6,7 @@ vigil_add_library(vigil_gui_commissioning
     zones_file.h zones_file.cpp
     zone_editor.h zone_editor.cpp
     vp_check.h vp_check.cpp
+    commissioning_window.h commissioning_window.cpp
   PUBLIC_DEPS vigil_widgets_commissioning vigil_widgets vigil_engine Qt6::Widgets Qt6::Concurrent)
 target_include_directories(vigil_gui_commissioning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(vigil_gui_commissioning PROPERTIES AUTOMOC ON)

@@ -1,0 +1,54 @@
+#include "commissioning_window.h"
+
+#include "vp_check.h"
+#include "zone_editor.h"
+
+#include <QEvent>
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+namespace vigil::gui {
+
+CommissioningWindow::CommissioningWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
+  setObjectName(QStringLiteral("commissioningWindow"));
+  tabs_ = new QTabWidget(this);
+  zones_ = new ZoneEditor(tabs_);
+  vps_ = new VpCheck(tabs_);
+  tabs_->addTab(zones_, QString());
+  tabs_->addTab(vps_, QString());
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(6, 6, 6, 6);
+  layout->addWidget(tabs_);
+  connect(zones_, &ZoneEditor::saved, this, [this](const QString& file) { emit zonesSaved(camera_, file); });
+  resize(1400, 850);
+  retranslate();
+}
+
+void CommissioningWindow::retranslate() {
+  tabs_->setTabText(0, tr("Danger &zones"));
+  tabs_->setTabText(1, tr("&Vanishing points"));
+  setWindowTitle(camera_.isEmpty() ? tr("Vigil — commissioning") : tr("Vigil — commissioning %1").arg(camera_));
+}
+
+void CommissioningWindow::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(event);
+}
+
+void CommissioningWindow::setCamera(const QString& camera) {
+  if (camera == camera_) return;
+  camera_ = camera;
+  zones_->setCamera(camera);
+  vps_->setCamera(camera);
+  retranslate();
+}
+
+void CommissioningWindow::setTechnician(const QString& name) { vps_->setTechnician(name); }
+
+void CommissioningWindow::showLiveFrame(const QImage& frame) {
+  // Only the visible tab needs the frames; both keep the latest for "Take picture".
+  zones_->showLiveFrame(frame);
+  vps_->showLiveFrame(frame);
+}
+
+}  // namespace vigil::gui
