@@ -28,6 +28,15 @@ cv::Rect parseRoi(const std::string& text) {
   return {v[0], v[1], v[2], v[3]};
 }
 
+// The normals' profile across the item and the templates at the same samples (additive key).
+nlohmann::json profileJson(const CrossProfile& p) {
+  nlohmann::json templates = nlohmann::json::object();
+  for (const auto& [kind, nx] : p.templateNx)
+    templates[toString(kind)] = {{"nx", nx}, {"nz", p.templateNz.at(kind)}};
+  return {{"offset", p.offset}, {"measured_nx", p.measuredNx}, {"measured_nz", p.measuredNz},
+          {"samples", p.samples}, {"templates", templates}};
+}
+
 class ClassifyCommand : public Command {
  public:
   const char* name() const override { return "classify"; }
@@ -51,11 +60,12 @@ class ClassifyCommand : public Command {
     const Verdict v = classifyRoi(ps, set.images, set.ambient, roi);
     nlohmann::json distances = nlohmann::json::object();
     for (const auto& [name, d] : v.distances) distances[name] = d;
-    const nlohmann::json out = {
+    nlohmann::json out = {
         {"shape", toString(v.shape)}, {"verdict", v.verdict}, {"confidence", v.confidence},
         {"distances", distances}, {"valid_fraction", v.validFraction}, {"reason", v.reason},
         {"axis_deg", v.item.axisAngleDeg}, {"curvature", v.fit.curvature},
         {"ms", millisecondsSince(start)}};
+    out["profile"] = profileJson(v.fit.profile);
     if (json_) {
       printJson(out);
     } else {

@@ -21,6 +21,24 @@ bool classificationAvailable() {
 #endif
 }
 
+vigil::widgets::ProfileSet profileSetOf(const AnalysisResult& result) {
+  vigil::widgets::ProfileSet set;
+  auto points = [&](const QVector<double>& values) {
+    QVector<QPointF> p;
+    for (qsizetype i = 0; i < values.size() && i < result.profileOffset.size(); ++i)
+      p.append(QPointF(result.profileOffset[i], values[i]));
+    return p;
+  };
+  if (result.profileOffset.isEmpty()) return set;
+  set.measuredNx = points(result.profileNx);
+  set.measuredNz = points(result.profileNz);
+  for (auto it = result.templateNx.cbegin(); it != result.templateNx.cend(); ++it)
+    set.templateNx.insert(it.key(), points(it.value()));
+  for (auto it = result.templateNz.cbegin(); it != result.templateNz.cend(); ++it)
+    set.templateNz.insert(it.key(), points(it.value()));
+  return set;
+}
+
 AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi) {
   AnalysisResult result;
   result.roi = roi;
@@ -59,6 +77,16 @@ AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi) {
     result.reason = QString::fromStdString(verdict.reason);
     for (const auto& [name, d] : verdict.distances)
       result.distances.insert(QString::fromStdString(name), d);
+    const CrossProfile& profile = verdict.fit.profile;
+    auto qvec = [](const std::vector<double>& v) { return QVector<double>(v.begin(), v.end()); };
+    result.profileOffset = qvec(profile.offset);
+    result.profileNx = qvec(profile.measuredNx);
+    result.profileNz = qvec(profile.measuredNz);
+    for (const auto& [kind, nx] : profile.templateNx) {
+      const QString name = QString::fromLatin1(toString(kind));
+      result.templateNx.insert(name, qvec(nx));
+      result.templateNz.insert(name, qvec(profile.templateNz.at(kind)));
+    }
 #endif
     result.solveMs = timer.nsecsElapsed() / 1e6;
   } catch (const std::exception& e) {

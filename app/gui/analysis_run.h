@@ -6,12 +6,14 @@
 
 #include "capture_worker.h"
 #include "vigil/photometric/normal_map.h"
+#include "vigil/widgets/profile_chart.h"
 
 #include <QFutureWatcher>
 #include <QMap>
 #include <QObject>
 #include <QRect>
 #include <QString>
+#include <QVector>
 
 namespace vigil::gui {
 
@@ -27,9 +29,17 @@ struct AnalysisResult {
   double confidence = 0;
   QString reason;
   QMap<QString, double> distances;
+  // The normals' profile across the item (with a verdict): position t across the item in
+  // [-1, 1], the measured N_x / N_z (medians along the item) and each template's (engine name
+  // → values) at the same t. Empty without a verdict or without valid pixels on the item.
+  QVector<double> profileOffset, profileNx, profileNz;
+  QMap<QString, QVector<double>> templateNx, templateNz;
   QString error;             // non-empty: the solve failed (the rest is unset)
   CapturedSet capture;       // the frames analysed (whole pictures), kept for the evidence
 };
+
+// The profile of a result as the verdict panel's chart takes it (empty when there is none).
+vigil::widgets::ProfileSet profileSetOf(const AnalysisResult& result);
 
 // Whether this build links the engine's classifier.
 bool classificationAvailable();

@@ -36,6 +36,33 @@ cv::Vec3d templateNormalCS(ShapeKind kind, double t, double cosTh, double sinTh,
   return n;
 }
 
+float median(std::vector<float>& v) {
+  const size_t h = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + h, v.end());
+  if (v.size() % 2) return v[h];
+  return 0.5f * (v[h] + *std::max_element(v.begin(), v.begin() + h));
+}
+
+CrossProfile crossProfile(std::vector<std::vector<float>>& nx, std::vector<std::vector<float>>& nz,
+                          double cosTh, double sinTh, bool full3d) {
+  CrossProfile p;
+  const int bins = static_cast<int>(nx.size());
+  for (int b = 0; b < bins; ++b) {
+    if (nx[b].empty()) continue;
+    const double t = -1.0 + (2.0 * b + 1.0) / bins;
+    p.offset.push_back(t);
+    p.samples.push_back(static_cast<int>(nx[b].size()));
+    p.measuredNx.push_back(median(nx[b]));
+    p.measuredNz.push_back(median(nz[b]));
+    for (ShapeKind k : {ShapeKind::HalfCylinder, ShapeKind::Prism, ShapeKind::Cuboid}) {
+      const cv::Vec3d g = templateNormalCS(k, t, cosTh, sinTh, full3d);
+      p.templateNx[k].push_back(g[0]);
+      p.templateNz[k].push_back(g[2]);
+    }
+  }
+  return p;
+}
+
 }  // namespace
 
 cv::Vec3d templateNormal(ShapeKind kind, double t, double axisAngleDeg, bool full3d) {
@@ -56,6 +83,8 @@ ShapeFit fitShapes(const NormalMap& normals, const ItemRegion& item) {
   double sqq = 0.0, sqt = 0.0, stt = 0.0;
   int itemPixels = 0;
   std::vector<std::pair<double, double>> slopes;  // (template, measured) for the residual
+  constexpr int bins = CrossProfile::kBins;
+  std::vector<std::vector<float>> binNx(bins), binNz(bins);
   for (int y = 0; y < item.mask.rows; ++y) {
     for (int x = 0; x < item.mask.cols; ++x) {
       if (!item.mask.at<std::uint8_t>(y, x)) continue;
@@ -71,6 +100,9 @@ ShapeFit fitShapes(const NormalMap& normals, const ItemRegion& item) {
         sum[k] += cv::norm(n - g);
       }
       ++fit.samples;
+      const int bin = std::min(bins - 1, static_cast<int>((t + 1.0) / 2.0 * bins));
+      binNx[bin].push_back(static_cast<float>(n[0]));
+      binNz[bin].push_back(static_cast<float>(n[2]));
       // Slope across the axis: measured (n·c)/n_z against the cylinder's t/√(1−t²).
       if (std::abs(t) <= 0.9 && n[2] > 0.05) {
         const double cx = std::cos(th), cy = std::sin(th);
@@ -104,6 +136,7 @@ ShapeFit fitShapes(const NormalMap& normals, const ItemRegion& item) {
     fit.curvatureResidual = std::sqrt(r / slopes.size());
   }
   (void)sqq;
+  fit.profile = crossProfile(binNx, binNz, cosTh, sinTh, d3);
   return fit;
 }
 

@@ -221,6 +221,27 @@ class ClassifyCli(unittest.TestCase):
         self.assertEqual(sorted(v["distances"]), ["cuboid", "half-cylinder", "prism"])
         self.assertTrue(0.0 <= v["confidence"] <= 1.0)
 
+    def test_profile_across_the_item(self):
+        code, out, err = run("classify", *self.args, "--roi", self.roi, "--json")
+        self.assertEqual(code, 0, err)
+        p = json.loads(out)["profile"]
+        n = len(p["offset"])
+        self.assertGreaterEqual(n, 10)
+        self.assertEqual(p["offset"], sorted(p["offset"]))
+        self.assertTrue(all(-1.0 <= t <= 1.0 for t in p["offset"]))
+        self.assertEqual(len(p["measured_nx"]), n)
+        self.assertEqual(len(p["measured_nz"]), n)
+        self.assertEqual(sorted(p["templates"]), ["cuboid", "half-cylinder", "prism"])
+        for t in p["templates"].values():
+            self.assertEqual(len(t["nx"]), n)
+            self.assertEqual(len(t["nz"]), n)
+        # A flat blade: the measured profile is nearer the cuboid's than the half-cylinder's.
+        def dist(name):
+            t = p["templates"][name]
+            return sum(((a - b) ** 2 + (c - d) ** 2) ** 0.5 for a, b, c, d in
+                       zip(t["nx"], p["measured_nx"], t["nz"], p["measured_nz"])) / n
+        self.assertLess(dist("cuboid"), dist("half-cylinder"))
+
     def test_bad_rectangles(self):
         for roi, mention in (("630,470,20,20", "not inside"), ("-5,10,40,40", "not inside"),
                              ("10,10,7,40", "at least 8×8"), ("1,2,3", "x,y,w,h")):

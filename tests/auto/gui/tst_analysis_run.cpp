@@ -86,6 +86,18 @@ TEST_F(AnalysisRunTest, CapturesThenSolvesInsideTheRegion) {
   EXPECT_EQ(result.hasVerdict, vigil::gui::classificationAvailable());
   if (result.hasVerdict) {
     EXPECT_EQ(result.verdict, QStringLiteral("knife"));
+    // The profile across the blade, with the three templates at the same samples.
+    ASSERT_GE(result.profileOffset.size(), 8);
+    EXPECT_EQ(result.profileNx.size(), result.profileOffset.size());
+    EXPECT_EQ(result.profileNz.size(), result.profileOffset.size());
+    EXPECT_EQ(result.templateNx.size(), 3);
+    EXPECT_EQ(result.templateNx.value(QStringLiteral("cuboid")).size(), result.profileOffset.size());
+    const vigil::widgets::ProfileSet set = vigil::gui::profileSetOf(result);
+    EXPECT_EQ(set.measuredNx.size(), result.profileOffset.size());
+    EXPECT_EQ(set.templateNz.size(), 3);
+    EXPECT_DOUBLE_EQ(set.measuredNz.front().x(), result.profileOffset.front());
+  } else {
+    EXPECT_TRUE(vigil::gui::profileSetOf(result).isEmpty());
   }
   station.stop();
 }

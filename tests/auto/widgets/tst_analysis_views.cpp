@@ -4,6 +4,7 @@
 #include "qt_test_application.h"
 #include "vigil/widgets/false_colour.h"
 #include "vigil/widgets/normal_map_view.h"
+#include "vigil/widgets/profile_chart.h"
 #include "vigil/widgets/verdict_panel.h"
 
 #include <gtest/gtest.h>
@@ -97,6 +98,33 @@ TEST_F(AnalysisViewsTest, VerdictPanelNeverFakesAVerdict) {
   EXPECT_TRUE(panel.detailText().contains(QStringLiteral("rounded")));
   EXPECT_NE(VerdictPanel::colourFor(QStringLiteral("knife")),
             VerdictPanel::colourFor(QStringLiteral("uncertain")));
+}
+
+// The profile chart draws the measured curve and one dashed curve per template on both charts,
+// and says so when the engine gave no profile.
+TEST_F(AnalysisViewsTest, ProfileChartDrawsMeasuredAndTemplates) {
+  VerdictPanel panel;
+  panel.show();  // the "none" text is reported while it is visible
+  ProfileChart* chart = panel.profileChart();
+  chart->showNone(QStringLiteral("no item found"));
+  EXPECT_FALSE(chart->hasProfiles());
+  EXPECT_EQ(chart->noneText(), QStringLiteral("no item found"));
+
+  ProfileSet set;
+  for (int i = 0; i < 10; ++i) {
+    const double t = -0.9 + 0.2 * i;
+    set.measuredNx.append({t, 0.02});
+    set.measuredNz.append({t, 0.99});
+    for (const char* name : {"half-cylinder", "prism", "cuboid"}) {
+      set.templateNx[QString::fromLatin1(name)].append({t, t});
+      set.templateNz[QString::fromLatin1(name)].append({t, 1.0});
+    }
+  }
+  panel.setProfiles(set);
+  EXPECT_TRUE(chart->hasProfiles());
+  EXPECT_EQ(chart->seriesCount(0), 4);
+  EXPECT_EQ(chart->seriesCount(1), 4);
+  EXPECT_TRUE(chart->noneText().isEmpty());
 }
 
 }  // namespace

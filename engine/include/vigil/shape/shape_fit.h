@@ -12,6 +12,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include "vigil/photometric/normal_map.h"
 #include "vigil/shape/item_region.h"
@@ -25,6 +26,19 @@ const char* toString(ShapeKind kind);  // "half-cylinder", "prism", "cuboid"
 // when full3d, else the normalised (nx, 0, nz).
 cv::Vec3d templateNormal(ShapeKind kind, double t, double axisAngleDeg, bool full3d);
 
+// The normals' profile across the item (the thesis's figures): the item's valid pixels binned
+// by their position t across the axis, each bin's N_x and N_z the median over its pixels (so
+// along the axis, robust to specks and highlights), with the three templates at the same t.
+// Only bins holding pixels are listed; all vectors have the same length.
+struct CrossProfile {
+  static constexpr int kBins = 20;       // over t ∈ [-1, 1]
+  std::vector<double> offset;            // bin centre t (−1 … +1, image right of the axis > 0)
+  std::vector<double> measuredNx, measuredNz;
+  std::vector<int> samples;              // pixels per bin
+  std::map<ShapeKind, std::vector<double>> templateNx, templateNz;
+  bool empty() const { return offset.empty(); }
+};
+
 struct ShapeFit {
   std::map<ShapeKind, double> distances;  // thesis d per template
   ShapeKind best = ShapeKind::Cuboid;
@@ -36,6 +50,7 @@ struct ShapeFit {
   int samples = 0;          // valid item pixels used
   double validFraction = 0.0;  // of the item's pixels
   double observability = 0.0;  // |c_x| = |cos(axis angle)| for two lights, 1 with 3+ lights
+  CrossProfile profile;
 };
 
 ShapeFit fitShapes(const NormalMap& normals, const ItemRegion& item);

@@ -77,5 +77,32 @@ TEST(Shape, EachTemplateIsItsOwnBestFit) {
   }
 }
 
+// The profile across the item: the measured medians follow the item's own template and not
+// the others (prism: a step in N_x at the centre; cylinder: N_x rising through 0), and every
+// template is given at the same samples.
+TEST(Shape, ProfileAcrossTheItemFollowsItsTemplate) {
+  for (ShapeKind kind : {ShapeKind::HalfCylinder, ShapeKind::Prism, ShapeKind::Cuboid}) {
+    const Synthetic s = make(kind, 20.0);
+    const ItemRegion item = findItem(s.colour, s.normals, s.roi);
+    const CrossProfile p = fitShapes(s.normals, item).profile;
+    ASSERT_GE(p.offset.size(), 12u) << toString(kind);
+    ASSERT_EQ(p.measuredNx.size(), p.offset.size());
+    ASSERT_EQ(p.measuredNz.size(), p.offset.size());
+    ASSERT_EQ(p.templateNx.size(), 3u);
+    double own = 0.0, other = 1e9;
+    for (const auto& [k, nx] : p.templateNx) {
+      ASSERT_EQ(nx.size(), p.offset.size());
+      double d = 0.0;
+      for (size_t i = 0; i < nx.size(); ++i)
+        d += std::hypot(nx[i] - p.measuredNx[i], p.templateNz.at(k)[i] - p.measuredNz[i]);
+      d /= nx.size();
+      if (k == kind) own = d; else other = std::min(other, d);
+    }
+    EXPECT_LT(own, 0.15) << toString(kind);
+    EXPECT_GT(other, 2.0 * own) << toString(kind);
+    for (size_t i = 1; i < p.offset.size(); ++i) EXPECT_GT(p.offset[i], p.offset[i - 1]);
+  }
+}
+
 }  // namespace
 }  // namespace vigil
