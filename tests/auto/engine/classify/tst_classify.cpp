@@ -118,6 +118,47 @@ TEST(Classify, AxisAlongTheBaselineIsUncertain) {
   EXPECT_NE(v.reason.find("light baseline"), std::string::npos) << v.reason;
 }
 
+// Three lights (the third above the baseline, sim rig) give full 3D normals, so the curvature
+// across an item lying along the two-light baseline is observable: the knife and the umbrella
+// at 85-90° from vertical, "uncertain" with two lights, get their class with three.
+TEST(Classify, ThreeLightsResolveAnItemAlongTheBaseline) {
+  for (bool knife : {true, false}) {
+    for (double angle : {88.0, -85.0, 90.0}) {
+      const std::string truth = knife ? "knife" : "umbrella";
+      const sim::SceneKind kind = knife ? sim::SceneKind::Knife : sim::SceneKind::Umbrella;
+      sim::SceneOptions o;
+      o.kind = kind;
+      o.seed = 3;
+      o.angleDeg = angle;
+      o.width = 640;
+      o.height = 480;
+      const sim::RenderedSet two = sim::renderSet(o);
+      o.lightCount = 3;
+      const sim::RenderedSet three = sim::renderSet(o);
+      const auto& r = three.truth["roi"];
+      const cv::Rect roi = loose(cv::Rect(r[0], r[1], r[2], r[3]), 0.15, three.ambient.size());
+      const Verdict v2 = classifySet(two, roi), v3 = classifySet(three, roi);
+      std::cout << truth << " at " << angle << " deg: 2 lights -> " << v2.verdict << ", 3 lights -> "
+                << v3.verdict << " (" << v3.confidence << "; " << v3.reason << ")" << std::endl;
+      ASSERT_TRUE(v3.normals.full3d());
+      EXPECT_FALSE(v2.normals.full3d());
+      EXPECT_EQ(v2.verdict, "uncertain") << truth << " " << angle;
+      EXPECT_EQ(v3.verdict, truth) << angle << ": " << v3.reason;
+      EXPECT_DOUBLE_EQ(v3.fit.observability, 1.0);
+      // Full 3D normals: the curvature across a horizontal axis shows in N_y, not N_x.
+      double ny = 0.0;
+      int n = 0;
+      for (int y = 0; y < v3.item.mask.rows; ++y)
+        for (int x = 0; x < v3.item.mask.cols; ++x)
+          if (v3.item.mask.at<std::uint8_t>(y, x) && v3.normals.mask.at<std::uint8_t>(y, x))
+            ny += std::abs(v3.normals.ny.at<float>(y, x)), ++n;
+      ASSERT_GT(n, 0);
+      if (knife) EXPECT_LT(ny / n, 0.15) << angle;
+      else EXPECT_GT(ny / n, 0.3) << angle;
+    }
+  }
+}
+
 TEST(Classify, BadRectangles) {
   const sim::RenderedSet set = render(sim::SceneKind::Knife, 1, 0.0);
   const PhotometricStereo ps(set.sim.rig.lights);
