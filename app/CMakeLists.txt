@@ -19,6 +19,8 @@ if(VIGIL_BUILD_GUI)
   add_subdirectory(gui)
   # The review screen and the login (their own folders under gui/, linked into vigil).
   add_subdirectory(gui/review)
+  add_subdirectory(gui/login)
+  target_link_libraries(vigil PRIVATE vigil_gui_login)
 endif()
 # The technician's commissioning screens (their own folder under gui/, linked into vigil).
 if(VIGIL_BUILD_GUI)

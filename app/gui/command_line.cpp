@@ -31,7 +31,11 @@ CommandLine::CommandLine()
                tr("SECONDS"), QStringLiteral("30")),
       demo_(QStringLiteral("demo"),
             tr("Place the region on the held item of the simulated scene and run Illuminate "
-               "& analyse; with --screenshot, save the window once the result is shown.")) {
+               "& analyse; with --screenshot, save the window once the result is shown.")),
+      view_(QStringLiteral("view"),
+            tr("The screen to show: operator (default) or review (the supervisor's incident "
+               "review; with --demo as the demo supervisor on demo incidents)."),
+            tr("screen"), QStringLiteral("operator")) {
   parser_.setApplicationDescription(
       tr("Vigil, the CCTV control room workstation: the live camera, its lights and the "
          "analyses."));
@@ -44,6 +48,7 @@ CommandLine::CommandLine()
   parser_.addOption(screenshot_);
   parser_.addOption(timeout_);
   parser_.addOption(demo_);
+  parser_.addOption(view_);
 }
 
 bool CommandLine::unknownOptionsAreQtOptions() const {
@@ -144,6 +149,11 @@ CommandLine::Action CommandLine::parse(const QStringList& arguments) {
   }
   options_.timeoutSeconds = timeout;
   options_.demo = parser_.isSet(demo_);
+  options_.view = parser_.value(view_);
+  if (options_.view != QLatin1String("operator") && options_.view != QLatin1String("review")) {
+    error_ = tr("unknown view '%1' (operator or review)").arg(options_.view);
+    return Action::Error;
+  }
   return Action::Run;
 }
 

@@ -20,6 +20,8 @@ struct LaunchOptions {
   // Scripted demo: the region on the held item of the simulated scene, Illuminate &
   // analyse, then (with --screenshot) the picture once the result is shown.
   bool demo = false;
+  // "operator" or "review" (the supervisor's incident review).
+  QString view = QStringLiteral("operator");
 };
 
 class CommandLine {
@@ -59,6 +61,7 @@ class CommandLine {
   QCommandLineOption screenshot_;
   QCommandLineOption timeout_;
   QCommandLineOption demo_;
+  QCommandLineOption view_;
   LaunchOptions options_;
   QString error_;
 };

@@ -51,6 +51,9 @@ class IncidentRecorder : public QObject {
   bool hasSession() const { return store_ != nullptr; }
   QString userName() const;
   bool busy() const { return watcher_.isRunning(); }
+  // The one thread that uses the session's store: every other user of it (the review
+  // screen, the login) queues its calls here, so transactions never interleave.
+  QThreadPool* storeThread() { return &pool_; }
 
   // The simulated station's demo operator ("demo", as `vigil-cli incidents demo` makes it):
   // opens the database at `path`, creates the operator when the log has no user yet, and

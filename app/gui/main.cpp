@@ -9,7 +9,9 @@
 #include "live_station.h"
 #include "main_window.h"
 #include "quit_on_signal.h"
+#include "review_demo.h"
 #include "screenshot_run.h"
+#include "session_controller.h"
 #include "translations.h"
 #include "workstation.h"
 #include "vigil/core/version.h"
@@ -106,6 +108,10 @@ int main(int argc, char** argv) {
     if (!problem.isEmpty()) return badUsage(problem);
   }
 
+  // The supervisor's review screen on demo incidents: no camera needed.
+  if (options.view == QLatin1String("review") && options.demo)
+    return vigil::gui::runReviewDemo(options.screenshotPath, options.timeoutSeconds);
+
   vigil::hw::SimStationOptions stationOptions;
   stationOptions.scene.kind = vigil::sim::sceneKindFromString(options.scene.toStdString());
   stationOptions.scene.seed = options.seed;
@@ -124,12 +130,22 @@ int main(int argc, char** argv) {
   vigil::gui::connectWorkstation(window, *station, analysis);
   vigil::gui::IncidentRecorder recorder;
   vigil::gui::connectIncidents(window, recorder);
+  vigil::gui::SessionController session(window, recorder);
   if (options.demo) {
-    // The demo runs as the simulated station's demo operator.
+    // The demo runs as the simulated station's demo operator, without a login.
     QString error;
     if (!recorder.useDemoOperator(vigil::gui::IncidentRecorder::databasePath(), &error))
       printLine(stderr, QStringLiteral("vigil: ") +
                             QCoreApplication::translate("main", "incidents cannot be raised: %1").arg(error));
+  } else if (!screenshotRun) {
+    // A person at the workstation: the login comes first (the live video plays behind it).
+    QString error;
+    if (!session.start(vigil::gui::IncidentRecorder::databasePath(), &error))
+      printLine(stderr, QStringLiteral("vigil: ") +
+                            QCoreApplication::translate("main", "incidents cannot be raised: %1").arg(error));
+    if (options.view == QLatin1String("review"))
+      QObject::connect(&session, &vigil::gui::SessionController::sessionStarted, &session,
+                       &vigil::gui::SessionController::openReview);
   }
   QObject::connect(&app, &QCoreApplication::aboutToQuit, station.get(),
                    &vigil::gui::LiveStation::stop);

@@ -111,6 +111,8 @@ IncidentView::IncidentView(QWidget* parent) : QWidget(parent) {
   maps_ = new NormalMapView(left);
   leftLayout->addWidget(maps_, 1);
   verdict_ = new VerdictPanel(evidence);
+  // Wide enough for the template names and distances of its chart.
+  verdict_->setMinimumWidth(verdict_->fontMetrics().horizontalAdvance(QStringLiteral("half-cylinder")) * 3);
   evidence->addWidget(left);
   evidence->addWidget(verdict_);
   evidence->setStretchFactor(0, 3);

@@ -8,6 +8,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QScrollBar>
 #include <QShortcut>
 #include <QSplitter>
 #include <QStandardPaths>
@@ -16,6 +17,7 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <algorithm>
 #include <exception>
 
 #include "evidence_images.h"
@@ -60,14 +62,21 @@ ReviewWindow::ReviewWindow(std::shared_ptr<IncidentStore> store, const Actor& ac
   table_->setColumnWidth(IncidentTableModel::Time, fm.horizontalAdvance(QStringLiteral("2026-12-16 16:00:34.730Z  ")));
   table_->setColumnWidth(IncidentTableModel::Camera, fm.horizontalAdvance(QStringLiteral("sim-station-1  ")));
   for (int c : {IncidentTableModel::Verdict, IncidentTableModel::Confidence, IncidentTableModel::Review,
-                IncidentTableModel::Hold})
-    table_->setColumnWidth(c, fm.horizontalAdvance(QStringLiteral("escalated  ")));
+                IncidentTableModel::Hold}) {
+    const QString header = model_->headerData(c, Qt::Horizontal).toString() + QStringLiteral("    ");
+    table_->setColumnWidth(c, std::max(fm.horizontalAdvance(QStringLiteral("escalated  ")), fm.horizontalAdvance(header)));
+  }
   view_ = new widgets::IncidentView(split);
   view_->setSupervisorActions(supervisor());
   split->addWidget(table_);
   split->addWidget(view_);
   split->setStretchFactor(0, 2);
   split->setStretchFactor(1, 3);
+  // Room for every column of the list; the incident gets the rest.
+  int listWidth = table_->verticalScrollBar()->sizeHint().width() + 4;
+  for (int c = 0; c < IncidentTableModel::ColumnCount; ++c)
+    listWidth += c == IncidentTableModel::Operator ? fm.horizontalAdvance(QStringLiteral("supervisor  ")) : table_->columnWidth(c);
+  split->setSizes({listWidth, std::max(600, 1500 - listWidth)});
   layout->addWidget(split, 1);
   setCentralWidget(central);
   status_ = new QLabel(this);

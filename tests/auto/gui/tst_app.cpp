@@ -183,6 +183,20 @@ TEST_F(AppTest, DemoScreenshotShowsTheNormalMaps) {
   EXPECT_TRUE(containsColour(shot, qRgb(0xfd, 0xe7, 0x25)));  // N_z: 1
 }
 
+// --view review --demo: the supervisor's review screen on demo incidents in a temporary
+// log: the newest incident (a knife) with its maps, the user's own log untouched.
+TEST_F(AppTest, ReviewDemoScreenshotShowsAnIncident) {
+  const QString file = path(QStringLiteral("review.png"));
+  const ProcessResult run = runApp({QStringLiteral("--screenshot"), file, QStringLiteral("--view"),
+                                    QStringLiteral("review"), QStringLiteral("--demo")});
+  ASSERT_TRUE(run.finished) << "vigil --view review --demo did not finish";
+  EXPECT_EQ(run.exitCode, 0) << run.err.toStdString();
+  const QImage shot(file);
+  ASSERT_FALSE(shot.isNull());
+  EXPECT_GE(shot.width(), 1024);
+  EXPECT_TRUE(containsColour(shot, qRgb(0xfd, 0xe7, 0x25)));  // N_z legend: maps shown
+}
+
 TEST_F(AppTest, UnwritableScreenshotExits2) {
   const QString file = path(QStringLiteral("no/such/folder/shot.png"));
   const ProcessResult run = runApp({QStringLiteral("--screenshot"), file});

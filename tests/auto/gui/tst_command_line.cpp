@@ -65,6 +65,7 @@ TEST(CommandLine, ErrorsSayWhatIsWrong) {
       {{"--timeout", "0"}, "0"},
       {{"stray"}, "stray"},
       {{"--screenshot"}, "screenshot"},
+      {{"--view", "cellar"}, "cellar"},
   };
   for (const Case& c : cases) {
     CommandLine cl;
@@ -80,6 +81,16 @@ TEST(CommandLine, ErrorsSayWhatIsWrong) {
   EXPECT_EQ(cl.parse(args({"--no-such-option"})), CommandLine::Action::Error);
   EXPECT_TRUE(cl.hasUnknownOptions());
   EXPECT_FALSE(cl.unknownOptionsAreQtOptions());  // refused at once, no display needed
+}
+
+TEST(CommandLine, ViewIsOperatorUnlessReviewIsAsked) {
+  CommandLine cl;
+  ASSERT_EQ(cl.parse(args({})), CommandLine::Action::Run);
+  EXPECT_EQ(cl.options().view, QStringLiteral("operator"));
+  CommandLine review;
+  ASSERT_EQ(review.parse(args({"--view", "review", "--demo"})), CommandLine::Action::Run);
+  EXPECT_EQ(review.options().view, QStringLiteral("review"));
+  EXPECT_TRUE(review.options().demo);
 }
 
 TEST(CommandLine, SystemLanguageIsFrOrEn) {

@@ -1,0 +1,200 @@
+#include "session_controller.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDir>
+#include <QEvent>
+#include <QFileInfo>
+#include <QMainWindow>
+#include <QMenu>
+#include <QMenuBar>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <exception>
+
+#include "demo_users.h"
+#include "incident_recorder.h"
+#include "login_window.h"
+#include "review_window.h"
+#include "user_admin_window.h"
+
+namespace vigil::gui {
+
+using incidents::Role;
+
+const widgets::SettingsEntry<int> SessionController::kAutoLockMinutes(
+    QStringLiteral("session/autoLockMinutes"), 10,
+    QStringLiteral("Minutes without keyboard or mouse input before the session locks (0: never)"));
+
+SessionController::SessionController(QMainWindow& window, IncidentRecorder& recorder, QObject* parent)
+    : QObject(parent), window_(window), recorder_(recorder) {
+  menu_ = window_.menuBar()->addMenu(QString());
+  reviewAction_ = menu_->addAction(QString(), this, &SessionController::openReview);
+  reviewAction_->setShortcut(QKeySequence(Qt::Key_F7));
+  usersAction_ = menu_->addAction(QString(), this, &SessionController::openUsers);
+  usersAction_->setShortcut(QKeySequence(Qt::Key_F8));
+  menu_->addSeparator();
+  lockAction_ = menu_->addAction(QString(), this, [this] { lock(); });
+  lockAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L));
+  idle_.setSingleShot(true);
+  const int minutes = kAutoLockMinutes.value();
+  setAutoLockInterval(minutes > 0 ? minutes * 60 * 1000 : 0);
+  connect(&idle_, &QTimer::timeout, this, [this] { lock(tr("Locked after inactivity.")); });
+  qApp->installEventFilter(this);
+  retranslate();
+  route();
+}
+
+SessionController::~SessionController() {
+  qApp->removeEventFilter(this);
+  closeWindows();
+  delete login_;
+}
+
+void SessionController::retranslate() {
+  menu_->setTitle(tr("&Session"));
+  reviewAction_->setText(tr("&Review incidents…"));
+  usersAction_->setText(tr("&Users…"));
+  lockAction_->setText(tr("&Lock"));
+}
+
+void SessionController::setAutoLockInterval(int ms) {
+  idle_.setInterval(ms);
+  if (ms <= 0)
+    idle_.stop();
+  else if (loggedIn())
+    idle_.start();
+}
+
+QString SessionController::userName() const {
+  return actor_ ? QString::fromStdString(actor_->name()) : QString();
+}
+
+bool SessionController::start(const QString& databasePath, QString* error) {
+  try {
+    const QFileInfo file(databasePath);
+    QDir().mkpath(file.absolutePath());
+    store_ = std::make_shared<incidents::IncidentStore>(databasePath.toStdString());
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+  login_ = new LoginWindow(store_, recorder_.storeThread());
+  login_->setAttribute(Qt::WA_QuitOnClose, false);  // closing the operator screen quits
+  connect(login_, &LoginWindow::loggedIn, this, &SessionController::loggedInNow);
+  if (!store_->hasUsers()) {
+    // First run: the demo users (Argon2id four times) on the store's thread.
+    login_->setEnabled(false);
+    auto* watcher = new QFutureWatcher<QVector<CreatedUser>>(this);
+    connect(watcher, &QFutureWatcher<QVector<CreatedUser>>::finished, this, [this, watcher] {
+      watcher->deleteLater();
+      QVector<CreatedUser> users;
+      QString problem;
+      try {
+        users = watcher->result();
+      } catch (const std::exception& e) {
+        problem = QString::fromUtf8(e.what());
+      }
+      if (!login_) return;
+      login_->reset(problem);
+      if (!users.isEmpty()) login_->showCreatedUsers(users);
+    });
+    std::shared_ptr<incidents::IncidentStore> store = store_;
+    watcher->setFuture(QtConcurrent::run(recorder_.storeThread(), [store] { return createDemoUsers(*store); }));
+  }
+  lock();
+  return true;
+}
+
+void SessionController::startWith(std::shared_ptr<incidents::IncidentStore> store, const incidents::Actor& actor) {
+  store_ = std::move(store);
+  actor_.emplace(actor);
+  recorder_.setSession(store_, *actor_);
+  window_.setEnabled(true);
+  route();
+  if (idle_.interval() > 0) idle_.start();
+  emit sessionStarted(userName());
+}
+
+void SessionController::loggedInNow() {
+  std::optional<incidents::Actor> actor = login_ ? login_->takeActor() : std::nullopt;
+  if (!actor) return;
+  login_->hide();
+  startWith(store_, *actor);
+  window_.activateWindow();
+}
+
+void SessionController::lock(const QString& reason) {
+  closeWindows();
+  if (actor_) recorder_.clearSession();
+  actor_.reset();
+  idle_.stop();
+  route();
+  if (login_) {
+    // The operator screen stays visible (live video) but takes no input until a login.
+    window_.setEnabled(false);
+    login_->reset(reason);
+    login_->show();
+    login_->raise();
+    login_->activateWindow();
+  }
+  emit sessionLocked();
+}
+
+void SessionController::route() {
+  const Role role = actor_ ? actor_->role() : Role::Operator;
+  const bool supervisor = actor_ && (role == Role::Supervisor || role == Role::Admin);
+  reviewAction_->setVisible(supervisor);
+  usersAction_->setVisible(actor_ && role == Role::Admin);
+  lockAction_->setEnabled(actor_.has_value() && login_);
+  menu_->menuAction()->setVisible(actor_.has_value());
+}
+
+void SessionController::openReview() {
+  if (!actor_ || !(actor_->role() == Role::Supervisor || actor_->role() == Role::Admin)) return;
+  if (!review_) {
+    review_ = new ReviewWindow(store_, *actor_, recorder_.storeThread());
+    review_->setAttribute(Qt::WA_DeleteOnClose);
+    review_->setAttribute(Qt::WA_QuitOnClose, false);
+  }
+  review_->show();
+  review_->raise();
+  review_->activateWindow();
+}
+
+void SessionController::openUsers() {
+  if (!actor_ || actor_->role() != Role::Admin) return;
+  if (!users_) {
+    users_ = new UserAdminWindow(store_, *actor_, recorder_.storeThread());
+    users_->setAttribute(Qt::WA_DeleteOnClose);
+    users_->setAttribute(Qt::WA_QuitOnClose, false);
+  }
+  users_->show();
+  users_->raise();
+  users_->activateWindow();
+}
+
+void SessionController::closeWindows() {
+  delete review_;
+  delete users_;
+}
+
+bool SessionController::eventFilter(QObject* watched, QEvent* event) {
+  switch (event->type()) {
+    case QEvent::KeyPress:
+    case QEvent::MouseButtonPress:
+    case QEvent::MouseMove:
+    case QEvent::Wheel:
+    case QEvent::TouchBegin:
+      if (actor_ && idle_.interval() > 0) idle_.start();
+      break;
+    case QEvent::LanguageChange:
+      if (watched == &window_) retranslate();
+      break;
+    default:
+      break;
+  }
+  return QObject::eventFilter(watched, event);
+}
+
+}  // namespace vigil::gui

@@ -1,0 +1,89 @@
+#pragma once
+// Who is at the workstation. On start it opens the incident log (creating the demo users on
+// the first run), disables the operator screen (the live video keeps playing) and shows the
+// login; once logged in it hands the user to the incident recorder and routes by role:
+//   operator, technician: the operator screen only;
+//   supervisor:           + Session ▸ Review incidents (F7);
+//   admin:                + Session ▸ Users (F8).
+// The store enforces the same rights. After kAutoLockMinutes without keyboard or mouse
+// input (0: never) or on Session ▸ Lock (Ctrl+Shift+L) the session ends and the login
+// comes back; the review and user windows close.
+
+#include <QObject>
+#include <QPointer>
+#include <QTimer>
+
+#include <memory>
+#include <optional>
+
+#include "login_window.h"
+#include "review_window.h"
+#include "user_admin_window.h"
+#include "vigil/incidents/incident_store.h"
+#include "vigil/widgets/settings_entry.h"
+
+class QAction;
+class QMainWindow;
+class QMenu;
+
+namespace vigil::gui {
+
+class IncidentRecorder;
+
+class SessionController : public QObject {
+  Q_OBJECT
+
+ public:
+  static const widgets::SettingsEntry<int> kAutoLockMinutes;
+
+  SessionController(QMainWindow& window, IncidentRecorder& recorder, QObject* parent = nullptr);
+  ~SessionController() override;
+
+  // Opens `databasePath` and shows the login. False with the reason in `error` when the
+  // log cannot be opened (the operator screen then stays usable without incidents).
+  bool start(const QString& databasePath, QString* error);
+  // Uses an existing logged-in user (scripted demo runs): no login window.
+  void startWith(std::shared_ptr<incidents::IncidentStore> store, const incidents::Actor& actor);
+  void lock(const QString& reason = {});
+  bool loggedIn() const { return actor_.has_value(); }
+  QString userName() const;
+  void setAutoLockInterval(int ms);
+
+  void openReview();
+  void openUsers();
+
+  LoginWindow* loginWindow() const { return login_; }
+  ReviewWindow* reviewWindow() const { return review_; }
+  UserAdminWindow* userAdminWindow() const { return users_; }
+  QAction* reviewAction() const { return reviewAction_; }
+  QAction* usersAction() const { return usersAction_; }
+  QAction* lockAction() const { return lockAction_; }
+
+ signals:
+  void sessionStarted(const QString& user);
+  void sessionLocked();
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  void retranslate();
+  void loggedInNow();
+  void route();
+  void closeWindows();
+
+  QMainWindow& window_;
+  IncidentRecorder& recorder_;
+  std::shared_ptr<incidents::IncidentStore> store_;
+  std::optional<incidents::Actor> actor_;
+  QPointer<LoginWindow> login_;
+  QPointer<ReviewWindow> review_;
+  QPointer<UserAdminWindow> users_;
+  QMenu* menu_ = nullptr;
+  QAction* reviewAction_ = nullptr;
+  QAction* usersAction_ = nullptr;
+  QAction* lockAction_ = nullptr;
+  QTimer idle_;
+};
+
+}  // namespace vigil::gui

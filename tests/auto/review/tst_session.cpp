@@ -1,0 +1,146 @@
+// The login and the roles: the first run creates the demo users and shows their passwords
+// once; the operator screen takes no input until a login; operators get no review, a
+// supervisor reaches the review screen, an admin the user list (add, role, new password);
+// wrong passwords are refused; Lock and the inactivity timer end the session and close the
+// supervisor's windows.
+#include "incident_recorder.h"
+#include "login_window.h"
+#include "qt_test_application.h"
+#include "review_window.h"
+#include "session_controller.h"
+#include "temp_dir.h"
+#include "user_admin_window.h"
+
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QLineEdit>
+#include <QMainWindow>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QTest>
+#include <QTreeWidget>
+
+namespace {
+
+using vigil::gui::SessionController;
+
+class SessionTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { vigil::test::ensureApplication(); }
+  void SetUp() override {
+    window.show();
+    session = std::make_unique<SessionController>(window, recorder);
+    QString error;
+    ASSERT_TRUE(session->start(QString::fromStdString(dir.file("log.db")), &error)) << error.toStdString();
+    ASSERT_TRUE(vigil::test::waitUntil([&] { return !login()->createdUsersText().isEmpty(); }, 20000));
+    // The passwords shown once: <td>name</td><td>role&nbsp;&nbsp;</td><td><tt>password</tt></td>
+    const QRegularExpression row(QStringLiteral("<td>([a-z]+)</td><td>[^<]*</td><td><tt>([^<]+)</tt>"));
+    for (auto it = row.globalMatch(login()->createdUsersText()); it.hasNext();) {
+      const auto m = it.next();
+      passwords[m.captured(1)] = m.captured(2);
+    }
+  }
+  void TearDown() override { session.reset(); }
+  vigil::gui::LoginWindow* login() { return session->loginWindow(); }
+  bool logIn(const QString& user, const QString& password) {
+    login()->userEdit()->setText(user);
+    login()->passwordEdit()->setText(password);
+    QTest::keyClick(login()->passwordEdit(), Qt::Key_Return);
+    return vigil::test::waitUntil([&] { return session->loggedIn() || login()->loginButton()->isEnabled(); }, 20000) &&
+           session->loggedIn();
+  }
+
+  vigil::test::TempDir dir;
+  QMainWindow window;
+  vigil::gui::IncidentRecorder recorder;
+  std::unique_ptr<SessionController> session;
+  QMap<QString, QString> passwords;
+};
+
+TEST_F(SessionTest, FirstRunShowsTheDemoUsersOnceAndLocksTheScreen) {
+  EXPECT_EQ(passwords.keys(), (QStringList{"admin", "demo", "supervisor", "technician"}));
+  EXPECT_EQ(passwords["demo"], QStringLiteral("vigil-demo-operator"));
+  EXPECT_NE(passwords["admin"], passwords["supervisor"]);
+  EXPECT_GE(passwords["admin"].size(), 12);
+  EXPECT_FALSE(window.isEnabled());
+  EXPECT_TRUE(login()->isVisible());
+  EXPECT_FALSE(session->loggedIn());
+  QTest::mouseClick(login()->findChildren<QPushButton*>().last(), Qt::LeftButton);  // "noted"
+  EXPECT_TRUE(login()->createdUsersText().isEmpty());
+}
+
+TEST_F(SessionTest, OperatorsGetTheOperatorScreenOnly) {
+  ASSERT_TRUE(logIn("demo", passwords["demo"]));
+  EXPECT_TRUE(window.isEnabled());
+  EXPECT_FALSE(login()->isVisible());
+  EXPECT_TRUE(recorder.hasSession());
+  EXPECT_EQ(recorder.userName(), QStringLiteral("demo"));
+  EXPECT_FALSE(session->reviewAction()->isVisible());
+  EXPECT_FALSE(session->usersAction()->isVisible());
+  session->openReview();
+  EXPECT_EQ(session->reviewWindow(), nullptr);
+}
+
+TEST_F(SessionTest, AWrongPasswordIsRefused) {
+  EXPECT_FALSE(logIn("supervisor", "not the password"));
+  EXPECT_FALSE(login()->messageText().isEmpty());
+  EXPECT_FALSE(window.isEnabled());
+  EXPECT_TRUE(login()->passwordEdit()->text().isEmpty());
+  EXPECT_FALSE(logIn("nobody", "x"));
+}
+
+TEST_F(SessionTest, SupervisorsReachTheReviewAndLockClosesIt) {
+  ASSERT_TRUE(logIn("supervisor", passwords["supervisor"]));
+  EXPECT_TRUE(session->reviewAction()->isVisible());
+  EXPECT_FALSE(session->usersAction()->isVisible());
+  session->reviewAction()->trigger();
+  ASSERT_NE(session->reviewWindow(), nullptr);
+  EXPECT_TRUE(session->reviewWindow()->isVisible());
+  session->lockAction()->trigger();
+  EXPECT_FALSE(session->loggedIn());
+  EXPECT_EQ(session->reviewWindow(), nullptr);
+  EXPECT_FALSE(recorder.hasSession());
+  EXPECT_FALSE(window.isEnabled());
+  EXPECT_TRUE(login()->isVisible());
+}
+
+TEST_F(SessionTest, InactivityLocksAndInputKeepsTheSessionOpen) {
+  ASSERT_TRUE(logIn("supervisor", passwords["supervisor"]));
+  session->setAutoLockInterval(400);
+  for (int i = 0; i < 5; ++i) {  // input every 150 ms: still open after 750 ms
+    vigil::test::processEventsFor(150);
+    QTest::mouseMove(&window, QPoint(10 + i, 10));
+  }
+  EXPECT_TRUE(session->loggedIn());
+  EXPECT_TRUE(vigil::test::waitUntil([&] { return !session->loggedIn(); }, 3000));
+  EXPECT_TRUE(login()->messageText().contains(QStringLiteral("inactivity")));
+}
+
+TEST_F(SessionTest, AdminsManageUsersInTheStore) {
+  ASSERT_TRUE(logIn("admin", passwords["admin"]));
+  EXPECT_TRUE(session->usersAction()->isVisible());
+  session->openUsers();
+  vigil::gui::UserAdminWindow* users = session->userAdminWindow();
+  ASSERT_NE(users, nullptr);
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return users->userList()->topLevelItemCount() == 4; }));
+  users->addUser(QStringLiteral("alice"), vigil::incidents::Role::Operator, QStringLiteral("alice password 1"));
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return users->userList()->topLevelItemCount() == 5; }, 20000));
+  users->setRole(QStringLiteral("alice"), vigil::incidents::Role::Supervisor);
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return users->messageText().contains(QStringLiteral("alice is now")); }, 20000));
+  users->resetPassword(QStringLiteral("alice"));
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return users->messageText().contains(QStringLiteral("New password")); }, 20000));
+  const QString fresh = users->messageText().section(QStringLiteral(": "), -1);
+  users->addUser(QStringLiteral("alice"), vigil::incidents::Role::Operator, QStringLiteral("again"));
+  // A second alice is refused by the store, with its reason shown.
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return !users->busy() && !users->messageText().contains(QStringLiteral("New password")); }, 20000));
+  EXPECT_FALSE(users->messageText().contains(QStringLiteral("added"))) << users->messageText().toStdString();
+  EXPECT_FALSE(users->messageText().isEmpty());
+  EXPECT_EQ(users->userList()->topLevelItemCount(), 5);
+  session->lock();
+  ASSERT_TRUE(logIn("alice", fresh));
+  EXPECT_TRUE(session->reviewAction()->isVisible());  // the new role
+}
+
+}  // namespace
