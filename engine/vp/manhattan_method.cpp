@@ -57,9 +57,15 @@ struct Consensus {
   bool inlier(const Segment& s, const Eigen::Vector3d& V) const {
     return residual(s, V) <= tau && sinAngle(s, V) <= maxSin;
   }
+  // The hot loop of the consensus: residual() and sinAngle() from one cross product.
   double score(const Segment& s, const Eigen::Vector3d& V) const {
-    const double r = residual(s, V);
-    if (r > tau || sinAngle(s, V) > maxSin) return 0.0;
+    const double dx = V.x() - V.z() * s.mid.x(), dy = V.y() - V.z() * s.mid.y();
+    const double n = std::sqrt(dx * dx + dy * dy);
+    if (!(n > 1e-12)) return 0.0;
+    if (V.z() != 0.0 && n / std::abs(V.z()) < s.len / 2) return 0.0;
+    const double sine = std::abs(dx * s.dir.y() - dy * s.dir.x()) / n;
+    const double r = 0.5 * s.len * sine;
+    if (r > tau || sine > maxSin) return 0.0;
     return s.len * (1.0 - (r / tau) * (r / tau));
   }
 };
@@ -192,6 +198,9 @@ std::vector<cv::Vec4f> joinCollinear(std::vector<cv::Vec4f> in, double offset) {
           if (j == i || !s[j].alive || !s[i].alive) continue;
           S& p = s[i];
           const S& q = s[j];
+          // Cheap bound first: joinable segments have midpoints at most this far apart.
+          const double reach = 0.5 * (p.len + q.len) + std::max(8.0, 0.25 * q.len) + offset;
+          if ((0.5 * (p.a + p.b - q.a - q.b)).squaredNorm() > reach * reach) continue;
           const Eigen::Vector2d d = (p.b - p.a) / p.len;
           const Eigen::Vector2d e = (q.b - q.a) / q.len;
           if (std::abs(d.dot(e)) < cosTol) continue;

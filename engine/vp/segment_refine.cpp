@@ -55,6 +55,7 @@ bool fitLine(const std::vector<EdgePoint>& pts, Eigen::Vector2d& mean, Eigen::Ve
 int sampleCount(double len, int maxSamples) { return std::min(maxSamples, int(len - 4.0)); }
 
 constexpr double kMaxMove = 1.5;  // px an endpoint may move
+constexpr int kRefineSamples = 96;  // along one segment: enough to average the noise out
 
 }  // namespace
 
@@ -119,9 +120,9 @@ std::vector<EdgePoint> traceEdge(const EdgeGradient& g, double ax, double ay, do
 void refineSegments(const EdgeGradient& g, std::vector<cv::Vec4f>& segments) {
   for (cv::Vec4f& s : segments) {
     const Eigen::Vector2d a(s[0], s[1]), b(s[2], s[3]);
-    std::vector<EdgePoint> pts = traceEdge(g, a.x(), a.y(), b.x(), b.y());
+    std::vector<EdgePoint> pts = traceEdge(g, a.x(), a.y(), b.x(), b.y(), 2, kRefineSamples);
     if (pts.empty()) continue;
-    const int enough = std::max(6, sampleCount((b - a).norm(), 96) / 2);
+    const int enough = std::max(6, sampleCount((b - a).norm(), kRefineSamples) / 2);
     Eigen::Vector2d mean, dir;
     bool ok = int(pts.size()) >= enough && fitLine(pts, mean, dir);
     if (ok) {
