@@ -1,6 +1,7 @@
 #include "vigil/widgets/incident_view.h"
 
 #include <QEvent>
+#include <QFontDatabase>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -136,7 +137,7 @@ IncidentView::IncidentView(QWidget* parent) : QWidget(parent) {
   notesLayout->addLayout(noteRow);
   tabs_->addTab(notesPage, QString());
 
-  hashes_ = makeTree(tabs_, 5);
+  hashes_ = makeTree(tabs_, 4);
   tabs_->addTab(hashes_, QString());
   auditPage_ = audit_ = makeTree(tabs_, 5);
   tabs_->addTab(audit_, QString());
@@ -162,7 +163,7 @@ void IncidentView::retranslate() {
   tabs_->setTabText(1, tr("Notes and tags"));
   tabs_->setTabText(2, tr("Hashes"));
   tabs_->setTabText(3, tr("Audit trail"));
-  hashes_->setHeaderLabels({tr("Evidence"), tr("Format"), tr("Size"), tr("SHA-256"), QString()});
+  hashes_->setHeaderLabels({tr("Evidence"), tr("Format"), tr("Size"), tr("SHA-256")});
   audit_->setHeaderLabels({tr("#"), tr("Time (UTC)"), tr("User"), tr("Action"), tr("Detail")});
   updateActions();
 }
@@ -271,7 +272,10 @@ void IncidentView::setIncident(const IncidentDetails& d) {
         hashes_, {q(b.name), q(b.format), tr("%1 × %2").arg(b.width).arg(b.height), q(b.sha256)});
     item->setToolTip(3, q(b.sha256));
   }
-  hashes_->resizeColumnToContents(0);
+  // The hashes in full (the last column takes the rest of the width), in a fixed-pitch font.
+  const QFont fixed = QFontDatabase::systemFont(QFontDatabase::FixedFont);
+  for (int i = 0; i < hashes_->topLevelItemCount(); ++i) hashes_->topLevelItem(i)->setFont(3, fixed);
+  for (int c = 0; c < 3; ++c) hashes_->resizeColumnToContents(c);
   for (const incidents::AuditRow& r : d.audit) {
     auto* item = new QTreeWidgetItem(
         audit_, {QString::number(r.seq), q(r.time), q(r.actor), q(r.action), q(r.detail)});
