@@ -4,6 +4,7 @@
 
 #include "command.h"
 #include "photometric_inputs.h"
+#include "vigil/classify/object_classifier.h"
 #include "vigil/classify/verdict.h"
 #include "vigil/core/error.h"
 #include "vigil/photometric/photometric_files.h"
@@ -47,6 +48,8 @@ class ClassifyCommand : public Command {
   void define(CLI::App& app) override {
     inputs_.define(app);
     app.add_option("--roi", roi_, "The operator's rectangle x,y,w,h (pixels)")->required();
+    app.add_option("--model", model_,
+                   "Object tree (train-classifier): adds the object class and its functionality");
     app.add_flag("--json", json_, "Print the verdict as JSON");
   }
 
@@ -55,6 +58,8 @@ class ClassifyCommand : public Command {
     const cv::Rect roi = parseRoi(roi_);
     const PhotometricOptions options = inputs_.options();
     options.check();
+    // The model is read before the images: a bad file fails at once.
+    const ObjectClassifier tree = model_.empty() ? ObjectClassifier() : ObjectClassifier::load(model_);
     const PhotometricSet set = inputs_.load();
     const PhotometricStereo ps(set.lights, options);
     const Verdict v = classifyRoi(ps, set.images, set.ambient, roi);
@@ -66,6 +71,16 @@ class ClassifyCommand : public Command {
         {"axis_deg", v.item.axisAngleDeg}, {"curvature", v.fit.curvature},
         {"ms", millisecondsSince(start)}};
     out["profile"] = profileJson(v.fit.profile);
+    if (!model_.empty()) {
+      // Calibrated size only when the focal length is given: pixel size = distance / focal.
+      const double mpp = inputs_.focal > 0.0 ? inputs_.distance / inputs_.focal : 0.0;
+      const ObjectPrediction p = tree.predict(describeObject(v, set.images, set.ambient, mpp));
+      out["object"] = {{"class", toString(p.objectClass)}, {"confidence", p.confidence},
+                       {"function", p.functionality->function},
+                       {"normal_behaviour", p.functionality->normal},
+                       {"abnormal_behaviour", p.functionality->abnormal},
+                       {"functionality_source", p.functionality->source}};
+    }
     if (json_) {
       printJson(out);
     } else {
@@ -77,7 +92,7 @@ class ClassifyCommand : public Command {
 
  private:
   PhotometricInputs inputs_;
-  std::string roi_;
+  std::string roi_, model_;
   bool json_ = false;
 };
 

@@ -242,6 +242,24 @@ class ClassifyCli(unittest.TestCase):
                        zip(t["nx"], p["measured_nx"], t["nz"], p["measured_nz"])) / n
         self.assertLess(dist("cuboid"), dist("half-cylinder"))
 
+    def test_object_class_from_the_shipped_tree(self):
+        model = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
+                             "resources", "object_tree.yml")
+        code, out, err = run("classify", *self.args, "--roi", self.roi, "--model", model, "--json")
+        self.assertEqual(code, 0, err)
+        o = json.loads(out)["object"]
+        self.assertEqual(o["class"], "knife")
+        self.assertTrue(0.0 < o["confidence"] <= 1.0)
+        self.assertTrue(o["abnormal_behaviour"])
+        junk = os.path.join(self.tmp.name, "junk.yml")
+        with open(junk, "w") as f:
+            f.write("%YAML:1.0\n---\nformat: other\n")
+        for bad in (junk, os.path.join(self.tmp.name, "none.yml")):
+            code, out, err = run("classify", *self.args, "--roi", self.roi, "--model", bad, "--json")
+            self.assertEqual(code, 2, err)
+            self.assertEqual(out, "")
+            self.assertEqual(len([l for l in err.splitlines() if l.strip()]), 1, err)
+
     def test_bad_rectangles(self):
         for roi, mention in (("630,470,20,20", "not inside"), ("-5,10,40,40", "not inside"),
                              ("10,10,7,40", "at least 8×8"), ("1,2,3", "x,y,w,h")):

@@ -1,0 +1,205 @@
+// vigil-cli train-classifier: the thesis's tree classifier (object_classifier.h) trained on
+// simulated station scenes. Samples: the knife and umbrella scenes of sim_cases (held at
+// -90..90°, loose rectangles) and station scenes (the nearest bench and the held item). The
+// simulator renders no shelter and no dustbin: the tree knows the five classes but is trained
+// on bench, knife and umbrella only, and the JSON says so. Every case gives two samples, with
+// the size in metres (calibrated) and without (-1), so the model serves both. A quarter of the
+// cases (every fourth knife/umbrella pair of each kind of scene) are held out and scored. Same
+// seed and count → the same model file.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <opencv2/imgproc.hpp>
+
+#include "command.h"
+#include "sim_cases.h"
+#include "vigil/classify/object_classifier.h"
+#include "vigil/core/error.h"
+
+namespace vigil::cli {
+namespace {
+
+struct Sample {
+  ObjectFeatures features;
+  ObjectClass objectClass = ObjectClass::Bench;
+  bool heldOut = false;
+};
+
+// Distance over focal length at the object's visible pixels (the calibrated pixel size).
+double metresPerPixel(const sim::RenderedSet& set, const cv::Mat& pixels) {
+  std::vector<float> depth;
+  for (int y = 0; y < pixels.rows; ++y)
+    for (int x = 0; x < pixels.cols; ++x)
+      if (pixels.at<std::uint8_t>(y, x)) depth.push_back(set.buffers.depth.at<float>(y, x));
+  if (depth.empty()) return 0.0;
+  std::nth_element(depth.begin(), depth.begin() + depth.size() / 2, depth.end());
+  return depth[depth.size() / 2] / set.sim.camera.intrinsics().fx;
+}
+
+// Two samples (calibrated, not) of the object covering `pixels`, classified in a loose
+// rectangle around them. False when the object is too small to analyse.
+bool addObject(const sim::RenderedSet& set, const cv::Mat& pixels, ObjectClass c, bool heldOut,
+               std::mt19937& rng, std::vector<Sample>& out) {
+  const cv::Rect box = cv::boundingRect(pixels);
+  if (box.width < 8 || box.height < 8) return false;
+  const cv::Rect roi = looseRectangle(box, rng, set.ambient.size());
+  if (roi.width < 8 || roi.height < 8) return false;
+  const PhotometricStereo ps(set.sim.rig.lights);
+  const Verdict v = classifyRoi(ps, set.lit, set.ambient, roi);
+  for (double mpp : {metresPerPixel(set, pixels), 0.0})
+    out.push_back({describeObject(v, set.lit, set.ambient, mpp), c, heldOut});
+  return true;
+}
+
+int objectIdNamed(const sim::RenderedSet& set, const std::string& name) {
+  for (int id = 1; id < 256; ++id)
+    if (set.sim.scene.objectName(id) == name) return id;
+  return 0;
+}
+
+// The samples of `count` knife, `count` umbrella and `count` station scenes from `seed`.
+std::vector<Sample> makeSamples(std::uint32_t seed, int count) {
+  std::vector<Sample> out;
+  int caseIndex = 0;
+  for (const SimCase& c : makeSimCases(seed, count)) {
+    if (c.kind == sim::SceneKind::Board) continue;
+    const sim::RenderedSet set = sim::renderSet(sceneOptions(c, 640, 480, 2, 0.2, 2.0));
+    std::mt19937 rng(c.rectSeed);
+    // Knife and umbrella cases alternate: every fourth pair is held out (both classes).
+    const bool heldOut = (caseIndex++ / 2) % 4 == 3;
+    for (const sim::ItemTruth& t : set.sim.items)
+      addObject(set, set.buffers.objectId == t.objectId, objectClassFromString(t.label), heldOut, rng, out);
+  }
+  for (int i = 0; i < count; ++i) {
+    std::seed_seq seq{seed, static_cast<std::uint32_t>(i), 0x5354u};
+    std::mt19937 rng(seq);
+    sim::SceneOptions o;
+    o.kind = sim::SceneKind::Station;
+    o.seed = rng();
+    o.item = i % 2 ? "umbrella" : "knife";
+    // Full size: the benches stand metres away and are small in a 640×480 picture.
+    const sim::RenderedSet set = sim::renderSet(o);
+    const bool heldOut = (i / 2) % 4 == 3;  // a knife and an umbrella station of every four pairs
+    for (const sim::ItemTruth& t : set.sim.items)
+      addObject(set, set.buffers.objectId == t.objectId, objectClassFromString(t.label), heldOut, rng, out);
+    // The nearest bench: the largest connected part of the benches' pixels.
+    const int bench = objectIdNamed(set, "bench");
+    if (bench == 0) continue;
+    cv::Mat labels, stats, centroids;
+    const cv::Mat benches = set.buffers.objectId == bench;
+    const int n = cv::connectedComponentsWithStats(benches, labels, stats, centroids, 8, CV_32S);
+    int largest = 0;
+    for (int k = 1; k < n; ++k)
+      if (largest == 0 || stats.at<int>(k, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA)) largest = k;
+    if (largest > 0) addObject(set, labels == largest, ObjectClass::Bench, heldOut, rng, out);
+  }
+  return out;
+}
+
+struct Score {
+  std::map<std::string, std::map<std::string, int>> confusion;  // truth → predicted → count
+  int count = 0, hits = 0;
+  void add(ObjectClass truth, ObjectClass predicted) {
+    ++confusion[toString(truth)][toString(predicted)];
+    ++count;
+    hits += truth == predicted;
+  }
+  double rate() const { return count ? static_cast<double>(hits) / count : 0.0; }
+};
+
+class TrainClassifierCommand : public Command {
+ public:
+  const char* name() const override { return "train-classifier"; }
+  const char* description() const override {
+    return "Train the object tree (bench, shelter, dustbin, knife, umbrella) on simulated scenes, or "
+           "score a model with --evaluate";
+  }
+
+  void define(CLI::App& app) override {
+    app.add_option("--out", out_, "Model file to write (YAML)");
+    app.add_option("--seed", seed_, "Seed of the scenes, 0..4294967295 (default 1)");
+    app.add_option("--count", count_, "Scenes of each of knife, umbrella and station, 1..1000 (default 20)");
+    app.add_option("--max-depth", maxDepth_, "Tree depth, 1..25 (default 8)");
+    app.add_option("--evaluate", evaluate_, "Score this model on the scenes instead of training");
+    app.add_flag("--json", json_, "Print the result as JSON");
+  }
+
+  int run() override {
+    const long long start = nowNanoseconds();
+    checkInput(count_ >= 1 && count_ <= 1000, "--count must lie in 1..1000, got " + std::to_string(count_));
+    checkInput(seed_ >= 0 && seed_ <= 4294967295LL,
+               "--seed must lie in 0..4294967295, got " + std::to_string(seed_));
+    checkInput(maxDepth_ >= 1 && maxDepth_ <= 25, "--max-depth must lie in 1..25, got " + std::to_string(maxDepth_));
+    checkInput(out_.empty() != evaluate_.empty(), "give either --out (train) or --evaluate MODEL");
+    if (!out_.empty()) {
+      // Checked before the scenes are rendered (minutes); save() still reports a failed write.
+      const std::filesystem::path folder = std::filesystem::path(out_).parent_path();
+      if (!folder.empty() && !std::filesystem::is_directory(folder))
+        throw OutputError("cannot write the model file " + out_ + ": folder " + folder.string() +
+                          " does not exist");
+    }
+    // A model to score is read before the scenes are rendered: a bad file fails at once.
+    const ObjectClassifier loaded = evaluate_.empty() ? ObjectClassifier() : ObjectClassifier::load(evaluate_);
+    const std::vector<Sample> samples = makeSamples(static_cast<std::uint32_t>(seed_), count_);
+    // Samples per class: split into training and held-out when training, all scored otherwise.
+    nlohmann::json perClass = nlohmann::json::object();
+    for (const Sample& s : samples) {
+      nlohmann::json& c = perClass[toString(s.objectClass)];
+      const char* part = !evaluate_.empty() ? "samples" : s.heldOut ? "held_out" : "train";
+      if (c.is_null()) c = evaluate_.empty() ? nlohmann::json{{"train", 0}, {"held_out", 0}} : nlohmann::json{{"samples", 0}};
+      c[part] = c[part].get<int>() + 1;
+    }
+    nlohmann::json out = {{"seed", seed_}, {"count", count_}, {"samples", samples.size()},
+                          {"per_class", perClass}, {"features", ObjectFeatures::names()},
+                          {"classes_not_rendered", {"shelter", "dustbin"}}};
+    if (!evaluate_.empty()) {
+      Score all;
+      for (const Sample& s : samples) all.add(s.objectClass, loaded.predict(s.features).objectClass);
+      out["model"] = evaluate_;
+      out["accuracy"] = all.rate();
+      out["confusion"] = all.confusion;
+    } else {
+      std::vector<ObjectFeatures> features;
+      std::vector<ObjectClass> classes;
+      for (const Sample& s : samples)
+        if (!s.heldOut) features.push_back(s.features), classes.push_back(s.objectClass);
+      TreeOptions options;
+      options.maxDepth = maxDepth_;
+      const ObjectClassifier tree = ObjectClassifier::train(features, classes, options);
+      Score held, train;
+      for (const Sample& s : samples)
+        (s.heldOut ? held : train).add(s.objectClass, tree.predict(s.features).objectClass);
+      checkInput(held.count > 0, "no held-out samples: raise --count to at least 4");
+      tree.save(out_);
+      out["out"] = out_;
+      out["train_accuracy"] = train.rate();
+      out["held_out_accuracy"] = held.rate();
+      out["held_out"] = held.count;
+      out["confusion_held_out"] = held.confusion;
+    }
+    out["ms"] = millisecondsSince(start);
+    if (json_) {
+      printJson(out);
+    } else if (evaluate_.empty()) {
+      std::cout << "held-out accuracy " << out["held_out_accuracy"].get<double>() << " on "
+                << out["held_out"].get<int>() << " samples; model written to " << out_ << std::endl;
+    } else {
+      std::cout << "accuracy " << out["accuracy"].get<double>() << " on " << samples.size()
+                << " samples" << std::endl;
+    }
+    return 0;
+  }
+
+ private:
+  std::string out_, evaluate_;
+  long long seed_ = 1;
+  int count_ = 20, maxDepth_ = 8;
+  bool json_ = false;
+};
+
+std::unique_ptr<Command> makeTrainClassifierCommand() { return std::make_unique<TrainClassifierCommand>(); }
+const CommandRegistration kRegistered(makeTrainClassifierCommand);
+
+}  // namespace
+}  // namespace vigil::cli

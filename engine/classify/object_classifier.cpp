@@ -1,0 +1,288 @@
+#include "vigil/classify/object_classifier.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ml.hpp>
+
+#include "vigil/core/error.h"
+
+namespace vigil {
+namespace {
+
+constexpr const char* kClassNames[kObjectClassCount] = {"bench", "shelter", "dustbin", "knife",
+                                                        "umbrella"};
+constexpr const char* kFormat = "vigil-object-tree-1";
+
+cv::Mat bgr8(const cv::Mat& im) {
+  cv::Mat out = im;
+  if (im.depth() == CV_16U) im.convertTo(out, CV_8U, 1.0 / 257.0);
+  if (out.channels() == 1) cv::cvtColor(out, out, cv::COLOR_GRAY2BGR);
+  if (out.channels() == 4) cv::cvtColor(out, out, cv::COLOR_BGRA2BGR);
+  return out;
+}
+
+// The leaf a sample reaches, walking the tree as cv::ml does for ordered variables
+// (value <= c goes left, "inversed" flips it). Every feature is ordered and always present.
+int leafOf(const cv::ml::DTrees& tree, const ObjectFeatures& f) {
+  const std::vector<cv::ml::DTrees::Node>& nodes = tree.getNodes();
+  const std::vector<cv::ml::DTrees::Split>& splits = tree.getSplits();
+  int n = tree.getRoots().at(0);
+  while (nodes[n].split >= 0) {
+    const cv::ml::DTrees::Split& s = splits[nodes[n].split];
+    int dir = f.values[s.varIdx] <= s.c ? -1 : 1;
+    if (s.inversed) dir = -dir;
+    n = dir < 0 ? nodes[n].left : nodes[n].right;
+  }
+  return n;
+}
+
+cv::Mat toRows(const std::vector<ObjectFeatures>& samples) {
+  cv::Mat rows(static_cast<int>(samples.size()), ObjectFeatures::kCount, CV_32F);
+  for (size_t i = 0; i < samples.size(); ++i)
+    for (int k = 0; k < ObjectFeatures::kCount; ++k) rows.at<float>(static_cast<int>(i), k) = samples[i].values[k];
+  return rows;
+}
+
+}  // namespace
+
+const char* toString(ObjectClass c) { return kClassNames[static_cast<int>(c)]; }
+
+ObjectClass objectClassFromString(const std::string& name) {
+  for (int k = 0; k < kObjectClassCount; ++k)
+    if (name == kClassNames[k]) return static_cast<ObjectClass>(k);
+  throw InputError("unknown object class \"" + name +
+                   "\" (known: bench, shelter, dustbin, knife, umbrella)");
+}
+
+const Functionality& functionalityOf(ObjectClass c) {
+  // The bench is the thesis's table 28; the others follow its reading ("the human behaviour
+  // implied by the function of an object") for a station platform and are Vigil's.
+  static const Functionality table[kObjectClassCount] = {
+      {"a seat",
+       {"someone sits on the bench", "a bag is placed on the bench"},
+       {"someone is lying on the bench", "someone stands up on the bench",
+        "a bag is abandoned on the bench"},
+       "thesis table 28"},
+      {"shelter from rain and wind while waiting",
+       {"people wait inside the shelter"},
+       {"someone climbs on the shelter", "a bag is abandoned in the shelter",
+        "someone stays in the shelter long after the trains have gone"},
+       "Vigil"},
+      {"a bin for litter",
+       {"someone throws litter into the dustbin"},
+       {"a bag or parcel is left beside or inside the dustbin", "someone searches the dustbin"},
+       "Vigil"},
+      {"a blade for cutting",
+       {},
+       {"a knife is held or shown on the platform"},
+       "Vigil"},
+      {"protection from rain",
+       {"an umbrella is carried folded or held open in the rain"},
+       {"an umbrella is brandished like a weapon"},
+       "Vigil"},
+  };
+  return table[static_cast<int>(c)];
+}
+
+const std::array<const char*, ObjectFeatures::kCount>& ObjectFeatures::names() {
+  static const std::array<const char*, kCount> n = {
+      "d_half_cylinder", "d_prism",  "d_cuboid",  "template_margin", "curvature",
+      "valid_fraction",  "elongation", "length_m", "width_m",        "albedo",
+      "chroma_b",        "chroma_g", "brightness", "texture"};
+  return n;
+}
+
+ObjectFeatures describeObject(const Verdict& v, const std::vector<cv::Mat>& images,
+                              const cv::Mat& ambient, double metresPerPixel) {
+  checkInput(!images.empty() && !images[0].empty(), "no images to describe the object");
+  checkInput(std::isfinite(metresPerPixel) && metresPerPixel >= 0.0,
+             "metres per pixel must be >= 0 (0: not calibrated)");
+  const cv::Rect whole(0, 0, images[0].cols, images[0].rows);
+  checkInput(!v.patch.empty() && (v.patch & whole) == v.patch && v.item.mask.size() == v.patch.size(),
+             "the verdict does not belong to these images (classifyRoi's patch and item)");
+  ObjectFeatures f;
+  auto d = [&](const char* name) {
+    const auto it = v.distances.find(name);
+    return it == v.distances.end() ? 2.0f : static_cast<float>(it->second);
+  };
+  f.values[0] = d("half-cylinder");
+  f.values[1] = d("prism");
+  f.values[2] = d("cuboid");
+  f.values[3] = static_cast<float>(v.fit.margin);
+  f.values[4] = static_cast<float>(v.fit.curvature);
+  f.values[5] = static_cast<float>(v.validFraction);
+  f.values[6] = static_cast<float>(v.item.length / std::max(1.0, v.item.width));
+  f.values[7] = metresPerPixel > 0.0 ? static_cast<float>(v.item.length * metresPerPixel) : -1.0f;
+  f.values[8] = metresPerPixel > 0.0 ? static_cast<float>(v.item.width * metresPerPixel) : -1.0f;
+
+  const cv::Mat& item = v.item.mask;
+  std::vector<float> albedo;
+  if (!v.normals.mask.empty() && v.normals.mask.size() == item.size()) {
+    for (int y = 0; y < item.rows; ++y)
+      for (int x = 0; x < item.cols; ++x)
+        if (item.at<std::uint8_t>(y, x) && v.normals.mask.at<std::uint8_t>(y, x))
+          albedo.push_back(v.normals.albedo.at<float>(y, x));
+  }
+  if (!albedo.empty()) {
+    std::nth_element(albedo.begin(), albedo.begin() + albedo.size() / 2, albedo.end());
+    f.values[9] = albedo[albedo.size() / 2];
+  }
+
+  // Colour and texture from the frame without the lights (no cast shadows), else the lit mean.
+  cv::Mat colour;
+  if (!ambient.empty()) {
+    bgr8(ambient(v.patch)).convertTo(colour, CV_32FC3);
+  } else {
+    colour = cv::Mat::zeros(v.patch.size(), CV_32FC3);
+    for (const cv::Mat& im : images) {
+      cv::Mat c;
+      bgr8(im(v.patch)).convertTo(c, CV_32FC3);
+      colour += c;
+    }
+    colour /= static_cast<double>(images.size());
+  }
+  if (cv::countNonZero(item) > 0) {
+    const cv::Scalar mean = cv::mean(colour, item);
+    const double sum = mean[0] + mean[1] + mean[2];
+    f.values[10] = sum > 0.0 ? static_cast<float>(mean[0] / sum) : 1.0f / 3.0f;
+    f.values[11] = sum > 0.0 ? static_cast<float>(mean[1] / sum) : 1.0f / 3.0f;
+    f.values[12] = static_cast<float>(sum / 3.0 / 255.0);
+    cv::Mat grey;
+    cv::cvtColor(colour, grey, cv::COLOR_BGR2GRAY);
+    cv::Scalar gm, gs;
+    cv::meanStdDev(grey, gm, gs, item);
+    f.values[13] = static_cast<float>(gs[0] / (gm[0] + 1.0));
+  }
+  return f;
+}
+
+ObjectClassifier ObjectClassifier::train(const std::vector<ObjectFeatures>& samples,
+                                         const std::vector<ObjectClass>& classes,
+                                         const TreeOptions& options) {
+  checkInput(!samples.empty(), "no training samples");
+  checkInput(samples.size() == classes.size(), "as many classes as samples are needed");
+  checkInput(options.maxDepth >= 1 && options.maxDepth <= 25, "tree depth must lie in 1..25");
+  checkInput(options.minSampleCount >= 1, "minimum samples per node must be >= 1");
+  cv::Mat responses(static_cast<int>(classes.size()), 1, CV_32S);
+  std::array<int, kObjectClassCount> present{};
+  for (size_t i = 0; i < classes.size(); ++i) {
+    responses.at<int>(static_cast<int>(i)) = static_cast<int>(classes[i]);
+    ++present[static_cast<int>(classes[i])];
+  }
+  checkInput(std::count_if(present.begin(), present.end(), [](int n) { return n > 0; }) >= 2,
+             "training needs samples of at least two classes");
+  ObjectClassifier c;
+  c.tree_ = cv::ml::DTrees::create();
+  c.tree_->setMaxDepth(options.maxDepth);
+  c.tree_->setMinSampleCount(options.minSampleCount);
+  c.tree_->setCVFolds(0);  // no cross-validation pruning: it draws from a global RNG
+  c.tree_->setUseSurrogates(false);
+  c.tree_->setUse1SERule(false);
+  c.tree_->setTruncatePrunedTree(false);
+  c.tree_->setMaxCategories(kObjectClassCount);
+  cv::Mat varType(ObjectFeatures::kCount + 1, 1, CV_8U, cv::Scalar(cv::ml::VAR_ORDERED));
+  varType.at<std::uint8_t>(ObjectFeatures::kCount) = cv::ml::VAR_CATEGORICAL;
+  const cv::Ptr<cv::ml::TrainData> data = cv::ml::TrainData::create(
+      toRows(samples), cv::ml::ROW_SAMPLE, responses, cv::noArray(), cv::noArray(), cv::noArray(), varType);
+  checkInput(c.tree_->train(data), "the tree could not be trained on these samples");
+  // Through the file format and back: the node numbering the leaf shares refer to is then the
+  // one every later load() rebuilds.
+  {
+    cv::FileStorage out(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+    out << "tree" << "{";
+    c.tree_->write(out);
+    out << "}";
+    const std::string text = out.releaseAndGetString();
+    cv::FileStorage in(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    c.tree_ = cv::ml::DTrees::create();
+    c.tree_->read(in["tree"]);
+  }
+  // Class shares per leaf, from the training samples (the tree's confidence).
+  const std::vector<cv::ml::DTrees::Node>& nodes = c.tree_->getNodes();
+  std::vector<std::array<int, kObjectClassCount>> counts(nodes.size(), std::array<int, kObjectClassCount>{});
+  for (size_t i = 0; i < samples.size(); ++i) ++counts[leafOf(*c.tree_, samples[i])][static_cast<int>(classes[i])];
+  c.leafShares_.assign(nodes.size(), std::array<float, kObjectClassCount>{});
+  for (size_t n = 0; n < nodes.size(); ++n) {
+    int total = 0;
+    for (int k : counts[n]) total += k;
+    for (int k = 0; k < kObjectClassCount && total > 0; ++k)
+      c.leafShares_[n][k] = static_cast<float>(counts[n][k]) / total;
+  }
+  return c;
+}
+
+void ObjectClassifier::save(const std::string& path) const {
+  checkInput(!tree_.empty(), "no trained tree to save");
+  cv::FileStorage fs;
+  try {
+    fs.open(path, cv::FileStorage::WRITE);
+  } catch (const cv::Exception&) {
+  }
+  if (!fs.isOpened()) throw OutputError("cannot write the model file " + path);
+  fs << "format" << kFormat;
+  fs << "features" << "[";
+  for (const char* n : ObjectFeatures::names()) fs << n;
+  fs << "]";
+  fs << "classes" << "[";
+  for (const char* n : kClassNames) fs << n;
+  fs << "]";
+  cv::Mat shares(static_cast<int>(leafShares_.size()), kObjectClassCount, CV_32F);
+  for (size_t n = 0; n < leafShares_.size(); ++n)
+    for (int k = 0; k < kObjectClassCount; ++k) shares.at<float>(static_cast<int>(n), k) = leafShares_[n][k];
+  fs << "leaf_shares" << shares;
+  fs << "tree" << "{";
+  tree_->write(fs);
+  fs << "}";
+  fs.release();
+}
+
+ObjectClassifier ObjectClassifier::load(const std::string& path) {
+  cv::FileStorage fs;
+  try {
+    fs.open(path, cv::FileStorage::READ);
+  } catch (const cv::Exception&) {
+    throw InputError("model file " + path + " is not a readable YAML/XML file");
+  }
+  checkInput(fs.isOpened(), "cannot read the model file " + path);
+  checkInput(static_cast<std::string>(fs["format"]) == kFormat,
+             "model file " + path + " is not a Vigil object tree (" + kFormat + ")");
+  const cv::FileNode features = fs["features"];
+  checkInput(features.isSeq() && static_cast<int>(features.size()) == ObjectFeatures::kCount,
+             "model file " + path + " was trained on other features");
+  for (int k = 0; k < ObjectFeatures::kCount; ++k)
+    checkInput(static_cast<std::string>(features[k]) == ObjectFeatures::names()[k],
+               "model file " + path + " was trained on other features");
+  ObjectClassifier c;
+  c.tree_ = cv::ml::DTrees::create();
+  try {
+    c.tree_->read(fs["tree"]);
+  } catch (const cv::Exception&) {
+    throw InputError("model file " + path + " holds a damaged tree");
+  }
+  checkInput(!c.tree_->getRoots().empty() && !c.tree_->getNodes().empty(),
+             "model file " + path + " holds no tree");
+  cv::Mat shares;
+  fs["leaf_shares"] >> shares;
+  checkInput(shares.type() == CV_32F && shares.cols == kObjectClassCount &&
+                 shares.rows == static_cast<int>(c.tree_->getNodes().size()),
+             "model file " + path + " has leaf shares that do not match its tree");
+  c.leafShares_.resize(shares.rows);
+  for (int n = 0; n < shares.rows; ++n)
+    for (int k = 0; k < kObjectClassCount; ++k) c.leafShares_[n][k] = shares.at<float>(n, k);
+  return c;
+}
+
+ObjectPrediction ObjectClassifier::predict(const ObjectFeatures& features) const {
+  checkInput(!tree_.empty(), "the object tree is not trained or loaded");
+  ObjectPrediction p;
+  const int leaf = leafOf(*tree_, features);
+  const int label = cvRound(tree_->getNodes()[leaf].value);
+  checkInput(label >= 0 && label < kObjectClassCount, "the object tree gave an unknown class");
+  p.objectClass = static_cast<ObjectClass>(label);
+  p.confidence = leafShares_[leaf][label];
+  p.functionality = &functionalityOf(p.objectClass);
+  return p;
+}
+
+}  // namespace vigil

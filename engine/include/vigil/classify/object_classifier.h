@@ -1,0 +1,85 @@
+#pragma once
+// The thesis's future work (l.7072-7100): a tree classifier from an item's characteristics
+// (shape distances, size in metres when calibrated, albedo, colour, texture) to its object
+// class (bench, shelter, dustbin, knife, umbrella), and from the class to its function and
+// functionality (table 28: the behaviour the object implies, normal and abnormal).
+// cv::ml::DTrees, trained without cross-validation pruning so that training is deterministic
+// (same samples in the same order → the same model file, byte for byte).
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "vigil/classify/verdict.h"
+
+namespace cv::ml {
+class DTrees;
+}
+
+namespace vigil {
+
+enum class ObjectClass { Bench, Shelter, Dustbin, Knife, Umbrella };
+constexpr int kObjectClassCount = 5;
+const char* toString(ObjectClass c);  // "bench", "shelter", "dustbin", "knife", "umbrella"
+// Throws InputError naming the known classes.
+ObjectClass objectClassFromString(const std::string& name);
+
+struct Functionality {
+  std::string function;              // what the object is for
+  std::vector<std::string> normal;   // behaviour around it that is expected
+  std::vector<std::string> abnormal; // behaviour that should alert the operator
+  std::string source;                // "thesis table 28" or "Vigil" (the thesis gives the bench only)
+};
+const Functionality& functionalityOf(ObjectClass c);
+
+// The characteristics of the item found by classifyRoi, as the tree's input.
+struct ObjectFeatures {
+  static constexpr int kCount = 14;
+  // The features' names, in order (also the model file's documentation).
+  static const std::array<const char*, kCount>& names();
+  std::array<float, kCount> values{};
+};
+
+// metresPerPixel: the size of one pixel at the item's distance (distance / focal length) when
+// the camera is calibrated, 0 when not: the size features are then -1 (a value no real size
+// takes; the shipped model is trained with both). images/ambient: the frames classifyRoi was
+// given (colour and texture come from the ambient frame, else the mean lit frame).
+ObjectFeatures describeObject(const Verdict& verdict, const std::vector<cv::Mat>& images,
+                              const cv::Mat& ambient, double metresPerPixel);
+
+struct ObjectPrediction {
+  ObjectClass objectClass = ObjectClass::Bench;
+  // Share of the training samples of the reached leaf that have this class (the tree's own
+  // estimate; 1 for a pure leaf).
+  double confidence = 0.0;
+  const Functionality* functionality = nullptr;
+};
+
+struct TreeOptions {
+  int maxDepth = 8;
+  int minSampleCount = 4;
+};
+
+class ObjectClassifier {
+ public:
+  // Trains on samples (one per row) and their classes. Throws InputError on no samples, a
+  // count mismatch or fewer than two classes present.
+  static ObjectClassifier train(const std::vector<ObjectFeatures>& samples,
+                                const std::vector<ObjectClass>& classes,
+                                const TreeOptions& options = {});
+  // Throws InputError when the file is missing, unreadable or not a Vigil object tree.
+  static ObjectClassifier load(const std::string& path);
+  // Throws OutputError when the file cannot be written.
+  void save(const std::string& path) const;
+
+  ObjectPrediction predict(const ObjectFeatures& features) const;
+
+ private:
+  cv::Ptr<cv::ml::DTrees> tree_;
+  // Per leaf (node index): the share of each class among its training samples.
+  std::vector<std::array<float, kObjectClassCount>> leafShares_;
+};
+
+}  // namespace vigil
