@@ -10,6 +10,7 @@ vigil_add_library(vigil_widgets
   SOURCES
     include/vigil/widgets/camera_tool.h
     include/vigil/widgets/camera_view.h camera/camera_view.cpp
+    include/vigil/widgets/camera_strip.h camera/camera_strip.cpp
     include/vigil/widgets/roi_tool.h tools/roi_tool.cpp
     include/vigil/widgets/camera_overlay.h
     include/vigil/widgets/needle_overlay.h overlays/needle_overlay.cpp

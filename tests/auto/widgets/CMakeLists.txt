@@ -31,3 +31,5 @@ vigil_add_test(widgets polygon_tool SOURCES tst_polygon_tool.cpp
                DEPS vigil_widgets_commissioning vigil_qt_test_support Qt6::Test QT)
 vigil_add_test(widgets zone_views SOURCES tst_zone_views.cpp
                DEPS vigil_widgets vigil_qt_test_support QT)
+vigil_add_test(widgets camera_strip SOURCES tst_camera_strip.cpp
+               DEPS vigil_widgets vigil_qt_test_support Qt6::Test QT)
