@@ -108,7 +108,11 @@ int main(int argc, char** argv) {
     if (!problem.isEmpty()) return badUsage(problem);
   }
 
-  // The supervisor's review screen on demo incidents: no camera needed.
+  // The supervisor's review screen on demo incidents: no camera needed. A screenshot run
+  // has nobody to log in, so without --demo it has no review screen to show.
+  if (options.view == QLatin1String("review") && screenshotRun && !options.demo)
+    return badUsage(QCoreApplication::translate("main", "--view review with --screenshot needs --demo "
+                                                        "(a scripted run has nobody to log in)"));
   if (options.view == QLatin1String("review") && options.demo)
     return vigil::gui::runReviewDemo(options.screenshotPath, options.timeoutSeconds);
 

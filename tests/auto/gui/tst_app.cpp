@@ -195,6 +195,13 @@ TEST_F(AppTest, ReviewDemoScreenshotShowsAnIncident) {
   ASSERT_FALSE(shot.isNull());
   EXPECT_GE(shot.width(), 1024);
   EXPECT_TRUE(containsColour(shot, qRgb(0xfd, 0xe7, 0x25)));  // N_z legend: maps shown
+
+  const QString none = path(QStringLiteral("none.png"));
+  const ProcessResult noLogin = runApp({QStringLiteral("--screenshot"), none, QStringLiteral("--view"),
+                                        QStringLiteral("review")});
+  EXPECT_EQ(noLogin.exitCode, 2);
+  EXPECT_EQ(countLines(noLogin.err), 1) << noLogin.err.toStdString();
+  EXPECT_FALSE(QFileInfo::exists(none));
 }
 
 TEST_F(AppTest, UnwritableScreenshotExits2) {
