@@ -49,7 +49,8 @@ LiveStation::~LiveStation() { stop(); }
 void LiveStation::start() {
   if (!mapsThread_.isRunning() && maps_) mapsThread_.start();
   if (!zonesThread_.isRunning() && zones_) zonesThread_.start();
-  if (!studiesThread_.isRunning() && studies_) studiesThread_.start();
+  // The VPs and clusters are background work: they yield the CPU to the GUI and the camera.
+  if (!studiesThread_.isRunning() && studies_) studiesThread_.start(QThread::IdlePriority);
   if (!thread_.isRunning() && worker_) thread_.start();
 }
 

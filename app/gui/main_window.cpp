@@ -1,6 +1,7 @@
 #include "main_window.h"
 
 #include "vigil/core/version.h"
+#include "vigil/widgets/camera_strip.h"
 #include "vigil/widgets/camera_view.h"
 #include "vigil/widgets/light_panel.h"
 #include "vigil/widgets/needle_overlay.h"
@@ -77,6 +78,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(sceneOverlays_, &SceneOverlays::message, this,
           [this](const QString& text, int ms) { statusBar()->showMessage(text, ms); });
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
+  frameTextTimer_.setSingleShot(true);
+  connect(&frameTextTimer_, &QTimer::timeout, this, [this] {
+    if (hasFrame_) flushFrameTexts();
+  });
 
   createDocks();
   createActions();
@@ -114,7 +119,16 @@ void MainWindow::createDocks() {
   alarmsDock_ = new QDockWidget(this);
   alarmsDock_->setObjectName(QStringLiteral("alarmsDock"));
   alarmsDock_->setWidget(sceneOverlays_->alarmList());
-  tabifyDockWidget(stationDock_, alarmsDock_);
+  // The cameras' strip (one tile per camera with its health): the simulated station has a
+  // single camera, so it waits behind a tab instead of taking height from the picture; a
+  // rig with more cameras would dock it over the picture.
+  cameraStrip_ = new widgets::CameraStrip;
+  cameraStrip_->setObjectName(QStringLiteral("cameraStrip"));
+  camerasDock_ = new QDockWidget(this);
+  camerasDock_->setObjectName(QStringLiteral("camerasDock"));
+  camerasDock_->setWidget(cameraStrip_);
+  tabifyDockWidget(stationDock_, camerasDock_);
+  tabifyDockWidget(camerasDock_, alarmsDock_);
   alarmsDock_->raise();
 
   liveMapView_ = new widgets::NormalMapView;
@@ -128,6 +142,7 @@ void MainWindow::createDocks() {
   mapsDock_->setObjectName(QStringLiteral("mapsDock"));
   mapsDock_->setWidget(normalMapView_);
   splitDockWidget(liveDock_, mapsDock_, Qt::Horizontal);
+
 
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
@@ -165,6 +180,19 @@ void MainWindow::createActions() {
       showFullScreen();
     else
       showNormal();
+  });
+
+  // The keyboard's way to the picture (the ROI tool's arrow keys, Space) and to the alarms.
+  focusCameraAction_ = new QAction(this);
+  focusCameraAction_->setShortcut(QKeySequence(Qt::Key_F6));
+  connect(focusCameraAction_, &QAction::triggered, this,
+          [this] { cameraView_->setFocus(Qt::ShortcutFocusReason); });
+  focusAlarmsAction_ = new QAction(this);
+  focusAlarmsAction_->setShortcut(QKeySequence(Qt::Key_F9));  // F7, F8: the Session menu
+  connect(focusAlarmsAction_, &QAction::triggered, this, [this] {
+    alarmsDock_->show();
+    alarmsDock_->raise();
+    sceneOverlays_->alarmList()->setFocus(Qt::ShortcutFocusReason);
   });
 
   allOffAction_ = new QAction(this);
@@ -250,6 +278,7 @@ void MainWindow::createMenus() {
   viewMenu_->addAction(verdictDock_->toggleViewAction());
   viewMenu_->addAction(liveDock_->toggleViewAction());
   viewMenu_->addAction(alarmsDock_->toggleViewAction());
+  viewMenu_->addAction(camerasDock_->toggleViewAction());
   viewMenu_->addSeparator();
   overlaysMenu_ = viewMenu_->addMenu(QString());
   overlaysMenu_->setObjectName(QStringLiteral("overlaysMenu"));
@@ -262,6 +291,9 @@ void MainWindow::createMenus() {
   viewMenu_->addSeparator();
   viewMenu_->addAction(resetZoomAction_);
   viewMenu_->addAction(fullScreenAction_);
+  viewMenu_->addSeparator();
+  viewMenu_->addAction(focusCameraAction_);
+  viewMenu_->addAction(focusAlarmsAction_);
 
   lightsMenu_ = menuBar()->addMenu(QString());
   lightsSeparator_ = lightsMenu_->addSeparator();
@@ -327,6 +359,8 @@ void MainWindow::retranslate() {
   quitAction_->setText(tr("&Quit"));
   quitAction_->setStatusTip(tr("Switch the lights off and quit"));
   fullScreenAction_->setText(tr("&Full screen"));
+  focusCameraAction_->setText(tr("Go to the camera &picture"));
+  focusAlarmsAction_->setText(tr("Go to the zone &alarms"));
   allOffAction_->setText(tr("&All off"));
   allOffAction_->setStatusTip(tr("Switch every light off"));
   undoAction_->setText(tr("&Undo region change"));
@@ -352,6 +386,8 @@ void MainWindow::retranslate() {
   sceneOverlays_->retranslate();
   alarmsDock_->setWindowTitle(tr("Zone alarms"));
   alarmsDock_->toggleViewAction()->setText(tr("&Zone alarms panel"));
+  camerasDock_->setWindowTitle(tr("Cameras"));
+  camerasDock_->toggleViewAction()->setText(tr("&Cameras strip"));
   if (!liveMapsShown_ || liveRegion_.isEmpty())
     liveMapView_->setPlaceholder(liveRegion_.isEmpty()
                                      ? tr("Live normals: draw a region on the camera (Live normals on, Ctrl+L).")
@@ -388,6 +424,20 @@ void MainWindow::retranslate() {
                            ? tr("%1 maps/s").arg(locale.toString(mapsMeter_.fps(), 'f', 1))
                            : tr("— maps/s"));
   updateLightsStatus();
+  updateCameraHealth();
+}
+
+void MainWindow::updateCameraHealth() const {
+  if (cameraStrip_->cameraCount() == 0) return;
+  const QLocale locale;
+  if (!sourceError_.isEmpty())
+    cameraStrip_->setHealth(0, tr("failed: %1").arg(sourceError_), false);
+  else if (!connected_)
+    cameraStrip_->setHealth(0, tr("connecting…"), true);
+  else if (!hasFrame_)
+    cameraStrip_->setHealth(0, tr("no picture yet"), true);
+  else
+    cameraStrip_->setHealth(0, tr("OK · %1 fps").arg(locale.toString(meter_.fps(), 'f', 1)), true);
 }
 
 void MainWindow::updateTitle() {
@@ -434,7 +484,18 @@ void MainWindow::updateLightsStatus() {
   lightsStatus_->setText(tr("Lights: %1").arg(parts.join(QStringLiteral(" · "))));
 }
 
+void MainWindow::flushFrameTexts() const {
+  if (!frameTextsDirty_) return;
+  frameTextsDirty_ = false;
+  statusClock_.start();
+  const QLocale locale;
+  fpsStatus_->setText(tr("%1 fps").arg(locale.toString(meter_.fps(), 'f', 1)));
+  frameStatus_->setText(tr("Frame %1").arg(lastSequence_));
+  updateCameraHealth();
+}
+
 QString MainWindow::statusText(const QString& key) const {
+  if (hasFrame_) flushFrameTexts();
   if (key == QLatin1String("source")) return sourceStatus_->text();
   if (key == QLatin1String("fps")) return fpsStatus_->text();
   if (key == QLatin1String("frame")) return frameStatus_->text();
@@ -452,6 +513,10 @@ void MainWindow::showStation(const widgets::StationInfo& info) {
   shown.sourceName = displayName(info.sourceName);
   shown.scene = displayName(info.scene);
   stationPanel_->setInfo(shown);
+  if (cameraStrip_->cameraCount() == 0)
+    cameraStrip_->addCamera(shown.sourceName);
+  else
+    cameraStrip_->setCameraName(0, shown.sourceName);
   statusBar()->showMessage(tr("Connected to %1").arg(shown.sourceName), 5000);
   retranslate();
   updateLiveRegion();
@@ -464,9 +529,17 @@ void MainWindow::showFrame(const QImage& image, quint64 sequence, qint64 exposur
           std::chrono::nanoseconds(exposureNs))));
   lastSequence_ = sequence;
   hasFrame_ = true;
-  const QLocale locale;
-  fpsStatus_->setText(tr("%1 fps").arg(locale.toString(meter_.fps(), 'f', 1)));
-  frameStatus_->setText(tr("Frame %1").arg(sequence));
+  // The texts at most 4 times a second (each change lays the status bar out again); the
+  // timer writes the last ones.
+  frameTextsDirty_ = true;
+  if (!statusClock_.isValid() || statusClock_.elapsed() >= 250)
+    flushFrameTexts();
+  else if (!frameTextTimer_.isActive())
+    frameTextTimer_.start(250 - static_cast<int>(statusClock_.elapsed()));
+  if (!thumbnailClock_.isValid() || thumbnailClock_.elapsed() >= 1000) {
+    thumbnailClock_.start();
+    cameraStrip_->setThumbnail(0, image);
+  }
   emit frameAccepted();
 }
 
@@ -483,8 +556,10 @@ void MainWindow::showSourceError(const QString& message) {
   sourceError_ = message;
   updateLiveRegion();
   cameraView_->clear();
+  cameraStrip_->setThumbnail(0, QImage());
   meter_.reset();
   hasFrame_ = false;
+  frameTextsDirty_ = false;
   retranslate();
   statusBar()->showMessage(tr("Camera failed: %1").arg(message));
 }
@@ -571,6 +646,11 @@ void MainWindow::showLiveMap(const LiveMap& map) {
     mapsMeter_.addFrame(widgets::FrameRateMeter::Clock::now());
     ++liveMapsShown_;
     lastSolveMs_ = map.solveMs;
+    if (mapTextClock_.isValid() && mapTextClock_.elapsed() < 250) {
+      emit liveMapAccepted();
+      return;
+    }
+    mapTextClock_.start();
     const QLocale locale;
     const QString rate = tr("%1 maps/s").arg(locale.toString(mapsMeter_.fps(), 'f', 1));
     mapsStatus_->setText(rate);

@@ -10,7 +10,9 @@
 #include "vigil/widgets/frame_rate_meter.h"
 #include "vigil/widgets/station_panel.h"
 
+#include <QElapsedTimer>
 #include <QImage>
+#include <QTimer>
 #include <QMainWindow>
 #include <QVector>
 
@@ -24,6 +26,7 @@ class QToolBar;
 class QToolButton;
 
 namespace vigil::widgets {
+class CameraStrip;
 class CameraView;
 class LightPanel;
 class NeedleOverlay;
@@ -73,6 +76,9 @@ class MainWindow : public QMainWindow {
   SceneOverlays* sceneOverlays() const { return sceneOverlays_; }
   QDockWidget* alarmsDock() const { return alarmsDock_; }
   QMenu* overlaysMenu() const { return overlaysMenu_; }
+  // The station's cameras (the simulated station has one) with their health.
+  widgets::CameraStrip* cameraStrip() const { return cameraStrip_; }
+  QDockWidget* camerasDock() const { return camerasDock_; }
   // Live maps shown per second (over the last two seconds).
   double liveMapsPerSecond() const { return mapsMeter_.fps(); }
   quint64 liveMapsShown() const { return liveMapsShown_; }
@@ -183,6 +189,15 @@ class MainWindow : public QMainWindow {
   QMenu* overlaysMenu_ = nullptr;
   SceneOverlays* sceneOverlays_ = nullptr;
   QDockWidget* alarmsDock_ = nullptr;
+  widgets::CameraStrip* cameraStrip_ = nullptr;
+  QDockWidget* camerasDock_ = nullptr;
+  QElapsedTimer thumbnailClock_;  // the strip's picture is renewed once a second
+  mutable QElapsedTimer statusClock_;  // the frame's texts, 4 times a second
+  mutable bool frameTextsDirty_ = false;
+  QTimer frameTextTimer_;
+  void flushFrameTexts() const;
+  QElapsedTimer mapTextClock_;    // the live maps' texts, 4 times a second
+  void updateCameraHealth() const;
   QRect liveRegion_;
   widgets::FrameRateMeter mapsMeter_;
   quint64 liveMapsShown_ = 0;
@@ -211,6 +226,8 @@ class MainWindow : public QMainWindow {
   QAction* saveScreenshotAction_ = nullptr;
   QAction* quitAction_ = nullptr;
   QAction* fullScreenAction_ = nullptr;
+  QAction* focusCameraAction_ = nullptr;
+  QAction* focusAlarmsAction_ = nullptr;
   QAction* allOffAction_ = nullptr;
   QAction* lightsSeparator_ = nullptr;
   QVector<QAction*> lightActions_;

@@ -28,6 +28,7 @@ ZoneAlarmList::ZoneAlarmList(QWidget* parent) : QWidget(parent) {
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(status_);
   layout->addWidget(list_, 1);
+  setFocusProxy(list_);  // the keyboard browses the entries
   refresh();
 }
 

@@ -1,5 +1,7 @@
 #include "vigil/widgets/normal_map_view.h"
 
+#include "vigil/widgets/camera_view.h"
+
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -56,7 +58,7 @@ class MapPanel : public QWidget {
                          pictureBounds.y() + (pictureBounds.height() - fitted.height()) / 2,
                          fitted.width(), fitted.height());
       p.setRenderHint(QPainter::SmoothPixmapTransform, false);
-      p.drawImage(target, image_);
+      vigil::widgets::CameraView::drawImageBanded(p, target, image_);  // no wait on Qt's pool
       p.setPen(QColor(0x60, 0x64, 0x68));
       p.drawRect(target.adjusted(0, 0, -1, -1));
     }

@@ -256,6 +256,26 @@ void CameraView::changeEvent(QEvent* event) {
   QWidget::changeEvent(event);
 }
 
+void CameraView::drawImageBanded(QPainter& painter, const QRectF& target, const QImage& image) {
+  if (image.isNull() || target.isEmpty()) return;
+  // Only the part of the target that is on the device (zoomed pictures reach far outside).
+  QRectF visible = target;
+  if (painter.device())
+    visible &= painter.worldTransform().inverted().mapRect(
+        QRectF(0, 0, painter.device()->width(), painter.device()->height()));
+  if (visible.isEmpty()) return;
+  const double sy = image.height() / target.height();
+  const double sx = image.width() / target.width();
+  for (double y = std::floor(visible.top()); y < visible.bottom(); y += kBandRows) {
+    const double top = std::max(y, visible.top());
+    const double bottom = std::min(y + kBandRows, visible.bottom());
+    const QRectF band(visible.left(), top, visible.width(), bottom - top);
+    const QRectF source((band.left() - target.left()) * sx, (band.top() - target.top()) * sy,
+                        band.width() * sx, band.height() * sy);
+    painter.drawImage(band, image, source);
+  }
+}
+
 void CameraView::paintEvent(QPaintEvent* /*event*/) {
   QPainter painter(this);
   painter.fillRect(rect(), kBackground);
@@ -274,7 +294,7 @@ void CameraView::paintEvent(QPaintEvent* /*event*/) {
   }
 
   painter.setRenderHint(QPainter::SmoothPixmapTransform, zoom_ <= 1.0);
-  painter.drawImage(displayRect(), image_);
+  drawImageBanded(painter, displayRect(), image_);
   for (const QPointer<CameraOverlay>& overlay : overlays_) {
     if (!overlay || !overlay->isVisible() || !overlay->hasContent()) continue;
     painter.save();

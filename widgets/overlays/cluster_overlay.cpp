@@ -25,14 +25,15 @@ void ClusterOverlay::setResult(const vigil::segment::FcmResult& result) {
   QVector<QRgb> palette(256, qRgba(0, 0, 0, 0));
   for (int i = 0; i < n && i < 256; ++i) {
     const QColor c = colourFor(i);
-    palette[i] = qRgba(c.red(), c.green(), c.blue(), 110);
+    palette[i] = qPremultiply(qRgba(c.red(), c.green(), c.blue(), 110));
     const cv::Vec3d& bgr = result.centres[i];
     centres_.push_back(QColor(qBound(0, int(bgr[2]), 255), qBound(0, int(bgr[1]), 255),
                               qBound(0, int(bgr[0]), 255)));
     share_.push_back(i < static_cast<int>(result.share.size()) ? result.share[i] : 0.0);
   }
   const cv::Mat& labels = result.labels;
-  tint_ = QImage(labels.cols, labels.rows, QImage::Format_ARGB32);
+  // Premultiplied: the format the painter blends without converting the image first.
+  tint_ = QImage(labels.cols, labels.rows, QImage::Format_ARGB32_Premultiplied);
   for (int y = 0; y < labels.rows; ++y) {
     const uchar* in = labels.ptr<uchar>(y);
     auto* out = reinterpret_cast<QRgb*>(tint_.scanLine(y));
@@ -53,7 +54,7 @@ void ClusterOverlay::paint(QPainter& painter, const CameraView& view) const {
   const QRectF picture = view.displayRect();
   if (picture.isEmpty()) return;
   painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
-  painter.drawImage(picture, tint_);
+  CameraView::drawImageBanded(painter, picture, tint_);
 
   // Legend in the top-left corner of the view.
   const QFontMetrics fm = painter.fontMetrics();

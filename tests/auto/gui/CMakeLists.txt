@@ -31,3 +31,8 @@ vigil_add_test(gui zone_editor SOURCES tst_zone_editor.cpp
                DEPS vigil_gui_commissioning vigil_qt_test_support Qt6::Test QT TIMEOUT 120)
 vigil_add_test(gui vp_check SOURCES tst_vp_check.cpp
                DEPS vigil_gui_commissioning vigil_hw vigil_qt_test_support Qt6::Test QT TIMEOUT 120)
+# Issue 8's GUI-thread latency numbers over a 60 s run (printed; sanity bounds only).
+vigil_add_test(gui latency_probe SOURCES tst_latency_probe.cpp
+               DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 240)
+vigil_add_test(gui layout_and_keys SOURCES tst_layout_and_keys.cpp
+               DEPS vigil_gui vigil_qt_test_support Qt6::Test QT)

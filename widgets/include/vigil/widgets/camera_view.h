@@ -67,6 +67,13 @@ class CameraView : public QWidget {
   void addOverlay(CameraOverlay* overlay);
   QVector<CameraOverlay*> overlays() const;
 
+  // Draws `image` scaled into `target` in bands of at most kBandRows rows: Qt's raster
+  // engine hands a larger scaled blit to its thread pool and the GUI thread waits for it,
+  // which on a loaded machine (every core busy) stalls the GUI thread for tens of ms. A
+  // band is drawn by the calling thread alone.
+  static constexpr int kBandRows = 80;
+  static void drawImageBanded(QPainter& painter, const QRectF& target, const QImage& image);
+
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
 
