@@ -400,8 +400,21 @@ VpResult detectManhattan(const cv::Mat& grey8, std::optional<double> knownFocal)
     if (fracVert[k] >= 0.6 && upDown && (zen < 0 || cands[k].support > cands[zen].support)) zen = k;
   }
 
+  auto toRay = [&](const Eigen::Vector3d& V, double fo) { return unit(Eigen::Vector3d(V.x() / fo, V.y() / fo, V.z())); };
+  auto toImage = [&](const Eigen::Vector3d& d, double fo) { return unit(Eigen::Vector3d(fo * d.x(), fo * d.y(), d.z())); };
+  // Support of the VPs within 4° of the horizon that the focal length fo gives the zenith.
+  auto horizonSupport = [&](double fo) {
+    const Eigen::Vector3d zr = toRay(cands[zen].V, fo);
+    double sum = 0;
+    for (int k = 0; k < n; ++k)
+      if (k != zen && std::abs(toRay(cands[k].V, fo).dot(zr)) < std::sin(4.0 * kDeg)) sum += cands[k].support;
+    return sum;
+  };
+
   // Focal length: given, or from the zenith and each finite horizontal VP (Atlanta world:
-  // (h − c)·(z − c) = −f²), the support-weighted median, within a plausible range.
+  // (h − c)·(z − c) = −f²), within a plausible range: the support-weighted median, unless
+  // another pair's focal length puts more support on the horizon (one strong VP off the
+  // horizon, a sloping street, must not set the focal length for all).
   double f = knownFocal.value_or(0.0);
   if (!knownFocal) {
     std::vector<std::pair<double, double>> est;  // (f, weight)
@@ -419,12 +432,17 @@ VpResult detectManhattan(const cv::Mat& grey8, std::optional<double> knownFocal)
       double tot = 0, acc = 0;
       for (auto& e : est) tot += e.second;
       for (auto& e : est) if ((acc += e.second) >= tot / 2) { f = e.first; break; }
+      double best = horizonSupport(f);
+      const double median = f;
+      for (auto& e : est) {
+        const double sup = horizonSupport(e.first);
+        if (sup > best * 1.001 || (sup >= best && std::abs(e.first - median) < std::abs(f - median)))
+          best = sup, f = e.first;
+      }
     } else {
       f = 0.9 * std::max(w, h);
     }
   }
-  auto toRay = [&](const Eigen::Vector3d& V, double fo) { return unit(Eigen::Vector3d(V.x() / fo, V.y() / fo, V.z())); };
-  auto toImage = [&](const Eigen::Vector3d& d, double fo) { return unit(Eigen::Vector3d(fo * d.x(), fo * d.y(), d.z())); };
 
   // Atlanta structure: horizontal VPs within 4° of the plane orthogonal to the zenith.
   std::vector<int> horiz;
