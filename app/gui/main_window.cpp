@@ -704,10 +704,15 @@ void MainWindow::updateAnalysisTexts() {
           .arg(locale.toString(100.0 * result.validFraction, 'f', 0))
           .arg(locale.toString(result.captureMs, 'f', 0))
           .arg(locale.toString(result.solveMs, 'f', 0)));
-  if (result.hasVerdict)
+  if (result.hasVerdict) {
     verdictPanel_->showVerdict(result.verdict, result.confidence, result.reason,
                                result.distances);
-  else
+    const widgets::ProfileSet profiles = profileSetOf(result);
+    if (profiles.isEmpty())
+      verdictPanel_->showNoProfile(tr("No profile: too few measured pixels across the item."));
+    else
+      verdictPanel_->setProfiles(profiles);
+  } else
     verdictPanel_->showUnavailable();
 }
 
