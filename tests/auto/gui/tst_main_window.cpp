@@ -291,6 +291,16 @@ TEST_F(MainWindowTest, AnalyseNeedsARegionAndShowsResultsAndFailures) {
   EXPECT_EQ(window.verdictPanel()->verdictText(), QStringLiteral("KNIFE"));
   EXPECT_EQ(window.verdictPanel()->verdictColour(),
             vigil::widgets::VerdictPanel::colourFor(QStringLiteral("knife")));
+  EXPECT_FALSE(window.verdictPanel()->profileChart()->hasProfiles());
+  // With the profile across the item: the measured curves and the templates' on the chart.
+  result.profileOffset = {-1.0, 0.0, 1.0};
+  result.profileNx = {-0.5, 0.0, 0.5};
+  result.profileNz = {0.8, 1.0, 0.8};
+  result.templateNx.insert(QStringLiteral("prism"), {-0.7, 0.7, 0.7});
+  result.templateNz.insert(QStringLiteral("prism"), {0.7, 0.7, 0.7});
+  window.showAnalysisResult(result);
+  EXPECT_TRUE(window.verdictPanel()->profileChart()->hasProfiles());
+  EXPECT_EQ(window.verdictPanel()->profileChart()->seriesCount(0), 2);
 
   // A failure clears the maps and says why.
   window.showAnalysisFailure(QStringLiteral("Capture failed: light 2 stuck"), false);
