@@ -2,13 +2,16 @@
 // nothing to find (the documented empty result).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <opencv2/imgproc.hpp>
 
 #include "vigil/core/error.h"
 #include "vigil/hw/sim/render_set.h"
+#include "vigil/vp/segment_refine.h"
 #include "vigil/vp/vp_detector.h"
 #include "vigil/vp/vp_metrics.h"
 
@@ -77,6 +80,62 @@ TEST(VpDetector, ManhattanHitsTheTracksVpOfStationRenders) {
       EXPECT_GE(assigned, 10);
     }
   }
+}
+
+// The accuracy aims with the focal length unknown, as medians over lit and dark
+// frames of four scenes: ≤ 0.07° for the tracks and horizontal VPs, ≤ 1° vertical (vp-eval
+// --station 40 measures the same on 40 scenes).
+TEST(VpDetector, ManhattanMedianAngularErrorsOnStationRenders) {
+  std::map<VpLabel, std::vector<double>> errors;
+  for (std::uint32_t seed : {1u, 2u, 3u, 4u}) {
+    const Render& s = station(seed);
+    const Intrinsics& K = s.sim.camera.intrinsics();
+    for (const cv::Mat* frame : {&s.lit, &s.dark}) {
+      const VpResult r = detectVanishingPoints(*frame);
+      for (const VanishingPoint& truth : s.sim.vps) {
+        const VanishingPoint* found = withLabel(r, truth.label);
+        errors[truth.label].push_back(found ? angularErrorDeg(*found, truth, K.fx, K.cx, K.cy) : 90.0);
+      }
+    }
+  }
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  std::printf("median angular errors (deg): tracks %.4f, horizontal %.4f, vertical %.4f\n",
+              median(errors[VpLabel::Tracks]), median(errors[VpLabel::Horizontal]),
+              median(errors[VpLabel::Vertical]));
+  EXPECT_LE(median(errors[VpLabel::Tracks]), 0.07);
+  EXPECT_LE(median(errors[VpLabel::Horizontal]), 0.07);
+  EXPECT_LE(median(errors[VpLabel::Vertical]), 1.0);
+}
+
+// An anti-aliased straight edge (8×8 supersampled half plane, noise-free): a segment put
+// 0.8 px off it and tilted is re-fitted onto it, and the traced points lie on it.
+TEST(VpDetector, SegmentsAreRefittedToTheEdgeWithSubPixelAccuracy) {
+  const Eigen::Vector2d a(20.3, 50.7), b(380.1, 130.2);
+  const Eigen::Vector2d d = (b - a).normalized(), n(-d.y(), d.x());
+  cv::Mat image(300, 400, CV_8U);
+  for (int y = 0; y < image.rows; ++y)
+    for (int x = 0; x < image.cols; ++x) {
+      int inside = 0;
+      for (int sy = 0; sy < 8; ++sy)
+        for (int sx = 0; sx < 8; ++sx)
+          inside += n.dot(Eigen::Vector2d(x - 0.5 + (sx + 0.5) / 8, y - 0.5 + (sy + 0.5) / 8) - a) > 0 ? 1 : 0;
+      image.at<uchar>(y, x) = cv::saturate_cast<uchar>(60 + 120 * inside / 64.0);
+    }
+  auto offLine = [&](double x, double y) { return std::abs(n.dot(Eigen::Vector2d(x, y) - a)); };
+  const EdgeGradient g = edgeGradient(image);
+  const Eigen::Vector2d p = a + 0.8 * n + 5.0 * d, q = b + 0.3 * n - 5.0 * d;
+  std::vector<cv::Vec4f> segs = {cv::Vec4f(float(p.x()), float(p.y()), float(q.x()), float(q.y()))};
+  refineSegments(g, segs);
+  EXPECT_LT(offLine(segs[0][0], segs[0][1]), 0.05);
+  EXPECT_LT(offLine(segs[0][2], segs[0][3]), 0.05);
+  const std::vector<EdgePoint> pts = traceEdge(g, p.x(), p.y(), q.x(), q.y());
+  ASSERT_GE(pts.size(), 40u);
+  for (const EdgePoint& e : pts) EXPECT_LT(offLine(e.x, e.y), 0.1);
+  // Nothing to trace on a flat image.
+  EXPECT_TRUE(traceEdge(edgeGradient(cv::Mat(300, 400, CV_8U, cv::Scalar(90))), p.x(), p.y(), q.x(), q.y()).empty());
 }
 
 TEST(VpDetector, KnownFocalGivesAnOrthogonalTriple) {
