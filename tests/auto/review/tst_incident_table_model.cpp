@@ -13,6 +13,8 @@
 #include <QTableView>
 
 #include <atomic>
+#include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <memory>
 #include <mutex>
@@ -66,12 +68,22 @@ TenThousand& log() {
 struct CountingFetch {
   std::shared_ptr<std::atomic<int>> calls = std::make_shared<std::atomic<int>>(0);
   std::shared_ptr<std::atomic<int>> notAPage = std::make_shared<std::atomic<int>>(0);
+  std::shared_ptr<std::atomic<long long>> slowestUs = std::make_shared<std::atomic<long long>>(0);
   IncidentTableModel::PageFetch fetch() const {
-    return [calls = calls, notAPage = notAPage](const IncidentFilter& f) {
+    return [calls = calls, notAPage = notAPage, slowest = slowestUs](const IncidentFilter& f) {
       ++*calls;
       if (f.limit != IncidentTableModel::kPageSize || f.offset % IncidentTableModel::kPageSize != 0) ++*notAPage;
-      return log().store->list(*log().sup, f);
+      const auto start = std::chrono::steady_clock::now();
+      IncidentPage page = log().store->list(*log().sup, f);
+      const long long us = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - start).count();
+      if (us > *slowest) *slowest = us;
+      return page;
     };
+  }
+  // Shown, not asserted: timing depends on the machine's load.
+  void print(const char* what) const {
+    std::printf("[ timing ] %s: %d page fetch(es), slowest %.1f ms (store thread)\n", what, calls->load(),
+                slowestUs->load() / 1000.0);
   }
 };
 
@@ -144,6 +156,7 @@ TEST_F(IncidentTableModelTest, ManyPagesVisitedKeepABoundedCache) {
   }
   EXPECT_EQ(*counter.calls, 40);
   EXPECT_LE(model.cachedPages(), IncidentTableModel::kMaxCachedPages);
+  counter.print("40 pages of 10,000");
   EXPECT_TRUE(model.summaryAt(39 * IncidentTableModel::kPageSize).has_value());
   EXPECT_FALSE(model.summaryAt(IncidentTableModel::kPageSize).has_value());  // dropped
 }
@@ -171,6 +184,7 @@ TEST_F(IncidentTableModelTest, SortingAndFilteringHappenInTheStore) {
   EXPECT_EQ(model.summaryAt(0)->verdict, "knife");
   EXPECT_GE(model.summaryAt(0)->confidence, model.summaryAt(1)->confidence);  // order kept
   EXPECT_EQ(*counter.notAPage, 0);
+  counter.print("sorted and filtered pages of 10,000");
 }
 
 TEST_F(IncidentTableModelTest, AFailingStoreIsReportedNotFatal) {
