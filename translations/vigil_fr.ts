@@ -2,6 +2,33 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr" sourcelanguage="en">
 <context>
+    <name>main</name>
+    <message>
+        <source>cannot create a temporary folder: %1</source>
+        <translation>impossible de créer un dossier temporaire&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>the review screen showed no incident within %1 s</source>
+        <translation>l&apos;écran de revue n&apos;a montré aucun incident en %1&#xa0;s</translation>
+    </message>
+    <message>
+        <source>demo incidents: %1</source>
+        <translation>incidents de démonstration&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>cannot write the screenshot %1</source>
+        <translation>impossible d&apos;écrire la capture d&apos;écran %1</translation>
+    </message>
+    <message>
+        <source>--view review with --screenshot needs --demo (a scripted run has nobody to log in)</source>
+        <translation>--view review avec --screenshot demande --demo (une exécution scriptée n&apos;a personne pour se connecter)</translation>
+    </message>
+    <message>
+        <source>incidents cannot be raised: %1</source>
+        <translation>impossible de déclarer des incidents&#xa0;: %1</translation>
+    </message>
+</context>
+<context>
     <name>vigil::gui::AnalysisRun</name>
     <message>
         <source>the region lies outside the camera picture</source>
@@ -41,6 +68,10 @@
     <message>
         <source>the camera is not running</source>
         <translation>la caméra ne fonctionne pas</translation>
+    </message>
+    <message>
+        <source>the lights are cycling for the live normals: switch Live normals off to control them by hand</source>
+        <translation>les éclairages alternent pour les normales en direct&#xa0;: désactivez Normales en direct pour les commander à la main</translation>
     </message>
 </context>
 <context>
@@ -120,6 +151,193 @@
     <message>
         <source>Place the region on the held item of the simulated scene and run Illuminate &amp; analyse; with --screenshot, save the window once the result is shown.</source>
         <translation>Place la région sur l&apos;objet tenu dans la scène simulée et lance Éclairer et analyser&#xa0;; avec --screenshot, enregistre la fenêtre une fois le résultat affiché.</translation>
+    </message>
+    <message>
+        <source>The screen to show: operator (default) or review (the supervisor&apos;s incident review; with --demo as the demo supervisor on demo incidents).</source>
+        <translation>L&apos;écran à afficher&#xa0;: operator (par défaut) ou review (la revue des incidents du superviseur&#xa0;; avec --demo, en superviseur de démonstration sur des incidents de démonstration).</translation>
+    </message>
+    <message>
+        <source>screen</source>
+        <translation>écran</translation>
+    </message>
+    <message>
+        <source>unknown view &apos;%1&apos; (operator or review)</source>
+        <translation>vue «{S}%1{S}» inconnue (operator ou review)</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::gui::CommissioningWindow</name>
+    <message>
+        <source>Danger &amp;zones</source>
+        <translation>&amp;Zones de danger</translation>
+    </message>
+    <message>
+        <source>&amp;Vanishing points</source>
+        <translation>Points de &amp;fuite</translation>
+    </message>
+    <message>
+        <source>Vigil — commissioning</source>
+        <translation>Vigil — mise en service</translation>
+    </message>
+    <message>
+        <source>Vigil — commissioning %1</source>
+        <translation>Vigil — mise en service %1</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::gui::FrameStudies</name>
+    <message>
+        <source>no camera picture yet for the vanishing points</source>
+        <translation>pas encore d&apos;image de la caméra pour les points de fuite</translation>
+    </message>
+    <message>
+        <source>vanishing points: %1</source>
+        <translation>points de fuite&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>no camera picture yet for the colour clusters</source>
+        <translation>pas encore d&apos;image de la caméra pour les groupes de couleurs</translation>
+    </message>
+    <message>
+        <source>colour clusters: %1</source>
+        <translation>groupes de couleurs&#xa0;: %1</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::gui::IncidentRecorder</name>
+    <message>
+        <source>cannot create the folder %1</source>
+        <translation>impossible de créer le dossier %1</translation>
+    </message>
+    <message>
+        <source>log in to raise incidents</source>
+        <translation>connectez-vous pour déclarer des incidents</translation>
+    </message>
+    <message>
+        <source>an incident is being stored; try again in a moment</source>
+        <translation>un incident est en cours d&apos;enregistrement&#xa0;; réessayez dans un instant</translation>
+    </message>
+    <message>
+        <source>no analysis to raise: run Illuminate &amp; analyse first</source>
+        <translation>aucune analyse à déclarer&#xa0;: lancez d&apos;abord Éclairer et analyser</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::gui::IncidentTableModel</name>
+    <message>
+        <source>new</source>
+        <translation>nouveau</translation>
+    </message>
+    <message>
+        <source>reviewed</source>
+        <translation>revu</translation>
+    </message>
+    <message>
+        <source>escalated</source>
+        <translation>transmis</translation>
+    </message>
+    <message>
+        <source>knife</source>
+        <translation>couteau</translation>
+    </message>
+    <message>
+        <source>umbrella</source>
+        <translation>parapluie</translation>
+    </message>
+    <message>
+        <source>uncertain</source>
+        <translation>incertain</translation>
+    </message>
+    <message>
+        <source>hold</source>
+        <translation>conservation</translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation>N°</translation>
+    </message>
+    <message>
+        <source>Time (UTC)</source>
+        <translation>Heure (UTC)</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>Caméra</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>Verdict</translation>
+    </message>
+    <message>
+        <source>Confidence</source>
+        <translation>Confiance</translation>
+    </message>
+    <message>
+        <source>Review</source>
+        <translation>Revue</translation>
+    </message>
+    <message>
+        <source>Hold</source>
+        <translation>Conservation</translation>
+    </message>
+    <message>
+        <source>Raised by</source>
+        <translation>Déclaré par</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::gui::LoginWindow</name>
+    <message>
+        <source>operator</source>
+        <translation>opérateur</translation>
+    </message>
+    <message>
+        <source>technician</source>
+        <translation>technicien</translation>
+    </message>
+    <message>
+        <source>supervisor</source>
+        <translation>superviseur</translation>
+    </message>
+    <message>
+        <source>admin</source>
+        <translation>administrateur</translation>
+    </message>
+    <message>
+        <source>Vigil — log in</source>
+        <translation>Vigil — connexion</translation>
+    </message>
+    <message>
+        <source>Log in to the Vigil workstation</source>
+        <translation>Connectez-vous au poste Vigil</translation>
+    </message>
+    <message>
+        <source>&amp;User</source>
+        <translation>&amp;Utilisateur</translation>
+    </message>
+    <message>
+        <source>&amp;Password</source>
+        <translation>&amp;Mot de passe</translation>
+    </message>
+    <message>
+        <source>&amp;Log in</source>
+        <translation>Se &amp;connecter</translation>
+    </message>
+    <message>
+        <source>I have noted these passwords</source>
+        <translation>J&apos;ai noté ces mots de passe</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;First run: the simulated station&apos;s users were created.&lt;/b&gt; Note these passwords now; they are shown this once only.</source>
+        <translation>&lt;b&gt;Premier démarrage&#xa0;: les utilisateurs de la station simulée ont été créés.&lt;/b&gt; Notez ces mots de passe maintenant&#xa0;; ils ne sont affichés que cette fois.</translation>
+    </message>
+    <message>
+        <source>Enter your user name.</source>
+        <translation>Saisissez votre nom d&apos;utilisateur.</translation>
+    </message>
+    <message>
+        <source>Checking…</source>
+        <translation>Vérification…</translation>
     </message>
 </context>
 <context>
@@ -310,7 +528,7 @@
     </message>
     <message>
         <source>&amp;Analysis</source>
-        <translation>&amp;Analyse</translation>
+        <translation>A&amp;nalyse</translation>
     </message>
     <message>
         <source>&amp;Undo region change</source>
@@ -349,16 +567,8 @@
         <translation>Opérateur</translation>
     </message>
     <message>
-        <source>Normal maps</source>
-        <translation>Cartes des normales</translation>
-    </message>
-    <message>
         <source>Verdict</source>
         <translation>Verdict</translation>
-    </message>
-    <message>
-        <source>&amp;Normal maps panel</source>
-        <translation>Panneau &amp;Cartes des normales</translation>
     </message>
     <message>
         <source>&amp;Verdict panel</source>
@@ -383,6 +593,267 @@
     <message>
         <source>Illuminate &amp;&amp; analyse (Ctrl+I, or Space on the camera picture): cycle the lights and compute the normals in the region</source>
         <translation>Éclairer et analyser (Ctrl+I, ou Espace sur l&apos;image de la caméra)&#xa0;: allumer les éclairages tour à tour et calculer les normales dans la région</translation>
+    </message>
+    <message>
+        <source>Go to the camera &amp;picture</source>
+        <translation>Aller à l&apos;image de la &amp;caméra</translation>
+    </message>
+    <message>
+        <source>Go to the zone &amp;alarms</source>
+        <translation>Aller aux a&amp;larmes de zone</translation>
+    </message>
+    <message>
+        <source>&amp;Raise incident</source>
+        <translation>Déclarer un &amp;incident</translation>
+    </message>
+    <message>
+        <source>Analysis maps</source>
+        <translation>Cartes d&apos;analyse</translation>
+    </message>
+    <message>
+        <source>Live normals</source>
+        <translation>Normales en direct</translation>
+    </message>
+    <message>
+        <source>L&amp;ive normals panel</source>
+        <translation>Panneau Normales en d&amp;irect</translation>
+    </message>
+    <message>
+        <source>&amp;Live normals</source>
+        <translation>Normales en &amp;direct</translation>
+    </message>
+    <message>
+        <source>Live normals (Ctrl+L): cycle the lights while a region is set and show its normal maps live</source>
+        <translation>Normales en direct (Ctrl+L)&#xa0;: alterner les éclairages tant qu&apos;une région est tracée et afficher ses cartes de normales en direct</translation>
+    </message>
+    <message>
+        <source>Cycle the lights and show the region&apos;s normals live</source>
+        <translation>Alterner les éclairages et afficher les normales de la région en direct</translation>
+    </message>
+    <message>
+        <source>&amp;Needles of the live normals</source>
+        <translation>&amp;Aiguilles des normales en direct</translation>
+    </message>
+    <message>
+        <source>&amp;Overlays</source>
+        <translation>S&amp;uperpositions</translation>
+    </message>
+    <message>
+        <source>Zone alarms</source>
+        <translation>Alarmes de zone</translation>
+    </message>
+    <message>
+        <source>&amp;Zone alarms panel</source>
+        <translation>Panneau Alarmes de &amp;zone</translation>
+    </message>
+    <message>
+        <source>Cameras</source>
+        <translation>Caméras</translation>
+    </message>
+    <message>
+        <source>&amp;Cameras strip</source>
+        <translation>&amp;Bande des caméras</translation>
+    </message>
+    <message>
+        <source>Live normals: draw a region on the camera (Live normals on, Ctrl+L).</source>
+        <translation>Normales en direct&#xa0;: tracez une région sur la caméra (Normales en direct activées, Ctrl+L).</translation>
+    </message>
+    <message>
+        <source>Live normals: cycling the lights…</source>
+        <translation>Normales en direct&#xa0;: alternance des éclairages…</translation>
+    </message>
+    <message>
+        <source>A&amp;nalysis maps panel</source>
+        <translation>Panneau Cartes d&apos;a&amp;nalyse</translation>
+    </message>
+    <message>
+        <source>%1 maps/s</source>
+        <translation>%1 cartes/s</translation>
+    </message>
+    <message>
+        <source>— maps/s</source>
+        <translation>— cartes/s</translation>
+    </message>
+    <message>
+        <source>failed: %1</source>
+        <translation>en panne&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>connecting…</source>
+        <translation>connexion…</translation>
+    </message>
+    <message>
+        <source>no picture yet</source>
+        <translation>pas encore d&apos;image</translation>
+    </message>
+    <message>
+        <source>OK · %1 fps</source>
+        <translation>OK · %1 i/s</translation>
+    </message>
+    <message>
+        <source>Raise incident (Ctrl+R): log in first</source>
+        <translation>Déclarer un incident (Ctrl+R)&#xa0;: connectez-vous d&apos;abord</translation>
+    </message>
+    <message>
+        <source>Raise incident (Ctrl+R): store this analysis in the incident log as %1</source>
+        <translation>Déclarer un incident (Ctrl+R)&#xa0;: enregistrer cette analyse dans le journal des incidents en tant que %1</translation>
+    </message>
+    <message>
+        <source>Storing the incident…</source>
+        <translation>Enregistrement de l&apos;incident…</translation>
+    </message>
+    <message>
+        <source>Incident #%1 raised</source>
+        <translation>Incident n°&#xa0;%1 déclaré</translation>
+    </message>
+    <message>
+        <source>Not raised: %1</source>
+        <translation>Non déclaré&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Incident not raised: %1</source>
+        <translation>Incident non déclaré&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Live · region %1 × %2 · %3 % valid · %4 · solve %5 ms</source>
+        <translation>Direct · région %1 × %2 · %3&#xa0;% valides · %4 · calcul %5&#xa0;ms</translation>
+    </message>
+    <message>
+        <source>Live normals: %1</source>
+        <translation>Normales en direct&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>No profile: too few measured pixels across the item.</source>
+        <translation>Pas de profil&#xa0;: trop peu de pixels mesurés en travers de l&apos;objet.</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::gui::ReviewWindow</name>
+    <message>
+        <source>Cannot read the incident log: %1</source>
+        <translation>Impossible de lire le journal des incidents&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Vigil — incident review (%1)</source>
+        <translation>Vigil — revue des incidents (%1)</translation>
+    </message>
+    <message>
+        <source>Reading the incident log…</source>
+        <translation>Lecture du journal des incidents…</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n incident(s) match · F5 refresh · Ctrl+F filters · Ctrl+L list · Ctrl+N note</source>
+        <translation>
+            <numerusform>%n incident correspond · F5 actualiser · Ctrl+F filtres · Ctrl+L liste · Ctrl+N note</numerusform>
+            <numerusform>%n incidents correspondent · F5 actualiser · Ctrl+F filtres · Ctrl+L liste · Ctrl+N note</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The previous change is still being stored; try again in a moment</source>
+        <translation>La modification précédente est encore en cours d&apos;enregistrement&#xa0;; réessayez dans un instant</translation>
+    </message>
+    <message>
+        <source>Export incident %1: evidence file</source>
+        <translation>Exporter l&apos;incident %1&#xa0;: fichier de preuve</translation>
+    </message>
+    <message>
+        <source>Vigil evidence (*.sqlite)</source>
+        <translation>Preuve Vigil (*.sqlite)</translation>
+    </message>
+    <message>
+        <source>Exporting incident %1…</source>
+        <translation>Export de l&apos;incident %1…</translation>
+    </message>
+    <message>
+        <source>Writing the signed evidence file…</source>
+        <translation>Écriture du fichier de preuve signé…</translation>
+    </message>
+    <message>
+        <source>Evidence file %1 written</source>
+        <translation>Fichier de preuve %1 écrit</translation>
+    </message>
+    <message>
+        <source>Writing the PDF report…</source>
+        <translation>Écriture du rapport PDF…</translation>
+    </message>
+    <message>
+        <source>Evidence file %1 and report %2 written (manifest %3)</source>
+        <translation>Fichier de preuve %1 et rapport %2 écrits (manifeste %3)</translation>
+    </message>
+    <message>
+        <source>Export failed: %1</source>
+        <translation>Échec de l&apos;export&#xa0;: %1</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::gui::SceneOverlays</name>
+    <message>
+        <source>yellow band</source>
+        <translation>bande jaune</translation>
+    </message>
+    <message>
+        <source>band colour</source>
+        <translation>couleur de la bande</translation>
+    </message>
+    <message>
+        <source>&amp;Vanishing points and horizon</source>
+        <translation>Points de &amp;fuite et horizon</translation>
+    </message>
+    <message>
+        <source>Show the vanishing points, their support lines and the horizon (found again every few seconds)</source>
+        <translation>Afficher les points de fuite, leurs droites d&apos;appui et l&apos;horizon (recalculés toutes les quelques secondes)</translation>
+    </message>
+    <message>
+        <source>Colour &amp;clusters</source>
+        <translation>&amp;Groupes de couleurs</translation>
+    </message>
+    <message>
+        <source>Tint the picture with its fuzzy C-means colour clusters</source>
+        <translation>Teinter l&apos;image selon ses groupes de couleurs (C-moyennes floues)</translation>
+    </message>
+    <message>
+        <source>&amp;Danger zones</source>
+        <translation>Zones de &amp;danger</translation>
+    </message>
+    <message>
+        <source>Show the danger zones, red while someone stands in one (the alarms run either way)</source>
+        <translation>Afficher les zones de danger, en rouge tant que quelqu&apos;un s&apos;y trouve (les alarmes fonctionnent dans tous les cas)</translation>
+    </message>
+    <message>
+        <source>&amp;Refresh vanishing points and clusters</source>
+        <translation>&amp;Recalculer points de fuite et groupes</translation>
+    </message>
+    <message>
+        <source>Find the vanishing points and colour clusters of the current picture again</source>
+        <translation>Recalculer les points de fuite et les groupes de couleurs de l&apos;image actuelle</translation>
+    </message>
+    <message>
+        <source>Switch on the vanishing points or the colour clusters first (View &gt; Overlays)</source>
+        <translation>Activez d&apos;abord les points de fuite ou les groupes de couleurs (Affichage &gt; Superpositions)</translation>
+    </message>
+    <message>
+        <source>Overlays: %1</source>
+        <translation>Superpositions&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>ALARM %1: person %2 entered %3</source>
+        <translation>ALARME %1&#xa0;: la personne %2 est entrée dans «&#xa0;%3&#xa0;»</translation>
+    </message>
+    <message>
+        <source>Zones: —</source>
+        <translation>Zones&#xa0;: —</translation>
+    </message>
+    <message>
+        <source>Zones: learning</source>
+        <translation>Zones&#xa0;: apprentissage</translation>
+    </message>
+    <message>
+        <source>Zones: clear</source>
+        <translation>Zones&#xa0;: libres</translation>
+    </message>
+    <message>
+        <source>Zones: ALARM %1</source>
+        <translation>Zones&#xa0;: ALARME %1</translation>
     </message>
 </context>
 <context>
@@ -420,6 +891,453 @@
     </message>
 </context>
 <context>
+    <name>vigil::gui::SessionController</name>
+    <message>
+        <source>Locked after inactivity.</source>
+        <translation>Verrouillé après inactivité.</translation>
+    </message>
+    <message>
+        <source>&amp;Session</source>
+        <translation>&amp;Session</translation>
+    </message>
+    <message>
+        <source>&amp;Review incidents…</source>
+        <translation>&amp;Revoir les incidents…</translation>
+    </message>
+    <message>
+        <source>&amp;Users…</source>
+        <translation>&amp;Utilisateurs…</translation>
+    </message>
+    <message>
+        <source>&amp;Lock</source>
+        <translation>&amp;Verrouiller</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::gui::UserAdminWindow</name>
+    <message>
+        <source>operator</source>
+        <translation>opérateur</translation>
+    </message>
+    <message>
+        <source>technician</source>
+        <translation>technicien</translation>
+    </message>
+    <message>
+        <source>supervisor</source>
+        <translation>superviseur</translation>
+    </message>
+    <message>
+        <source>admin</source>
+        <translation>administrateur</translation>
+    </message>
+    <message>
+        <source>Vigil — users</source>
+        <translation>Vigil — utilisateurs</translation>
+    </message>
+    <message>
+        <source>User</source>
+        <translation>Utilisateur</translation>
+    </message>
+    <message>
+        <source>Role</source>
+        <translation>Rôle</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>État</translation>
+    </message>
+    <message>
+        <source>Failed logins</source>
+        <translation>Connexions échouées</translation>
+    </message>
+    <message>
+        <source>Cameras</source>
+        <translation>Caméras</translation>
+    </message>
+    <message>
+        <source>Set &amp;role</source>
+        <translation>Changer le &amp;rôle</translation>
+    </message>
+    <message>
+        <source>Reset &amp;password</source>
+        <translation>Réinitialiser le &amp;mot de passe</translation>
+    </message>
+    <message>
+        <source>Selected user:</source>
+        <translation>Utilisateur sélectionné&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Add a user</source>
+        <translation>Ajouter un utilisateur</translation>
+    </message>
+    <message>
+        <source>&amp;Add user</source>
+        <translation>&amp;Ajouter l&apos;utilisateur</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Nom</translation>
+    </message>
+    <message>
+        <source>Password</source>
+        <translation>Mot de passe</translation>
+    </message>
+    <message>
+        <source>Busy; try again in a moment</source>
+        <translation>Occupé&#xa0;; réessayez dans un instant</translation>
+    </message>
+    <message>
+        <source>User %1 added as %2</source>
+        <translation>Utilisateur %1 ajouté en tant que %2</translation>
+    </message>
+    <message>
+        <source>Select a user first</source>
+        <translation>Sélectionnez d&apos;abord un utilisateur</translation>
+    </message>
+    <message>
+        <source>%1 is now %2</source>
+        <translation>%1 est maintenant %2</translation>
+    </message>
+    <message>
+        <source>New password of %1 (shown once, tell it in person): %2</source>
+        <translation>Nouveau mot de passe de %1 (affiché une seule fois, à communiquer en personne)&#xa0;: %2</translation>
+    </message>
+    <message>
+        <source>locked</source>
+        <translation>verrouillé</translation>
+    </message>
+    <message>
+        <source>active</source>
+        <translation>actif</translation>
+    </message>
+    <message>
+        <source>all</source>
+        <translation>tous</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::gui::VpCheck</name>
+    <message>
+        <source>Take a still picture, detect the vanishing points, then drag two or more lines by hand along edges that run to one of them (rails, platform edge). Vigil compares the point where your lines meet with the nearest detection.</source>
+        <translation>Prenez une image fixe, détectez les points de fuite, puis tracez à la main deux lignes ou plus le long d&apos;arêtes qui vont vers l&apos;un d&apos;eux (rails, bord du quai). Vigil compare le point où vos lignes se croisent avec la détection la plus proche.</translation>
+    </message>
+    <message>
+        <source>Take &amp;picture</source>
+        <translation>&amp;Prendre l&apos;image</translation>
+    </message>
+    <message>
+        <source>&amp;Detect vanishing points</source>
+        <translation>&amp;Détecter les points de fuite</translation>
+    </message>
+    <message>
+        <source>C&amp;lear lines</source>
+        <translation>E&amp;ffacer les lignes</translation>
+    </message>
+    <message>
+        <source>&amp;Record check</source>
+        <translation>&amp;Enregistrer la vérification</translation>
+    </message>
+    <message>
+        <source>Append this check to the camera&apos;s commissioning log</source>
+        <translation>Ajouter cette vérification au journal de mise en service de la caméra</translation>
+    </message>
+    <message>
+        <source>No live frame yet</source>
+        <translation>Pas encore d&apos;image en direct</translation>
+    </message>
+    <message>
+        <source>The picture must be an 8-bit colour image</source>
+        <translation>L&apos;image doit être une image couleur 8 bits</translation>
+    </message>
+    <message>
+        <source>Detecting the vanishing points…</source>
+        <translation>Détection des points de fuite…</translation>
+    </message>
+    <message>
+        <source>Detection failed: %1</source>
+        <translation>Échec de la détection&#xa0;: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n vanishing point(s) detected</source>
+        <translation>
+            <numerusform>%n point de fuite détecté</numerusform>
+            <numerusform>%n points de fuite détectés</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source> (focal length %1 px)</source>
+        <translation> (focale %1&#xa0;px)</translation>
+    </message>
+    <message>
+        <source>Not detected yet.</source>
+        <translation>Pas encore détecté.</translation>
+    </message>
+    <message>
+        <source>No picture yet.</source>
+        <translation>Pas encore d&apos;image.</translation>
+    </message>
+    <message>
+        <source>Lines drawn: %1 (at least 2 needed).</source>
+        <translation>Lignes tracées&#xa0;: %1 (au moins 2 nécessaires).</translation>
+    </message>
+    <message>
+        <source>Your lines give no vanishing point: %1</source>
+        <translation>Vos lignes ne donnent aucun point de fuite&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Your lines are parallel in the picture (direction %1, %2).</source>
+        <translation>Vos lignes sont parallèles dans l&apos;image (direction %1, %2).</translation>
+    </message>
+    <message>
+        <source>Your lines meet at (%1, %2), within %3 px of every line.</source>
+        <translation>Vos lignes se croisent en (%1, %2), à moins de %3&#xa0;px de chaque ligne.</translation>
+    </message>
+    <message>
+        <source>Nearest detection: the %1 vanishing point, %2° away%3.</source>
+        <translation>Détection la plus proche&#xa0;: le point de fuite %1, à %2°%3.</translation>
+    </message>
+    <message>
+        <source> (%1 px)</source>
+        <translation> (%1&#xa0;px)</translation>
+    </message>
+    <message>
+        <source>No detection to compare with (no focal length or no vanishing point).</source>
+        <translation>Aucune détection à comparer (pas de focale ou pas de point de fuite).</translation>
+    </message>
+    <message>
+        <source>Nothing to record: draw at least two lines first</source>
+        <translation>Rien à enregistrer&#xa0;: tracez d&apos;abord au moins deux lignes</translation>
+    </message>
+    <message>
+        <source>The check was not recorded: %1</source>
+        <translation>La vérification n&apos;a pas été enregistrée&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Recorded in %1.</source>
+        <translation>Enregistré dans %1.</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::gui::ZoneEditor</name>
+    <message>
+        <source>Take a still picture of the empty scene, then outline each danger zone (click its corners) or cluster the colours and make a zone of the platform band&apos;s cluster. Zones are used by the live alarms once saved.</source>
+        <translation>Prenez une image fixe de la scène vide, puis tracez chaque zone de danger (cliquez ses coins) ou groupez les couleurs et faites une zone du groupe de la bande du quai. Une fois enregistrées, les zones servent aux alarmes en direct.</translation>
+    </message>
+    <message>
+        <source>Take &amp;picture</source>
+        <translation>&amp;Prendre l&apos;image</translation>
+    </message>
+    <message>
+        <source>Use the current live frame as the still picture (choose a moment when the zone is empty)</source>
+        <translation>Utiliser l&apos;image en direct actuelle comme image fixe (choisissez un moment où la zone est vide)</translation>
+    </message>
+    <message>
+        <source>&amp;Outline a zone</source>
+        <translation>&amp;Tracer une zone</translation>
+    </message>
+    <message>
+        <source>Click the zone&apos;s corners on the picture; Enter closes it, Backspace removes a corner, Esc abandons</source>
+        <translation>Cliquez les coins de la zone sur l&apos;image&#xa0;; Entrée la ferme, Retour arrière retire un coin, Échap abandonne</translation>
+    </message>
+    <message>
+        <source>&amp;Cluster colours</source>
+        <translation>&amp;Grouper les couleurs</translation>
+    </message>
+    <message>
+        <source>Fuzzy C-means on the picture&apos;s colours with the number of clusters chosen automatically</source>
+        <translation>C-moyennes floues sur les couleurs de l&apos;image, nombre de groupes choisi automatiquement</translation>
+    </message>
+    <message>
+        <source>Zone from &amp;selected cluster</source>
+        <translation>Zone du groupe &amp;sélectionné</translation>
+    </message>
+    <message>
+        <source>A zone of the pixels in the selected colour cluster, inside the selected outline if one is selected</source>
+        <translation>Une zone des pixels du groupe de couleurs sélectionné, à l&apos;intérieur du contour sélectionné s&apos;il y en a un</translation>
+    </message>
+    <message>
+        <source>&amp;Remove zone</source>
+        <translation>&amp;Retirer la zone</translation>
+    </message>
+    <message>
+        <source>Zones (double-click a name to rename it)</source>
+        <translation>Zones (double-cliquez un nom pour le renommer)</translation>
+    </message>
+    <message>
+        <source>Colour clusters of the picture</source>
+        <translation>Groupes de couleurs de l&apos;image</translation>
+    </message>
+    <message>
+        <source>Save zones</source>
+        <translation>Enregistrer les zones</translation>
+    </message>
+    <message>
+        <source>Write the zones file of this camera (Ctrl+S)</source>
+        <translation>Écrire le fichier des zones de cette caméra (Ctrl+S)</translation>
+    </message>
+    <message>
+        <source>Revert</source>
+        <translation>Revenir</translation>
+    </message>
+    <message>
+        <source>Undo zone change</source>
+        <translation>Annuler la modification de zone</translation>
+    </message>
+    <message>
+        <source>Redo zone change</source>
+        <translation>Rétablir la modification de zone</translation>
+    </message>
+    <message>
+        <source>Remove zone</source>
+        <translation>Retirer la zone</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n zone(s) loaded from %1</source>
+        <translation>
+            <numerusform>%n zone chargée depuis %1</numerusform>
+            <numerusform>%n zones chargées depuis %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The zones file cannot be used (%1); starting with no zones</source>
+        <translation>Le fichier des zones est inutilisable (%1)&#xa0;; démarrage sans zone</translation>
+    </message>
+    <message>
+        <source>No zones yet for this camera</source>
+        <translation>Pas encore de zone pour cette caméra</translation>
+    </message>
+    <message>
+        <source>Not applied: %1</source>
+        <translation>Non appliqué&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>No live frame yet</source>
+        <translation>Pas encore d&apos;image en direct</translation>
+    </message>
+    <message>
+        <source>The picture must be an 8-bit colour image</source>
+        <translation>L&apos;image doit être une image couleur 8 bits</translation>
+    </message>
+    <message>
+        <source>Zones scaled to the picture&apos;s size</source>
+        <translation>Zones mises à l&apos;échelle de l&apos;image</translation>
+    </message>
+    <message>
+        <source>The zones were drawn on a picture of another shape (%1); remove them or use that camera&apos;s size</source>
+        <translation>Les zones ont été tracées sur une image d&apos;une autre forme (%1)&#xa0;; retirez-les ou utilisez la taille de cette caméra</translation>
+    </message>
+    <message>
+        <source>Still picture taken (%1 × %2)</source>
+        <translation>Image fixe prise (%1 × %2)</translation>
+    </message>
+    <message>
+        <source>Click the zone&apos;s first corner on the picture</source>
+        <translation>Cliquez le premier coin de la zone sur l&apos;image</translation>
+    </message>
+    <message>
+        <source>zone</source>
+        <translation>zone</translation>
+    </message>
+    <message>
+        <source>Zone &quot;%1&quot; outlined</source>
+        <translation>Zone «&#xa0;%1&#xa0;» tracée</translation>
+    </message>
+    <message>
+        <source>Clustering the picture&apos;s colours…</source>
+        <translation>Groupement des couleurs de l&apos;image…</translation>
+    </message>
+    <message>
+        <source>Clustering failed: %1</source>
+        <translation>Échec du groupement&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Cluster %1: %2 % of the picture</source>
+        <translation>Groupe %1&#xa0;: %2&#xa0;% de l&apos;image</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n colour cluster(s) found; select the band&apos;s and press &quot;Zone from selected cluster&quot;</source>
+        <translation>
+            <numerusform>%n groupe de couleurs trouvé&#xa0;; sélectionnez celui de la bande et appuyez sur «&#xa0;Zone du groupe sélectionné&#xa0;»</numerusform>
+            <numerusform>%n groupes de couleurs trouvés&#xa0;; sélectionnez celui de la bande et appuyez sur «&#xa0;Zone du groupe sélectionné&#xa0;»</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Select a colour cluster first</source>
+        <translation>Sélectionnez d&apos;abord un groupe de couleurs</translation>
+    </message>
+    <message>
+        <source>colour zone</source>
+        <translation>zone de couleur</translation>
+    </message>
+    <message>
+        <source>Zone &quot;%1&quot; from colour cluster %2</source>
+        <translation>Zone «&#xa0;%1&#xa0;» du groupe de couleurs %2</translation>
+    </message>
+    <message>
+        <source>Zone &quot;%1&quot; removed</source>
+        <translation>Zone «&#xa0;%1&#xa0;» retirée</translation>
+    </message>
+    <message>
+        <source>Zone &quot;%1&quot; renamed &quot;%2&quot;</source>
+        <translation>Zone «&#xa0;%1&#xa0;» renommée «&#xa0;%2&#xa0;»</translation>
+    </message>
+    <message>
+        <source>No camera to save zones for</source>
+        <translation>Aucune caméra pour laquelle enregistrer les zones</translation>
+    </message>
+    <message>
+        <source>Take a picture first: zones are drawn on the camera&apos;s picture size</source>
+        <translation>Prenez d&apos;abord une image&#xa0;: les zones sont tracées à la taille de l&apos;image de la caméra</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Non enregistré&#xa0;: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n zone(s) saved to %1</source>
+        <translation>
+            <numerusform>%n zone enregistrée dans %1</numerusform>
+            <numerusform>%n zones enregistrées dans %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Zones reverted to the saved file</source>
+        <translation>Zones revenues au fichier enregistré</translation>
+    </message>
+    <message numerus="yes">
+        <source>Outlined zone, %n corner(s)</source>
+        <translation>
+            <numerusform>Zone tracée, %n coin</numerusform>
+            <numerusform>Zone tracée, %n coins</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Colour cluster %1%2</source>
+        <translation>Groupe de couleurs %1%2</translation>
+    </message>
+    <message>
+        <source>, whole picture</source>
+        <translation>, toute l&apos;image</translation>
+    </message>
+    <message>
+        <source>, inside an outline</source>
+        <translation>, à l&apos;intérieur d&apos;un contour</translation>
+    </message>
+    <message>
+        <source>no camera</source>
+        <translation>aucune caméra</translation>
+    </message>
+    <message>
+        <source>Danger zones — %1 (not saved)</source>
+        <translation>Zones de danger — %1 (non enregistrées)</translation>
+    </message>
+    <message>
+        <source>Danger zones — %1</source>
+        <translation>Zones de danger — %1</translation>
+    </message>
+</context>
+<context>
     <name>vigil::widgets::CameraView</name>
     <message>
         <source>No signal</source>
@@ -428,6 +1346,250 @@
     <message>
         <source>Camera view</source>
         <translation>Vue caméra</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::widgets::ClusterOverlay</name>
+    <message>
+        <source>%1: %2 %</source>
+        <translation>%1&#xa0;: %2&#xa0;%</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::widgets::DistanceChart</name>
+    <message>
+        <source>half-cylinder</source>
+        <translation>demi-cylindre</translation>
+    </message>
+    <message>
+        <source>prism</source>
+        <translation>prisme</translation>
+    </message>
+    <message>
+        <source>cuboid</source>
+        <translation>pavé</translation>
+    </message>
+    <message>
+        <source>Template distance d (lower fits better)</source>
+        <translation>Distance d au modèle (plus faible = meilleur accord)</translation>
+    </message>
+    <message>
+        <source>fitted shape</source>
+        <translation>forme retenue</translation>
+    </message>
+    <message>
+        <source>other templates</source>
+        <translation>autres modèles</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::widgets::IncidentFilterBar</name>
+    <message>
+        <source>From</source>
+        <translation>Du</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>Au</translation>
+    </message>
+    <message>
+        <source>All cameras</source>
+        <translation>Toutes les caméras</translation>
+    </message>
+    <message>
+        <source>Any verdict</source>
+        <translation>Tout verdict</translation>
+    </message>
+    <message>
+        <source>Knife</source>
+        <translation>Couteau</translation>
+    </message>
+    <message>
+        <source>Umbrella</source>
+        <translation>Parapluie</translation>
+    </message>
+    <message>
+        <source>Uncertain</source>
+        <translation>Incertain</translation>
+    </message>
+    <message>
+        <source>Any review state</source>
+        <translation>Tout état de revue</translation>
+    </message>
+    <message>
+        <source>New</source>
+        <translation>Nouveau</translation>
+    </message>
+    <message>
+        <source>Reviewed</source>
+        <translation>Revu</translation>
+    </message>
+    <message>
+        <source>Escalated</source>
+        <translation>Transmis</translation>
+    </message>
+    <message>
+        <source>Tag</source>
+        <translation>Étiquette</translation>
+    </message>
+    <message>
+        <source>Clear filters</source>
+        <translation>Effacer les filtres</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::widgets::IncidentView</name>
+    <message>
+        <source>Ambient (lights off)</source>
+        <translation>Ambiant (éclairages éteints)</translation>
+    </message>
+    <message>
+        <source>Light %1 on</source>
+        <translation>Éclairage %1 allumé</translation>
+    </message>
+    <message>
+        <source>new</source>
+        <translation>nouveau</translation>
+    </message>
+    <message>
+        <source>reviewed</source>
+        <translation>revu</translation>
+    </message>
+    <message>
+        <source>escalated</source>
+        <translation>transmis</translation>
+    </message>
+    <message>
+        <source>Mark &amp;reviewed</source>
+        <translation>Marquer comme &amp;revu</translation>
+    </message>
+    <message>
+        <source>&amp;Escalate</source>
+        <translation>&amp;Transmettre</translation>
+    </message>
+    <message>
+        <source>E&amp;xport evidence…</source>
+        <translation>E&amp;xporter la preuve…</translation>
+    </message>
+    <message>
+        <source>Add note</source>
+        <translation>Ajouter une note</translation>
+    </message>
+    <message>
+        <source>A note for the log (kept verbatim, signed with your name and the time)</source>
+        <translation>Une note pour le journal (conservée telle quelle, signée de votre nom et de l&apos;heure)</translation>
+    </message>
+    <message>
+        <source>Evidence</source>
+        <translation>Preuves</translation>
+    </message>
+    <message>
+        <source>Notes and tags</source>
+        <translation>Notes et étiquettes</translation>
+    </message>
+    <message>
+        <source>Hashes</source>
+        <translation>Empreintes</translation>
+    </message>
+    <message>
+        <source>Audit trail</source>
+        <translation>Piste d&apos;audit</translation>
+    </message>
+    <message>
+        <source>Format</source>
+        <translation>Format</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>Taille</translation>
+    </message>
+    <message>
+        <source>SHA-256</source>
+        <translation>SHA-256</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>N°</translation>
+    </message>
+    <message>
+        <source>Time (UTC)</source>
+        <translation>Heure (UTC)</translation>
+    </message>
+    <message>
+        <source>User</source>
+        <translation>Utilisateur</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>Action</translation>
+    </message>
+    <message>
+        <source>Detail</source>
+        <translation>Détail</translation>
+    </message>
+    <message>
+        <source>Release &amp;hold</source>
+        <translation>Lever la &amp;conservation</translation>
+    </message>
+    <message>
+        <source>Evidence &amp;hold</source>
+        <translation>&amp;Conservation de la preuve</translation>
+    </message>
+    <message>
+        <source>No incident selected</source>
+        <translation>Aucun incident sélectionné</translation>
+    </message>
+    <message>
+        <source>Loading incident %1…</source>
+        <translation>Chargement de l&apos;incident %1…</translation>
+    </message>
+    <message>
+        <source>Incident %1 · %2</source>
+        <translation>Incident %1 · %2</translation>
+    </message>
+    <message>
+        <source>%1 UTC · raised by %2 · region %3×%4 at (%5, %6) · review: %7</source>
+        <translation>%1 UTC · déclaré par %2 · région %3×%4 en (%5, %6) · revue&#xa0;: %7</translation>
+    </message>
+    <message>
+        <source> · ON EVIDENCE HOLD</source>
+        <translation> · PREUVE CONSERVÉE</translation>
+    </message>
+    <message>
+        <source>No normal maps stored with this incident</source>
+        <translation>Aucune carte de normales enregistrée avec cet incident</translation>
+    </message>
+    <message>
+        <source>Stored maps %1 × %2 · %3 % valid</source>
+        <translation>Cartes enregistrées %1 × %2 · %3&#xa0;% valides</translation>
+    </message>
+    <message>
+        <source>Tags: %1</source>
+        <translation>Étiquettes&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>aucune</translation>
+    </message>
+    <message>
+        <source>record</source>
+        <translation>enregistrement</translation>
+    </message>
+    <message>
+        <source>canonical row</source>
+        <translation>ligne canonique</translation>
+    </message>
+    <message>
+        <source>%1 × %2</source>
+        <translation>%1 × %2</translation>
+    </message>
+    <message>
+        <source>%1
+sha256 %2
+previous %3</source>
+        <translation>%1
+sha256 %2
+précédent %3</translation>
     </message>
 </context>
 <context>
@@ -467,6 +1629,13 @@
     <message>
         <source>Switch light %1 on</source>
         <translation>Allumer l&apos;éclairage %1</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::widgets::LineTool</name>
+    <message>
+        <source>Drag along an edge to draw a line</source>
+        <translation>Faites glisser le long d&apos;une arête pour tracer une ligne</translation>
     </message>
 </context>
 <context>
@@ -514,6 +1683,40 @@
     <message>
         <source>Albedo</source>
         <translation>Albédo</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::widgets::PolygonTool</name>
+    <message>
+        <source>Click the next corner; Enter or a click on the first corner closes the zone, Backspace removes a corner, Esc abandons it</source>
+        <translation>Cliquez le coin suivant&#xa0;; Entrée ou un clic sur le premier coin ferme la zone, Retour arrière retire un coin, Échap l&apos;abandonne</translation>
+    </message>
+    <message>
+        <source>A zone needs at least 3 corners</source>
+        <translation>Une zone demande au moins 3 coins</translation>
+    </message>
+    <message>
+        <source>Zone abandoned</source>
+        <translation>Zone abandonnée</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::widgets::ProfileChart</name>
+    <message>
+        <source>No profile yet.</source>
+        <translation>Pas encore de profil.</translation>
+    </message>
+    <message>
+        <source>measured</source>
+        <translation>mesuré</translation>
+    </message>
+    <message>
+        <source>N_x across the item</source>
+        <translation>N_x en travers de l&apos;objet</translation>
+    </message>
+    <message>
+        <source>N_z across the item</source>
+        <translation>N_z en travers de l&apos;objet</translation>
     </message>
 </context>
 <context>
@@ -640,13 +1843,39 @@
         <source>Confidence: %1 %</source>
         <translation>Confiance&#xa0;: %1&#xa0;%</translation>
     </message>
+</context>
+<context>
+    <name>vigil::widgets::VpOverlay</name>
     <message>
-        <source>%1 %2</source>
-        <translation>%1 %2</translation>
+        <source>horizon</source>
+        <translation>horizon</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::widgets::ZoneAlarmList</name>
+    <message>
+        <source>%1  %2: person %3 entered</source>
+        <translation>%1  %2&#xa0;: la personne %3 est entrée</translation>
     </message>
     <message>
-        <source>Template distances: %1</source>
-        <translation>Distances aux modèles&#xa0;: %1</translation>
+        <source>%1  %2: person %3 left</source>
+        <translation>%1  %2&#xa0;: la personne %3 est sortie</translation>
+    </message>
+    <message>
+        <source>No danger zone on this camera</source>
+        <translation>Aucune zone de danger sur cette caméra</translation>
+    </message>
+    <message>
+        <source>Zone watch: learning the empty scene…</source>
+        <translation>Surveillance des zones&#xa0;: apprentissage de la scène vide…</translation>
+    </message>
+    <message>
+        <source>Zones clear</source>
+        <translation>Zones libres</translation>
+    </message>
+    <message>
+        <source>ALARM: someone in %1</source>
+        <translation>ALARME&#xa0;: quelqu&apos;un dans %1</translation>
     </message>
 </context>
 </TS>

@@ -146,7 +146,7 @@ void MainWindow::createDocks() {
 
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
-  resizeDocks({verdictDock_}, {420}, Qt::Horizontal);
+  resizeDocks({verdictDock_}, {470}, Qt::Horizontal);  // room for the profile legend
   resizeDocks({verdictDock_, lightsDock_, stationDock_}, {560, 120, 200}, Qt::Vertical);
   resizeDocks({liveDock_, mapsDock_}, {500, 500}, Qt::Horizontal);
   resizeDocks({liveDock_}, {280}, Qt::Vertical);
