@@ -3,6 +3,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDate>
+#include <QDateTime>
 #include <QDateEdit>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -20,7 +21,7 @@ QString isoDay(const QDate& day) { return day.toString(Qt::ISODate); }
 IncidentFilterBar::IncidentFilterBar(QWidget* parent) : QWidget(parent) {
   auto* row = new QHBoxLayout(this);
   row->setContentsMargins(4, 2, 4, 2);
-  const QDate today = QDate::currentDate();
+  const QDate today = QDateTime::currentDateTimeUtc().date();  // the log keeps UTC
   useFrom_ = new QCheckBox(tr("From"), this);
   from_ = new QDateEdit(today.addDays(-31), this);
   useTo_ = new QCheckBox(tr("To"), this);
