@@ -204,7 +204,15 @@ double searchK1(const std::vector<Chain>& chains, double cx, double cy, double n
 RadialEstimate estimateRadialK1(const cv::Mat& image) {
   checkInput(!image.empty() && image.cols >= 64 && image.rows >= 64,
              "k1 needs an image of at least 64×64 pixels");
-  const cv::Mat grey = toGrey8(image);
+  cv::Mat grey = toGrey8(image);
+  // k1 is defined on r over the half diagonal, so it does not change with the image's scale:
+  // a huge still (8000×6000) is measured on a 1600 px copy.
+  if (std::max(grey.cols, grey.rows) > 2000) {
+    const double factor = 1600.0 / std::max(grey.cols, grey.rows);
+    cv::Mat small;
+    cv::resize(grey, small, cv::Size(), factor, factor, cv::INTER_AREA);
+    grey = small;
+  }
   const double cx = (grey.cols - 1) / 2.0, cy = (grey.rows - 1) / 2.0, norm = std::hypot(cx, cy);
   const double diag = 2.0 * norm;
   // Full-resolution LSD: its segments follow a curved edge as chords of a few dozen pixels.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <opencv2/imgproc.hpp>
 
 #include "vigil/calib/radial_from_lines.h"
 #include "vigil/core/error.h"
@@ -90,6 +91,10 @@ TEST(RadialFromLines, ImagesWithoutLongLinesAreInputErrors) {
   cv::Mat noise(480, 640, CV_8U);
   cv::randu(noise, 0, 255);
   EXPECT_THROW(estimateRadialK1(noise), InputError);
+  // A huge still is measured on a reduced copy: the same k1, in a bounded time.
+  cv::Mat huge;
+  cv::resize(distortedStation(1, 0.05), huge, cv::Size(6400, 4800), 0, 0, cv::INTER_CUBIC);
+  EXPECT_NEAR(estimateRadialK1(huge).k1, 0.05, 0.006);
   cv::Mat sixteen;
   stationFrame(1).convertTo(sixteen, CV_16UC3, 257.0);
   EXPECT_NO_THROW(estimateRadialK1(sixteen));
