@@ -12,27 +12,36 @@ namespace {
 // 8/16-bit, 1/3/4 channels, no channel scaling: one pass per pixel (the general path below
 // splits, converts and compares whole planes: a quarter of a rectangle's classification time).
 // Agrees with the general path to the last bit of a float (OpenCV may fuse its multiply-adds).
+template <typename T, int Cn>
+void luminanceRows(const cv::Mat& image, float scale, float sat, cv::Mat& grey) {
+  const float wb = 0.114f, wg = 0.587f, wr = 0.299f;
+  for (int y = 0; y < image.rows; ++y) {
+    const T* __restrict p = image.ptr<T>(y);
+    float* __restrict g = grey.ptr<float>(y);
+    for (int x = 0; x < image.cols; ++x) {
+      const T* q = p + Cn * x;
+      if constexpr (Cn == 1) {
+        const float v = static_cast<float>(q[0]) * scale;
+        g[x] = v >= sat ? 1.0f : v;
+      } else {
+        const float b = static_cast<float>(q[0]) * scale, gr = static_cast<float>(q[1]) * scale,
+                    r = static_cast<float>(q[2]) * scale;
+        const float v = ((0.0f + b * wb) + gr * wg) + r * wr;
+        g[x] = std::max(std::max(b, gr), r) >= sat ? 1.0f : v;
+      }
+    }
+  }
+}
+
 template <typename T>
 cv::Mat luminanceOnePass(const cv::Mat& image, double saturationLevel, double fullScale) {
-  const int cn = image.channels();
   const float scale = static_cast<float>(1.0 / fullScale);
   const float sat = static_cast<float>(saturationLevel);
-  const float wb = 0.114f, wg = 0.587f, wr = 0.299f;
   cv::Mat grey(image.size(), CV_32F);
-  for (int y = 0; y < image.rows; ++y) {
-    const T* p = image.ptr<T>(y);
-    float* g = grey.ptr<float>(y);
-    for (int x = 0; x < image.cols; ++x, p += cn) {
-      if (cn == 1) {
-        const float v = static_cast<float>(p[0]) * scale;
-        g[x] = v >= sat ? 1.0f : v;
-        continue;
-      }
-      const float b = static_cast<float>(p[0]) * scale, gr = static_cast<float>(p[1]) * scale,
-                  r = static_cast<float>(p[2]) * scale;
-      const float v = ((0.0f + b * wb) + gr * wg) + r * wr;
-      g[x] = std::max(std::max(b, gr), r) >= sat ? 1.0f : v;
-    }
+  switch (image.channels()) {
+    case 1: luminanceRows<T, 1>(image, scale, sat, grey); break;
+    case 3: luminanceRows<T, 3>(image, scale, sat, grey); break;
+    default: luminanceRows<T, 4>(image, scale, sat, grey); break;
   }
   return grey;
 }
