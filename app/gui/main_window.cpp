@@ -652,7 +652,10 @@ void MainWindow::showLiveMap(const LiveMap& map) {
     }
     mapTextClock_.start();
     const QLocale locale;
-    const QString rate = tr("%1 maps/s").arg(locale.toString(mapsMeter_.fps(), 'f', 1));
+    // One map gives no rate yet: a dash rather than "0.0".
+    const QString rate = mapsMeter_.fps() > 0
+                             ? tr("%1 maps/s").arg(locale.toString(mapsMeter_.fps(), 'f', 1))
+                             : tr("— maps/s");
     mapsStatus_->setText(rate);
     liveMapView_->setCaption(tr("Live · region %1 × %2 · %3 % valid · %4 · solve %5 ms")
                                  .arg(map.roi.width())
