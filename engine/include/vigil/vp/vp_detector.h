@@ -8,13 +8,16 @@
 //    the best VP of each cluster. With `adaptive` (the default) the Canny thresholds follow
 //    the image's gradient statistics and the Hough threshold its size, so dark indoor scenes
 //    still give lines; `adaptive = false` is the thesis as written (fixed 50/200 and 100).
-//  - Manhattan (default): LSD segments, then a sequential consensus on the Gaussian sphere:
+//  - Manhattan (default): LSD segments (joined where they continue each other, then re-fitted
+//    to the edge at full resolution with sub-pixel accuracy, segment_refine.h), then a
+//    sequential consensus on the Gaussian sphere:
 //    hypotheses from pairs of long segments, scored by the length-weighted segments that
 //    point at them, refined by weighted least squares on the sphere, inliers removed, until
 //    no hypothesis has enough support (an unknown number of VPs). The zenith is found
 //    among the near-vertical VPs; the horizontal VPs are then re-estimated on one horizon
 //    orthogonal to the zenith (an "Atlanta world"), with the focal length given
-//    (`focal`) or estimated jointly; when the focal length is known, orthogonality to the
+//    (`focal`) or estimated jointly (started from the zenith/VP pair that puts the most
+//    support on its horizon); when the focal length is known, orthogonality to the
 //    tracks/zenith pair decides which horizontal VP is `horizontal` and which `other`.
 //
 // Empty, constant, tiny or line-free images give an empty result (no VPs, no lines), never
