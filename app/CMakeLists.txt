@@ -25,4 +25,5 @@ endif()
 # The technician's commissioning screens (their own folder under gui/, linked into vigil).
 if(VIGIL_BUILD_GUI)
   add_subdirectory(gui/commissioning)
+  target_link_libraries(vigil PRIVATE vigil_gui_commissioning)
 endif()

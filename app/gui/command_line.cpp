@@ -33,8 +33,9 @@ CommandLine::CommandLine()
             tr("Place the region on the held item of the simulated scene and run Illuminate "
                "& analyse; with --screenshot, save the window once the result is shown.")),
       view_(QStringLiteral("view"),
-            tr("The screen to show: operator (default) or review (the supervisor's incident "
-               "review; with --demo as the demo supervisor on demo incidents)."),
+            tr("The screen to show: operator (default), review (the supervisor's incident "
+               "review; with --demo as the demo supervisor on demo incidents) or commissioning "
+               "(the technician's zones and VP check; with --demo on a rendered station picture)."),
             tr("screen"), QStringLiteral("operator")) {
   parser_.setApplicationDescription(
       tr("Vigil, the CCTV control room workstation: the live camera, its lights and the "
@@ -150,8 +151,9 @@ CommandLine::Action CommandLine::parse(const QStringList& arguments) {
   options_.timeoutSeconds = timeout;
   options_.demo = parser_.isSet(demo_);
   options_.view = parser_.value(view_);
-  if (options_.view != QLatin1String("operator") && options_.view != QLatin1String("review")) {
-    error_ = tr("unknown view '%1' (operator or review)").arg(options_.view);
+  if (options_.view != QLatin1String("operator") && options_.view != QLatin1String("review") &&
+      options_.view != QLatin1String("commissioning")) {
+    error_ = tr("unknown view '%1' (operator, review or commissioning)").arg(options_.view);
     return Action::Error;
   }
   return Action::Run;

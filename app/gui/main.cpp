@@ -5,6 +5,7 @@
 
 #include "analysis_run.h"
 #include "command_line.h"
+#include "commissioning_demo.h"
 #include "incident_recorder.h"
 #include "live_station.h"
 #include "main_window.h"
@@ -113,6 +114,12 @@ int main(int argc, char** argv) {
   if (options.view == QLatin1String("review") && screenshotRun && !options.demo)
     return badUsage(QCoreApplication::translate("main", "--view review with --screenshot needs --demo "
                                                         "(a scripted run has nobody to log in)"));
+  // The technician's commissioning screen on a rendered station picture.
+  if (options.view == QLatin1String("commissioning") && screenshotRun && !options.demo)
+    return badUsage(QCoreApplication::translate("main", "--view commissioning with --screenshot needs --demo "
+                                                        "(a scripted run has nobody to log in)"));
+  if (options.view == QLatin1String("commissioning") && options.demo)
+    return vigil::gui::runCommissioningDemo(options.screenshotPath, options.timeoutSeconds);
   if (options.view == QLatin1String("review") && options.demo)
     return vigil::gui::runReviewDemo(options.screenshotPath, options.timeoutSeconds);
 

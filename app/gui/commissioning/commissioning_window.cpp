@@ -35,11 +35,11 @@ void CommissioningWindow::changeEvent(QEvent* event) {
   QWidget::changeEvent(event);
 }
 
-void CommissioningWindow::setCamera(const QString& camera) {
-  if (camera == camera_) return;
+void CommissioningWindow::setCamera(const QString& camera, const QString& zonesFile, const QString& checkLog) {
+  if (camera == camera_ && zonesFile.isEmpty() && checkLog.isEmpty()) return;
   camera_ = camera;
-  zones_->setCamera(camera);
-  vps_->setCamera(camera);
+  zones_->setCamera(camera, zonesFile);
+  vps_->setCamera(camera, checkLog);
   retranslate();
 }
 

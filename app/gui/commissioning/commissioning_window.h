@@ -19,8 +19,9 @@ class CommissioningWindow : public QWidget {
  public:
   explicit CommissioningWindow(QWidget* parent = nullptr);
 
-  // The camera being commissioned (its zones file and check log) and who does it.
-  void setCamera(const QString& camera);
+  // The camera being commissioned and who does it. Its zones file and check log are the
+  // default ones (application data folder) unless given.
+  void setCamera(const QString& camera, const QString& zonesFile = QString(), const QString& checkLog = QString());
   void setTechnician(const QString& name);
   QString camera() const { return camera_; }
 

@@ -172,7 +172,11 @@ ZoneEditor::ZoneEditor(QWidget* parent) : QWidget(parent) {
   refresh();
 }
 
-ZoneEditor::~ZoneEditor() { watcher_.waitForFinished(); }
+ZoneEditor::~ZoneEditor() {
+  watcher_.waitForFinished();
+  // The undo stack, a child, announces its end (cleanChanged) after these members are gone.
+  disconnect(undo_, nullptr, this, nullptr);
+}
 
 void ZoneEditor::retranslate() {
   help_->setText(tr("Take a still picture of the empty scene, then outline each danger zone (click its "
@@ -346,9 +350,12 @@ void ZoneEditor::clustered() {
     QPixmap swatch(16, 16);
     swatch.fill(QColor(static_cast<int>(c[2]), static_cast<int>(c[1]), static_cast<int>(c[0])));
     auto* item = new QListWidgetItem(QIcon(swatch),
-                                     tr("Cluster %1: %2 % of the picture")
+                                     tr("Cluster %1: %2 % of the picture (R %3, G %4, B %5)")
                                          .arg(i + 1)
-                                         .arg(QLocale().toString(100.0 * clusters_.share[i], 'f', 1)),
+                                         .arg(QLocale().toString(100.0 * clusters_.share[i], 'f', 1))
+                                         .arg(qRound(c[2]))
+                                         .arg(qRound(c[1]))
+                                         .arg(qRound(c[0])),
                                      clusterList_);
     item->setForeground(widgets::ClusterOverlay::colourFor(static_cast<int>(i)));
   }

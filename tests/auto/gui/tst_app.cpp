@@ -204,6 +204,27 @@ TEST_F(AppTest, ReviewDemoScreenshotShowsAnIncident) {
   EXPECT_FALSE(QFileInfo::exists(none));
 }
 
+// --view commissioning --demo: the technician's screen on a rendered station picture, the
+// band outlined (the zone overlay's amber outline) and clustered, in a temporary folder.
+TEST_F(AppTest, CommissioningDemoScreenshotShowsTheZones) {
+  const QString file = path(QStringLiteral("commissioning.png"));
+  const ProcessResult run = runApp({QStringLiteral("--screenshot"), file, QStringLiteral("--view"),
+                                    QStringLiteral("commissioning"), QStringLiteral("--demo")});
+  ASSERT_TRUE(run.finished) << "vigil --view commissioning --demo did not finish";
+  EXPECT_EQ(run.exitCode, 0) << run.err.toStdString();
+  const QImage shot(file);
+  ASSERT_FALSE(shot.isNull());
+  EXPECT_GE(shot.width(), 1024);
+  EXPECT_TRUE(containsColour(shot, qRgb(0xff, 0xc1, 0x07)));  // a zone outline
+
+  const QString none = path(QStringLiteral("none.png"));
+  const ProcessResult noDemo = runApp({QStringLiteral("--screenshot"), none, QStringLiteral("--view"),
+                                       QStringLiteral("commissioning")});
+  EXPECT_EQ(noDemo.exitCode, 2);
+  EXPECT_EQ(countLines(noDemo.err), 1) << noDemo.err.toStdString();
+  EXPECT_FALSE(QFileInfo::exists(none));
+}
+
 TEST_F(AppTest, UnwritableScreenshotExits2) {
   const QString file = path(QStringLiteral("no/such/folder/shot.png"));
   const ProcessResult run = runApp({QStringLiteral("--screenshot"), file});
