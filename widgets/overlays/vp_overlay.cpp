@@ -26,6 +26,7 @@ QLineF throughWidget(const QPointF& p, const QPointF& d) {
 void VpOverlay::setResult(const vigil::VpResult& result) {
   result_ = result;
   hasResult_ = true;
+  layerValid_ = false;
   emit changed();
 }
 
@@ -33,6 +34,8 @@ void VpOverlay::clear() {
   if (!hasResult_) return;
   result_ = {};
   hasResult_ = false;
+  layerValid_ = false;
+  layer_ = QImage();
   emit changed();
 }
 
@@ -61,6 +64,22 @@ std::optional<QLineF> VpOverlay::horizon() const {
 }
 
 void VpOverlay::paint(QPainter& painter, const CameraView& view) const {
+  const qreal dpr = view.devicePixelRatioF();
+  const QSize size = (QSizeF(view.size()) * dpr).toSize();
+  if (!layerValid_ || layer_.size() != size || layerPicture_ != view.displayRect()) {
+    layer_ = QImage(size, QImage::Format_ARGB32_Premultiplied);
+    layer_.setDevicePixelRatio(dpr);
+    layer_.fill(Qt::transparent);
+    QPainter layerPainter(&layer_);
+    layerPainter.setFont(painter.font());
+    paintLines(layerPainter, view);
+    layerPicture_ = view.displayRect();
+    layerValid_ = true;
+  }
+  painter.drawImage(QPointF(0, 0), layer_);
+}
+
+void VpOverlay::paintLines(QPainter& painter, const CameraView& view) const {
   painter.setRenderHint(QPainter::Antialiasing, true);
   // Image pixel centres (the engine's origin) to the continuous image frame of the view.
   auto toWidget = [&view](double x, double y) { return view.imageToWidget(QPointF(x + 0.5, y + 0.5)); };

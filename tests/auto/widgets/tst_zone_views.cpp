@@ -3,6 +3,7 @@
 // size); the alarm list shows its state in words and the entries newest first, capped.
 #include "qt_test_application.h"
 #include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/vp_overlay.h"
 #include "vigil/widgets/zone_alarm_list.h"
 #include "vigil/widgets/zone_overlay.h"
 
@@ -10,6 +11,8 @@
 
 #include <QApplication>
 #include <QLocale>
+
+#include <cmath>
 
 namespace {
 
@@ -90,6 +93,40 @@ TEST_F(ZoneViewsTest, ZonesOfAnotherFrameSizeAreScaledToThePicture) {
   const QRgb inside = at(view, 200, 220);
   EXPECT_GT(qRed(inside), qBlue(inside) + 40);
   EXPECT_EQ(qRed(at(view, 320, 320)), qBlue(at(view, 320, 320)));
+}
+
+// The VP overlay draws its lines into a cached layer: the layer must follow a new result
+// and a new zoom.
+TEST_F(ZoneViewsTest, TheVpLayerFollowsTheResultAndTheZoom) {
+  CameraView view;
+  view.resize(640, 480);
+  view.setImage(greyFrame());
+  vigil::widgets::VpOverlay overlay;
+  view.addOverlay(&overlay);
+  auto lineAt = [](double y) {
+    vigil::VpResult r;
+    r.width = 640;
+    r.height = 480;
+    r.lines.push_back({0.0, y, 639.0, y, 0});
+    return r;
+  };
+  auto reddish = [](QRgb c) { return qRed(c) > qGreen(c) + 40 && qRed(c) > qBlue(c) + 40; };
+  // The widget pixel whose area holds the image point (the line runs along a pixel centre).
+  auto at = [&view](double x, double y) {
+    const QPointF w = view.imageToWidget(QPointF(x, y));
+    return view.grab().toImage().pixel(int(std::floor(w.x())), int(std::floor(w.y())));
+  };
+  overlay.setResult(lineAt(100));
+  EXPECT_TRUE(reddish(at(200, 100.5)));
+  EXPECT_FALSE(reddish(at(200, 300.5)));
+  overlay.setResult(lineAt(300));
+  EXPECT_FALSE(reddish(at(200, 100.5)));
+  EXPECT_TRUE(reddish(at(200, 300.5)));
+  view.setZoom(1.5);
+  EXPECT_TRUE(reddish(at(200, 300.5)));
+  EXPECT_FALSE(reddish(at(200, 280.5)));
+  overlay.clear();
+  EXPECT_FALSE(reddish(at(200, 300.5)));
 }
 
 TEST_F(ZoneViewsTest, TheAlarmListShowsItsStateAndTheNewestEntryFirst) {

@@ -8,6 +8,7 @@
 #include "vigil/widgets/camera_overlay.h"
 
 #include <QColor>
+#include <QImage>
 #include <QLineF>
 #include <optional>
 
@@ -33,8 +34,17 @@ class VpOverlay : public CameraOverlay {
   std::optional<QLineF> horizon() const;
 
  private:
+  // The lines are drawn once into a transparent layer of the view's size and the layer is
+  // blended on every frame: a few hundred antialiased support lines cost tens of ms to
+  // draw, far too much for every frame of the live picture. Drawn again when the result,
+  // the view's size or the picture's place (zoom, pan) changes.
+  void paintLines(QPainter& painter, const CameraView& view) const;
+
   vigil::VpResult result_;
   bool hasResult_ = false;
+  mutable QImage layer_;
+  mutable QRectF layerPicture_;
+  mutable bool layerValid_ = false;
 };
 
 }  // namespace vigil::widgets
