@@ -20,7 +20,7 @@ vigil_add_library(vigil_gui
     translations.h translations.cpp
     workstation.h workstation.cpp
     zone_watch.h zone_watch.cpp
-  PUBLIC_DEPS vigil_widgets vigil_hw vigil_engine Qt6::Widgets Qt6::Concurrent)
+  PUBLIC_DEPS vigil_widgets vigil_hw vigil_engine vigil_gui_commissioning Qt6::Widgets Qt6::Concurrent)
 # The verdict comes from engine/classify when this tree has it; without it the Verdict dock
 # says that classification is not available (never a made-up verdict).
 if(TARGET vigil_engine_classify)

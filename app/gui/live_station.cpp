@@ -1,5 +1,7 @@
 #include "live_station.h"
 
+#include "zones_file.h"
+
 #include <QMetaObject>
 
 namespace vigil::gui {
@@ -41,7 +43,13 @@ LiveStation::LiveStation(const hw::SimStationOptions& options, QObject* parent)
       Qt::DirectConnection);
   connect(
       worker_.get(), &CaptureWorker::zonesFound, watch,
-      [watch](const zones::CameraZones& z) { watch->setZones(z); }, Qt::DirectConnection);
+      [watch](const zones::CameraZones& z) {
+        // A technician's saved zones for this camera replace the source's own.
+        QString problem;
+        watch->setZones(preferSavedZones(z, &problem));
+        if (!problem.isEmpty()) qWarning("vigil: the saved zones are not used (%s)", qPrintable(problem));
+      },
+      Qt::DirectConnection);
 }
 
 LiveStation::~LiveStation() { stop(); }

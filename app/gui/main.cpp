@@ -6,6 +6,7 @@
 #include "analysis_run.h"
 #include "command_line.h"
 #include "commissioning_demo.h"
+#include "commissioning_route.h"
 #include "incident_recorder.h"
 #include "live_station.h"
 #include "main_window.h"
@@ -142,6 +143,7 @@ int main(int argc, char** argv) {
   vigil::gui::IncidentRecorder recorder;
   vigil::gui::connectIncidents(window, recorder);
   vigil::gui::SessionController session(window, recorder);
+  vigil::gui::CommissioningRoute commissioning(session, *station);
   if (options.demo) {
     // The demo runs as the simulated station's demo operator, without a login.
     QString error;

@@ -2,6 +2,7 @@
 
 #include <QCryptographicHash>
 #include <QDir>
+#include <QFileInfo>
 #include <QStandardPaths>
 
 namespace vigil::gui {
@@ -14,6 +15,20 @@ QString zonesFilePath(const QString& camera) {
   const QByteArray hash = QCryptographicHash::hash(camera.toUtf8(), QCryptographicHash::Sha256).toHex().left(8);
   const QString folder = QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath(QStringLiteral("zones"));
   return QDir(folder).filePath(safe + u'-' + QString::fromLatin1(hash) + QStringLiteral(".json"));
+}
+
+zones::CameraZones preferSavedZones(const zones::CameraZones& fallback, QString* problem) {
+  const QString path = zonesFilePath(QString::fromStdString(fallback.camera));
+  if (!QFileInfo::exists(path)) return fallback;
+  try {
+    zones::CameraZones saved = zones::loadZones(QDir::toNativeSeparators(path).toStdString());
+    if (fallback.imageSize.width > 0 && saved.imageSize != fallback.imageSize) saved = saved.scaledTo(fallback.imageSize);
+    saved.camera = fallback.camera;
+    return saved;
+  } catch (const std::exception& e) {
+    if (problem) *problem = QStringLiteral("%1: %2").arg(QFileInfo(path).fileName(), QString::fromUtf8(e.what()));
+    return fallback;
+  }
 }
 
 }  // namespace vigil::gui

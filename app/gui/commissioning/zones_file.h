@@ -6,8 +6,16 @@
 
 #include <QString>
 
+#include "vigil/zones/zone.h"
+
 namespace vigil::gui {
 
 QString zonesFilePath(const QString& camera);
+
+// The zones the live alarms use for a camera: its saved zones file when there is one
+// (scaled to `fallback.imageSize` when that is set and differs), else `fallback` (the
+// source's own zones, such as the simulated station's band). A file that cannot be used is
+// ignored with its reason in *problem (when given).
+zones::CameraZones preferSavedZones(const zones::CameraZones& fallback, QString* problem = nullptr);
 
 }  // namespace vigil::gui

@@ -33,6 +33,8 @@ SessionController::SessionController(QMainWindow& window, IncidentRecorder& reco
   reviewAction_->setShortcut(QKeySequence(Qt::Key_F7));
   usersAction_ = menu_->addAction(QString(), this, &SessionController::openUsers);
   usersAction_->setShortcut(QKeySequence(Qt::Key_F8));
+  commissioningAction_ = menu_->addAction(QString(), this, &SessionController::openCommissioning);
+  commissioningAction_->setShortcut(QKeySequence(Qt::Key_F9));
   menu_->addSeparator();
   lockAction_ = menu_->addAction(QString(), this, [this] { lock(); });
   lockAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L));
@@ -55,6 +57,7 @@ void SessionController::retranslate() {
   menu_->setTitle(tr("&Session"));
   reviewAction_->setText(tr("&Review incidents…"));
   usersAction_->setText(tr("&Users…"));
+  commissioningAction_->setText(tr("&Commissioning…"));
   lockAction_->setText(tr("&Lock"));
 }
 
@@ -146,6 +149,7 @@ void SessionController::route() {
   const bool supervisor = actor_ && (role == Role::Supervisor || role == Role::Admin);
   reviewAction_->setVisible(supervisor);
   usersAction_->setVisible(actor_ && role == Role::Admin);
+  commissioningAction_->setVisible(actor_ && (role == Role::Technician || role == Role::Admin));
   lockAction_->setEnabled(actor_.has_value() && login_);
   menu_->menuAction()->setVisible(actor_.has_value());
 }
@@ -160,6 +164,11 @@ void SessionController::openReview() {
   review_->show();
   review_->raise();
   review_->activateWindow();
+}
+
+void SessionController::openCommissioning() {
+  if (!actor_ || !(actor_->role() == Role::Technician || actor_->role() == Role::Admin)) return;
+  emit commissioningRequested(userName());
 }
 
 void SessionController::openUsers() {

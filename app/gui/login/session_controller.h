@@ -2,9 +2,10 @@
 // Who is at the workstation. On start it opens the incident log (creating the demo users on
 // the first run), disables the operator screen (the live video keeps playing) and shows the
 // login; once logged in it hands the user to the incident recorder and routes by role:
-//   operator, technician: the operator screen only;
+//   operator:             the operator screen only;
+//   technician:           + Session ▸ Commissioning (F9);
 //   supervisor:           + Session ▸ Review incidents (F7);
-//   admin:                + Session ▸ Users (F8).
+//   admin:                + all of them and Session ▸ Users (F8).
 // The store enforces the same rights. After kAutoLockMinutes without keyboard or mouse
 // input (0: never) or on Session ▸ Lock (Ctrl+Shift+L) the session ends and the login
 // comes back; the review and user windows close.
@@ -51,6 +52,8 @@ class SessionController : public QObject {
 
   void openReview();
   void openUsers();
+  // Technicians and admins: asks for the commissioning screen (commissioningRequested).
+  void openCommissioning();
 
   LoginWindow* loginWindow() const { return login_; }
   ReviewWindow* reviewWindow() const { return review_; }
@@ -58,10 +61,13 @@ class SessionController : public QObject {
   QAction* reviewAction() const { return reviewAction_; }
   QAction* usersAction() const { return usersAction_; }
   QAction* lockAction() const { return lockAction_; }
+  QAction* commissioningAction() const { return commissioningAction_; }
 
  signals:
   void sessionStarted(const QString& user);
   void sessionLocked();
+  // A technician or admin asked for the commissioning screen.
+  void commissioningRequested(const QString& technician);
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -83,6 +89,7 @@ class SessionController : public QObject {
   QAction* reviewAction_ = nullptr;
   QAction* usersAction_ = nullptr;
   QAction* lockAction_ = nullptr;
+  QAction* commissioningAction_ = nullptr;
   QTimer idle_;
 };
 

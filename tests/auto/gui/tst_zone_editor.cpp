@@ -185,3 +185,51 @@ TEST_F(ZoneEditorTest, TheLiveFrameBecomesTheStillPictureInBgr) {
 }
 
 }  // namespace
+
+#include "zones_file.h"
+
+#include <QStandardPaths>
+
+namespace {
+
+// The live alarms take the technician's saved zones over the source's own, scaled to the
+// stream, and ignore a broken file (keeping the source's zones).
+TEST_F(ZoneEditorTest, SavedZonesReplaceTheSourcesOwnForTheLiveAlarms) {
+  QStandardPaths::setTestModeEnabled(true);
+  const QString camera = QStringLiteral("test camera %1").arg(QCoreApplication::applicationPid());
+  vigil::zones::CameraZones source;
+  source.camera = camera.toStdString();
+  source.imageSize = cv::Size(640, 480);
+  vigil::zones::Zone band;
+  band.name = "yellow band";
+  band.polygon = {{0, 300}, {640, 300}, {640, 340}, {0, 340}};
+  source.zones.push_back(band);
+  EXPECT_EQ(vigil::gui::preferSavedZones(source).zones[0].name, "yellow band");  // no file yet
+
+  ZoneEditor editor;
+  editor.setCamera(camera);  // the default file
+  editor.setPicture(platformPicture());  // 320 x 240
+  vigil::zones::CameraZones mine = editor.zones();
+  vigil::zones::Zone edge;
+  edge.name = "platform edge";
+  edge.polygon = {{0, 150}, {320, 150}, {320, 180}, {0, 180}};
+  mine.zones.push_back(edge);
+  ASSERT_TRUE(editor.change(mine, QStringLiteral("edge")));
+  ASSERT_TRUE(editor.save()) << editor.statusText().toStdString();
+  const vigil::zones::CameraZones used = vigil::gui::preferSavedZones(source);
+  ASSERT_EQ(used.zones.size(), 1u);
+  EXPECT_EQ(used.zones[0].name, "platform edge");
+  EXPECT_EQ(used.imageSize, cv::Size(640, 480));
+  EXPECT_NEAR(used.zones[0].polygon[2].y, 360, 1e-9);  // scaled x2
+
+  QFile broken(vigil::gui::zonesFilePath(camera));
+  ASSERT_TRUE(broken.open(QIODevice::WriteOnly | QIODevice::Truncate));
+  broken.write("not json");
+  broken.close();
+  QString problem;
+  EXPECT_EQ(vigil::gui::preferSavedZones(source, &problem).zones[0].name, "yellow band");
+  EXPECT_FALSE(problem.isEmpty());
+  QFile::remove(vigil::gui::zonesFilePath(camera));
+}
+
+}  // namespace

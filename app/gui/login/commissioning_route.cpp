@@ -1,0 +1,52 @@
+#include "commissioning_route.h"
+
+#include "capture_worker.h"
+#include "commissioning_window.h"
+#include "live_station.h"
+#include "session_controller.h"
+#include "zone_watch.h"
+#include "vigil/zones/zone.h"
+
+#include <QDir>
+
+namespace vigil::gui {
+
+CommissioningRoute::CommissioningRoute(SessionController& session, LiveStation& station, QObject* parent)
+    : QObject(parent), station_(station) {
+  connect(station.worker(), &CaptureWorker::opened, this,
+          [this](const widgets::StationInfo& info) { camera_ = info.sourceName; });
+  connect(&session, &SessionController::commissioningRequested, this, &CommissioningRoute::open);
+  connect(&session, &SessionController::sessionLocked, this, [this] {
+    if (window_) window_->close();
+  });
+}
+
+CommissioningRoute::~CommissioningRoute() { delete window_; }
+
+CommissioningWindow* CommissioningRoute::window() const { return window_; }
+
+void CommissioningRoute::open(const QString& technician) {
+  if (!window_) {
+    window_ = new CommissioningWindow;
+    window_->setAttribute(Qt::WA_DeleteOnClose);
+    window_->setAttribute(Qt::WA_QuitOnClose, false);
+    connect(station_.worker(), &CaptureWorker::frameReady, window_,
+            [w = window_.data()](const QImage& image, quint64, qint64) { w->showLiveFrame(image); });
+    connect(window_, &CommissioningWindow::zonesSaved, this, [this](const QString&, const QString& file) {
+      // The live alarms use the technician's zones from now on (the file was just checked
+      // and written by the engine).
+      try {
+        station_.zoneWatch()->setZones(zones::loadZones(QDir::toNativeSeparators(file).toStdString()));
+      } catch (const std::exception&) {
+        // The watch keeps its zones; the editor has already said whether the save worked.
+      }
+    });
+  }
+  window_->setCamera(camera_.isEmpty() ? QStringLiteral("camera") : camera_);
+  window_->setTechnician(technician);
+  window_->show();
+  window_->raise();
+  window_->activateWindow();
+}
+
+}  // namespace vigil::gui
