@@ -51,6 +51,37 @@ double spread(const cv::Mat& p) {
   return std::max(1.4826 * median(v), 0.02);
 }
 
+// The same statistic for a plane made from one channel of an 8-bit image (the colour planes):
+// the subsample's values are one float per byte value, so a 256-bin histogram gives the median
+// and the median absolute deviation without sorting (same pixels, same values as spread()).
+double spreadOfByteChannel(const cv::Mat& colour8, int channel, const cv::Mat& plane) {
+  std::array<int, 256> count{};
+  std::array<float, 256> value{};
+  int n = 0;
+  for (int y = 0; y < plane.rows; y += 2) {
+    const cv::Vec3b* c = colour8.ptr<cv::Vec3b>(y);
+    const float* p = plane.ptr<float>(y);
+    for (int x = 0; x < plane.cols; x += 2, ++n) {
+      const int k = c[x][channel];
+      if (count[k]++ == 0) value[k] = p[x];
+    }
+  }
+  if (n == 0) return 1.0;
+  const int rank = n / 2;  // the element nth_element(begin + size / 2) picks
+  int below = 0, km = 0;
+  while (below + count[km] <= rank) below += count[km++];
+  const float m = value[km];
+  std::array<std::pair<float, int>, 256> dev;
+  int used = 0;
+  for (int k = 0; k < 256; ++k)
+    if (count[k] > 0) dev[used++] = {std::abs(value[k] - m), count[k]};
+  std::sort(dev.begin(), dev.begin() + used);
+  below = 0;
+  int i = 0;
+  while (below + dev[i].second <= rank) below += dev[i++].second;
+  return std::max(1.4826 * dev[i].first, 0.02);
+}
+
 // Features per pixel of the patch: colour (BGR of `colour`), albedo relative to the patch's
 // typical albedo, and validity (shadowed or dark pixels are 0), each divided by its spread.
 std::vector<cv::Mat> featurePlanes(const cv::Mat& colour, const NormalMap& normals) {
@@ -67,7 +98,8 @@ std::vector<cv::Mat> featurePlanes(const cv::Mat& colour, const NormalMap& norma
   normals.mask.convertTo(valid, CV_32F, 1.0 / 255.0);
   planes.push_back(valid);
   // Validity is binary: its "spread" is meaningless, it weighs as one unit of contrast.
-  for (size_t k = 0; k + 1 < planes.size(); ++k) planes[k] /= spread(planes[k]);
+  for (int k = 0; k < 3; ++k) planes[k] /= spreadOfByteChannel(colour, k, planes[k]);
+  planes[3] /= spread(planes[3]);  // albedo: continuous values
   return planes;
 }
 
