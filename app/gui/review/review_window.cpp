@@ -70,12 +70,17 @@ ReviewWindow::ReviewWindow(std::shared_ptr<IncidentStore> store, const Actor& ac
   view_->setSupervisorActions(supervisor());
   split->addWidget(table_);
   split->addWidget(view_);
-  split->setStretchFactor(0, 2);
-  split->setStretchFactor(1, 3);
+  // A larger window widens the incident, not the list.
+  split->setStretchFactor(0, 0);
+  split->setStretchFactor(1, 1);
   // Room for every column of the list; the incident gets the rest.
-  int listWidth = table_->verticalScrollBar()->sizeHint().width() + 4;
-  for (int c = 0; c < IncidentTableModel::ColumnCount; ++c)
-    listWidth += c == IncidentTableModel::Operator ? fm.horizontalAdvance(QStringLiteral("supervisor  ")) : table_->columnWidth(c);
+  table_->setColumnWidth(IncidentTableModel::Operator,
+                         std::max(fm.horizontalAdvance(QStringLiteral("supervisor  ")),
+                                  fm.horizontalAdvance(model_->headerData(IncidentTableModel::Operator, Qt::Horizontal)
+                                                           .toString() + QStringLiteral("    "))));
+  int listWidth = table_->verticalScrollBar()->sizeHint().width() + 2 * table_->frameWidth() +
+                  fm.horizontalAdvance(QStringLiteral("0000"));
+  for (int c = 0; c < IncidentTableModel::ColumnCount; ++c) listWidth += table_->columnWidth(c);
   split->setSizes({listWidth, std::max(600, 1500 - listWidth)});
   layout->addWidget(split, 1);
   setCentralWidget(central);
