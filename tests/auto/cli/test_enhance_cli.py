@@ -47,6 +47,31 @@ class Enhance(unittest.TestCase):
         self.assertIn("ms", d)
         self.assertEqual(png_size(out), (320, 240))
 
+    def test_k1_estimated_from_a_station_frame(self):
+        # A lit station frame as the reference has long straight edges (rails, platform,
+        # walls) and no lens distortion: the estimate stays near 0 and is reported with its
+        # fit. (The estimate is taken on the first frame; a dark ambient frame has too few
+        # strong edges for it.)
+        station = os.path.join(self.d, "station")
+        code, _, err = run("render", "--scene", "station", "--seed", "2",
+                           "--out", station)
+        self.assertEqual(code, 0, err)
+        frames = [os.path.join(station, n) for n in ("light1.png", "light2.png", "ambient.png")]
+        out = os.path.join(self.d, "k1.png")
+        code, stdout, err = run("enhance", *frames, "--estimate-k1", "--out", out, "--json")
+        self.assertEqual(code, 0, err)
+        d = json.loads(stdout)
+        self.assertLess(abs(d["k1"]), 0.01, d)
+        self.assertGreaterEqual(d["k1_fit"]["chains"], 8)
+        self.assertEqual(png_size(out), (2560, 1920))
+        # --k1 and --estimate-k1 exclude each other; a frame without long edges has no estimate.
+        code, _, err = run("enhance", *frames, "--estimate-k1", "--k1", "0.1", "--out", out + "2.png")
+        self.assertEqual(code, 2, err)
+        code, _, err = run("enhance", self.frames[0], self.frames[1], "--estimate-k1", "--out", out + "3.png")
+        self.assertEqual(code, 2, err)
+        self.assertEqual(len([l for l in err.splitlines() if l.strip()]), 1, err)
+        self.assertFalse(os.path.exists(out + "2.png") or os.path.exists(out + "3.png"))
+
     def test_bad_input(self):
         other = os.path.join(self.d, "other")
         run("render", "--scene", "board", "--width", "200", "--height", "120", "--out", other)
