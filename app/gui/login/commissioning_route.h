@@ -1,5 +1,5 @@
 #pragma once
-// Technicians' route to the commissioning screen: Session ▸ Commissioning (F9, technicians
+// Technicians' route to the commissioning screen: Session ▸ Commissioning (F12, technicians
 // and admins; the session controller shows it) opens one CommissioningWindow for the live
 // camera, fed with its frames; zones saved there replace the live zone watch's zones at
 // once; locking the session closes it.

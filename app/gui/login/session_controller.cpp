@@ -34,7 +34,7 @@ SessionController::SessionController(QMainWindow& window, IncidentRecorder& reco
   usersAction_ = menu_->addAction(QString(), this, &SessionController::openUsers);
   usersAction_->setShortcut(QKeySequence(Qt::Key_F8));
   commissioningAction_ = menu_->addAction(QString(), this, &SessionController::openCommissioning);
-  commissioningAction_->setShortcut(QKeySequence(Qt::Key_F9));
+  commissioningAction_->setShortcut(QKeySequence(Qt::Key_F12));  // F9: the zone alarms
   menu_->addSeparator();
   lockAction_ = menu_->addAction(QString(), this, [this] { lock(); });
   lockAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L));

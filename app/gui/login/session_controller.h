@@ -3,7 +3,7 @@
 // the first run), disables the operator screen (the live video keeps playing) and shows the
 // login; once logged in it hands the user to the incident recorder and routes by role:
 //   operator:             the operator screen only;
-//   technician:           + Session ▸ Commissioning (F9);
+//   technician:           + Session ▸ Commissioning (F12);
 //   supervisor:           + Session ▸ Review incidents (F7);
 //   admin:                + all of them and Session ▸ Users (F8).
 // The store enforces the same rights. After kAutoLockMinutes without keyboard or mouse

@@ -19,6 +19,7 @@
 #include <QMainWindow>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QSignalSpy>
 #include <QTest>
 #include <QTreeWidget>
 
@@ -79,6 +80,23 @@ TEST_F(SessionTest, OperatorsGetTheOperatorScreenOnly) {
   EXPECT_EQ(recorder.userName(), QStringLiteral("demo"));
   EXPECT_FALSE(session->reviewAction()->isVisible());
   EXPECT_FALSE(session->usersAction()->isVisible());
+  EXPECT_FALSE(session->commissioningAction()->isVisible());
+  QSignalSpy commissioning(session.get(), &SessionController::commissioningRequested);
+  session->openCommissioning();
+  EXPECT_EQ(commissioning.count(), 0);
+  session->openReview();
+  EXPECT_EQ(session->reviewWindow(), nullptr);
+}
+
+TEST_F(SessionTest, TechniciansReachCommissioningOnly) {
+  ASSERT_TRUE(logIn("technician", passwords["technician"]));
+  EXPECT_TRUE(session->commissioningAction()->isVisible());
+  EXPECT_FALSE(session->reviewAction()->isVisible());
+  EXPECT_FALSE(session->usersAction()->isVisible());
+  QSignalSpy commissioning(session.get(), &SessionController::commissioningRequested);
+  session->commissioningAction()->trigger();
+  ASSERT_EQ(commissioning.count(), 1);
+  EXPECT_EQ(commissioning.at(0).at(0).toString(), QStringLiteral("technician"));
   session->openReview();
   EXPECT_EQ(session->reviewWindow(), nullptr);
 }
