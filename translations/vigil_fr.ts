@@ -27,6 +27,18 @@
         <source>incidents cannot be raised: %1</source>
         <translation>impossible de déclarer des incidents&#xa0;: %1</translation>
     </message>
+    <message>
+        <source>platform edge</source>
+        <translation>bord du quai</translation>
+    </message>
+    <message>
+        <source>the commissioning screen was not ready within %1 s</source>
+        <translation>l&apos;écran de mise en service n&apos;était pas prêt en %1&#xa0;s</translation>
+    </message>
+    <message>
+        <source>--view commissioning with --screenshot needs --demo (a scripted run has nobody to log in)</source>
+        <translation>--view commissioning avec --screenshot demande --demo (une exécution scriptée n&apos;a personne pour se connecter)</translation>
+    </message>
 </context>
 <context>
     <name>vigil::gui::AnalysisRun</name>
@@ -153,16 +165,16 @@
         <translation>Place la région sur l&apos;objet tenu dans la scène simulée et lance Éclairer et analyser&#xa0;; avec --screenshot, enregistre la fenêtre une fois le résultat affiché.</translation>
     </message>
     <message>
-        <source>The screen to show: operator (default) or review (the supervisor&apos;s incident review; with --demo as the demo supervisor on demo incidents).</source>
-        <translation>L&apos;écran à afficher&#xa0;: operator (par défaut) ou review (la revue des incidents du superviseur&#xa0;; avec --demo, en superviseur de démonstration sur des incidents de démonstration).</translation>
-    </message>
-    <message>
         <source>screen</source>
         <translation>écran</translation>
     </message>
     <message>
-        <source>unknown view &apos;%1&apos; (operator or review)</source>
-        <translation>vue «{S}%1{S}» inconnue (operator ou review)</translation>
+        <source>The screen to show: operator (default), review (the supervisor&apos;s incident review; with --demo as the demo supervisor on demo incidents) or commissioning (the technician&apos;s zones and VP check; with --demo on a rendered station picture).</source>
+        <translation>L&apos;écran à afficher&#xa0;: operator (par défaut), review (la revue des incidents du superviseur&#xa0;; avec --demo, en superviseur de démonstration sur des incidents de démonstration) ou commissioning (les zones et la vérification des points de fuite du technicien&#xa0;; avec --demo, sur une image rendue de la station).</translation>
+    </message>
+    <message>
+        <source>unknown view &apos;%1&apos; (operator, review or commissioning)</source>
+        <translation>vue «&#xa0;%1&#xa0;» inconnue (operator, review ou commissioning)</translation>
     </message>
 </context>
 <context>
@@ -912,6 +924,10 @@
         <source>&amp;Lock</source>
         <translation>&amp;Verrouiller</translation>
     </message>
+    <message>
+        <source>&amp;Commissioning…</source>
+        <translation>&amp;Mise en service…</translation>
+    </message>
 </context>
 <context>
     <name>vigil::gui::UserAdminWindow</name>
@@ -1251,10 +1267,6 @@
         <source>Clustering failed: %1</source>
         <translation>Échec du groupement&#xa0;: %1</translation>
     </message>
-    <message>
-        <source>Cluster %1: %2 % of the picture</source>
-        <translation>Groupe %1&#xa0;: %2&#xa0;% de l&apos;image</translation>
-    </message>
     <message numerus="yes">
         <source>%n colour cluster(s) found; select the band&apos;s and press &quot;Zone from selected cluster&quot;</source>
         <translation>
@@ -1335,6 +1347,10 @@
     <message>
         <source>Danger zones — %1</source>
         <translation>Zones de danger — %1</translation>
+    </message>
+    <message>
+        <source>Cluster %1: %2 % of the picture (R %3, G %4, B %5)</source>
+        <translation>Groupe %1&#xa0;: %2&#xa0;% de l&apos;image (R %3, V %4, B %5)</translation>
     </message>
 </context>
 <context>
