@@ -35,6 +35,8 @@ function(vigil_add_test lib name)
   endif()
   set_tests_properties(${lib}/${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT})
   if(ARG_QT)
-    set_tests_properties(${lib}/${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+    # Their own application data (incident log, zones files), never the user's.
+    set_tests_properties(${lib}/${name} PROPERTIES ENVIRONMENT
+      "QT_QPA_PLATFORM=offscreen;XDG_DATA_HOME=${CMAKE_BINARY_DIR}/test-data/${lib}_${name}")
   endif()
 endfunction()
