@@ -6,6 +6,8 @@
 #include <QChartView>
 #include <QEvent>
 #include <QHBoxLayout>
+#include <QStringList>
+#include <QVBoxLayout>
 #include <QLabel>
 #include <QLineSeries>
 #include <QValueAxis>
@@ -24,9 +26,13 @@ QLineSeries* curve(const QVector<QPointF>& points, const QString& name, const QP
 }  // namespace
 
 ProfileChart::ProfileChart(QWidget* parent) : QWidget(parent) {
-  auto* layout = new QHBoxLayout(this);
+  auto* column = new QVBoxLayout(this);
+  column->setContentsMargins(0, 0, 0, 0);
+  column->setSpacing(0);
+  auto* layout = new QHBoxLayout;
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(2);
+  column->addLayout(layout, 1);
   for (QChartView** view : {&nxView_, &nzView_}) {
     *view = new QChartView(new QChart, this);
     (*view)->setRenderHint(QPainter::Antialiasing);
@@ -38,6 +44,11 @@ ProfileChart::ProfileChart(QWidget* parent) : QWidget(parent) {
   noneLabel_->setAlignment(Qt::AlignCenter);
   noneLabel_->setWordWrap(true);
   layout->addWidget(noneLabel_, 1);
+  legend_ = new QLabel(this);
+  legend_->setObjectName(QStringLiteral("profileLegend"));
+  legend_->setAlignment(Qt::AlignCenter);
+  legend_->setWordWrap(true);
+  column->addWidget(legend_);
   rebuild();
 }
 
@@ -105,11 +116,18 @@ void ProfileChart::rebuild() {
       s->attachAxis(y);
     }
     styleAxes(c, palette());
-    c->legend()->setVisible(view == nzView_);
-    c->legend()->setAlignment(Qt::AlignRight);
+    c->legend()->setVisible(false);  // legend_ below both charts instead
   };
   fill(nxView_, tr("N_x across the item"), profiles_.measuredNx, profiles_.templateNx, -1.0);
   fill(nzView_, tr("N_z across the item"), profiles_.measuredNz, profiles_.templateNz, 0.0);
+  legend_->setVisible(shown);
+  QStringList entries;
+  for (auto it = profiles_.templateNx.cbegin(); it != profiles_.templateNx.cend(); ++it)
+    entries << QStringLiteral("<span style=\"color:%1\">&#9473;&#9473;</span>&nbsp;%2")
+                   .arg(templateColour(it.key()).name(), DistanceChart::displayName(it.key()).toHtmlEscaped());
+  entries << QStringLiteral("<span style=\"color:%1\">&#9473;&#9473;</span>&nbsp;%2")
+                 .arg(text.name(), tr("measured").toHtmlEscaped());
+  legend_->setText(entries.join(QStringLiteral("&nbsp;&nbsp;&nbsp;")));
 }
 
 void ProfileChart::changeEvent(QEvent* event) {

@@ -52,6 +52,7 @@ class ProfileChart : public QWidget {
   QChartView* nxView_ = nullptr;
   QChartView* nzView_ = nullptr;
   QLabel* noneLabel_ = nullptr;
+  QLabel* legend_ = nullptr;  // one row under both charts: the names never elide
 };
 
 }  // namespace vigil::widgets
