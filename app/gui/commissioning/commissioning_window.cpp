@@ -46,7 +46,7 @@ void CommissioningWindow::setCamera(const QString& camera, const QString& zonesF
 void CommissioningWindow::setTechnician(const QString& name) { vps_->setTechnician(name); }
 
 void CommissioningWindow::showLiveFrame(const QImage& frame) {
-  // Only the visible tab needs the frames; both keep the latest for "Take picture".
+  // Both keep the latest frame for "Take picture"; only the shown tab repaints it.
   zones_->showLiveFrame(frame);
   vps_->showLiveFrame(frame);
 }

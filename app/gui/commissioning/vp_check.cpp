@@ -122,7 +122,7 @@ void VpCheck::setCamera(const QString& camera, const QString& logFile) {
 
 void VpCheck::showLiveFrame(const QImage& frame) {
   latestFrame_ = frame;
-  if (!hasPicture()) view_->setImage(frame);
+  if (!hasPicture() && isVisible()) view_->setImage(frame);  // see ZoneEditor::showLiveFrame
 }
 
 void VpCheck::takePicture() {

@@ -252,7 +252,8 @@ void ZoneEditor::apply(const zones::CameraZones& zones) {
 
 void ZoneEditor::showLiveFrame(const QImage& frame) {
   latestFrame_ = frame;
-  if (!hasPicture()) view_->setImage(frame);
+  // Only a shown tab repaints the live picture; the hidden one keeps the frame for "Take picture".
+  if (!hasPicture() && isVisible()) view_->setImage(frame);
   pictureButton_->setEnabled(!latestFrame_.isNull());
 }
 
