@@ -201,6 +201,10 @@ double searchK1(const std::vector<Chain>& chains, double cx, double cy, double n
 
 }  // namespace
 
+// The observability check of the estimate (see its use).
+constexpr double kProbeK1 = 0.02;
+constexpr double kMinCostRise = 0.01;
+
 RadialEstimate estimateRadialK1(const cv::Mat& image) {
   checkInput(!image.empty() && image.cols >= 64 && image.rows >= 64,
              "k1 needs an image of at least 64×64 pixels");
@@ -274,6 +278,15 @@ RadialEstimate estimateRadialK1(const cv::Mat& image) {
   out.k1 = k1;
   out.rmsBefore = medianRms(chains, 0.0, cx, cy, norm);
   out.rmsAfter = medianRms(chains, out.k1, cx, cy, norm);
+  // Observability: edges that tell k1 make the cost rise clearly when k1 moves by 0.02 (on
+  // station renders, lit or distorted: by 4 % to 31 %); faint, short edges leave it flat (a
+  // dark ambient-only frame: 0.03 %, where the search had settled on a meaningless 0.117).
+  const double c0 = totalCost(chains, k1, cx, cy, norm);
+  const double c1 = std::min(totalCost(chains, k1 + kProbeK1, cx, cy, norm),
+                             totalCost(chains, k1 - kProbeK1, cx, cy, norm));
+  checkInput(c0 > 0.0 && (c1 - c0) >= kMinCostRise * c0,
+             "the edges do not constrain k1 (the fit hardly changes when k1 moves by 0.02); use a well lit "
+             "frame with long straight edges");
   return out;
 }
 

@@ -34,7 +34,8 @@ constexpr double kMaxK1 = 0.4;
 
 // Any depth, grey or colour. Throws InputError for an empty image or one smaller than 64×64,
 // and for an image with too few long edge chains to tell (fewer than 8, or less than a
-// tenth of the image diagonal in all): no estimate rather than a guess.
+// tenth of the image diagonal in all), and when the edges do not constrain k1 (the fit
+// hardly changes when k1 moves by 0.02, as on a dark frame): no estimate rather than a guess.
 RadialEstimate estimateRadialK1(const cv::Mat& image);
 
 // The inverse of the model: the undistorted position (pixels) of the distorted pixel

@@ -84,6 +84,23 @@ TEST(RadialFromLines, UndistortingWithTheEstimateRestoresTheRender) {
   EXPECT_GT(psnr(frame(inner), restored(inner)), psnr(frame(inner), distorted(inner)) + 6.0);
 }
 
+// A dark frame (the station under its 20 % ambient light alone) has few, faint edges: the
+// estimate is refused or near the true 0, never a confident wrong k1 (seed 2 gave 0.117
+// before the observability check).
+TEST(RadialFromLines, DarkFramesGiveNoWrongEstimate) {
+  for (int seed : {1, 2, 3, 4}) {
+    sim::SceneOptions o;
+    o.seed = std::uint32_t(seed);
+    const cv::Mat dark = sim::renderSet(o).ambient;
+    try {
+      const RadialEstimate e = estimateRadialK1(dark);
+      EXPECT_LT(std::abs(e.k1), 0.01) << "seed " << seed << ": " << e.chains << " chains";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("k1"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(RadialFromLines, ImagesWithoutLongLinesAreInputErrors) {
   EXPECT_THROW(estimateRadialK1(cv::Mat()), InputError);
   EXPECT_THROW(estimateRadialK1(cv::Mat::zeros(32, 32, CV_8U)), InputError);
