@@ -74,6 +74,38 @@
         <source>Done</source>
         <translation>Terminé</translation>
     </message>
+    <message>
+        <source>%1 fits best (d %2, curvature %3)</source>
+        <translation>%1 convient le mieux (d %2, courbure %3)</translation>
+    </message>
+    <message>
+        <source>only %1 % of the item&apos;s pixels are valid: item in shadow, saturated or too dark</source>
+        <translation>seulement %1 % des pixels de l&apos;objet sont valides : objet dans l&apos;ombre, saturé ou trop sombre</translation>
+    </message>
+    <message>
+        <source>item axis lies along the light baseline (%1 degrees from vertical): curvature not observable with these two lights</source>
+        <translation>l&apos;axe de l&apos;objet suit la ligne des éclairages (%1 degrés de la verticale) : courbure non observable avec ces deux éclairages</translation>
+    </message>
+    <message>
+        <source>no template fits the item (best: %1): the item was not found inside the rectangle, or it is another shape</source>
+        <translation>aucun modèle ne correspond à l&apos;objet (le meilleur : %1) : l&apos;objet n&apos;a pas été trouvé dans le rectangle, ou c&apos;est une autre forme</translation>
+    </message>
+    <message>
+        <source>%1: faceted, neither a flat blade nor a rounded canopy</source>
+        <translation>%1 : à facettes, ni une lame plate ni une toile arrondie</translation>
+    </message>
+    <message>
+        <source>%1, but the templates are too close to tell (confidence %2)</source>
+        <translation>%1, mais les modèles sont trop proches pour trancher (confiance %2)</translation>
+    </message>
+    <message>
+        <source>%1: flat like a blade</source>
+        <translation>%1 : plat comme une lame</translation>
+    </message>
+    <message>
+        <source>%1: rounded like a folded umbrella</source>
+        <translation>%1 : arrondi comme un parapluie replié</translation>
+    </message>
 </context>
 <context>
     <name>vigil::gui::CaptureWorker</name>

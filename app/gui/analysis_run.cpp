@@ -5,10 +5,14 @@
 #include "vigil/classify/verdict.h"
 #endif
 
+#include "vigil/widgets/distance_chart.h"
+
 #include <QElapsedTimer>
+#include <QLocale>
 #include <QMetaObject>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <cmath>
 #include <exception>
 
 namespace vigil::gui {
@@ -38,6 +42,45 @@ vigil::widgets::ProfileSet profileSetOf(const AnalysisResult& result) {
     set.templateNz.insert(it.key(), points(it.value()));
   return set;
 }
+
+#ifdef VIGIL_HAVE_CLASSIFY
+namespace {
+
+// The verdict's reason in the operator's language, from what decided it and its numbers
+// (the engine's own `reason` is English).
+QString reasonText(const Verdict& v) {
+  const QLocale locale;
+  const QString shape = widgets::DistanceChart::displayName(QString::fromLatin1(toString(v.fit.best)));
+  const auto d = v.fit.distances.find(v.fit.best);
+  const QString fits = AnalysisRun::tr("%1 fits best (d %2, curvature %3)")
+                           .arg(shape, locale.toString(d == v.fit.distances.end() ? 0.0 : d->second, 'f', 3),
+                                locale.toString(v.fit.curvature, 'f', 2));
+  switch (v.reasonCode) {
+    case VerdictReason::TooFewValid:
+      return AnalysisRun::tr("only %1 % of the item's pixels are valid: item in shadow, saturated or too dark")
+          .arg(locale.toString(100.0 * v.fit.validFraction, 'f', 0));
+    case VerdictReason::AlongBaseline:
+      return AnalysisRun::tr("item axis lies along the light baseline (%1 degrees from vertical): curvature not "
+                             "observable with these two lights")
+          .arg(locale.toString(std::abs(v.item.axisAngleDeg), 'f', 0));
+    case VerdictReason::NoTemplateFits:
+      return AnalysisRun::tr("no template fits the item (best: %1): the item was not found inside the rectangle, "
+                             "or it is another shape")
+          .arg(fits);
+    case VerdictReason::Faceted:
+      return AnalysisRun::tr("%1: faceted, neither a flat blade nor a rounded canopy").arg(fits);
+    case VerdictReason::TooClose:
+      return AnalysisRun::tr("%1, but the templates are too close to tell (confidence %2)")
+          .arg(fits, locale.toString(v.confidence, 'f', 2));
+    case VerdictReason::Decided:
+      return v.fit.best == ShapeKind::Cuboid ? AnalysisRun::tr("%1: flat like a blade").arg(fits)
+                                             : AnalysisRun::tr("%1: rounded like a folded umbrella").arg(fits);
+  }
+  return QString::fromStdString(v.reason);
+}
+
+}  // namespace
+#endif
 
 AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi) {
   AnalysisResult result;
@@ -74,7 +117,7 @@ AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi) {
     result.verdict = QString::fromStdString(verdict.verdict);
     result.shape = QString::fromLatin1(toString(verdict.shape));
     result.confidence = verdict.confidence;
-    result.reason = QString::fromStdString(verdict.reason);
+    result.reason = reasonText(verdict);
     for (const auto& [name, d] : verdict.distances)
       result.distances.insert(QString::fromStdString(name), d);
     const CrossProfile& profile = verdict.fit.profile;

@@ -38,12 +38,14 @@ Verdict decide(const ItemRegion& item, const ShapeFit& fit, const VerdictOptions
   const double fromVertical = std::abs(item.axisAngleDeg);
   const double obsLimit = std::cos(options.maxAxisFromVerticalDeg * M_PI / 180.0);
   if (fit.validFraction < options.minValidFraction || fit.samples < 20) {
+    v.reasonCode = VerdictReason::TooFewValid;
     v.reason = "only " + fixed(100.0 * fit.validFraction, 0) +
                " % of the item's pixels are valid: item in shadow, saturated or too dark";
     v.confidence = 0.0;
     return v;
   }
   if (fit.observability < obsLimit) {
+    v.reasonCode = VerdictReason::AlongBaseline;
     v.reason = "item axis lies along the light baseline (" + fixed(fromVertical, 0) +
                " degrees from vertical): curvature not observable with these two lights";
     v.confidence = 0.0;
@@ -57,22 +59,26 @@ Verdict decide(const ItemRegion& item, const ShapeFit& fit, const VerdictOptions
                                 fixed(fit.distances.at(fit.best), 3) + ", curvature " +
                                 fixed(fit.curvature, 2) + ")";
   if (fit.distances.at(fit.best) > options.maxBestDistance) {
+    v.reasonCode = VerdictReason::NoTemplateFits;
     v.reason = "no template fits the item (best: " + shapeText +
                "): the item was not found inside the rectangle, or it is another shape";
     v.confidence = 0.0;
     return v;
   }
   if (fit.best == ShapeKind::Prism) {
+    v.reasonCode = VerdictReason::Faceted;
     v.reason = shapeText + ": faceted, neither a flat blade nor a rounded canopy";
     v.confidence = 0.0;
     return v;
   }
   if (v.confidence < options.minConfidence) {
+    v.reasonCode = VerdictReason::TooClose;
     v.reason = shapeText + ", but the templates are too close to tell (confidence " +
                fixed(v.confidence, 2) + ")";
     return v;
   }
   v.verdict = fit.best == ShapeKind::Cuboid ? "knife" : "umbrella";
+  v.reasonCode = VerdictReason::Decided;
   v.reason = shapeText + (fit.best == ShapeKind::Cuboid ? ": flat like a blade" : ": rounded like a folded umbrella");
   return v;
 }

@@ -24,6 +24,17 @@ struct VerdictOptions {
   double minConfidence = 0.2;
 };
 
+// What decided the verdict, so that an application can word `reason` in the operator's
+// language from the verdict's own numbers.
+enum class VerdictReason {
+  TooFewValid,     // validFraction below the minimum: shadow, saturation, darkness
+  AlongBaseline,   // item axis near the light baseline (item.axisAngleDeg): not observable
+  NoTemplateFits,  // best distance above the limit
+  Faceted,         // the prism fits best: neither blade nor canopy
+  TooClose,        // the templates are too close to tell (confidence below the minimum)
+  Decided          // knife (cuboid) or umbrella (half-cylinder)
+};
+
 struct Verdict {
   ShapeKind shape = ShapeKind::Cuboid;
   std::string verdict = "uncertain";  // knife, umbrella, uncertain
@@ -31,6 +42,7 @@ struct Verdict {
   std::map<std::string, double> distances;  // template name → thesis d
   double validFraction = 0.0;         // of the item's pixels
   std::string reason;
+  VerdictReason reasonCode = VerdictReason::TooFewValid;
   ItemRegion item;
   ShapeFit fit;
   // classifyRoi: the analysed patch (the rectangle with context, image coordinates) and its

@@ -98,16 +98,17 @@ TEST(Classify, KnifeAndUmbrellaNeverTheWrongClass) {
       EXPECT_GE(v.confidence, 0.0);
       EXPECT_LE(v.confidence, 1.0);
       EXPECT_EQ(v.distances.size(), 3u);
+      // A class is given exactly when the reason code says it was decided.
+      EXPECT_EQ(v.verdict != "uncertain", v.reasonCode == VerdictReason::Decided) << v.reason;
     }
   }
   std::cout << "within 45 deg of vertical: " << nearVerticalCorrect << "/" << nearVertical
             << " correct; wrong class " << wrong << "/" << all << std::endl;
   // Never the wrong class (issue: <= 2 %).
   EXPECT_EQ(wrong, 0);
-  // Issue target: >= 95 % within 45° of vertical. Reached so far: 8 of 10; the two misses are
-  // dark umbrellas at 30-40° where GrabCut takes the clothing beside the canopy (the verdict
-  // then says "no template fits", not a wrong class). This bound guards the current level.
-  EXPECT_GE(nearVerticalCorrect, 8);
+  // Issue target: >= 95 % within 45° of vertical (10 of 10 here with the bar search; the
+  // randomised figure over many more cases is `vigil-cli classify-eval`).
+  EXPECT_GE(nearVerticalCorrect, 10);
 }
 
 TEST(Classify, AxisAlongTheBaselineIsUncertain) {
@@ -116,6 +117,7 @@ TEST(Classify, AxisAlongTheBaselineIsUncertain) {
   const Verdict v = classifySet(set, loose(cv::Rect(r[0], r[1], r[2], r[3]), 0.15, set.ambient.size()));
   EXPECT_EQ(v.verdict, "uncertain");
   EXPECT_NE(v.reason.find("light baseline"), std::string::npos) << v.reason;
+  EXPECT_EQ(v.reasonCode, VerdictReason::AlongBaseline);
 }
 
 // Three lights (the third above the baseline, sim rig) give full 3D normals, so the curvature
