@@ -962,6 +962,25 @@
     </message>
 </context>
 <context>
+    <name>vigil::gui::TextSize</name>
+    <message>
+        <source>&amp;Larger text</source>
+        <translation>&amp;Agrandir le texte</translation>
+    </message>
+    <message>
+        <source>S&amp;maller text</source>
+        <translation>Ré&amp;duire le texte</translation>
+    </message>
+    <message>
+        <source>Text at %1 % of the normal size</source>
+        <translation>Texte à %1 % de la taille normale</translation>
+    </message>
+    <message>
+        <source>Normal te&amp;xt size</source>
+        <translation>Taille normale du te&amp;xte</translation>
+    </message>
+</context>
+<context>
     <name>vigil::gui::UserAdminWindow</name>
     <message>
         <source>operator</source>

@@ -13,6 +13,7 @@
 #include "quit_on_signal.h"
 #include "review_demo.h"
 #include "screenshot_run.h"
+#include "text_size.h"
 #include "session_controller.h"
 #include "translations.h"
 #include "workstation.h"
@@ -103,6 +104,7 @@ int main(int argc, char** argv) {
   }
   const vigil::gui::LaunchOptions options = commandLine.options();
   vigil::widgets::applyDarkTheme(app);
+  vigil::gui::TextSize::applySaved();  // before any window: headline sizes follow the font
 
   const bool screenshotRun = !options.screenshotPath.isEmpty();
   if (screenshotRun) {

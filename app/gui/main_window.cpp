@@ -210,6 +210,7 @@ void MainWindow::createActions() {
   clearRoiAction_->setShortcutContext(Qt::WidgetWithChildrenShortcut);
   cameraView_->addAction(clearRoiAction_);
   connect(clearRoiAction_, &QAction::triggered, roiTool_, &widgets::RoiTool::clearRoi);
+  textSize_ = new TextSize(this);
   resetZoomAction_ = new QAction(this);
   resetZoomAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_9));
   connect(resetZoomAction_, &QAction::triggered, cameraView_, &widgets::CameraView::resetView);
@@ -290,6 +291,10 @@ void MainWindow::createMenus() {
   overlaysMenu_->addAction(sceneOverlays_->refreshAction());
   viewMenu_->addSeparator();
   viewMenu_->addAction(resetZoomAction_);
+  viewMenu_->addSeparator();
+  viewMenu_->addAction(textSize_->largerAction());
+  viewMenu_->addAction(textSize_->smallerAction());
+  viewMenu_->addAction(textSize_->normalAction());
   viewMenu_->addAction(fullScreenAction_);
   viewMenu_->addSeparator();
   viewMenu_->addAction(focusCameraAction_);
@@ -347,6 +352,7 @@ void MainWindow::createStatusBar() {
 }
 
 void MainWindow::retranslate() {
+  textSize_->retranslate();
   fileMenu_->setTitle(tr("&File"));
   editMenu_->setTitle(tr("&Edit"));
   viewMenu_->setTitle(tr("&View"));

@@ -6,6 +6,7 @@
 #include "analysis_run.h"
 #include "incident_recorder.h"
 #include "live_maps.h"
+#include "text_size.h"
 #include "scene_overlays.h"
 #include "vigil/widgets/frame_rate_meter.h"
 #include "vigil/widgets/station_panel.h"
@@ -211,6 +212,7 @@ class MainWindow : public QMainWindow {
   QAction* analyseAction_ = nullptr;
   QAction* cancelAnalysisAction_ = nullptr;
   QAction* resetZoomAction_ = nullptr;
+  TextSize* textSize_ = nullptr;
   QProgressBar* analysisProgress_ = nullptr;
   QToolButton* cancelButton_ = nullptr;
   bool analysisRunning_ = false;

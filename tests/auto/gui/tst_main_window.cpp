@@ -1,6 +1,7 @@
 // MainWindow: settings round trip (in a private folder), default size, what it shows of the
 // station, frames and lights, and the requests it sends.
 #include "main_window.h"
+#include "text_size.h"
 #include "qt_test_application.h"
 #include "vigil/widgets/camera_view.h"
 #include "vigil/widgets/light_panel.h"
@@ -9,6 +10,8 @@
 #include "vigil/widgets/verdict_panel.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include <QAction>
 #include <QApplication>
@@ -95,6 +98,45 @@ TEST_F(MainWindowTest, SettingsRoundTrip) {
     EXPECT_FALSE(window.lightsDock()->isHidden());
     EXPECT_EQ(window.dockWidgetArea(window.lightsDock()), Qt::LeftDockWidgetArea);
   }
+}
+
+// View > Larger / Smaller / Normal text: the application's font scales in steps of 10 %
+// within 80 … 200 %, the scale is saved and applied again at the next start.
+TEST_F(MainWindowTest, TextSizeScalesTheFontAndIsKept) {
+  using vigil::gui::TextSize;
+  TextSize::setScale(1.0);
+  // Points where the platform gives them, else pixels (the offscreen platform), rounded.
+  const bool points = QApplication::font().pointSizeF() > 0;
+  auto size = [points] {
+    const QFont f = QApplication::font();
+    return points ? f.pointSizeF() : static_cast<double>(f.pixelSize());
+  };
+  const double tol = points ? 0.05 : 0.6;
+  const double base = size();
+  ASSERT_GT(base, 0.0);
+  vigil::gui::MainWindow window;
+  window.setSavesSettingsOnClose(false);
+  QAction* larger = window.findChild<QAction*>(QStringLiteral("largerTextAction"));
+  QAction* smaller = window.findChild<QAction*>(QStringLiteral("smallerTextAction"));
+  QAction* normal = window.findChild<QAction*>(QStringLiteral("normalTextAction"));
+  ASSERT_TRUE(larger && smaller && normal);
+  larger->trigger();
+  larger->trigger();
+  EXPECT_NEAR(size(), base * 1.2, tol);
+  EXPECT_NEAR(TextSize::kScale.value(), 1.2, 1e-9);
+  for (int i = 0; i < 20; ++i) larger->trigger();
+  EXPECT_NEAR(TextSize::scale(), TextSize::kMax, 1e-9);
+  EXPECT_FALSE(larger->isEnabled());
+  for (int i = 0; i < 30; ++i) smaller->trigger();
+  EXPECT_NEAR(TextSize::scale(), TextSize::kMin, 1e-9);
+  TextSize::kScale.setValue(1.5);
+  TextSize::applySaved();  // the next start
+  EXPECT_NEAR(size(), base * 1.5, tol);
+  normal->trigger();
+  EXPECT_NEAR(size(), base, 1e-6);
+  TextSize::kScale.setValue(std::nan(""));  // a corrupt value: the normal size
+  TextSize::applySaved();
+  EXPECT_NEAR(TextSize::scale(), 1.0, 1e-9);
 }
 
 TEST_F(MainWindowTest, ClosingSavesToTheApplicationSettings) {
