@@ -36,3 +36,6 @@ vigil_add_test(gui latency_probe SOURCES tst_latency_probe.cpp
                DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 240)
 vigil_add_test(gui layout_and_keys SOURCES tst_layout_and_keys.cpp
                DEPS vigil_gui vigil_qt_test_support Qt6::Test QT)
+# Timed runs of the whole workstation: alone, so that another test's load neither starves the
+# idle-priority studies thread nor shows up in the latency figures.
+set_tests_properties(gui/scene_overlays gui/latency_probe PROPERTIES RUN_SERIAL TRUE)

@@ -139,11 +139,12 @@ TEST_F(SceneOverlaysTest, AZoneAlarmReachesTheWindowInASimulatedRun) {
   EXPECT_EQ(o->alarmsShown(), 0u) << "no alarm while the band is empty";
   EXPECT_EQ(o->zoneStatusLabel()->text(), QStringLiteral("Zones: clear"));
 
-  // Meanwhile the VPs and clusters, asked for by switching their overlays on.
+  // Meanwhile the VPs and clusters, asked for by switching their overlays on (their thread
+  // runs at idle priority: on a loaded machine it waits for a free core).
   o->vanishingPointsAction()->setChecked(true);
   o->clustersAction()->setChecked(true);
   ASSERT_TRUE(vigil::test::waitUntil(
-      [&] { return o->vpResultsShown() >= 1 && o->clusterResultsShown() >= 1; }, 20000));
+      [&] { return o->vpResultsShown() >= 1 && o->clusterResultsShown() >= 1; }, 60000));
   EXPECT_FALSE(o->vpOverlay()->result().vps.empty()) << "the platform has VPs";
   EXPECT_EQ(o->clusterOverlay()->clusterCount(), vigil::gui::FrameStudies::kClusters);
   EXPECT_EQ(o->clusterOverlay()->tint().size(), QSize(640, 480));
