@@ -4,6 +4,7 @@
 vigil_add_library(vigil_gui_commissioning
   SOURCES
     zones_file.h zones_file.cpp
+    still_picture.h still_picture.cpp
     zone_editor.h zone_editor.cpp
     vp_check.h vp_check.cpp
     commissioning_window.h commissioning_window.cpp

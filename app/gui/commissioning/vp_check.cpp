@@ -1,5 +1,8 @@
 #include "vp_check.h"
 
+#include "still_picture.h"
+#include "zones_file.h"
+
 #include "vigil/core/error.h"
 #include "vigil/vp/vp_detector.h"
 #include "vigil/widgets/camera_view.h"
@@ -7,7 +10,6 @@
 #include "vigil/widgets/line_tool.h"
 #include "vigil/widgets/vp_overlay.h"
 
-#include <QCryptographicHash>
 #include <QDateTime>
 #include <QDir>
 #include <QEvent>
@@ -19,11 +21,8 @@
 #include <QJsonObject>
 #include <QLabel>
 #include <QPushButton>
-#include <QStandardPaths>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
-
-#include <opencv2/imgproc.hpp>
 
 #include <cmath>
 
@@ -31,28 +30,9 @@ namespace vigil::gui {
 
 namespace {
 
-QString defaultLogFile(const QString& camera) {
-  QString safe;
-  for (const QChar c : camera)
-    safe += (c.isLetterOrNumber() && c.unicode() < 128) || c == u'-' || c == u'_' ? c : u'_';
-  const QByteArray hash = QCryptographicHash::hash(camera.toUtf8(), QCryptographicHash::Sha256).toHex().left(8);
-  const QString folder =
-      QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath(QStringLiteral("commissioning"));
-  return QDir(folder).filePath(safe.left(64) + u'-' + QString::fromLatin1(hash) + QStringLiteral("-vp-checks.jsonl"));
-}
-
 QJsonObject toJson(const VanishingPoint& v) {
   return {{QStringLiteral("x"), v.x}, {QStringLiteral("y"), v.y}, {QStringLiteral("w"), v.w},
           {QStringLiteral("label"), QString::fromLatin1(toString(v.label))}};
-}
-
-cv::Mat toBgr(const QImage& frame) {
-  const QImage rgb = frame.convertToFormat(QImage::Format_RGB888);
-  const cv::Mat view(rgb.height(), rgb.width(), CV_8UC3, const_cast<uchar*>(rgb.constBits()),
-                     static_cast<size_t>(rgb.bytesPerLine()));
-  cv::Mat bgr;
-  cv::cvtColor(view, bgr, cv::COLOR_RGB2BGR);
-  return bgr;
 }
 
 }  // namespace
@@ -117,7 +97,7 @@ void VpCheck::changeEvent(QEvent* event) {
 
 void VpCheck::setCamera(const QString& camera, const QString& logFile) {
   camera_ = camera;
-  logFile_ = logFile.isEmpty() ? defaultLogFile(camera) : logFile;
+  logFile_ = logFile.isEmpty() ? cameraDataFile(QStringLiteral("commissioning"), camera, QStringLiteral("-vp-checks.jsonl")) : logFile;
 }
 
 void VpCheck::showLiveFrame(const QImage& frame) {
@@ -130,7 +110,7 @@ void VpCheck::takePicture() {
     showText(tr("No live frame yet"), true);
     return;
   }
-  setPicture(toBgr(latestFrame_));
+  setPicture(bgrCopy(latestFrame_));
 }
 
 void VpCheck::setPicture(const cv::Mat& bgr) {

@@ -1,5 +1,6 @@
 #include "zone_editor.h"
 
+#include "still_picture.h"
 #include "zones_file.h"
 #include "vigil/core/error.h"
 #include "vigil/segment/cluster_count.h"
@@ -21,8 +22,6 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
-
-#include <opencv2/imgproc.hpp>
 
 namespace vigil::gui {
 
@@ -63,16 +62,6 @@ std::vector<cv::Point2d> toPoints(const QPolygonF& p) {
   std::vector<cv::Point2d> out;
   for (const QPointF& v : p) out.emplace_back(v.x(), v.y());
   return out;
-}
-
-// 8-bit BGR copy of a frame as the camera view shows it.
-cv::Mat toBgr(const QImage& frame) {
-  const QImage rgb = frame.convertToFormat(QImage::Format_RGB888);
-  const cv::Mat view(rgb.height(), rgb.width(), CV_8UC3, const_cast<uchar*>(rgb.constBits()),
-                     static_cast<size_t>(rgb.bytesPerLine()));
-  cv::Mat bgr;
-  cv::cvtColor(view, bgr, cv::COLOR_RGB2BGR);
-  return bgr;
 }
 
 }  // namespace
@@ -262,7 +251,7 @@ void ZoneEditor::takePicture() {
     showStatus(tr("No live frame yet"), true);
     return;
   }
-  setPicture(toBgr(latestFrame_));
+  setPicture(bgrCopy(latestFrame_));
 }
 
 void ZoneEditor::setPicture(const cv::Mat& bgr) {

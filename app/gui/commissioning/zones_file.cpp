@@ -7,14 +7,18 @@
 
 namespace vigil::gui {
 
-QString zonesFilePath(const QString& camera) {
+QString cameraDataFile(const QString& folder, const QString& camera, const QString& suffix) {
   QString safe;
   for (const QChar c : camera)
     safe += (c.isLetterOrNumber() && c.unicode() < 128) || c == u'-' || c == u'_' || c == u'.' ? c : u'_';
   safe = safe.left(64);
   const QByteArray hash = QCryptographicHash::hash(camera.toUtf8(), QCryptographicHash::Sha256).toHex().left(8);
-  const QString folder = QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath(QStringLiteral("zones"));
-  return QDir(folder).filePath(safe + u'-' + QString::fromLatin1(hash) + QStringLiteral(".json"));
+  const QString dir = QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath(folder);
+  return QDir(dir).filePath(safe + u'-' + QString::fromLatin1(hash) + suffix);
+}
+
+QString zonesFilePath(const QString& camera) {
+  return cameraDataFile(QStringLiteral("zones"), camera, QStringLiteral(".json"));
 }
 
 zones::CameraZones preferSavedZones(const zones::CameraZones& fallback, QString* problem) {

@@ -12,6 +12,10 @@ namespace vigil::gui {
 
 QString zonesFilePath(const QString& camera);
 
+// <application data folder>/<folder>/<camera made safe as above><suffix>: the per-camera
+// files of commissioning (zones, VP check logs).
+QString cameraDataFile(const QString& folder, const QString& camera, const QString& suffix);
+
 // The zones the live alarms use for a camera: its saved zones file when there is one
 // (scaled to `fallback.imageSize` when that is set and differs), else `fallback` (the
 // source's own zones, such as the simulated station's band). A file that cannot be used is
