@@ -18,9 +18,11 @@ using vigil::widgets::CameraToolEvent;
 using vigil::widgets::CameraView;
 using vigil::widgets::PolygonTool;
 
-CameraToolEvent at(double x, double y) {
+// A left-button event at image (x, y), widget position scaled by `widgetScale`.
+CameraToolEvent at(double x, double y, double widgetScale = 1.0) {
   CameraToolEvent e;
-  e.widgetPos = e.imagePos = QPointF(x, y);
+  e.imagePos = QPointF(x, y);
+  e.widgetPos = QPointF(x, y) * widgetScale;
   e.button = Qt::LeftButton;
   e.buttons = Qt::LeftButton;
   return e;
@@ -138,34 +140,26 @@ namespace {
 
 using vigil::widgets::LineTool;
 
-CameraToolEvent lineAt(double x, double y, double widgetScale = 1.0) {
-  CameraToolEvent e;
-  e.imagePos = QPointF(x, y);
-  e.widgetPos = QPointF(x, y) * widgetScale;
-  e.button = Qt::LeftButton;
-  e.buttons = Qt::LeftButton;
-  return e;
-}
 
 TEST(LineTool, DragsDrawLinesClicksDoNotBackspaceRemovesEscAbandons) {
   vigil::test::ensureApplication();
   LineTool tool;
   tool.setImageSize(QSize(200, 100));
   QSignalSpy changed(&tool, &LineTool::linesChanged);
-  tool.mousePress(lineAt(10, 90));
-  tool.mouseMove(lineAt(50, 60));
-  tool.mouseRelease(lineAt(300, 20));  // outside: clamped
+  tool.mousePress(at(10, 90));
+  tool.mouseMove(at(50, 60));
+  tool.mouseRelease(at(300, 20));  // outside: clamped
   ASSERT_EQ(tool.lines().size(), 1);
   EXPECT_EQ(tool.lines()[0].p2(), QPointF(200, 20));
-  tool.mousePress(lineAt(40, 40));
-  tool.mouseRelease(lineAt(41, 41));  // a click
+  tool.mousePress(at(40, 40));
+  tool.mouseRelease(at(41, 41));  // a click
   EXPECT_EQ(tool.lines().size(), 1);
-  tool.mousePress(lineAt(40, 40));
-  tool.mouseMove(lineAt(80, 40));
+  tool.mousePress(at(40, 40));
+  tool.mouseMove(at(80, 40));
   QKeyEvent esc(QEvent::KeyPress, Qt::Key_Escape, Qt::NoModifier);
   EXPECT_TRUE(tool.keyPress(&esc));
   EXPECT_FALSE(tool.dragging());
-  tool.mouseRelease(lineAt(80, 40));
+  tool.mouseRelease(at(80, 40));
   EXPECT_EQ(tool.lines().size(), 1);
   QKeyEvent back(QEvent::KeyPress, Qt::Key_Backspace, Qt::NoModifier);
   EXPECT_TRUE(tool.keyPress(&back));
