@@ -36,6 +36,27 @@ class SequenceProgress : public Progress {
   std::function<void()> lightsChanged_;
 };
 
+// The camera as the capture sequence sees it, with every frame it receives shown live: the
+// operator watches the lights flash and the video does not freeze for the sequence. Stale
+// frames are grabbed one by one for that (FrameSource's default grabExposedAfter) instead of
+// being skipped unseen.
+class ShownCamera : public hw::FrameSource {
+ public:
+  ShownCamera(hw::FrameSource& camera, std::function<void(const hw::Frame&)> show)
+      : camera_(camera), show_(std::move(show)) {}
+  std::string name() const override { return camera_.name(); }
+  double nominalFps() const override { return camera_.nominalFps(); }
+  std::optional<hw::Frame> grab(std::chrono::milliseconds timeout) override {
+    std::optional<hw::Frame> frame = camera_.grab(timeout);
+    if (frame) show_(*frame);
+    return frame;
+  }
+
+ private:
+  hw::FrameSource& camera_;
+  std::function<void(const hw::Frame&)> show_;
+};
+
 }  // namespace
 
 CaptureWorker::CaptureWorker(const hw::SimStationOptions& options, QObject* parent)
@@ -242,7 +263,9 @@ void CaptureWorker::runSequence(quint64 id, int settleMs) {
   options.settle = std::chrono::milliseconds(settleMs);
   SequenceProgress progress(this, id, cancel_, [this] { reportLights(); });
   try {
-    hw::CaptureResult result = hw::runCaptureSequence(*camera_, *lights_, options, progress);
+    // Lit frames are not scene frames: the zone watch's background model skips them.
+    ShownCamera shown(*camera_, [this](const hw::Frame& frame) { deliver(frame, false); });
+    hw::CaptureResult result = hw::runCaptureSequence(shown, *lights_, options, progress);
     CapturedSet set;
     set.ambient = std::move(result.ambient);
     set.lit = std::move(result.lit);
