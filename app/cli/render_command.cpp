@@ -18,11 +18,11 @@ class RenderCommand : public Command {
   }
 
   void define(CLI::App& app) override {
-    app.add_option("--scene", scene_, "board, knife, umbrella or station")->required();
+    app.add_option("--scene", scene_, "board, knife, umbrella, station or furniture")->required();
     app.add_option("--seed", seed_, "Random seed, 0..4294967295 (default 1)");
     app.add_option("--angle", angle_,
                    "Axis of the held item (or board shapes), degrees counter-clockwise from "
-                   "the image vertical");
+                   "the image vertical; furniture: the target's turn about the vertical");
     app.add_option("--out", out_, "Output folder (created if needed)")->required();
     app.add_option("--width", width_, "Image width (default 1280)");
     app.add_option("--height", height_, "Image height (default 960)");
@@ -31,7 +31,7 @@ class RenderCommand : public Command {
     app.add_option("--ambient", ambient_, "Ambient level, fraction of full scale (default 0.2)");
     app.add_option("--noise", noise_, "Sensor noise sigma, grey levels (default 2)");
     app.add_option("--time", time_, "Station: time in seconds (where people walk)");
-    app.add_option("--item", item_, "Station: knife or umbrella (default from the seed)");
+    app.add_option("--item", item_, "Station: knife or umbrella; furniture: the target, bench, shelter or dustbin (default from the seed)");
     app.add_flag("--json", json_, "Print a JSON summary");
   }
 

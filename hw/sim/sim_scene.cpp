@@ -6,6 +6,7 @@
 #include <random>
 
 #include "vigil/core/error.h"
+#include "sim_builders.h"
 
 namespace vigil::sim {
 namespace {
@@ -487,20 +488,27 @@ SimScene buildStation(const SceneOptions& o) {
 
 }  // namespace
 
+LightRig cameraLightRig(const SceneOptions& o, double halfBaseline, const Eigen::Vector3d& aimVigil,
+                        bool nearLights, double intensity) {
+  return makeRig(o, halfBaseline, aimVigil, nearLights, intensity);
+}
+
 const char* toString(SceneKind kind) {
   switch (kind) {
     case SceneKind::Board: return "board";
     case SceneKind::Knife: return "knife";
     case SceneKind::Umbrella: return "umbrella";
     case SceneKind::Station: return "station";
+    case SceneKind::Furniture: return "furniture";
   }
   return "station";
 }
 
 SceneKind sceneKindFromString(const std::string& name) {
-  for (SceneKind k : {SceneKind::Board, SceneKind::Knife, SceneKind::Umbrella, SceneKind::Station})
+  for (SceneKind k : {SceneKind::Board, SceneKind::Knife, SceneKind::Umbrella, SceneKind::Station,
+                      SceneKind::Furniture})
     if (name == toString(k)) return k;
-  throw InputError("unknown scene \"" + name + "\" (known: board, knife, umbrella, station)");
+  throw InputError("unknown scene \"" + name + "\" (known: board, knife, umbrella, station, furniture)");
 }
 
 void SceneOptions::check() const {
@@ -516,8 +524,13 @@ void SceneOptions::check() const {
   checkInput(!angleDeg || (std::isfinite(*angleDeg) && std::abs(*angleDeg) <= 360.0),
              "angle must lie in [-360, 360] degrees");
   checkInput(std::isfinite(timeSeconds) && timeSeconds >= 0.0, "time must be >= 0 seconds");
-  checkInput(item.empty() || item == "knife" || item == "umbrella",
-             "unknown item \"" + item + "\" (known: knife, umbrella)");
+  if (kind == SceneKind::Furniture) {
+    checkInput(item.empty() || item == "bench" || item == "shelter" || item == "dustbin",
+               "unknown furniture \"" + item + "\" (known: bench, shelter, dustbin)");
+  } else {
+    checkInput(item.empty() || item == "knife" || item == "umbrella",
+               "unknown item \"" + item + "\" (known: knife, umbrella)");
+  }
 }
 
 Scene buildWalkers(const SceneOptions& options, double t, std::vector<PersonTruth>* people) {
@@ -587,6 +600,7 @@ SimScene buildScene(const SceneOptions& options) {
     case SceneKind::Knife: return buildCloseUp(options, true);
     case SceneKind::Umbrella: return buildCloseUp(options, false);
     case SceneKind::Station: return buildStation(options);
+    case SceneKind::Furniture: return buildFurniture(options);
   }
   return buildStation(options);
 }

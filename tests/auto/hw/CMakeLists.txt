@@ -1,5 +1,6 @@
 vigil_add_test(hw renderer_physics SOURCES sim/tst_renderer_physics.cpp DEPS vigil_hw opencv_imgproc)
 vigil_add_test(hw station_truth SOURCES sim/tst_station_truth.cpp DEPS vigil_hw opencv_imgproc opencv_imgcodecs)
+vigil_add_test(hw furniture_scene SOURCES sim/tst_furniture_scene.cpp DEPS vigil_hw opencv_imgproc)
 vigil_add_test(hw sim_station SOURCES sim/tst_sim_station.cpp DEPS vigil_hw)
 vigil_add_test(hw relay_board SOURCES usb/tst_relay_board.cpp DEPS vigil_hw)
 vigil_add_test(hw capture_sequence SOURCES capture/tst_capture_sequence.cpp DEPS vigil_hw)

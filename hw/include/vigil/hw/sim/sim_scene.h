@@ -6,7 +6,12 @@
 //              folded umbrella at a given angle;
 //  - station:  a platform in perspective with the yellow safety band, the track bed with
 //              rails and sleepers, poles, benches, walking people and a person holding an
-//              item.
+//              item;
+//  - furniture: a covered platform with a bus shelter (glass panels in a metal frame under a
+//              roof), a dustbin and a bench at seeded distances (3-15 m; the shelter from
+//              5 m, so that it fits the frame), turns, colours and rig intensity; the camera
+//              and the long-range two-light rig aim at one of them, the target (the object
+//              tree's training scenes for the station's furniture).
 // Deterministic for a given seed (and time, for the walking people).
 
 #include <cstdint>
@@ -21,7 +26,7 @@
 
 namespace vigil::sim {
 
-enum class SceneKind { Board, Knife, Umbrella, Station };
+enum class SceneKind { Board, Knife, Umbrella, Station, Furniture };
 
 const char* toString(SceneKind kind);
 // Throws InputError naming the known scenes when name is not one of them.
@@ -32,7 +37,8 @@ struct SceneOptions {
   std::uint32_t seed = 1;
   // Angle of the held item's (or the board shapes') axis in the image, degrees
   // counter-clockwise from the vertical. Unset: 0 for board/knife/umbrella, drawn from the
-  // seed for the station.
+  // seed for the station. Furniture: the target's turn about the vertical (0: facing the
+  // camera); unset: drawn from the seed.
   std::optional<double> angleDeg;
   int width = 1280;
   int height = 960;
@@ -41,7 +47,9 @@ struct SceneOptions {
   double ambient = 0.2;             // fraction of full scale
   double noiseSigma = 2.0;          // grey levels
   double timeSeconds = 0.0;         // station: where the walking people are
-  std::string item;                 // station: "knife" or "umbrella"; empty: from the seed
+  // Station: "knife" or "umbrella"; furniture: the target, "bench", "shelter" or "dustbin".
+  // Empty: from the seed.
+  std::string item;
 
   // Throws InputError with the offending value.
   void check() const;
@@ -50,7 +58,8 @@ struct SceneOptions {
 // An item whose shape the product analyses, in the ground truth.
 struct ItemTruth {
   int objectId = 0;
-  std::string label;         // knife, umbrella, half-cylinder, prism, cuboid
+  std::string label;         // knife, umbrella, half-cylinder, prism, cuboid, bench, shelter,
+                             // dustbin (furniture: the target first)
   double angleDeg = 0.0;     // axis in the image, counter-clockwise from vertical
   Eigen::Vector3d centre;    // Vigil camera frame, m
   Eigen::Vector3d axis;      // Vigil camera frame, unit
