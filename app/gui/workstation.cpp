@@ -4,10 +4,13 @@
 #include "incident_recorder.h"
 #include "live_station.h"
 #include "main_window.h"
+#include "vigil/widgets/camera_view.h"
 #include "vigil/widgets/roi_tool.h"
 
 #include <QMetaObject>
 #include <QStatusBar>
+
+#include <algorithm>
 
 namespace vigil::gui {
 
@@ -78,7 +81,11 @@ void startDemo(MainWindow& window, LiveStation& station) {
               MainWindow::tr("The simulated scene holds no item to analyse"), false);
           return;
         }
-        window.roiTool()->setRoi(box);
+        // As an operator draws it: a fifth of the item's size as margin on every side (the
+        // 10-25 % the item finder is built for), inside the frame.
+        const int mx = std::max(2, box.width() / 5), my = std::max(2, box.height() / 5);
+        const QRect frame(QPoint(0, 0), window.cameraView()->image().size());
+        window.roiTool()->setRoi(box.adjusted(-mx, -my, mx, my) & frame);
         window.analyse();
       });
   QMetaObject::invokeMethod(worker, &CaptureWorker::findHeldItem, Qt::QueuedConnection);
