@@ -87,8 +87,8 @@
         <translation>l&apos;axe de l&apos;objet suit la ligne des éclairages (%1 degrés de la verticale) : courbure non observable avec ces deux éclairages</translation>
     </message>
     <message>
-        <source>no template fits the item (best: %1): the item was not found inside the rectangle, or it is another shape</source>
-        <translation>aucun modèle ne correspond à l&apos;objet (le meilleur : %1) : l&apos;objet n&apos;a pas été trouvé dans le rectangle, ou c&apos;est une autre forme</translation>
+        <source>no template fits the item (nearest: %1, d %2, curvature %3): the item was not found inside the rectangle, or it is another shape</source>
+        <translation>aucun modèle ne correspond à l&apos;objet (le plus proche : %1, d %2, courbure %3) : l&apos;objet n&apos;a pas été trouvé dans le rectangle, ou c&apos;est une autre forme</translation>
     </message>
     <message>
         <source>%1: faceted, neither a flat blade nor a rounded canopy</source>

@@ -64,9 +64,10 @@ QString reasonText(const Verdict& v) {
                              "observable with these two lights")
           .arg(locale.toString(std::abs(v.item.axisAngleDeg), 'f', 0));
     case VerdictReason::NoTemplateFits:
-      return AnalysisRun::tr("no template fits the item (best: %1): the item was not found inside the rectangle, "
-                             "or it is another shape")
-          .arg(fits);
+      return AnalysisRun::tr("no template fits the item (nearest: %1, d %2, curvature %3): the item was not found "
+                             "inside the rectangle, or it is another shape")
+          .arg(shape, locale.toString(d == v.fit.distances.end() ? 0.0 : d->second, 'f', 3),
+               locale.toString(v.fit.curvature, 'f', 2));
     case VerdictReason::Faceted:
       return AnalysisRun::tr("%1: faceted, neither a flat blade nor a rounded canopy").arg(fits);
     case VerdictReason::TooClose:

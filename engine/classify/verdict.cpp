@@ -60,7 +60,8 @@ Verdict decide(const ItemRegion& item, const ShapeFit& fit, const VerdictOptions
                                 fixed(fit.curvature, 2) + ")";
   if (fit.distances.at(fit.best) > options.maxBestDistance) {
     v.reasonCode = VerdictReason::NoTemplateFits;
-    v.reason = "no template fits the item (best: " + shapeText +
+    v.reason = "no template fits the item (nearest: " + std::string(toString(fit.best)) + ", d " +
+               fixed(fit.distances.at(fit.best), 3) + ", curvature " + fixed(fit.curvature, 2) +
                "): the item was not found inside the rectangle, or it is another shape";
     v.confidence = 0.0;
     return v;
