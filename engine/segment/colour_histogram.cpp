@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
 
+#include "pixel_codes.h"
 #include "vigil/core/error.h"
 
 namespace vigil::segment {
@@ -21,12 +22,6 @@ const char* depthName(int depth) {
     default: return "unsupported";
   }
 }
-
-struct BinSums {
-  std::uint32_t n;
-  std::uint32_t b, g, r;  // sums of the bits below the bin (value & mask)
-  std::uint64_t sq;       // sum of their squares
-};
 
 }  // namespace
 
@@ -55,33 +50,109 @@ cv::Mat toBgr8(const cv::Mat& image, const char* what) {
 
 namespace {
 
-// The bins of one histogram pass, kept per thread between calls: a fresh 6 MB table (bits =
-// 6) costs more in page faults than the whole pass over a 1280x960 frame. Every bin is back
-// to zero when a pass ends (compaction clears the occupied ones).
-std::vector<BinSums>& binWorkspace(std::size_t binCount) {
-  thread_local std::vector<BinSums> bins;
-  if (bins.size() < binCount) bins.assign(binCount, BinSums{0, 0, 0, 0, 0});
+// The sums of one bin packed in 64 bits so that a pixel costs one add: its count, the sums
+// of the bits below the bin (value & m) per channel, and of their squares. A field of n
+// bits counts up to 2^n - 1 pixels; a bin whose count reaches that is flushed to a spill
+// record (a bin of a flat image region fills up every 1023 pixels at 6 bits).
+template <int kBits>
+struct PackedBin {
+  static constexpr int kShift = 8 - kBits;
+  static constexpr std::uint32_t kLowMax = (1u << kShift) - 1u;
+  static constexpr int width(std::uint32_t v) { return v == 0 ? 0 : 1 + width(v >> 1); }
+  static constexpr int kSquareBits = width(3 * kLowMax * kLowMax);
+  static constexpr int kCountBits = (64 - 3 * kShift - kSquareBits) / 5;
+  static constexpr int kSumBits = kCountBits + kShift;
+  static constexpr std::uint64_t kCountMask = (std::uint64_t{1} << kCountBits) - 1u;
+  static constexpr std::uint64_t kSumMask = (std::uint64_t{1} << kSumBits) - 1u;
+  static constexpr int kB = kCountBits, kG = kB + kSumBits, kR = kG + kSumBits, kSq = kR + kSumBits;
+  static_assert(kSq + kCountBits + kSquareBits <= 64, "the fields must fit 64 bits");
+
+  // What one pixel adds, by its low code (BinLayout::kLowMask).
+  static std::uint64_t increment(std::uint32_t low) {
+    const std::uint64_t b = low >> (2 * kShift), g = (low >> kShift) & kLowMax, r = low & kLowMax;
+    return 1u | b << kB | g << kG | r << kR | (b * b + g * g + r * r) << kSq;
+  }
+};
+
+// Unpacked sums of a bin (spill records and the final totals).
+struct BinTotals {
+  std::uint32_t key;
+  std::uint64_t n, b, g, r, sq;
+};
+
+template <int kBits>
+BinTotals unpack(std::uint32_t key, std::uint64_t word) {
+  using P = PackedBin<kBits>;
+  return {key, word & P::kCountMask, (word >> P::kB) & P::kSumMask, (word >> P::kG) & P::kSumMask,
+          (word >> P::kR) & P::kSumMask, word >> P::kSq};
+}
+
+// The packed bins, kept per thread between calls: a fresh table (2 MB at 6 bits) costs more
+// in page faults than the pass over a 1280x960 frame. Every bin is back to zero when a call
+// ends (the compaction clears the occupied ones; a failure clears them all).
+std::vector<std::uint64_t>& binWorkspace(std::size_t binCount) {
+  thread_local std::vector<std::uint64_t> bins;
+  if (bins.size() < binCount) bins.assign(binCount, 0);
   return bins;
 }
 
-// The pass over the pixels with the bin shifts known at compile time.
+// The pass over the pixels with the bin shifts known at compile time; returns the spill
+// records of bins that filled up.
 template <int kBits>
-void accumulateBins(const cv::Mat& bgr, BinSums* bins) {
-  constexpr int kShift = 8 - kBits;
-  constexpr std::uint32_t kMask = (1u << kShift) - 1u;
+std::vector<BinTotals> accumulateBins(const cv::Mat& bgr, std::uint64_t* bins) {
+  using P = PackedBin<kBits>;
+  using L = detail::BinLayout<kBits>;
+  std::uint64_t increment[L::kLowMask + 1];
+  for (std::uint32_t low = 0; low <= L::kLowMask; ++low) increment[low] = P::increment(low);
+  std::vector<BinTotals> spill;
+  constexpr int kChunk = 256;
+  std::uint32_t codes[kChunk];
   for (int y = 0; y < bgr.rows; ++y) {
-    const std::uint8_t* p = bgr.ptr<std::uint8_t>(y);
-    for (int x = 0; x < bgr.cols; ++x, p += 3) {
-      const std::uint32_t b = p[0], g = p[1], r = p[2];
-      const std::uint32_t key = ((b >> kShift) << (2 * kBits)) | ((g >> kShift) << kBits) | (r >> kShift);
-      const std::uint32_t lb = b & kMask, lg = g & kMask, lr = r & kMask;
-      BinSums& s = bins[key];
-      s.n += 1;
-      s.b += lb;
-      s.g += lg;
-      s.r += lr;
-      s.sq += lb * lb + lg * lg + lr * lr;
+    const std::uint8_t* row = bgr.ptr<std::uint8_t>(y);
+    for (int x0 = 0; x0 < bgr.cols; x0 += kChunk) {
+      const int n = std::min(kChunk, bgr.cols - x0);
+      detail::binCodes<kBits>(row + 3 * x0, n, codes);
+      for (int i = 0; i < n; ++i) {
+        const std::uint32_t key = L::key(codes[i]);
+        const std::uint64_t word = bins[key] + increment[codes[i] & L::kLowMask];
+        bins[key] = word;
+        if ((word & P::kCountMask) == P::kCountMask) {  // rare
+          spill.push_back(unpack<kBits>(key, word));
+          bins[key] = 0;
+        }
+      }
     }
+  }
+  return spill;
+}
+
+// The occupied bins in key order with their spill records added; clears the bins.
+template <int kBits>
+std::vector<BinTotals> collectBins(std::uint64_t* bins, std::vector<BinTotals> spill) {
+  std::sort(spill.begin(), spill.end(), [](const BinTotals& a, const BinTotals& b) { return a.key < b.key; });
+  std::vector<BinTotals> totals;
+  std::size_t next = 0;
+  const std::uint32_t binCount = 1u << (3 * kBits);
+  for (std::uint32_t key = 0; key < binCount; ++key) {
+    const std::uint64_t word = bins[key];
+    if (word == 0 && (next == spill.size() || spill[next].key != key)) continue;
+    BinTotals t = unpack<kBits>(key, word);
+    bins[key] = 0;
+    for (; next < spill.size() && spill[next].key == key; ++next)
+      t.n += spill[next].n, t.b += spill[next].b, t.g += spill[next].g, t.r += spill[next].r, t.sq += spill[next].sq;
+    totals.push_back(t);
+  }
+  return totals;
+}
+
+template <int kBits>
+std::vector<BinTotals> binTotals(const cv::Mat& bgr) {
+  std::vector<std::uint64_t>& bins = binWorkspace(std::size_t{1} << (3 * kBits));
+  try {
+    return collectBins<kBits>(bins.data(), accumulateBins<kBits>(bgr, bins.data()));
+  } catch (...) {
+    std::fill(bins.begin(), bins.end(), 0);
+    throw;
   }
 }
 
@@ -93,33 +164,34 @@ ColourHistogram buildColourHistogram(const cv::Mat& image, int bits) {
   const cv::Mat bgr = toBgr8(image);
   const int shift = 8 - bits;
   const std::size_t binCount = std::size_t{1} << (3 * bits);
-  std::vector<BinSums>& bins = binWorkspace(binCount);
+  std::vector<BinTotals> totals;
   switch (bits) {
-    case 4: accumulateBins<4>(bgr, bins.data()); break;
-    case 5: accumulateBins<5>(bgr, bins.data()); break;
-    case 6: accumulateBins<6>(bgr, bins.data()); break;
-    default: accumulateBins<7>(bgr, bins.data()); break;
+    case 4: totals = binTotals<4>(bgr); break;
+    case 5: totals = binTotals<5>(bgr); break;
+    case 6: totals = binTotals<6>(bgr); break;
+    default: totals = binTotals<7>(bgr); break;
   }
 
   ColourHistogram h;
   h.bits = bits;
   h.totalWeight = static_cast<double>(bgr.total());
-  for (std::size_t key = 0; key < binCount; ++key) {
-    BinSums& s = bins[key];
-    if (s.n == 0) continue;
-    const double n = s.n;
-    const float base = static_cast<float>(1u << shift);
-    const float qb = static_cast<float>(key >> (2 * bits));
-    const float qg = static_cast<float>((key >> bits) & ((1u << bits) - 1u));
-    const float qr = static_cast<float>(key & ((1u << bits) - 1u));
+  h.colours.reserve(totals.size());
+  h.weights.reserve(totals.size());
+  h.scatter.reserve(totals.size());
+  h.keys.reserve(totals.size());
+  const float base = static_cast<float>(1u << shift);
+  for (const BinTotals& s : totals) {
+    const double n = static_cast<double>(s.n);
+    const float qb = static_cast<float>(s.key >> (2 * bits));
+    const float qg = static_cast<float>((s.key >> bits) & ((1u << bits) - 1u));
+    const float qr = static_cast<float>(s.key & ((1u << bits) - 1u));
     h.colours.emplace_back(static_cast<float>(qb * base + s.b / n),
                            static_cast<float>(qg * base + s.g / n),
                            static_cast<float>(qr * base + s.r / n));
     h.weights.push_back(n);
     h.scatter.push_back(std::max(0.0, static_cast<double>(s.sq) -
                                           (double(s.b) * s.b + double(s.g) * s.g + double(s.r) * s.r) / n));
-    h.keys.push_back(static_cast<std::uint32_t>(key));
-    s = BinSums{0, 0, 0, 0, 0};
+    h.keys.push_back(s.key);
   }
   const std::uint32_t mask = (1u << shift) - 1u;
   if (h.size() > kExactColourLimit) return h;

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "fcm_kernel.h"
+#include "pixel_codes.h"
 #include "vigil/core/error.h"
 
 namespace vigil::segment {
@@ -71,28 +72,99 @@ std::vector<cv::Vec3d> kmeansPlusPlus(const detail::Points& p, int clusters, std
   return centres;
 }
 
-// The per-pixel pass of labelImage with the bin shifts known at compile time: lut entry
-// < 256 a label, kUnsetBin outside the histogram, else 256 + the offset of the bin's table of
-// exact colours in `exact`.
+// Where labelImage finds the label of a bin: `label` < 255 the label of the whole bin (it
+// lies inside one Voronoi cell), else `offset` the start of its table of exact colours in
+// `exact`, or kUnsetBin for a bin outside the histogram (none when it was built from the
+// image labelled). Kept per thread between calls and back to unset when a call ends: a
+// fresh 1.25 MB table costs more in page faults and clearing than labelling a frame.
+constexpr std::uint8_t kNotOneLabel = 255;
 constexpr std::uint32_t kUnsetBin = 0xffffffffu;
 
-template <int kBits, class Nearest>
-void labelPixels(const cv::Mat& bgr, const std::vector<std::uint32_t>& lut,
-                 const std::vector<std::uint8_t>& exact, const Nearest& nearest, cv::Mat& labels) {
-  constexpr int kShift = 8 - kBits;
-  constexpr std::uint32_t kMask = (1u << kShift) - 1u;
+struct BinLabels {
+  std::vector<std::uint8_t> label;
+  std::vector<std::uint32_t> offset;
+  std::vector<std::uint32_t> touched;  // keys set by this call
+  std::vector<std::uint8_t> exact;
+
+  static BinLabels& forThread(std::size_t binCount) {
+    thread_local BinLabels t;
+    if (t.label.size() < binCount) t.label.assign(binCount, kNotOneLabel), t.offset.assign(binCount, kUnsetBin);
+    return t;
+  }
+  void reset() {
+    for (std::uint32_t key : touched) label[key] = kNotOneLabel, offset[key] = kUnsetBin;
+    touched.clear();
+    exact.clear();
+  }
+};
+
+// The centres and, for every pair, the bisector of i and j as g_ij(x) = a_ij . x + b_ij =
+// |x - v_i|^2 - |x - v_j|^2, negative where v_i is the nearer.
+struct Cells {
+  std::vector<cv::Vec3d> v;
+  std::vector<cv::Vec3d> a;
+  std::vector<double> b;
+
+  explicit Cells(const std::vector<cv::Vec3d>& centres) : v(centres) {
+    const std::size_t c = v.size();
+    a.resize(c * c), b.resize(c * c);
+    for (std::size_t i = 0; i < c; ++i)
+      for (std::size_t j = 0; j < c; ++j) a[i * c + j] = 2.0 * (v[j] - v[i]), b[i * c + j] = v[i].dot(v[i]) - v[j].dot(v[j]);
+  }
+  int size() const { return static_cast<int>(v.size()); }
+  // Nearest of `candidates` (all centres when null), lowest index among equals.
+  int nearest(double x, double y, double z, const std::vector<int>* candidates = nullptr) const {
+    int best = 0;
+    double bestD = std::numeric_limits<double>::infinity();
+    const int n = candidates ? static_cast<int>(candidates->size()) : size();
+    for (int k = 0; k < n; ++k) {
+      const int i = candidates ? (*candidates)[static_cast<std::size_t>(k)] : k;
+      const cv::Vec3d& c = v[static_cast<std::size_t>(i)];
+      const double d = (x - c[0]) * (x - c[0]) + (y - c[1]) * (y - c[1]) + (z - c[2]) * (z - c[2]);
+      if (d < bestD) bestD = d, best = i;
+    }
+    return best;
+  }
+  // Centre i and the centres j whose bisector with i may cross the box centred on `mid`
+  // with half-width `half` (max of g_ij over the box not clearly negative), i first. One
+  // entry: every colour of the box is nearest to i alone.
+  void rivals(int i, const cv::Vec3d& mid, double half, std::vector<int>& out) const {
+    out.assign(1, i);
+    const std::size_t c = v.size(), row = static_cast<std::size_t>(i) * c;
+    for (std::size_t j = 0; j < c; ++j) {
+      if (j == static_cast<std::size_t>(i)) continue;
+      const cv::Vec3d& aj = a[row + j];
+      const double top = aj.dot(mid) + b[row + j] + half * (std::abs(aj[0]) + std::abs(aj[1]) + std::abs(aj[2]));
+      if (top > -1e-6) out.push_back(static_cast<int>(j));
+    }
+    if (out.size() > 1) std::sort(out.begin(), out.end());  // ties go to the lowest index
+  }
+};
+
+// The pixel pass of labelImage with the bin shifts known at compile time.
+template <int kBits>
+void labelPixels(const cv::Mat& bgr, const BinLabels& bins, const Cells& cells, cv::Mat& labels) {
+  using L = detail::BinLayout<kBits>;
+  constexpr int kChunk = 256;
+  std::uint32_t codes[kChunk];
+  const std::uint8_t* label = bins.label.data();
   for (int y = 0; y < bgr.rows; ++y) {
-    const std::uint8_t* p = bgr.ptr<std::uint8_t>(y);
+    const std::uint8_t* row = bgr.ptr<std::uint8_t>(y);
     std::uint8_t* out = labels.ptr<std::uint8_t>(y);
-    for (int x = 0; x < bgr.cols; ++x, p += 3) {
-      const std::uint32_t b = p[0], g = p[1], r = p[2];
-      const std::uint32_t entry = lut[((b >> kShift) << (2 * kBits)) | ((g >> kShift) << kBits) | (r >> kShift)];
-      if (entry < 256u)
-        out[x] = static_cast<std::uint8_t>(entry);
-      else if (entry != kUnsetBin)
-        out[x] = exact[entry - 256u + (((b & kMask) << (2 * kShift)) | ((g & kMask) << kShift) | (r & kMask))];
-      else  // a colour outside the histogram (none when it was built from bgr)
-        out[x] = nearest(b, g, r);
+    for (int x0 = 0; x0 < bgr.cols; x0 += kChunk) {
+      const int n = std::min(kChunk, bgr.cols - x0);
+      detail::binCodes<kBits>(row + 3 * x0, n, codes);
+      for (int i = 0; i < n; ++i) {
+        const std::uint32_t key = L::key(codes[i]);
+        std::uint8_t l = label[key];
+        if (l == kNotOneLabel) {
+          const std::uint32_t offset = bins.offset[key];
+          const std::uint8_t* p = row + 3 * (x0 + i);
+          l = offset != kUnsetBin ? bins.exact[offset + (codes[i] & L::kLowMask)]
+                                  : static_cast<std::uint8_t>(cells.nearest(p[0], p[1], p[2]));
+        }
+        out[x0 + i] = l;
+      }
     }
   }
 }
@@ -180,59 +252,43 @@ void detail::labelImage(const cv::Mat& bgr, const ColourHistogram& histogram, Fc
   const int bits = histogram.bits, shift = 8 - bits;
   const int c = static_cast<int>(result.centres.size());
   const std::vector<cv::Vec3d>& v = result.centres;
-  auto nearestTo = [&](double b, double g, double r) {
-    int best = 0;
-    double bestD = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < c; ++i) {
-      const double db = b - v[static_cast<std::size_t>(i)][0], dg = g - v[static_cast<std::size_t>(i)][1],
-                   dr = r - v[static_cast<std::size_t>(i)][2];
-      const double d = db * db + dg * dg + dr * dr;
-      if (d < bestD) bestD = d, best = i;
-    }
-    return best;
-  };
-  // Label per bin when the whole bin box lies in one Voronoi cell (its 8 corners do: cells
-  // are convex); a bin that straddles cells gets a table of its 2^(3*shift) exact colours
-  // instead, so no pixel needs a distance computation. lut: < 256 a label, else 256 + the
-  // offset of the bin's table in `exact`.
+  const Cells cells(v);
+  // A bin whose box lies in one Voronoi cell gets its label; a bin that straddles cells gets
+  // a table of its 2^(3*shift) exact colours, each nearest among the centres whose cells
+  // the box may reach, so no pixel needs a distance computation.
+  BinLabels& bins = BinLabels::forThread(std::size_t{1} << (3 * bits));
+  struct Reset {
+    BinLabels& b;
+    ~Reset() { b.reset(); }
+  } reset{bins};
   const std::uint32_t sub = 1u << (3 * shift), mask = (1u << shift) - 1u;
-  std::vector<std::uint32_t> lut(std::size_t{1} << (3 * bits), kUnsetBin);
-  std::vector<std::uint8_t> exact;
-  const int top = (1 << shift) - 1;
+  const double half = 0.5 * static_cast<double>(mask);
+  std::vector<int> rivals;
   for (const cv::Vec3f& colour : histogram.colours) {
-    const int qb = static_cast<int>(colour[0]) >> shift, qg = static_cast<int>(colour[1]) >> shift,
-              qr = static_cast<int>(colour[2]) >> shift;
-    const std::size_t key = (static_cast<std::size_t>(qb) << (2 * bits)) |
-                            (static_cast<std::size_t>(qg) << bits) | static_cast<std::size_t>(qr);
-    if (lut[key] != kUnsetBin) continue;
-    int label = -1;
-    bool straddles = false;
-    for (int corner = 0; corner < 8 && !straddles; ++corner) {
-      const int l = nearestTo((qb << shift) + ((corner & 1) ? top : 0),
-                              (qg << shift) + ((corner & 2) ? top : 0),
-                              (qr << shift) + ((corner & 4) ? top : 0));
-      if (label < 0) label = l;
-      else straddles = l != label;
-    }
-    if (!straddles) {
-      lut[key] = static_cast<std::uint32_t>(label);
+    const std::uint32_t qb = static_cast<std::uint32_t>(colour[0]) >> shift,
+                        qg = static_cast<std::uint32_t>(colour[1]) >> shift,
+                        qr = static_cast<std::uint32_t>(colour[2]) >> shift;
+    const std::uint32_t key = (qb << (2 * bits)) | (qg << bits) | qr;
+    if (bins.label[key] != kNotOneLabel || bins.offset[key] != kUnsetBin) continue;
+    const cv::Vec3d mid((qb << shift) + half, (qg << shift) + half, (qr << shift) + half);
+    cells.rivals(cells.nearest(mid[0], mid[1], mid[2]), mid, half, rivals);
+    bins.touched.push_back(key);
+    if (rivals.size() == 1) {
+      bins.label[key] = static_cast<std::uint8_t>(rivals[0]);
       continue;
     }
-    lut[key] = 256u + static_cast<std::uint32_t>(exact.size());
+    bins.offset[key] = static_cast<std::uint32_t>(bins.exact.size());
     for (std::uint32_t low = 0; low < sub; ++low)
-      exact.push_back(static_cast<std::uint8_t>(nearestTo((qb << shift) | (low >> (2 * shift)),
-                                                          (qg << shift) | ((low >> shift) & mask),
-                                                          (qr << shift) | (low & mask))));
+      bins.exact.push_back(static_cast<std::uint8_t>(cells.nearest((qb << shift) | (low >> (2 * shift)),
+                                                                   (qg << shift) | ((low >> shift) & mask),
+                                                                   (qr << shift) | (low & mask), &rivals)));
   }
   result.labels.create(bgr.rows, bgr.cols, CV_8U);
-  auto nearestLabel = [&](std::uint32_t b, std::uint32_t g, std::uint32_t r) {
-    return static_cast<std::uint8_t>(nearestTo(b, g, r));
-  };
   switch (bits) {
-    case 4: labelPixels<4>(bgr, lut, exact, nearestLabel, result.labels); break;
-    case 5: labelPixels<5>(bgr, lut, exact, nearestLabel, result.labels); break;
-    case 6: labelPixels<6>(bgr, lut, exact, nearestLabel, result.labels); break;
-    default: labelPixels<7>(bgr, lut, exact, nearestLabel, result.labels); break;
+    case 4: labelPixels<4>(bgr, bins, cells, result.labels); break;
+    case 5: labelPixels<5>(bgr, bins, cells, result.labels); break;
+    case 6: labelPixels<6>(bgr, bins, cells, result.labels); break;
+    default: labelPixels<7>(bgr, bins, cells, result.labels); break;
   }
   if (!memberships) return;
   result.memberships.assign(static_cast<std::size_t>(c), cv::Mat());

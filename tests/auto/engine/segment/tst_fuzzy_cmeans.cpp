@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <opencv2/imgproc.hpp>
 
 #include "synthetic_regions.h"
@@ -138,6 +139,73 @@ TEST(Fcm, FiveRegionsAtFullSizeEveryColourWithinFourLevels) {
     }
   // Largest cluster first.
   for (std::size_t i = 1; i < r.share.size(); ++i) EXPECT_GE(r.share[i - 1], r.share[i]);
+}
+
+TEST(ColourHistogram, BinsHoldTheCountMeanAndScatterOfTheirPixels) {
+  // Low noise on large regions: many bins hold thousands of pixels (the packed bin sums
+  // overflow into spill records several times), others a handful.
+  const auto scene = makeRegions(640, 480, 4, 2.5, 5);
+  for (int bits = 4; bits <= 7; ++bits) {
+    const ColourHistogram h = buildColourHistogram(scene.image, bits);
+    ASSERT_FALSE(h.exact);
+    const int shift = 8 - bits;
+    struct Sums { double n = 0, b = 0, g = 0, r = 0, sq = 0; };
+    std::map<std::uint32_t, Sums> bins;
+    for (int y = 0; y < scene.image.rows; ++y)
+      for (int x = 0; x < scene.image.cols; ++x) {
+        const cv::Vec3b p = scene.image.at<cv::Vec3b>(y, x);
+        const std::uint32_t key = (std::uint32_t{p[0]} >> shift << (2 * bits)) |
+                                  (std::uint32_t{p[1]} >> shift << bits) | (std::uint32_t{p[2]} >> shift);
+        Sums& s = bins[key];
+        s.n += 1, s.b += p[0], s.g += p[1], s.r += p[2];
+        s.sq += double(p[0]) * p[0] + double(p[1]) * p[1] + double(p[2]) * p[2];
+      }
+    ASSERT_EQ(h.size(), static_cast<int>(bins.size())) << bits;
+    double largest = 0.0;
+    int k = 0;
+    for (const auto& [key, s] : bins) {  // key order, as the histogram
+      const auto i = static_cast<std::size_t>(k++);
+      ASSERT_EQ(h.keys[i], key) << bits;
+      ASSERT_EQ(h.weights[i], s.n) << bits;
+      const cv::Vec3d mean(s.b / s.n, s.g / s.n, s.r / s.n);
+      for (int ch = 0; ch < 3; ++ch) ASSERT_NEAR(h.colours[i][ch], mean[ch], 1e-4) << bits;
+      ASSERT_NEAR(h.scatter[i], s.sq - s.n * mean.dot(mean), 1e-6 * s.sq) << bits;
+      largest = std::max(largest, s.n);
+    }
+    EXPECT_GT(largest, 3000.0) << bits;
+    EXPECT_EQ(h.totalWeight, static_cast<double>(scene.image.total()));
+  }
+}
+
+// Nearest centre of a colour, lowest index among equals (the definition of the hard label).
+int nearestCentre(const cv::Vec3b& p, const std::vector<cv::Vec3d>& centres) {
+  int best = 0;
+  double bestD = 1e300;
+  for (std::size_t i = 0; i < centres.size(); ++i) {
+    const cv::Vec3d d = cv::Vec3d(p[0], p[1], p[2]) - centres[i];
+    if (d.dot(d) < bestD) bestD = d.dot(d), best = static_cast<int>(i);
+  }
+  return best;
+}
+
+TEST(Fcm, EveryPixelIsLabelledWithItsNearestCentre) {
+  // Odd widths (the vector pixel passes end rows in plain code), a view into a larger image
+  // (rows not contiguous), every bin size, many clusters (many bins straddle cells).
+  const auto scene = makeRegions(333, 197, 7, 14.0, 99);
+  const cv::Mat view = scene.image(cv::Rect(3, 5, 301, 181));
+  for (int bits = 4; bits <= 7; ++bits)
+    for (int clusters : {2, 7, 12}) {
+      FcmOptions o;
+      o.clusters = clusters;
+      o.histogramBits = bits;
+      const FcmResult r = fuzzyCMeans(view, o);
+      ASSERT_EQ(r.labels.size(), view.size());
+      int wrong = 0;
+      for (int y = 0; y < view.rows; ++y)
+        for (int x = 0; x < view.cols; ++x)
+          wrong += r.labels.at<std::uint8_t>(y, x) != nearestCentre(view.at<cv::Vec3b>(y, x), r.centres);
+      EXPECT_EQ(wrong, 0) << bits << " bits, " << clusters << " clusters";
+    }
 }
 
 TEST(Fcm, SeededAndDeterministic) {
