@@ -39,3 +39,11 @@ vigil_add_test(gui layout_and_keys SOURCES tst_layout_and_keys.cpp
 # Timed runs of the whole workstation: alone, so that another test's load neither starves the
 # idle-priority studies thread nor shows up in the latency figures.
 set_tests_properties(gui/scene_overlays gui/latency_probe PROPERTIES RUN_SERIAL TRUE)
+
+# French complete: no tr() string of the workstation without a translation.
+add_test(NAME gui/french_complete
+         COMMAND ${CMAKE_COMMAND} -DLUPDATE=$<TARGET_FILE:Qt6::lupdate>
+                 -DPROJECT=${PROJECT_BINARY_DIR}/app/gui/.lupdate/vigil_project.json
+                 -DTS=${PROJECT_SOURCE_DIR}/translations/vigil_fr.ts
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/french_complete
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/french_complete.cmake)
