@@ -1,6 +1,7 @@
 // The danger-zone views: the zone overlay fills a zone amber while clear and red while
 // occupied (on a grey frame, at zoom 1 and zoomed, and for zones given at another frame
-// size); the alarm list shows its state in words and the entries newest first, capped.
+// size), names of zones meeting at one vertex stacked; the alarm list shows its state in
+// words and the entries newest first, capped.
 #include "qt_test_application.h"
 #include "vigil/widgets/camera_view.h"
 #include "vigil/widgets/vp_overlay.h"
@@ -93,6 +94,21 @@ TEST_F(ZoneViewsTest, ZonesOfAnotherFrameSizeAreScaledToThePicture) {
   const QRgb inside = at(view, 200, 220);
   EXPECT_GT(qRed(inside), qBlue(inside) + 40);
   EXPECT_EQ(qRed(at(view, 320, 320)), qBlue(at(view, 320, 320)));
+}
+
+// Two zones of one band meet at the vanishing point: their names must not overlap there.
+TEST_F(ZoneViewsTest, NamesOfZonesMeetingAtOneVertexAreStacked) {
+  const QRectF a(300, 80, 90, 16), b(300, 80, 70, 16), apart(10, 10, 50, 16);
+  const QList<QRectF> boxes = ZoneOverlay::stackLabels({a, b, apart, b});
+  ASSERT_EQ(boxes.size(), 4);
+  EXPECT_EQ(boxes[0], a) << "the first name stays where it wants to be";
+  EXPECT_EQ(boxes[2], apart) << "a name clear of the others is not moved";
+  for (int i = 0; i < boxes.size(); ++i)
+    for (int j = i + 1; j < boxes.size(); ++j)
+      EXPECT_FALSE(boxes[i].intersects(boxes[j])) << i << " overlaps " << j;
+  EXPECT_DOUBLE_EQ(boxes[1].left(), 300.0) << "stacked straight below, not sideways";
+  EXPECT_GT(boxes[3].top(), boxes[1].top()) << "the third name at the vertex goes below the second";
+  EXPECT_LT(boxes[3].top(), 80 + 3 * 20.0) << "stacked tightly";
 }
 
 // The VP overlay draws its lines into a cached layer: the layer must follow a new result

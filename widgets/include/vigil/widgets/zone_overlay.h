@@ -40,6 +40,9 @@ class ZoneOverlay : public CameraOverlay {
   // The outline colours: a clear zone, an occupied one.
   static QColor clearColour();
   static QColor alarmColour();
+  // Where name boxes go: each where it wants to be, or moved down just below the boxes
+  // already placed that it would overlap (zones meeting at one vertex list their names).
+  static QList<QRectF> stackLabels(const QList<QRectF>& wanted);
 
  private:
   ZoneDrawing drawing_;
