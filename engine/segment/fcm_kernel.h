@@ -2,6 +2,7 @@
 // Private to engine/segment: the weighted FCM pass shared by fuzzyCMeans and the cluster
 // count. Points are stored channel by channel (float) for a tight inner loop; sums in double.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <opencv2/core.hpp>
@@ -12,19 +13,27 @@
 
 namespace vigil::segment::detail {
 
+// The histogram's points channel by channel, padded with weightless copies of the last
+// point to a whole number of kLanes so that fcmPass works on kLanes points at a time.
 struct Points {
+  static constexpr int kLanes = 8;
   std::vector<float> b, g, r;
-  std::vector<double> w, scatter;
+  std::vector<double> w, scatter;  // w = 0 and scatter = 0 on the padding
 
-  explicit Points(const ColourHistogram& h) {
+  explicit Points(const ColourHistogram& h) : n_(h.size()) {
     const std::size_t n = h.colours.size();
-    b.resize(n), g.resize(n), r.resize(n);
-    for (std::size_t k = 0; k < n; ++k) b[k] = h.colours[k][0], g[k] = h.colours[k][1], r[k] = h.colours[k][2];
+    const std::size_t padded = (n + kLanes - 1) / kLanes * kLanes;
+    b.resize(padded), g.resize(padded), r.resize(padded);
+    for (std::size_t k = 0; k < padded; ++k) {
+      const cv::Vec3f& x = h.colours[std::min(k, n - 1)];
+      b[k] = x[0], g[k] = x[1], r[k] = x[2];
+    }
     w = h.weights;
+    w.resize(padded, 0.0);
     scatter = h.scatter;
-    scatter.resize(n, 0.0);
+    scatter.resize(padded, 0.0);
   }
-  int size() const { return static_cast<int>(w.size()); }
+  int size() const { return n_; }  // real points, without the padding
   cv::Vec3d colour(int k) const {
     const auto i = static_cast<std::size_t>(k);
     return {b[i], g[i], r[i]};
@@ -34,6 +43,9 @@ struct Points {
     const double db = b[i] - c[0], dg = g[i] - c[1], dr = r[i] - c[2];
     return db * db + dg * dg + dr * dr;
   }
+
+ private:
+  int n_;
 };
 
 // Sums of one pass: numerators sum w u^m x, denominators sum w u^m, objective J_m, and the
@@ -41,16 +53,13 @@ struct Points {
 struct Accumulator {
   explicit Accumulator(int clusters)
       : num(static_cast<std::size_t>(clusters), cv::Vec3d(0, 0, 0)),
-        den(static_cast<std::size_t>(clusters), 0.0),
-        d2(static_cast<std::size_t>(clusters)),
-        t(static_cast<std::size_t>(clusters)) {}
+        den(static_cast<std::size_t>(clusters), 0.0) {}
   std::vector<float> scratch;
   std::vector<double> sums;
   std::vector<cv::Vec3d> num;
   std::vector<double> den;
   double objective = 0.0;
   double pcSum = 0.0;
-  std::vector<float> d2, t;  // scratch
 
   // The updated centre i, or `previous` when no point has any membership in it.
   cv::Vec3d centre(int i, const cv::Vec3d& previous) const {
@@ -82,105 +91,8 @@ inline void memberships(const cv::Vec3d& x, const std::vector<cv::Vec3d>& v, dou
 }
 
 // One FCM pass: memberships from `centres`, then the sums for the next centres, J_m at
-// (U, centres) and the partition-coefficient sum. The cluster loops run over plain arrays
-// so the compiler can vectorise them; sums over points are kept in double.
-inline void fcmPass(const Points& p, const std::vector<cv::Vec3d>& centres, double m, Accumulator& acc) {
-  const int c = static_cast<int>(centres.size());
-  const auto cs = static_cast<std::size_t>(c);
-  acc.scratch.assign(13 * cs, 0.0f);
-  acc.sums.assign(4 * cs, 0.0);
-  float* __restrict cb = acc.scratch.data();
-  float* __restrict cg = cb + cs;
-  float* __restrict cr = cg + cs;
-  float* __restrict d2 = cr + cs;
-  float* __restrict t = d2 + cs;
-  float* __restrict wum = t + cs;
-  double* __restrict nb = acc.sums.data();
-  double* __restrict ng = nb + cs;
-  double* __restrict nr = ng + cs;
-  double* __restrict den = nr + cs;
-  for (std::size_t i = 0; i < cs; ++i)
-    cb[i] = static_cast<float>(centres[i][0]), cg[i] = static_cast<float>(centres[i][1]),
-    cr[i] = static_cast<float>(centres[i][2]);
-  double objective = 0.0, pcSum = 0.0;
-  const bool square = m == 2.0;
-  const double e = 1.0 / (m - 1.0);
-  const int n = p.size();
-  const float* __restrict pb = p.b.data();
-  const float* __restrict pg = p.g.data();
-  const float* __restrict pr = p.r.data();
-  for (int k = 0; k < n; ++k) {
-    const auto ks = static_cast<std::size_t>(k);
-    const float xb = pb[ks], xg = pg[ks], xr = pr[ks];
-    const double w = p.w[ks];
-    float dmin = std::numeric_limits<float>::infinity();
-    for (int i = 0; i < c; ++i) {
-      const float db = xb - cb[i], dg = xg - cg[i], dr = xr - cr[i];
-      d2[i] = db * db + dg * dg + dr * dr;
-    }
-    for (int i = 0; i < c; ++i) dmin = d2[i] < dmin ? d2[i] : dmin;
-    double sumUm = 0.0, pc = 0.0;
-    if (dmin < kZeroDistance) {  // on a centre: full membership there
-      int zeros = 0;
-      for (int i = 0; i < c; ++i) zeros += d2[i] < kZeroDistance;
-      const double u = 1.0 / zeros;
-      const double um = square ? u * u : std::pow(u, m);
-      for (int i = 0; i < c; ++i) {
-        const bool on = d2[i] < kZeroDistance;
-        wum[i] = on ? static_cast<float>(w * um) : 0.0f;
-        sumUm += on ? um : 0.0;
-        pc += on ? u * u : 0.0;
-      }
-    } else {
-      float s = 0.0f;
-      if (square) {
-        for (int i = 0; i < c; ++i) t[i] = 1.0f / d2[i];
-      } else {
-        for (int i = 0; i < c; ++i) t[i] = static_cast<float>(std::pow(static_cast<double>(d2[i]), -e));
-      }
-      for (int i = 0; i < c; ++i) s += t[i];
-      const float inv = 1.0f / s;
-      const float wf = static_cast<float>(w);
-      float pcf = 0.0f, umf = 0.0f;
-      if (square) {
-        for (int i = 0; i < c; ++i) {
-          const float u = t[i] * inv;
-          const float um = u * u;
-          wum[i] = wf * um;
-          umf += um;
-        }
-        pcf = umf;
-      } else {
-        for (int i = 0; i < c; ++i) {
-          const float u = t[i] * inv;
-          const float um = static_cast<float>(std::pow(static_cast<double>(u), m));
-          wum[i] = wf * um;
-          umf += um;
-          pcf += u * u;
-        }
-      }
-      sumUm = umf;
-      pc = pcf;
-      // sum_i u_i^m d_i = (sum_i d_i^(-1/(m-1)))^(1-m)
-      objective += w * (square ? static_cast<double>(inv) : std::pow(static_cast<double>(s), 1.0 - m));
-    }
-    for (int i = 0; i < c; ++i) {
-      const double a = wum[i];
-      nb[i] += a * xb;
-      ng[i] += a * xg;
-      nr[i] += a * xr;
-      den[i] += a;
-    }
-    pcSum += w * pc;
-    objective += p.scatter[ks] * sumUm;
-  }
-  for (std::size_t i = 0; i < cs; ++i) {
-    acc.num[i] = cv::Vec3d(nb[i], ng[i], nr[i]);
-    acc.den[i] = den[i];
-  }
-  acc.objective = objective;
-  acc.pcSum = pcSum;
-}
+// (U, centres) and the partition-coefficient sum. Memberships in float, sums in double.
+void fcmPass(const Points& p, const std::vector<cv::Vec3d>& centres, double m, Accumulator& acc);
 
 inline int nearest(const Points& p, int k, const std::vector<cv::Vec3d>& centres) {
   int best = 0;
