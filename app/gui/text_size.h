@@ -2,8 +2,8 @@
 // Scalable text for long shifts and far-away screens: View ▸ Larger text (Ctrl++), Smaller
 // text (Ctrl+-), Normal text size (from the menu: Alt+V, N). The scale (0.8 … 2.0, steps of 0.1)
 // multiplies the application's font and is kept in the settings; applySaved() applies it
-// at start, before any window exists, so the headline sizes derived from the font (the
-// verdict, the camera's messages) follow it too.
+// at start, before any window exists. A change applies at once: headline type (the verdict,
+// the zone status: widgets::HeadlineLabel) and the camera's messages follow it too.
 
 #include "vigil/widgets/settings_entry.h"
 

@@ -1,4 +1,5 @@
 #include "vigil/widgets/zone_alarm_list.h"
+#include "vigil/widgets/headline_label.h"
 
 #include <QEvent>
 #include <QLabel>
@@ -9,17 +10,10 @@
 namespace vigil::widgets {
 
 ZoneAlarmList::ZoneAlarmList(QWidget* parent) : QWidget(parent) {
-  status_ = new QLabel(this);
+  status_ = new HeadlineLabel(1.35, this);
   status_->setObjectName(QStringLiteral("zoneStatus"));
   status_->setAlignment(Qt::AlignCenter);
   status_->setWordWrap(true);
-  QFont big = status_->font();
-  if (big.pointSizeF() > 0)
-    big.setPointSizeF(big.pointSizeF() * 1.35);
-  else
-    big.setPixelSize(qRound(big.pixelSize() * 1.35));
-  big.setBold(true);
-  status_->setFont(big);
   status_->setMargin(6);
   list_ = new QListWidget(this);
   list_->setObjectName(QStringLiteral("zoneAlarmEntries"));

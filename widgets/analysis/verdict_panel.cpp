@@ -1,4 +1,5 @@
 #include "vigil/widgets/verdict_panel.h"
+#include "vigil/widgets/headline_label.h"
 
 #include "vigil/widgets/distance_chart.h"
 
@@ -14,16 +15,9 @@ namespace vigil::widgets {
 VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(8, 6, 8, 6);
-  title_ = new QLabel(this);
+  title_ = new HeadlineLabel(2.2, this);
   title_->setAlignment(Qt::AlignCenter);
   title_->setWordWrap(true);
-  QFont big = title_->font();
-  if (big.pointSizeF() > 0)
-    big.setPointSizeF(big.pointSizeF() * 2.2);
-  else
-    big.setPixelSize(qRound(big.pixelSize() * 2.2));
-  big.setBold(true);
-  title_->setFont(big);
   title_->setAutoFillBackground(true);
   title_->setMargin(6);
   layout->addWidget(title_);

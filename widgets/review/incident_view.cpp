@@ -1,4 +1,5 @@
 #include "vigil/widgets/incident_view.h"
+#include "vigil/widgets/headline_label.h"
 
 #include <QEvent>
 #include <QFontDatabase>
@@ -72,11 +73,7 @@ QTreeWidget* makeTree(QWidget* parent, int columns) {
 IncidentView::IncidentView(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
-  title_ = new QLabel(this);
-  QFont big = title_->font();
-  big.setBold(true);
-  if (big.pointSizeF() > 0) big.setPointSizeF(big.pointSizeF() * 1.3);
-  title_->setFont(big);
+  title_ = new HeadlineLabel(1.3, this);
   title_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   layout->addWidget(title_);
   facts_ = new QLabel(this);

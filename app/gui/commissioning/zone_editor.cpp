@@ -1,4 +1,5 @@
 #include "zone_editor.h"
+#include "vigil/widgets/headline_label.h"
 
 #include "still_picture.h"
 #include "zones_file.h"
@@ -76,12 +77,8 @@ ZoneEditor::ZoneEditor(QWidget* parent) : QWidget(parent) {
   view_->addOverlay(zoneOverlay_);
   undo_ = new QUndoStack(this);
 
-  title_ = new QLabel(this);
+  title_ = new widgets::HeadlineLabel(1.3, this);
   title_->setObjectName(QStringLiteral("zoneEditorTitle"));
-  QFont big = title_->font();
-  big.setPointSizeF(big.pointSizeF() * 1.3);
-  big.setBold(true);
-  title_->setFont(big);
   help_ = new QLabel(this);
   help_->setWordWrap(true);
   pictureButton_ = new QPushButton(this);

@@ -1,4 +1,5 @@
 #include "login_window.h"
+#include "vigil/widgets/headline_label.h"
 
 #include <QEvent>
 #include <QFormLayout>
@@ -31,11 +32,7 @@ LoginWindow::LoginWindow(std::shared_ptr<incidents::IncidentStore> store, QThrea
     : QWidget(parent, Qt::Window), store_(std::move(store)), storeThread_(storeThread) {
   setObjectName(QStringLiteral("loginWindow"));
   auto* layout = new QVBoxLayout(this);
-  title_ = new QLabel(this);
-  QFont big = title_->font();
-  big.setBold(true);
-  if (big.pointSizeF() > 0) big.setPointSizeF(big.pointSizeF() * 1.4);
-  title_->setFont(big);
+  title_ = new widgets::HeadlineLabel(1.4, this);
   layout->addWidget(title_);
   auto* form = new QFormLayout;
   user_ = new QLineEdit(this);

@@ -17,6 +17,8 @@ vigil_add_test(widgets station_panel SOURCES tst_station_panel.cpp
                DEPS vigil_widgets vigil_qt_test_support QT)
 vigil_add_test(widgets frame_rate_meter SOURCES tst_frame_rate_meter.cpp
                DEPS vigil_widgets)
+vigil_add_test(widgets headline_label SOURCES tst_headline_label.cpp
+               DEPS vigil_widgets vigil_qt_test_support QT)
 vigil_add_test(widgets dark_theme SOURCES tst_dark_theme.cpp
                DEPS vigil_widgets vigil_qt_test_support QT)
 vigil_add_test(widgets roi_tool SOURCES tst_roi_tool.cpp support/camera_tool_driver.h
