@@ -624,7 +624,7 @@
     </message>
     <message>
         <source>Region %1 × %2 at (%3, %4) · %5 % valid · capture %6 ms, normals %7 ms</source>
-        <translation>Région %1 × %2 en (%3, %4) · %5&#xa0;% valide · acquisition %6&#xa0;ms, normales %7&#xa0;ms</translation>
+        <translation>Région %1 × %2 en (%3, %4) · %5&#xa0;% valides · acquisition %6&#xa0;ms, normales %7&#xa0;ms</translation>
     </message>
     <message>
         <source>Analysis done: %1 % of the region measured</source>
