@@ -51,9 +51,9 @@ cv::Mat toBgr8(const cv::Mat& image, const char* what) {
 namespace {
 
 // The sums of one bin packed in 64 bits so that a pixel costs one add: its count, the sums
-// of the bits below the bin (value & m) per channel, and of their squares. A field of n
-// bits counts up to 2^n - 1 pixels; a bin whose count reaches that is flushed to a spill
-// record (a bin of a flat image region fills up every 1023 pixels at 6 bits).
+// of the bits below the bin (value & m) per channel, and of their squares. A bin whose
+// count reaches 2^(n-1) (n bits of count field; one bit test per pixel) is flushed to a
+// spill record (a bin of a flat image region fills up every 512 pixels at 6 bits).
 template <int kBits>
 struct PackedBin {
   static constexpr int kShift = 8 - kBits;
@@ -63,6 +63,7 @@ struct PackedBin {
   static constexpr int kCountBits = (64 - 3 * kShift - kSquareBits) / 5;
   static constexpr int kSumBits = kCountBits + kShift;
   static constexpr std::uint64_t kCountMask = (std::uint64_t{1} << kCountBits) - 1u;
+  static constexpr std::uint64_t kCountTop = std::uint64_t{1} << (kCountBits - 1);  // full
   static constexpr std::uint64_t kSumMask = (std::uint64_t{1} << kSumBits) - 1u;
   static constexpr int kB = kCountBits, kG = kB + kSumBits, kR = kG + kSumBits, kSq = kR + kSumBits;
   static_assert(kSq + kCountBits + kSquareBits <= 64, "the fields must fit 64 bits");
@@ -106,19 +107,19 @@ std::vector<BinTotals> accumulateBins(const cv::Mat& bgr, std::uint64_t* bins) {
   for (std::uint32_t low = 0; low <= L::kLowMask; ++low) increment[low] = P::increment(low);
   std::vector<BinTotals> spill;
   constexpr int kChunk = 256;
-  std::uint32_t codes[kChunk];
+  std::uint32_t keys[kChunk], lows[kChunk];
   for (int y = 0; y < bgr.rows; ++y) {
     const std::uint8_t* row = bgr.ptr<std::uint8_t>(y);
     for (int x0 = 0; x0 < bgr.cols; x0 += kChunk) {
       const int n = std::min(kChunk, bgr.cols - x0);
-      detail::binCodes<kBits>(row + 3 * x0, n, codes);
+      detail::binKeys<kBits, true>(row + 3 * x0, n, keys, lows);
+#pragma GCC unroll 4
       for (int i = 0; i < n; ++i) {
-        const std::uint32_t key = L::key(codes[i]);
-        const std::uint64_t word = bins[key] + increment[codes[i] & L::kLowMask];
-        bins[key] = word;
-        if ((word & P::kCountMask) == P::kCountMask) {  // rare
-          spill.push_back(unpack<kBits>(key, word));
-          bins[key] = 0;
+        const std::uint64_t word = bins[keys[i]] + increment[lows[i]];
+        bins[keys[i]] = word;
+        if (word & P::kCountTop) {  // rare
+          spill.push_back(unpack<kBits>(keys[i], word));
+          bins[keys[i]] = 0;
         }
       }
     }
@@ -133,13 +134,23 @@ std::vector<BinTotals> collectBins(std::uint64_t* bins, std::vector<BinTotals> s
   std::vector<BinTotals> totals;
   std::size_t next = 0;
   const std::uint32_t binCount = 1u << (3 * kBits);
+  std::uint32_t nextSpill = spill.empty() ? binCount : spill[0].key;
   for (std::uint32_t key = 0; key < binCount; ++key) {
+    if (key % 8 == 0 && (nextSpill < key || nextSpill >= key + 8)) {  // skip 8 empty bins at once
+      std::uint64_t any = 0;
+      for (std::uint32_t j = 0; j < 8; ++j) any |= bins[key + j];
+      if (any == 0) {
+        key += 7;
+        continue;
+      }
+    }
     const std::uint64_t word = bins[key];
-    if (word == 0 && (next == spill.size() || spill[next].key != key)) continue;
+    if (word == 0 && key != nextSpill) continue;
     BinTotals t = unpack<kBits>(key, word);
     bins[key] = 0;
     for (; next < spill.size() && spill[next].key == key; ++next)
       t.n += spill[next].n, t.b += spill[next].b, t.g += spill[next].g, t.r += spill[next].r, t.sq += spill[next].sq;
+    nextSpill = next < spill.size() ? spill[next].key : binCount;
     totals.push_back(t);
   }
   return totals;

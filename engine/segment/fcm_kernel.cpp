@@ -153,4 +153,28 @@ void fcmPass(const Points& p, const std::vector<cv::Vec3d>& centres, double m, A
   for (int l = 0; l < kLanes; ++l) acc.objective += objective[l], acc.pcSum += pcSum[l];
 }
 
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+double nearestPotential(const Points& p, const double* __restrict d2, const cv::Vec3d& c, double* __restrict out) {
+  const double cb = c[0], cg = c[1], cr = c[2];
+  const float* __restrict b = p.b.data();
+  const float* __restrict g = p.g.data();
+  const float* __restrict r = p.r.data();
+  const double* __restrict w = p.w.data();
+  double part[kLanes] = {};
+  for (std::size_t k0 = 0; k0 < p.b.size(); k0 += kLanes)
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      const std::size_t k = k0 + l;
+      const double db = b[k] - cb, dg = g[k] - cg, dr = r[k] - cr;
+      const double e = db * db + dg * dg + dr * dr;
+      const double d = e < d2[k] ? e : d2[k];
+      out[k] = d;
+      part[l] += w[k] * d;
+    }
+  double sum = 0.0;
+  for (int l = 0; l < kLanes; ++l) sum += part[l];
+  return sum;
+}
+
 }  // namespace vigil::segment::detail

@@ -94,6 +94,10 @@ inline void memberships(const cv::Vec3d& x, const std::vector<cv::Vec3d>& v, dou
 // (U, centres) and the partition-coefficient sum. Memberships in float, sums in double.
 void fcmPass(const Points& p, const std::vector<cv::Vec3d>& centres, double m, Accumulator& acc);
 
+// For k-means++: out[k] = min(d2[k], |x_k - c|^2) over the padded points (out and d2 two
+// different arrays); returns sum_k w_k out[k].
+double nearestPotential(const Points& p, const double* d2, const cv::Vec3d& c, double* out);
+
 inline int nearest(const Points& p, int k, const std::vector<cv::Vec3d>& centres) {
   int best = 0;
   double bestD = std::numeric_limits<double>::infinity();

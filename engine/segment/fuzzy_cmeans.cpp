@@ -1,6 +1,7 @@
 #include "vigil/segment/fuzzy_cmeans.h"
 
 #include <algorithm>
+#include <cstring>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -34,32 +35,21 @@ int sampleIndex(const std::vector<double>& weights, double total, std::mt19937& 
 // scikit-learn does) on the weighted points.
 std::vector<cv::Vec3d> kmeansPlusPlus(const detail::Points& p, int clusters, std::uint32_t seed) {
   std::mt19937 rng(seed);
-  const int n = p.size();
+  const std::size_t padded = p.b.size();  // the padding has no weight: never sampled
   std::vector<cv::Vec3d> centres;
   const int first = sampleIndex(p.w, std::accumulate(p.w.begin(), p.w.end(), 0.0), rng);
   centres.push_back(p.colour(first));
-  std::vector<double> d2(static_cast<std::size_t>(n)), scratch(static_cast<std::size_t>(n)),
-      best(static_cast<std::size_t>(n)), wd2(static_cast<std::size_t>(n));
-  for (int k = 0; k < n; ++k) d2[static_cast<std::size_t>(k)] = p.distance2(k, centres[0]);
+  std::vector<double> d2(padded), scratch(padded), best(padded), wd2(padded, std::numeric_limits<double>::infinity());
+  double potential = detail::nearestPotential(p, wd2.data(), centres[0], d2.data());
   const int trials = 2 + static_cast<int>(std::log(static_cast<double>(clusters)));
   while (static_cast<int>(centres.size()) < clusters) {
-    double potential = 0.0;
-    for (int k = 0; k < n; ++k) {
-      wd2[static_cast<std::size_t>(k)] = p.w[static_cast<std::size_t>(k)] * d2[static_cast<std::size_t>(k)];
-      potential += wd2[static_cast<std::size_t>(k)];
-    }
+    for (std::size_t k = 0; k < padded; ++k) wd2[k] = p.w[k] * d2[k];
     if (!(potential > 0.0)) throw std::logic_error("k-means++: fewer distinct points than centres");
     double bestPotential = std::numeric_limits<double>::infinity();
     int bestIndex = -1;
     for (int t = 0; t < trials; ++t) {
       const int candidate = sampleIndex(wd2, potential, rng);
-      const cv::Vec3d c = p.colour(candidate);
-      double pot = 0.0;
-      for (int k = 0; k < n; ++k) {
-        const double d = std::min(d2[static_cast<std::size_t>(k)], p.distance2(k, c));
-        scratch[static_cast<std::size_t>(k)] = d;
-        pot += p.w[static_cast<std::size_t>(k)] * d;
-      }
+      const double pot = detail::nearestPotential(p, d2.data(), p.colour(candidate), scratch.data());
       if (pot < bestPotential) {
         bestPotential = pot;
         bestIndex = candidate;
@@ -68,6 +58,7 @@ std::vector<cv::Vec3d> kmeansPlusPlus(const detail::Points& p, int clusters, std
     }
     centres.push_back(p.colour(bestIndex));
     d2.swap(best);
+    potential = bestPotential;
   }
   return centres;
 }
@@ -141,29 +132,80 @@ struct Cells {
   }
 };
 
+// The occupied bins of a histogram, once each, in key order.
+std::vector<std::uint32_t> occupiedBins(const ColourHistogram& h) {
+  if (!h.exact) return h.keys;
+  const int shift = 8 - h.bits;
+  std::vector<std::uint32_t> keys;
+  for (const cv::Vec3f& colour : h.colours)
+    keys.push_back((static_cast<std::uint32_t>(colour[0]) >> shift << (2 * h.bits)) |
+                   (static_cast<std::uint32_t>(colour[1]) >> shift << h.bits) |
+                   (static_cast<std::uint32_t>(colour[2]) >> shift));
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  return keys;
+}
+
+// The label of every bin that surely lies in one Voronoi cell, else -1 (most bins, in
+// vector code): every colour x of the box is within r = half sqrt(3) of its middle, so
+// |x - v_1| <= sqrt(d_1) + r < sqrt(d_2) - r <= |x - v_j| when the nearest and second
+// nearest centres of the middle are more than 2r apart in distance.
+std::vector<int> labelsOfSureBins(const std::vector<std::uint32_t>& keys, int bits, const Cells& cells) {
+  constexpr int kLanes = 8;
+  const int shift = 8 - bits;
+  const std::uint32_t channel = (1u << bits) - 1u;
+  const double half = 0.5 * static_cast<double>((1u << shift) - 1u), gap = 2.0 * half * std::sqrt(3.0) + 1e-6;
+  std::vector<int> label(keys.size(), -1);
+  for (std::size_t k0 = 0; k0 < keys.size(); k0 += kLanes) {
+    const int n = static_cast<int>(std::min<std::size_t>(kLanes, keys.size() - k0));
+    double mb[kLanes] = {}, mg[kLanes] = {}, mr[kLanes] = {}, first[kLanes], second[kLanes], arg[kLanes] = {};
+    for (int l = 0; l < n; ++l) {
+      const std::uint32_t key = keys[k0 + static_cast<std::size_t>(l)];
+      mb[l] = ((key >> (2 * bits)) << shift) + half;
+      mg[l] = (((key >> bits) & channel) << shift) + half;
+      mr[l] = ((key & channel) << shift) + half;
+    }
+    for (int l = 0; l < kLanes; ++l) first[l] = second[l] = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < cells.size(); ++j) {
+      const cv::Vec3d& v = cells.v[static_cast<std::size_t>(j)];
+      for (int l = 0; l < kLanes; ++l) {
+        const double d = (mb[l] - v[0]) * (mb[l] - v[0]) + (mg[l] - v[1]) * (mg[l] - v[1]) + (mr[l] - v[2]) * (mr[l] - v[2]);
+        const bool nearer = d < first[l];
+        second[l] = nearer ? first[l] : (d < second[l] ? d : second[l]);
+        arg[l] = nearer ? j : arg[l];
+        first[l] = nearer ? d : first[l];
+      }
+    }
+    for (int l = 0; l < n; ++l)
+      if (std::sqrt(second[l]) - std::sqrt(first[l]) > gap) label[k0 + static_cast<std::size_t>(l)] = static_cast<int>(arg[l]);
+  }
+  return label;
+}
+
 // The pixel pass of labelImage with the bin shifts known at compile time.
 template <int kBits>
 void labelPixels(const cv::Mat& bgr, const BinLabels& bins, const Cells& cells, cv::Mat& labels) {
   using L = detail::BinLayout<kBits>;
   constexpr int kChunk = 256;
-  std::uint32_t codes[kChunk];
+  std::uint32_t keys[kChunk];
   const std::uint8_t* label = bins.label.data();
   for (int y = 0; y < bgr.rows; ++y) {
     const std::uint8_t* row = bgr.ptr<std::uint8_t>(y);
     std::uint8_t* out = labels.ptr<std::uint8_t>(y);
     for (int x0 = 0; x0 < bgr.cols; x0 += kChunk) {
       const int n = std::min(kChunk, bgr.cols - x0);
-      detail::binCodes<kBits>(row + 3 * x0, n, codes);
-      for (int i = 0; i < n; ++i) {
-        const std::uint32_t key = L::key(codes[i]);
-        std::uint8_t l = label[key];
-        if (l == kNotOneLabel) {
-          const std::uint32_t offset = bins.offset[key];
-          const std::uint8_t* p = row + 3 * (x0 + i);
-          l = offset != kUnsetBin ? bins.exact[offset + (codes[i] & L::kLowMask)]
-                                  : static_cast<std::uint8_t>(cells.nearest(p[0], p[1], p[2]));
-        }
-        out[x0 + i] = l;
+      detail::binKeys<kBits, false>(row + 3 * x0, n, keys, nullptr);
+      std::uint8_t* chunk = out + x0;
+#pragma GCC unroll 8
+      for (int i = 0; i < n; ++i) chunk[i] = label[keys[i]];
+      // Then the few pixels of bins without one label.
+      for (auto* q = static_cast<std::uint8_t*>(std::memchr(chunk, kNotOneLabel, static_cast<std::size_t>(n))); q;
+           q = static_cast<std::uint8_t*>(std::memchr(q + 1, kNotOneLabel, static_cast<std::size_t>(chunk + n - q - 1)))) {
+        const int i = static_cast<int>(q - chunk);
+        const std::uint8_t* p = row + 3 * (x0 + i);
+        const std::uint32_t offset = bins.offset[keys[i]];
+        *q = offset != kUnsetBin ? bins.exact[offset + L::low(p[0], p[1], p[2])]
+                                 : static_cast<std::uint8_t>(cells.nearest(p[0], p[1], p[2]));
       }
     }
   }
@@ -263,16 +305,20 @@ void detail::labelImage(const cv::Mat& bgr, const ColourHistogram& histogram, Fc
   } reset{bins};
   const std::uint32_t sub = 1u << (3 * shift), mask = (1u << shift) - 1u;
   const double half = 0.5 * static_cast<double>(mask);
+  const std::vector<std::uint32_t> keys = occupiedBins(histogram);
+  const std::vector<int> sure = labelsOfSureBins(keys, bits, cells);
   std::vector<int> rivals;
-  for (const cv::Vec3f& colour : histogram.colours) {
-    const std::uint32_t qb = static_cast<std::uint32_t>(colour[0]) >> shift,
-                        qg = static_cast<std::uint32_t>(colour[1]) >> shift,
-                        qr = static_cast<std::uint32_t>(colour[2]) >> shift;
-    const std::uint32_t key = (qb << (2 * bits)) | (qg << bits) | qr;
-    if (bins.label[key] != kNotOneLabel || bins.offset[key] != kUnsetBin) continue;
+  bins.touched.reserve(keys.size());
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    const std::uint32_t key = keys[k];
+    bins.touched.push_back(key);
+    if (sure[k] >= 0) {
+      bins.label[key] = static_cast<std::uint8_t>(sure[k]);
+      continue;
+    }
+    const std::uint32_t qb = key >> (2 * bits), qg = (key >> bits) & ((1u << bits) - 1u), qr = key & ((1u << bits) - 1u);
     const cv::Vec3d mid((qb << shift) + half, (qg << shift) + half, (qr << shift) + half);
     cells.rivals(cells.nearest(mid[0], mid[1], mid[2]), mid, half, rivals);
-    bins.touched.push_back(key);
     if (rivals.size() == 1) {
       bins.label[key] = static_cast<std::uint8_t>(rivals[0]);
       continue;

@@ -1,9 +1,8 @@
 #pragma once
-// Private to engine/segment: the bin code of every pixel of a BGR row, shared by the two
-// pixel passes (histogram, labels). code = key << 3s | low with key the bin index
-// (b>>s)<<2k | (g>>s)<<k | (r>>s) of colour_histogram.h and low = (b&m)<<2s | (g&m)<<s | (r&m)
-// the colour's place inside its bin (k = bits, s = 8 - bits, m = 2^s - 1): a permutation of
-// the 24 colour bits. SSSE3 (checked at run time) does four pixels per step; plain code on
+// Private to engine/segment: the bin of every pixel of a BGR row, shared by the two pixel
+// passes (histogram, labels): its key (b>>s)<<2k | (g>>s)<<k | (r>>s) of colour_histogram.h
+// and its low part (b&m)<<2s | (g&m)<<s | (r&m), the colour's place inside the bin (k = bits,
+// s = 8 - bits, m = 2^s - 1). SSSE3 (checked at run time) does four pixels per step; plain code on
 // other machines and for 7 bits (whose multipliers do not fit the SSSE3 bytes).
 
 #include <cstdint>
@@ -18,27 +17,31 @@ namespace vigil::segment::detail {
 template <int kBits>
 struct BinLayout {
   static constexpr int kShift = 8 - kBits;
-  static constexpr std::uint32_t kLowMask = (1u << (3 * kShift)) - 1u;  // low part of a code
+  static constexpr std::uint32_t kLowMask = (1u << (3 * kShift)) - 1u;  // largest low part
   static constexpr std::uint32_t kChannelLow = (1u << kShift) - 1u;      // m
-  static constexpr std::uint32_t key(std::uint32_t code) { return code >> (3 * kShift); }
-  static constexpr std::uint32_t code(std::uint32_t b, std::uint32_t g, std::uint32_t r) {
-    const std::uint32_t key = ((b >> kShift) << (2 * kBits)) | ((g >> kShift) << kBits) | (r >> kShift);
-    const std::uint32_t low = ((b & kChannelLow) << (2 * kShift)) | ((g & kChannelLow) << kShift) | (r & kChannelLow);
-    return (key << (3 * kShift)) | low;
+  static constexpr std::uint32_t key(std::uint32_t b, std::uint32_t g, std::uint32_t r) {
+    return ((b >> kShift) << (2 * kBits)) | ((g >> kShift) << kBits) | (r >> kShift);
+  }
+  static constexpr std::uint32_t low(std::uint32_t b, std::uint32_t g, std::uint32_t r) {
+    return ((b & kChannelLow) << (2 * kShift)) | ((g & kChannelLow) << kShift) | (r & kChannelLow);
   }
 };
 
-template <int kBits>
-inline void binCodesPlain(const std::uint8_t* p, int n, std::uint32_t* out) {
-  for (int x = 0; x < n; ++x, p += 3) out[x] = BinLayout<kBits>::code(p[0], p[1], p[2]);
+template <int kBits, bool kLows>
+inline void binKeysPlain(const std::uint8_t* p, int n, std::uint32_t* keys, std::uint32_t* lows) {
+  for (int x = 0; x < n; ++x, p += 3) {
+    keys[x] = BinLayout<kBits>::key(p[0], p[1], p[2]);
+    if constexpr (kLows) lows[x] = BinLayout<kBits>::low(p[0], p[1], p[2]);
+  }
 }
 
 #ifdef VIGIL_SEGMENT_SSSE3
 // Four pixels per 16-byte load (12 bytes used): pshufb puts each pixel in a 32-bit lane as
 // r | g << 8 | b << 16; the high and low bits of the three bytes are then packed with two
 // multiply-adds each (pmaddubsw: r + 2^k g and b; pmaddwd: + 2^2k b).
-template <int kBits>
-__attribute__((target("ssse3"))) void binCodesSsse3(const std::uint8_t* p, int n, std::uint32_t* out) {
+template <int kBits, bool kLows>
+__attribute__((target("ssse3"))) void binKeysSsse3(const std::uint8_t* p, int n, std::uint32_t* keys,
+                                                   std::uint32_t* lows) {
   static_assert(kBits >= 4 && kBits <= 6, "the multipliers must fit signed bytes");
   constexpr int kShift = 8 - kBits;
   const __m128i order = _mm_setr_epi8(2, 1, 0, -1, 5, 4, 3, -1, 8, 7, 6, -1, 11, 10, 9, -1);
@@ -52,11 +55,12 @@ __attribute__((target("ssse3"))) void binCodesSsse3(const std::uint8_t* p, int n
   for (; 3 * x + 16 <= 3 * n; x += 4) {  // the load reads 4 bytes beyond the 4 pixels
     const __m128i v = _mm_shuffle_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 3 * x)), order);
     const __m128i hi = _mm_and_si128(_mm_srli_epi32(v, kShift), high);
-    const __m128i key = _mm_madd_epi16(_mm_maddubs_epi16(hi, highPairs), highWords);
-    const __m128i lo = _mm_madd_epi16(_mm_maddubs_epi16(_mm_and_si128(v, low), lowPairs), lowWords);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + x), _mm_or_si128(_mm_slli_epi32(key, 3 * kShift), lo));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(keys + x), _mm_madd_epi16(_mm_maddubs_epi16(hi, highPairs), highWords));
+    if constexpr (kLows)
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(lows + x),
+                       _mm_madd_epi16(_mm_maddubs_epi16(_mm_and_si128(v, low), lowPairs), lowWords));
   }
-  binCodesPlain<kBits>(p + 3 * x, n - x, out + x);
+  binKeysPlain<kBits, kLows>(p + 3 * x, n - x, keys + x, lows + x);
 }
 
 inline bool hasSsse3() {
@@ -68,15 +72,15 @@ inline bool hasSsse3() {
 }
 #endif
 
-// Codes of the n pixels of a BGR row p into out.
-template <int kBits>
-inline void binCodes(const std::uint8_t* p, int n, std::uint32_t* out) {
+// Bin keys (and, when kLows, low parts) of the n pixels of a BGR row p.
+template <int kBits, bool kLows>
+inline void binKeys(const std::uint8_t* p, int n, std::uint32_t* keys, std::uint32_t* lows) {
 #ifdef VIGIL_SEGMENT_SSSE3
   if constexpr (kBits <= 6) {
-    if (hasSsse3()) return binCodesSsse3<kBits>(p, n, out);
+    if (hasSsse3()) return binKeysSsse3<kBits, kLows>(p, n, keys, lows);
   }
 #endif
-  binCodesPlain<kBits>(p, n, out);
+  binKeysPlain<kBits, kLows>(p, n, keys, lows);
 }
 
 }  // namespace vigil::segment::detail
