@@ -58,7 +58,7 @@ LaneTerms laneMemberships(const float* d2, int c, double w, double m, float* wum
 // code would disagree on the alignment of a 32-byte type.)
 typedef float Lanes __attribute__((vector_size(4 * kLanes), aligned(4), may_alias));
 
-#if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__)
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__GLIBC__)  // (target_clones needs ifunc)
 __attribute__((target_clones("avx2", "default")))
 #endif
 void fcmPass(const Points& p, const std::vector<cv::Vec3d>& centres, double m, Accumulator& acc) {
@@ -153,7 +153,7 @@ void fcmPass(const Points& p, const std::vector<cv::Vec3d>& centres, double m, A
   for (int l = 0; l < kLanes; ++l) acc.objective += objective[l], acc.pcSum += pcSum[l];
 }
 
-#if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__)
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__GLIBC__)  // (target_clones needs ifunc)
 __attribute__((target_clones("avx2", "default")))
 #endif
 double nearestPotential(const Points& p, const double* __restrict d2, const cv::Vec3d& c, double* __restrict out) {
