@@ -177,4 +177,28 @@ double nearestPotential(const Points& p, const double* __restrict d2, const cv::
   return sum;
 }
 
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__GLIBC__)  // (target_clones needs ifunc)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void nearestCentres(const Points& p, const std::vector<cv::Vec3d>& centres, int* out) {
+  const float* __restrict b = p.b.data();
+  const float* __restrict g = p.g.data();
+  const float* __restrict r = p.r.data();
+  for (std::size_t k0 = 0; k0 < p.b.size(); k0 += kLanes) {
+    double first[kLanes], arg[kLanes];
+    for (int l = 0; l < kLanes; ++l) first[l] = std::numeric_limits<double>::infinity(), arg[l] = 0.0;
+    for (std::size_t i = 0; i < centres.size(); ++i) {
+      const double cb = centres[i][0], cg = centres[i][1], cr = centres[i][2], index = static_cast<double>(i);
+      for (std::size_t l = 0; l < kLanes; ++l) {
+        const double db = b[k0 + l] - cb, dg = g[k0 + l] - cg, dr = r[k0 + l] - cr;
+        const double d = db * db + dg * dg + dr * dr;
+        const bool nearer = d < first[l];
+        arg[l] = nearer ? index : arg[l];
+        first[l] = nearer ? d : first[l];
+      }
+    }
+    for (std::size_t l = 0; l < kLanes; ++l) out[k0 + l] = static_cast<int>(arg[l]);
+  }
+}
+
 }  // namespace vigil::segment::detail

@@ -98,15 +98,8 @@ void fcmPass(const Points& p, const std::vector<cv::Vec3d>& centres, double m, A
 // different arrays); returns sum_k w_k out[k].
 double nearestPotential(const Points& p, const double* d2, const cv::Vec3d& c, double* out);
 
-inline int nearest(const Points& p, int k, const std::vector<cv::Vec3d>& centres) {
-  int best = 0;
-  double bestD = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < static_cast<int>(centres.size()); ++i) {
-    const double d = p.distance2(k, centres[static_cast<std::size_t>(i)]);
-    if (d < bestD) bestD = d, best = i;
-  }
-  return best;
-}
+// Index of the nearest centre (lowest among equals) of every padded point into out.
+void nearestCentres(const Points& p, const std::vector<cv::Vec3d>& centres, int* out);
 
 // Hard labels (and memberships when asked) of every pixel of bgr for result.centres.
 void labelImage(const cv::Mat& bgr, const ColourHistogram& histogram, FcmResult& result, double m,

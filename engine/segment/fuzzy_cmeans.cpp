@@ -17,17 +17,32 @@ namespace {
 
 double uniform01(std::mt19937& rng) { return rng() / 4294967296.0; }
 
-// Index of the point at cumulative weight u * total (weights >= 0, total > 0).
+// Index of the point at cumulative weight u * total (weights >= 0, total > 0). Whole blocks
+// of 64 points are skipped by their sums (vector code), then the points are walked.
 int sampleIndex(const std::vector<double>& weights, double total, std::mt19937& rng) {
   const double target = uniform01(rng) * total;
+  constexpr std::size_t kBlock = 64, kLanes = 8;
+  const std::size_t n = weights.size();
   double acc = 0.0;
-  int last = -1;
-  for (int k = 0; k < static_cast<int>(weights.size()); ++k) {
-    if (weights[static_cast<std::size_t>(k)] <= 0.0) continue;
-    acc += weights[static_cast<std::size_t>(k)];
-    last = k;
-    if (acc > target) return k;
+  std::size_t k0 = 0;
+  for (; k0 + kBlock <= n; k0 += kBlock) {
+    double part[kLanes] = {};
+    for (std::size_t j = 0; j < kBlock; j += kLanes)
+      for (std::size_t l = 0; l < kLanes; ++l) part[l] += weights[k0 + j + l];
+    double sum = 0.0;
+    for (double s : part) sum += s;
+    if (acc + sum > target) break;
+    acc += sum;
   }
+  int last = -1;
+  for (std::size_t k = k0; k < n; ++k) {
+    if (weights[k] <= 0.0) continue;
+    acc += weights[k];
+    last = static_cast<int>(k);
+    if (acc > target) return last;
+  }
+  for (std::size_t k = k0; last < 0 && k-- > 0;)  // rounding left the target unreached
+    if (weights[k] > 0.0) last = static_cast<int>(k);
   return last;
 }
 
@@ -270,8 +285,10 @@ FcmResult fuzzyCMeansHistogram(const ColourHistogram& histogram, const FcmOption
 
   // Largest cluster first (hard labels on the histogram); stable for equal shares.
   std::vector<double> share(static_cast<std::size_t>(c), 0.0);
-  for (int k = 0; k < points.size(); ++k)
-    share[static_cast<std::size_t>(detail::nearest(points, k, centres))] += points.w[static_cast<std::size_t>(k)];
+  std::vector<int> nearest(points.b.size());
+  detail::nearestCentres(points, centres, nearest.data());
+  for (std::size_t k = 0; k < static_cast<std::size_t>(points.size()); ++k)
+    share[static_cast<std::size_t>(nearest[k])] += points.w[k];
   std::vector<int> order(static_cast<std::size_t>(c));
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
