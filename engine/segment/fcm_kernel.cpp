@@ -181,23 +181,21 @@ double nearestPotential(const Points& p, const double* __restrict d2, const cv::
 __attribute__((target_clones("avx2", "default")))
 #endif
 void nearestCentres(const Points& p, const std::vector<cv::Vec3d>& centres, int* out) {
-  const float* __restrict b = p.b.data();
-  const float* __restrict g = p.g.data();
-  const float* __restrict r = p.r.data();
-  for (std::size_t k0 = 0; k0 < p.b.size(); k0 += kLanes) {
-    double first[kLanes], arg[kLanes];
-    for (int l = 0; l < kLanes; ++l) first[l] = std::numeric_limits<double>::infinity(), arg[l] = 0.0;
+  typedef float Floats4 __attribute__((vector_size(16), aligned(4), may_alias));
+  typedef double Doubles4 __attribute__((vector_size(32), aligned(8), may_alias));
+  for (std::size_t k = 0; k < p.b.size(); k += 4) {
+    const Doubles4 xb = __builtin_convertvector(*reinterpret_cast<const Floats4*>(p.b.data() + k), Doubles4);
+    const Doubles4 xg = __builtin_convertvector(*reinterpret_cast<const Floats4*>(p.g.data() + k), Doubles4);
+    const Doubles4 xr = __builtin_convertvector(*reinterpret_cast<const Floats4*>(p.r.data() + k), Doubles4);
+    Doubles4 first = Doubles4{} + std::numeric_limits<double>::infinity(), arg = {};
     for (std::size_t i = 0; i < centres.size(); ++i) {
-      const double cb = centres[i][0], cg = centres[i][1], cr = centres[i][2], index = static_cast<double>(i);
-      for (std::size_t l = 0; l < kLanes; ++l) {
-        const double db = b[k0 + l] - cb, dg = g[k0 + l] - cg, dr = r[k0 + l] - cr;
-        const double d = db * db + dg * dg + dr * dr;
-        const bool nearer = d < first[l];
-        arg[l] = nearer ? index : arg[l];
-        first[l] = nearer ? d : first[l];
-      }
+      const Doubles4 db = xb - centres[i][0], dg = xg - centres[i][1], dr = xr - centres[i][2];
+      const Doubles4 d = db * db + dg * dg + dr * dr;
+      const auto nearer = d < first;
+      arg = nearer ? Doubles4{} + static_cast<double>(i) : arg;
+      first = nearer ? d : first;
     }
-    for (std::size_t l = 0; l < kLanes; ++l) out[k0 + l] = static_cast<int>(arg[l]);
+    for (int l = 0; l < 4; ++l) out[k + static_cast<std::size_t>(l)] = static_cast<int>(arg[l]);
   }
 }
 
