@@ -132,8 +132,8 @@ struct Cells {
     return best;
   }
   // Centre i and the centres j whose bisector with i may cross the box centred on `mid`
-  // with half-width `half` (max of g_ij over the box not clearly negative), i first. One
-  // entry: every colour of the box is nearest to i alone.
+  // with half-width `half` (max of g_ij over the box not clearly negative), in index order.
+  // One entry: every colour of the box is nearest to i alone.
   void rivals(int i, const cv::Vec3d& mid, double half, std::vector<int>& out) const {
     out.assign(1, i);
     const std::size_t c = v.size(), row = static_cast<std::size_t>(i) * c;
