@@ -210,6 +210,13 @@
     </message>
 </context>
 <context>
+    <name>vigil::gui::CommissioningRoute</name>
+    <message>
+        <source>the commissioning window is open for this camera: close it first</source>
+        <translation>la fenêtre de mise en service est ouverte pour cette caméra : fermez-la d&apos;abord</translation>
+    </message>
+</context>
+<context>
     <name>vigil::gui::CommissioningWindow</name>
     <message>
         <source>Danger &amp;zones</source>
@@ -769,6 +776,34 @@
     <message>
         <source>No profile: too few measured pixels across the item.</source>
         <translation>Pas de profil&#xa0;: trop peu de pixels mesurés en travers de l&apos;objet.</translation>
+    </message>
+    <message>
+        <source>simulated station (platform %1)</source>
+        <translation>station simulée (quai %1)</translation>
+    </message>
+    <message>
+        <source>An analysis is running: pick the camera again once it has finished</source>
+        <translation>Une analyse est en cours : choisissez la caméra à nouveau une fois terminée</translation>
+    </message>
+    <message>
+        <source>Switching to %1…</source>
+        <translation>Passage à %1…</translation>
+    </message>
+    <message>
+        <source>The camera stays: %1</source>
+        <translation>La caméra reste la même : %1</translation>
+    </message>
+    <message>
+        <source>no preview</source>
+        <translation>pas d&apos;aperçu</translation>
+    </message>
+    <message>
+        <source>preview</source>
+        <translation>aperçu</translation>
+    </message>
+    <message>
+        <source>waiting for a preview</source>
+        <translation>en attente d&apos;un aperçu</translation>
     </message>
 </context>
 <context>

@@ -7,6 +7,7 @@ set(CMAKE_AUTOMOC ON)
 vigil_add_library(vigil_gui
   SOURCES
     analysis_run.h analysis_run.cpp
+    camera_previews.h camera_previews.cpp
     capture_worker.h capture_worker.cpp
     command_line.h command_line.cpp
     frame_studies.h frame_studies.cpp

@@ -60,7 +60,25 @@ class ShownCamera : public hw::FrameSource {
 }  // namespace
 
 CaptureWorker::CaptureWorker(const hw::SimStationOptions& options, QObject* parent)
-    : QObject(parent), options_(options) {}
+    : CaptureWorker(QVector<hw::SimStationOptions>{options}, parent) {}
+
+CaptureWorker::CaptureWorker(const QVector<hw::SimStationOptions>& cameras, QObject* parent)
+    : QObject(parent), cameras_(cameras) {
+  if (cameras_.isEmpty()) cameras_.push_back(hw::SimStationOptions());
+  options_ = cameras_.front();
+}
+
+QVector<hw::SimStationOptions> CaptureWorker::simulatedCameras(const hw::SimStationOptions& first,
+                                                               int count) {
+  QVector<hw::SimStationOptions> cameras{first};
+  for (int k = 2; k <= std::clamp(count, 1, 9); ++k) {
+    hw::SimStationOptions other = first;
+    other.scene.seed = first.scene.seed + static_cast<std::uint32_t>(k - 1);  // wraps: still a seed
+    other.cameraName = "simulated station (platform " + std::to_string(k) + ")";
+    cameras.push_back(other);
+  }
+  return cameras;
+}
 
 CaptureWorker::~CaptureWorker() { switchAllOff(); }
 
@@ -82,6 +100,11 @@ QVector<bool> CaptureWorker::lightStates() const {
 }
 
 void CaptureWorker::open() {
+  if (openCurrent()) QMetaObject::invokeMethod(this, &CaptureWorker::step, Qt::QueuedConnection);
+}
+
+bool CaptureWorker::openCurrent() {
+  options_ = cameras_[current_];
   try {
     station_ = std::make_shared<hw::SimStation>(options_);
     camera_ = std::make_unique<hw::SimCamera>(station_);
@@ -92,7 +115,7 @@ void CaptureWorker::open() {
     lights_.reset();
     station_.reset();
     emit failed(QString::fromStdString(e.what()));
-    return;
+    return false;
   }
   widgets::StationInfo info;
   info.sourceName = QString::fromStdString(camera_->name());
@@ -101,10 +124,25 @@ void CaptureWorker::open() {
   info.frameSize = QSize(options_.scene.width, options_.scene.height);
   info.nominalFps = camera_->nominalFps();
   info.lightCount = lights_->lightCount();
+  for (const hw::SimStationOptions& c : cameras_) info.cameras.push_back(QString::fromStdString(c.cameraName));
+  info.cameraIndex = current_;
   emit opened(info);
   emit zonesFound(stationZones());
   reportLights();
-  QMetaObject::invokeMethod(this, &CaptureWorker::step, Qt::QueuedConnection);
+  return true;
+}
+
+void CaptureWorker::switchCamera(int index) {
+  if (index < 0 || index >= cameras_.size() || (index == current_ && camera_)) return;
+  const bool looping = camera_ != nullptr;
+  if (cycling_) stopCycling();
+  switchAllOff();
+  camera_.reset();
+  lights_.reset();
+  station_.reset();
+  current_ = index;
+  if (openCurrent() && !looping)
+    QMetaObject::invokeMethod(this, &CaptureWorker::step, Qt::QueuedConnection);
 }
 
 void CaptureWorker::step() {

@@ -2,7 +2,9 @@
 // The capture worker: lives in its own QThread, opens the simulated station, loops on
 // FrameSource::grab() and sends each frame to the GUI as a QImage by a queued signal. Light
 // commands arrive as queued slot calls between two grabs, so the GUI thread never waits on
-// a device.
+// a device. The station has several cameras (platforms), each with its own rig: one is live
+// at a time (frames, lights, analyses) and switchCamera() makes another one live; the others
+// are previewed by CameraPreviews.
 
 #include "vigil/core/light.h"
 #include "vigil/hw/frame_source.h"
@@ -40,7 +42,16 @@ class CaptureWorker : public QObject {
   Q_OBJECT
 
  public:
+  // One camera.
   explicit CaptureWorker(const hw::SimStationOptions& options, QObject* parent = nullptr);
+  // Several; the first is live at start. `cameras` must not be empty.
+  explicit CaptureWorker(const QVector<hw::SimStationOptions>& cameras, QObject* parent = nullptr);
+
+  // The simulated station's cameras: `first`, then `count` - 1 other platforms (the next
+  // seeds), named "simulated station (platform k)". Count 1..9.
+  static QVector<hw::SimStationOptions> simulatedCameras(const hw::SimStationOptions& first, int count);
+  const QVector<hw::SimStationOptions>& cameras() const { return cameras_; }
+
   ~CaptureWorker() override;
 
   // The GUI has shown (or dropped) one frame sent by frameReady(). Thread-safe. At most
@@ -78,6 +89,10 @@ class CaptureWorker : public QObject {
   // Every frame is still sent to the GUI; once each state has a frame, every new frame
   // completes a set sent by liveSetReady(). Off: every light off, no more sets.
   void setLiveCycling(bool on, int settleMs);
+  // Makes camera `index` (0-based) the live one: the lights of the one before go off (its
+  // light cycle stops), then opened(), zonesFound() and the lights' states follow as at
+  // start. Out of range or already live: nothing.
+  void switchCamera(int index);
 
  signals:
   void opened(const vigil::widgets::StationInfo& info);
@@ -104,6 +119,8 @@ class CaptureWorker : public QObject {
   void zonesFound(const vigil::zones::CameraZones& zones);
 
  private:
+  // Opens cameras_[current_]; false (after failed()) when it cannot be opened.
+  bool openCurrent();
   void step();
   void stepCycling();
   void stopCycling();
@@ -115,7 +132,9 @@ class CaptureWorker : public QObject {
   void describeRig(CapturedSet& set) const;
   void reportLights();
 
-  hw::SimStationOptions options_;
+  QVector<hw::SimStationOptions> cameras_;
+  int current_ = 0;
+  hw::SimStationOptions options_;  // the live camera's
   std::shared_ptr<hw::SimStation> station_;
   std::unique_ptr<hw::FrameSource> camera_;
   std::unique_ptr<hw::LightController> lights_;

@@ -18,13 +18,25 @@ void FrameStudies::setFrame(const cv::Mat& frame) {
   frame_ = frame;
 }
 
+void FrameStudies::forgetFrame() {
+  QMutexLocker lock(&mutex_);
+  frame_ = cv::Mat();
+  ++generation_;
+}
+
+bool FrameStudies::sameGeneration(int generation) {
+  QMutexLocker lock(&mutex_);
+  return generation == generation_;
+}
+
 bool FrameStudies::hasFrame() {
   QMutexLocker lock(&mutex_);
   return !frame_.empty();
 }
 
-cv::Mat FrameStudies::newestFrame() {
+cv::Mat FrameStudies::newestFrame(int* generation) {
   QMutexLocker lock(&mutex_);
+  if (generation) *generation = generation_;
   return frame_;
 }
 
@@ -40,7 +52,8 @@ void FrameStudies::requestClusters() {
 
 void FrameStudies::findVanishingPoints() {
   vpQueued_.store(false);
-  const cv::Mat frame = newestFrame();
+  int generation = 0;
+  const cv::Mat frame = newestFrame(&generation);
   if (frame.empty()) {
     emit failed(tr("no camera picture yet for the vanishing points"));
     return;
@@ -49,6 +62,7 @@ void FrameStudies::findVanishingPoints() {
     QElapsedTimer timer;
     timer.start();
     const VpResult result = detectVanishingPoints(frame);
+    if (!sameGeneration(generation)) return;  // another camera is live now
     emit vanishingPointsFound(result, timer.nsecsElapsed() / 1e6);
   } catch (const std::exception& e) {
     emit failed(tr("vanishing points: %1").arg(QString::fromStdString(e.what())));
@@ -57,7 +71,8 @@ void FrameStudies::findVanishingPoints() {
 
 void FrameStudies::findClusters() {
   clustersQueued_.store(false);
-  const cv::Mat frame = newestFrame();
+  int generation = 0;
+  const cv::Mat frame = newestFrame(&generation);
   if (frame.empty()) {
     emit failed(tr("no camera picture yet for the colour clusters"));
     return;
@@ -68,6 +83,7 @@ void FrameStudies::findClusters() {
     segment::FcmOptions options;
     options.clusters = kClusters;
     const segment::FcmResult result = segment::fuzzyCMeans(frame, options);
+    if (!sameGeneration(generation)) return;  // another camera is live now
     emit clustersFound(result, timer.nsecsElapsed() / 1e6);
   } catch (const std::exception& e) {
     emit failed(tr("colour clusters: %1").arg(QString::fromStdString(e.what())));

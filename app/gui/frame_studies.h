@@ -27,6 +27,9 @@ class FrameStudies : public QObject {
 
   // Thread-safe: the newest frame (8-bit BGR or grey; shared, not copied).
   void setFrame(const cv::Mat& frame);
+  // Another camera went live: its predecessor's frame is dropped, and a study still running
+  // on it reports nothing (thread-safe).
+  void forgetFrame();
   bool hasFrame();
   // Thread-safe: run a detection on the newest frame soon (in the studies' thread).
   void requestVanishingPoints();
@@ -41,10 +44,13 @@ class FrameStudies : public QObject {
  private:
   void findVanishingPoints();
   void findClusters();
-  cv::Mat newestFrame();
+  // The newest frame and the camera generation it belongs to.
+  cv::Mat newestFrame(int* generation = nullptr);
 
   QMutex mutex_;
   cv::Mat frame_;
+  int generation_ = 0;  // under mutex_; one more per forgetFrame()
+  bool sameGeneration(int generation);
   std::atomic<bool> vpQueued_{false};
   std::atomic<bool> clustersQueued_{false};
 };

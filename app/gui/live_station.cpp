@@ -6,12 +6,13 @@
 
 namespace vigil::gui {
 
-LiveStation::LiveStation(const hw::SimStationOptions& options, QObject* parent)
+LiveStation::LiveStation(const hw::SimStationOptions& options, int cameras, QObject* parent)
     : QObject(parent),
-      worker_(std::make_unique<CaptureWorker>(options)),
+      worker_(std::make_unique<CaptureWorker>(CaptureWorker::simulatedCameras(options, cameras))),
       maps_(std::make_unique<LiveMapsWorker>()),
       zones_(std::make_unique<ZoneWatch>()),
-      studies_(std::make_unique<FrameStudies>()) {
+      studies_(std::make_unique<FrameStudies>()),
+      previews_(std::make_unique<CameraPreviews>(worker_->cameras())) {
   qRegisterMetaType<vigil::widgets::StationInfo>();
   qRegisterMetaType<vigil::gui::CapturedSet>();
   thread_.setObjectName(QStringLiteral("vigil-capture"));
@@ -41,6 +42,18 @@ LiveStation::LiveStation(const hw::SimStationOptions& options, QObject* parent)
         studies->setFrame(frame);
       },
       Qt::DirectConnection);
+  // A camera (re)opened: the studies forget the frames of the one before, and the previews
+  // skip it.
+  previewsThread_.setObjectName(QStringLiteral("vigil-previews"));
+  previews_->moveToThread(&previewsThread_);
+  CameraPreviews* previews = previews_.get();
+  connect(
+      worker_.get(), &CaptureWorker::opened, studies,
+      [studies, previews](const widgets::StationInfo& info) {
+        studies->forgetFrame();
+        previews->setLiveCamera(info.cameraIndex);
+      },
+      Qt::DirectConnection);
   connect(
       worker_.get(), &CaptureWorker::zonesFound, watch,
       [watch](const zones::CameraZones& z) {
@@ -60,6 +73,10 @@ void LiveStation::start() {
   // The VPs and clusters are background work: they yield the CPU to the GUI and the camera.
   if (!studiesThread_.isRunning() && studies_) studiesThread_.start(QThread::IdlePriority);
   if (!thread_.isRunning() && worker_) thread_.start();
+  if (!previewsThread_.isRunning() && previews_) {
+    previewsThread_.start(QThread::IdlePriority);
+    QMetaObject::invokeMethod(previews_.get(), &CameraPreviews::start, Qt::QueuedConnection);
+  }
 }
 
 void LiveStation::stop() {
@@ -73,7 +90,11 @@ void LiveStation::stop() {
     mapsThread_.quit();
     mapsThread_.wait();
   }
-  for (QThread* thread : {&zonesThread_, &studiesThread_}) {
+  if (previewsThread_.isRunning()) {
+    // Its timer is stopped in its own thread before that thread ends.
+    QMetaObject::invokeMethod(previews_.get(), &CameraPreviews::stop, Qt::BlockingQueuedConnection);
+  }
+  for (QThread* thread : {&zonesThread_, &studiesThread_, &previewsThread_}) {
     if (!thread->isRunning()) continue;
     thread->quit();
     thread->wait();
@@ -89,6 +110,15 @@ void LiveStation::acknowledgeFrame() {
 void LiveStation::setLight(int light, bool on) {
   QMetaObject::invokeMethod(worker_.get(), "setLight", Qt::QueuedConnection, Q_ARG(int, light),
                             Q_ARG(bool, on));
+}
+
+void LiveStation::switchCamera(int index) {
+  if (!lockReason_.isEmpty()) {
+    emit switchRefused(lockReason_);
+    return;
+  }
+  CaptureWorker* worker = worker_.get();
+  QMetaObject::invokeMethod(worker, [worker, index] { worker->switchCamera(index); }, Qt::QueuedConnection);
 }
 
 void LiveStation::allOff() {

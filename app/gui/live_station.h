@@ -6,6 +6,7 @@
 // queued connections set up here; the capture worker hands its light-cycle sets to the
 // maps worker directly (thread-safe submit), never through the GUI thread.
 
+#include "camera_previews.h"
 #include "capture_worker.h"
 #include "frame_studies.h"
 #include "live_maps.h"
@@ -22,7 +23,11 @@ class LiveStation : public QObject {
   Q_OBJECT
 
  public:
-  explicit LiveStation(const hw::SimStationOptions& options, QObject* parent = nullptr);
+  // The simulated station with `cameras` cameras (platforms); `options` is the first, live at
+  // start.
+  explicit LiveStation(const hw::SimStationOptions& options, int cameras = kCameras,
+                       QObject* parent = nullptr);
+  static constexpr int kCameras = 3;
   ~LiveStation() override;  // stop()
 
   // The worker, to connect its signals (they arrive queued in the receiver's thread).
@@ -30,6 +35,7 @@ class LiveStation : public QObject {
   LiveMapsWorker* mapsWorker() const { return maps_.get(); }
   ZoneWatch* zoneWatch() const { return zones_.get(); }
   FrameStudies* frameStudies() const { return studies_.get(); }
+  CameraPreviews* previews() const { return previews_.get(); }
   bool isRunning() const { return thread_.isRunning(); }
 
  public slots:
@@ -41,6 +47,18 @@ class LiveStation : public QObject {
   // Queued to the worker.
   void setLight(int light, bool on);
   void allOff();
+  // Makes camera `index` live (queued to the worker), unless the camera is locked: then
+  // switchRefused() says why.
+  void switchCamera(int index);
+  // While locked (the commissioning window edits this camera's zones and VPs), the live
+  // camera stays.
+  void lockCamera(const QString& reason) { lockReason_ = reason; }
+  void unlockCamera() { lockReason_.clear(); }
+
+ signals:
+  void switchRefused(const QString& reason);
+
+ public slots:
   // Live normals inside `roi` (image pixels); an empty roi stops the light cycle.
   void setLiveRegion(const QRect& roi);
   // The settle time of the live light cycle (ms), from the next cycle on.
@@ -53,12 +71,15 @@ class LiveStation : public QObject {
   QThread mapsThread_;
   QThread zonesThread_;
   QThread studiesThread_;
+  QThread previewsThread_;
   std::unique_ptr<CaptureWorker> worker_;
   std::unique_ptr<LiveMapsWorker> maps_;
   std::unique_ptr<ZoneWatch> zones_;
   std::unique_ptr<FrameStudies> studies_;
+  std::unique_ptr<CameraPreviews> previews_;
   int liveSettleMs_ = 0;
   bool live_ = false;
+  QString lockReason_;
 };
 
 }  // namespace vigil::gui

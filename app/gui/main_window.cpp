@@ -10,6 +10,7 @@
 #include "vigil/widgets/verdict_panel.h"
 #include "vigil/widgets/zone_alarm_list.h"
 
+#include <algorithm>
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
@@ -26,6 +27,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QStandardPaths>
@@ -52,6 +54,10 @@ const char* const kDisplayNames[] = {
 QString displayName(const QString& name) {
   for (const char* known : kDisplayNames)
     if (name == QLatin1String(known)) return MainWindow::tr(known);
+  // The simulated station's other cameras (CaptureWorker::simulatedCameras).
+  static const QRegularExpression platform(QStringLiteral("^simulated station \\(platform (\\d+)\\)$"));
+  const QRegularExpressionMatch m = platform.match(name);
+  if (m.hasMatch()) return MainWindow::tr("simulated station (platform %1)").arg(m.captured(1));
   return name;
 }
 
@@ -119,16 +125,34 @@ void MainWindow::createDocks() {
   alarmsDock_ = new QDockWidget(this);
   alarmsDock_->setObjectName(QStringLiteral("alarmsDock"));
   alarmsDock_->setWidget(sceneOverlays_->alarmList());
-  // The cameras' strip (one tile per camera with its health): the simulated station has a
-  // single camera, so it waits behind a tab instead of taking height from the picture; a
-  // rig with more cameras would dock it over the picture.
+  // The cameras' strip (one tile per camera with its picture and health; a click makes that
+  // camera live). It shares a tab with the station's details and the zone alarms, which
+  // stay in front: the night shift watches the alarms.
   cameraStrip_ = new widgets::CameraStrip;
   cameraStrip_->setObjectName(QStringLiteral("cameraStrip"));
+  connect(cameraStrip_, &widgets::CameraStrip::cameraRequested, this, [this](int camera) {
+    if (camera == liveCamera_) return;
+    if (analysisRunning_) {
+      statusBar()->showMessage(tr("An analysis is running: pick the camera again once it has finished"), 5000);
+      cameraStrip_->setCurrent(liveCamera_);
+      return;
+    }
+    if (camera < info_.cameras.size())
+      statusBar()->showMessage(tr("Switching to %1…").arg(displayName(info_.cameras[camera])), 3000);
+    emit cameraSwitchRequested(camera);
+  });
   camerasDock_ = new QDockWidget(this);
   camerasDock_->setObjectName(QStringLiteral("camerasDock"));
   camerasDock_->setWidget(cameraStrip_);
-  tabifyDockWidget(stationDock_, camerasDock_);
-  tabifyDockWidget(camerasDock_, alarmsDock_);
+  // Stacked beside the picture by default, where a 4:3 picture leaves room on a wide screen;
+  // side by side when the operator docks it above or below.
+  addDockWidget(Qt::LeftDockWidgetArea, camerasDock_);
+  cameraStrip_->setOrientation(Qt::Vertical);
+  connect(camerasDock_, &QDockWidget::dockLocationChanged, this, [this](Qt::DockWidgetArea area) {
+    cameraStrip_->setOrientation(area == Qt::TopDockWidgetArea || area == Qt::BottomDockWidgetArea
+                                     ? Qt::Horizontal : Qt::Vertical);
+  });
+  tabifyDockWidget(stationDock_, alarmsDock_);
   alarmsDock_->raise();
 
   liveMapView_ = new widgets::NormalMapView;
@@ -436,14 +460,26 @@ void MainWindow::retranslate() {
 void MainWindow::updateCameraHealth() const {
   if (cameraStrip_->cameraCount() == 0) return;
   const QLocale locale;
+  const int live = liveCamera_;
   if (!sourceError_.isEmpty())
-    cameraStrip_->setHealth(0, tr("failed: %1").arg(sourceError_), false);
+    cameraStrip_->setHealth(live, tr("failed: %1").arg(sourceError_), false);
   else if (!connected_)
-    cameraStrip_->setHealth(0, tr("connecting…"), true);
+    cameraStrip_->setHealth(live, tr("connecting…"), true);
   else if (!hasFrame_)
-    cameraStrip_->setHealth(0, tr("no picture yet"), true);
+    cameraStrip_->setHealth(live, tr("no picture yet"), true);
   else
-    cameraStrip_->setHealth(0, tr("OK · %1 fps").arg(locale.toString(meter_.fps(), 'f', 1)), true);
+    cameraStrip_->setHealth(live, tr("OK · %1 fps").arg(locale.toString(meter_.fps(), 'f', 1)), true);
+}
+
+void MainWindow::showCameraSwitchRefused(const QString& reason) {
+  cameraStrip_->setCurrent(liveCamera_);
+  statusBar()->showMessage(tr("The camera stays: %1").arg(reason), 8000);
+}
+
+void MainWindow::showPreview(int camera, const QImage& image) {
+  if (camera < 0 || camera >= cameraStrip_->cameraCount() || camera == liveCamera_) return;
+  cameraStrip_->setThumbnail(camera, image);
+  cameraStrip_->setHealth(camera, image.isNull() ? tr("no preview") : tr("preview"), !image.isNull());
 }
 
 void MainWindow::updateTitle() {
@@ -511,18 +547,35 @@ QString MainWindow::statusText(const QString& key) const {
 }
 
 void MainWindow::showStation(const widgets::StationInfo& info) {
+  const bool otherCamera = connected_ && info.sourceName != info_.sourceName;
   info_ = info;
   connected_ = true;
+  if (otherCamera) {
+    // The region, the live maps and the overlays belong to the camera before.
+    roiTool_->clearRoi();
+    sceneOverlays_->forgetScene();
+    meter_.reset();
+    hasFrame_ = false;
+  }
   roiTool_->setCameraId(info.sourceName);
   sourceError_.clear();
   widgets::StationInfo shown = info;
   shown.sourceName = displayName(info.sourceName);
   shown.scene = displayName(info.scene);
   stationPanel_->setInfo(shown);
-  if (cameraStrip_->cameraCount() == 0)
-    cameraStrip_->addCamera(shown.sourceName);
-  else
-    cameraStrip_->setCameraName(0, shown.sourceName);
+  const QStringList cameras = info.cameras.isEmpty() ? QStringList{info.sourceName} : info.cameras;
+  for (int k = 0; k < cameras.size(); ++k) {
+    if (k >= cameraStrip_->cameraCount()) {
+      cameraStrip_->addCamera(displayName(cameras[k]));
+      if (k != info.cameraIndex) cameraStrip_->setHealth(k, tr("waiting for a preview"), true);
+    } else {
+      cameraStrip_->setCameraName(k, displayName(cameras[k]));
+    }
+  }
+  if (liveCamera_ != info.cameraIndex && liveCamera_ < cameraStrip_->cameraCount())
+    cameraStrip_->setHealth(liveCamera_, tr("preview"), true);
+  liveCamera_ = std::clamp(info.cameraIndex, 0, cameraStrip_->cameraCount() - 1);
+  cameraStrip_->setCurrent(liveCamera_);
   statusBar()->showMessage(tr("Connected to %1").arg(shown.sourceName), 5000);
   retranslate();
   updateLiveRegion();
@@ -544,7 +597,7 @@ void MainWindow::showFrame(const QImage& image, quint64 sequence, qint64 exposur
     frameTextTimer_.start(250 - static_cast<int>(statusClock_.elapsed()));
   if (!thumbnailClock_.isValid() || thumbnailClock_.elapsed() >= 1000) {
     thumbnailClock_.start();
-    cameraStrip_->setThumbnail(0, image);
+    cameraStrip_->setThumbnail(liveCamera_, image);
   }
   emit frameAccepted();
 }
@@ -562,7 +615,7 @@ void MainWindow::showSourceError(const QString& message) {
   sourceError_ = message;
   updateLiveRegion();
   cameraView_->clear();
-  cameraStrip_->setThumbnail(0, QImage());
+  cameraStrip_->setThumbnail(liveCamera_, QImage());
   meter_.reset();
   hasFrame_ = false;
   frameTextsDirty_ = false;

@@ -111,6 +111,10 @@ class MainWindow : public QMainWindow {
   void showLightStates(const QVector<bool>& states);
   // The source failed: back to "No signal", with the reason in the status bar.
   void showSourceError(const QString& message);
+  // The live camera stays (the reason is shown).
+  void showCameraSwitchRefused(const QString& reason);
+  // A camera that is not live: its tile's picture (null: it could not be made).
+  void showPreview(int camera, const QImage& image);
   void showLightError(const QString& message);
   // Illuminate & analyse, as AnalysisRun reports it.
   void showAnalysisStarted();
@@ -138,6 +142,8 @@ class MainWindow : public QMainWindow {
                          const vigil::gui::IncidentContext& context);
   void lightToggleRequested(int light, bool on);
   void allLightsOffRequested();
+  // The operator picked another camera in the strip (not while an analysis runs).
+  void cameraSwitchRequested(int camera);
   // showFrame() has handed a frame to the camera view (the worker may send the next one).
   void frameAccepted();
   // The live normals are wanted inside this region (empty: stop the light cycle).
@@ -192,6 +198,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* alarmsDock_ = nullptr;
   widgets::CameraStrip* cameraStrip_ = nullptr;
   QDockWidget* camerasDock_ = nullptr;
+  int liveCamera_ = 0;  // the strip's tile of the live camera
   QElapsedTimer thumbnailClock_;  // the strip's picture is renewed once a second
   mutable QElapsedTimer statusClock_;  // the frame's texts, 4 times a second
   mutable bool frameTextsDirty_ = false;

@@ -131,6 +131,21 @@ void SceneOverlays::refresh() {
   if (clustersAction_->isChecked()) emit clustersRequested();
 }
 
+void SceneOverlays::forgetScene() {
+  vp_->clear();
+  clusters_->clear();
+  zones_->clear();
+  lastClusters_ = {};
+  lastVpMs_ = lastClustersMs_ = -1;
+  hasStatus_ = false;
+  lastStatus_ = {};
+  updateZoneTexts();
+  // A second of the new camera's frames first (the studies forgot the old ones).
+  QTimer::singleShot(1000, this, [this] {
+    if (vpAction_->isChecked() || clustersAction_->isChecked()) refresh();
+  });
+}
+
 void SceneOverlays::showVanishingPoints(const VpResult& result, double ms) {
   vp_->setResult(result);
   lastVpMs_ = ms;

@@ -69,6 +69,9 @@ class SceneOverlays : public QObject {
   void showStudyError(const QString& message);
   // Asks for the shown VP and cluster overlays to be computed again now.
   void refresh();
+  // Another camera went live: the VPs, clusters and zones shown belong to the one before.
+  // They are cleared, and the VPs and clusters asked for again once its frames arrive.
+  void forgetScene();
 
  signals:
   void vanishingPointsRequested();

@@ -24,6 +24,9 @@ void connectWorkstation(MainWindow& window, LiveStation& station, AnalysisRun& a
   QObject::connect(&window, &MainWindow::frameAccepted, &station, &LiveStation::acknowledgeFrame);
   QObject::connect(&window, &MainWindow::lightToggleRequested, &station, &LiveStation::setLight);
   QObject::connect(&window, &MainWindow::allLightsOffRequested, &station, &LiveStation::allOff);
+  QObject::connect(station.previews(), &CameraPreviews::previewReady, &window, &MainWindow::showPreview);
+  QObject::connect(&window, &MainWindow::cameraSwitchRequested, &station, &LiveStation::switchCamera);
+  QObject::connect(&station, &LiveStation::switchRefused, &window, &MainWindow::showCameraSwitchRefused);
   LiveMapsWorker* maps = station.mapsWorker();
   QObject::connect(maps, &LiveMapsWorker::mapReady, &window, &MainWindow::showLiveMap);
   QObject::connect(maps, &LiveMapsWorker::failed, &window, &MainWindow::showLiveMapError);

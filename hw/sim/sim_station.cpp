@@ -16,6 +16,7 @@ double seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 SimStation::SimStation(const SimStationOptions& options)
     : options_(options), world_(sim::buildScene(options.scene)) {
   checkInput(options.fps > 0.0 && options.fps <= 120.0, "frame rate must lie in (0, 120] fps");
+  checkInput(!options.cameraName.empty(), "the simulated camera needs a name");
   staticBuffers_ = sim::renderGeometry(world_.scene, world_.camera, world_.rig);
   history_.push_back({Clock::now() - std::chrono::hours(1),
                       std::vector<bool>(world_.rig.lights.size(), false)});
@@ -72,6 +73,8 @@ cv::Mat SimStation::render(Clock::time_point t, std::uint64_t noiseSeed,
 }
 
 SimCamera::SimCamera(std::shared_ptr<SimStation> station) : station_(std::move(station)) {}
+
+std::string SimCamera::name() const { return station_->options().cameraName; }
 
 double SimCamera::nominalFps() const { return station_->options().fps; }
 

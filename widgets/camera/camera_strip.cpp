@@ -48,7 +48,7 @@ void CameraStrip::setThumbnail(int index, const QImage& image) {
   const QSize size = tile.button->iconSize();
   tile.button->setIcon(image.isNull() ? QIcon()
                                       : QIcon(QPixmap::fromImage(image.scaled(
-                                            size, Qt::KeepAspectRatio, Qt::FastTransformation))));
+                                            size, Qt::KeepAspectRatio, Qt::SmoothTransformation))));
 }
 
 void CameraStrip::setHealth(int index, const QString& text, bool healthy) {
@@ -56,6 +56,14 @@ void CameraStrip::setHealth(int index, const QString& text, bool healthy) {
   tiles_[index].health = text;
   tiles_[index].healthy = healthy;
   refresh(index);
+}
+
+void CameraStrip::setOrientation(Qt::Orientation orientation) {
+  layout_->setDirection(orientation == Qt::Vertical ? QBoxLayout::TopToBottom : QBoxLayout::LeftToRight);
+}
+
+Qt::Orientation CameraStrip::orientation() const {
+  return layout_->direction() == QBoxLayout::TopToBottom ? Qt::Vertical : Qt::Horizontal;
 }
 
 void CameraStrip::setCurrent(int index) {

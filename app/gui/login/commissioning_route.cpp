@@ -42,7 +42,10 @@ void CommissioningRoute::open(const QString& technician) {
       }
     });
   }
-  window_->setCamera(camera_.isEmpty() ? QStringLiteral("camera") : camera_);
+  // Its zones and VP checks are this camera's: the operator's strip keeps it live meanwhile.
+  station_.lockCamera(tr("the commissioning window is open for this camera: close it first"));
+  connect(window_, &QObject::destroyed, &station_, &LiveStation::unlockCamera, Qt::UniqueConnection);
+    window_->setCamera(camera_.isEmpty() ? QStringLiteral("camera") : camera_);
   window_->setTechnician(technician);
   window_->show();
   window_->raise();

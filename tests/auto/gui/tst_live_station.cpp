@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QMap>
 #include <QThread>
 
 namespace {
@@ -108,6 +109,83 @@ TEST(LiveStation, AnInvalidSceneFails) {
   station.start();
   ASSERT_TRUE(vigil::test::waitUntil([&] { return !error.isEmpty(); }, 30000));
   station.stop();
+}
+
+}  // namespace
+
+namespace {
+
+// The station's other cameras: previews of the ones not live, and a switch that makes
+// another one live with its own scene and rig (the lights of the one before end off).
+TEST(LiveStation, OtherCamerasSendPreviewsAndOneCanBeMadeLive) {
+  vigil::test::ensureApplication();
+  LiveStation station(smallBoard(), 3);
+  CaptureWorker* worker = station.worker();
+  QVector<vigil::widgets::StationInfo> opened;
+  QMap<int, QSize> previews;
+  QVector<bool> lights;
+  int frames = 0;
+  QImage lastImage;
+  QString refused;
+  QObject context;
+  QObject::connect(worker, &CaptureWorker::opened, &context,
+                   [&](const vigil::widgets::StationInfo& i) { opened.push_back(i); });
+  QObject::connect(station.previews(), &vigil::gui::CameraPreviews::previewReady, &context,
+                   [&](int camera, const QImage& image) { previews[camera] = image.size(); });
+  QObject::connect(worker, &CaptureWorker::frameReady, &context, [&](const QImage& image, quint64, qint64) {
+    lastImage = image;
+    ++frames;
+    station.acknowledgeFrame();
+  });
+  QObject::connect(worker, &CaptureWorker::lightsChanged, &context,
+                   [&](const QVector<bool>& states) { lights = states; });
+  QObject::connect(&station, &LiveStation::switchRefused, &context, [&](const QString& r) { refused = r; });
+
+  station.start();
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return !opened.isEmpty() && frames >= 2; }, 30000));
+  EXPECT_EQ(opened.front().cameras,
+            (QStringList{QStringLiteral("simulated station"), QStringLiteral("simulated station (platform 2)"),
+                         QStringLiteral("simulated station (platform 3)")}));
+  EXPECT_EQ(opened.front().cameraIndex, 0);
+  // Both other cameras send a preview (half size), the live one none.
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return previews.size() == 2; }, 20000));
+  EXPECT_EQ(previews.value(1), QSize(80, 60));
+  EXPECT_EQ(previews.value(2), QSize(80, 60));
+  EXPECT_FALSE(previews.contains(0));
+
+  // Light 1 on, then camera 3 made live: light 1 of camera 1 goes off first.
+  station.setLight(1, true);
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return lights == QVector<bool>{true, false}; }));
+  const QImage before = lastImage;
+  station.switchCamera(2);
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return opened.size() == 2; }, 30000));
+  EXPECT_EQ(opened.back().cameraIndex, 2);
+  EXPECT_EQ(opened.back().sourceName, QStringLiteral("simulated station (platform 3)"));
+  EXPECT_EQ(opened.back().seed, 7u) << "the next seeds: another platform";
+  EXPECT_EQ(lights, (QVector<bool>{false, false}));
+  const int framesAtSwitch = frames;
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return frames >= framesAtSwitch + 3; }, 20000)) << "live again";
+  EXPECT_NE(lastImage, before) << "another scene";
+  previews.clear();
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return previews.contains(0); }, 20000))
+      << "the camera before is a preview now";
+
+  // Locked (the commissioning window is open): the camera stays, and says why.
+  station.lockCamera(QStringLiteral("commissioning"));
+  station.switchCamera(1);
+  EXPECT_EQ(refused, QStringLiteral("commissioning"));
+  vigil::test::processEventsFor(300);
+  EXPECT_EQ(opened.size(), 2);
+  station.unlockCamera();
+  station.switchCamera(1);
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return opened.size() == 3; }, 30000));
+  EXPECT_EQ(opened.back().cameraIndex, 1);
+  station.switchCamera(1);  // already live: nothing
+  station.switchCamera(7);  // no such camera: nothing
+  vigil::test::processEventsFor(300);
+  EXPECT_EQ(opened.size(), 3);
+  station.stop();
+  EXPECT_EQ(worker->lightStates(), (QVector<bool>{false, false}));
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include "main_window.h"
 #include "text_size.h"
 #include "qt_test_application.h"
+#include "vigil/widgets/camera_strip.h"
 #include "vigil/widgets/camera_view.h"
 #include "vigil/widgets/light_panel.h"
 #include "vigil/widgets/normal_map_view.h"
@@ -23,6 +24,8 @@
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
+#include <QTest>
+#include <QToolButton>
 
 namespace {
 
@@ -350,6 +353,68 @@ TEST_F(MainWindowTest, AnalyseNeedsARegionAndShowsResultsAndFailures) {
   EXPECT_EQ(window.normalMapView()->placeholder(), QStringLiteral("Capture failed: light 2 stuck"));
   EXPECT_EQ(window.verdictPanel()->state(), vigil::widgets::VerdictPanel::State::Failed);
   EXPECT_TRUE(window.statusBar()->currentMessage().contains(QStringLiteral("light 2 stuck")));
+}
+
+}  // namespace
+
+namespace {
+
+// The strip of the station's cameras: a tile per camera, a click on another asks for it
+// (not while an analysis runs), and when it is live the region and overlays of the camera
+// before are gone while the other tiles show previews.
+TEST_F(MainWindowTest, TheCameraStripSwitchesTheLiveCamera) {
+  MainWindow window;
+  window.resize(1280, 800);
+  window.show();
+  vigil::widgets::StationInfo info = stationInfo();
+  info.frameSize = QSize(640, 480);
+  info.cameras = {QStringLiteral("simulated station"), QStringLiteral("simulated station (platform 2)"),
+                  QStringLiteral("simulated station (platform 3)")};
+  window.showStation(info);
+  vigil::widgets::CameraStrip* strip = window.cameraStrip();
+  ASSERT_EQ(strip->cameraCount(), 3);
+  EXPECT_EQ(strip->current(), 0);
+  EXPECT_TRUE(strip->tileText(1).contains(QLatin1String("waiting for a preview")));
+  QImage preview(80, 60, QImage::Format_RGB32);
+  preview.fill(Qt::darkGreen);
+  window.showPreview(2, preview);
+  EXPECT_TRUE(strip->hasThumbnail(2));
+  EXPECT_TRUE(strip->tileText(2).contains(QLatin1String("preview")));
+  window.showPreview(0, preview);  // the live camera's tile shows its live frames instead
+  EXPECT_FALSE(strip->hasThumbnail(0));
+
+  QImage frame(640, 480, QImage::Format_RGB32);
+  frame.fill(Qt::gray);
+  window.showFrame(frame, 1, 0);
+  window.roiTool()->setRoi(QRect(100, 120, 40, 60));
+  QSignalSpy switchRequested(&window, &MainWindow::cameraSwitchRequested);
+  auto* tile = strip->findChildren<QToolButton*>().value(2);
+  ASSERT_NE(tile, nullptr);
+  QTest::mouseClick(tile, Qt::LeftButton);
+  ASSERT_EQ(switchRequested.count(), 1);
+  EXPECT_EQ(switchRequested.front().front().toInt(), 2);
+
+  // The worker reports camera 3 live.
+  info.sourceName = info.cameras[2];
+  info.cameraIndex = 2;
+  window.showStation(info);
+  EXPECT_EQ(strip->current(), 2);
+  EXPECT_FALSE(window.roiTool()->hasRoi()) << "the region was drawn on the camera before";
+  EXPECT_EQ(window.statusText(QStringLiteral("source")), QStringLiteral("Camera: simulated station (platform 3)"));
+  EXPECT_TRUE(strip->tileText(0).contains(QLatin1String("preview")));
+
+  // Refused by the station (the commissioning window has it): the strip marks the live one.
+  QTest::mouseClick(strip->findChildren<QToolButton*>().value(1), Qt::LeftButton);
+  EXPECT_EQ(switchRequested.count(), 2);
+  window.showCameraSwitchRefused(QStringLiteral("the commissioning window is open"));
+  EXPECT_EQ(strip->current(), 2);
+
+  // While an analysis runs, no switch is asked for.
+  window.showAnalysisStarted();  // as AnalysisRun reports it
+  ASSERT_TRUE(window.analysisRunning());
+  QTest::mouseClick(strip->findChildren<QToolButton*>().value(0), Qt::LeftButton);
+  EXPECT_EQ(switchRequested.count(), 2);
+  EXPECT_EQ(strip->current(), 2);
 }
 
 }  // namespace

@@ -9,7 +9,7 @@
 #include <QVector>
 #include <QWidget>
 
-class QHBoxLayout;
+class QBoxLayout;
 class QToolButton;
 
 namespace vigil::widgets {
@@ -31,6 +31,9 @@ class CameraStrip : public QWidget {
   // `healthy` false shows the text as a failure (red).
   void setHealth(int index, const QString& text, bool healthy);
   void setCurrent(int index);
+  // Tiles side by side (a strip above or below the picture) or stacked (beside it).
+  void setOrientation(Qt::Orientation orientation);
+  Qt::Orientation orientation() const;
   int current() const { return current_; }
   // For tests: the tile's text (name and health) and whether it has a picture.
   QString tileText(int index) const;
@@ -50,7 +53,7 @@ class CameraStrip : public QWidget {
   void refresh(int index);
 
   QVector<Tile> tiles_;
-  QHBoxLayout* layout_ = nullptr;
+  QBoxLayout* layout_ = nullptr;
   int current_ = -1;
 };
 

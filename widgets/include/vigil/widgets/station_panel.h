@@ -5,6 +5,7 @@
 #include <QMetaType>
 #include <QSize>
 #include <QString>
+#include <QStringList>
 #include <QWidget>
 
 class QFormLayout;
@@ -19,6 +20,8 @@ struct StationInfo {
   QSize frameSize;     // pixels
   double nominalFps = 0.0;
   int lightCount = 0;
+  QStringList cameras;  // every camera of the station, by name (sourceName among them)
+  int cameraIndex = 0;  // the live one's place in `cameras`
 };
 
 class StationPanel : public QWidget {

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include "vigil/hw/frame_source.h"
@@ -19,6 +20,8 @@ namespace vigil::hw {
 struct SimStationOptions {
   sim::SceneOptions scene;  // kind, seed, size, lights...
   double fps = 15.0;
+  // The camera's name (FrameSource::name): the workstation keeps per-camera settings under it.
+  std::string cameraName = "simulated station";
   SimStationOptions() {
     scene.width = 640;
     scene.height = 480;
@@ -65,7 +68,7 @@ class SimStation {
 class SimCamera : public FrameSource {
  public:
   explicit SimCamera(std::shared_ptr<SimStation> station);
-  std::string name() const override { return "simulated station"; }
+  std::string name() const override;
   double nominalFps() const override;
   std::optional<Frame> grab(std::chrono::milliseconds timeout) override;
   // Waits for the first slot at or after notBefore: stale slots are never rendered.
