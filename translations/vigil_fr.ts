@@ -805,6 +805,14 @@
         <source>waiting for a preview</source>
         <translation>en attente d&apos;un aperçu</translation>
     </message>
+    <message>
+        <source>Live c&amp;amera</source>
+        <translation>C&amp;améra en direct</translation>
+    </message>
+    <message>
+        <source>Camera &amp;%1: %2</source>
+        <translation>Caméra &amp;%1 : %2</translation>
+    </message>
 </context>
 <context>
     <name>vigil::gui::ReviewWindow</name>

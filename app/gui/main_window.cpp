@@ -130,17 +130,7 @@ void MainWindow::createDocks() {
   // stay in front: the night shift watches the alarms.
   cameraStrip_ = new widgets::CameraStrip;
   cameraStrip_->setObjectName(QStringLiteral("cameraStrip"));
-  connect(cameraStrip_, &widgets::CameraStrip::cameraRequested, this, [this](int camera) {
-    if (camera == liveCamera_) return;
-    if (analysisRunning_) {
-      statusBar()->showMessage(tr("An analysis is running: pick the camera again once it has finished"), 5000);
-      cameraStrip_->setCurrent(liveCamera_);
-      return;
-    }
-    if (camera < info_.cameras.size())
-      statusBar()->showMessage(tr("Switching to %1…").arg(displayName(info_.cameras[camera])), 3000);
-    emit cameraSwitchRequested(camera);
-  });
+  connect(cameraStrip_, &widgets::CameraStrip::cameraRequested, this, &MainWindow::requestCamera);
   camerasDock_ = new QDockWidget(this);
   camerasDock_->setObjectName(QStringLiteral("camerasDock"));
   camerasDock_->setWidget(cameraStrip_);
@@ -305,6 +295,8 @@ void MainWindow::createMenus() {
   viewMenu_->addAction(alarmsDock_->toggleViewAction());
   viewMenu_->addAction(camerasDock_->toggleViewAction());
   viewMenu_->addSeparator();
+  camerasMenu_ = viewMenu_->addMenu(QString());
+  camerasMenu_->setObjectName(QStringLiteral("camerasMenu"));
   overlaysMenu_ = viewMenu_->addMenu(QString());
   overlaysMenu_->setObjectName(QStringLiteral("overlaysMenu"));
   overlaysMenu_->addAction(needlesAction_);
@@ -413,6 +405,9 @@ void MainWindow::retranslate() {
   liveAction_->setStatusTip(tr("Cycle the lights and show the region's normals live"));
   needlesAction_->setText(tr("&Needles of the live normals"));
   overlaysMenu_->setTitle(tr("&Overlays"));
+  camerasMenu_->setTitle(tr("Live c&amera"));
+  for (int k = 0; k < cameraActions_.size() && k < info_.cameras.size(); ++k)
+    cameraActions_[k]->setText(tr("Camera &%1: %2").arg(k + 1).arg(displayName(info_.cameras[k])));
   sceneOverlays_->retranslate();
   alarmsDock_->setWindowTitle(tr("Zone alarms"));
   alarmsDock_->toggleViewAction()->setText(tr("&Zone alarms panel"));
@@ -471,8 +466,26 @@ void MainWindow::updateCameraHealth() const {
     cameraStrip_->setHealth(live, tr("OK · %1 fps").arg(locale.toString(meter_.fps(), 'f', 1)), true);
 }
 
-void MainWindow::showCameraSwitchRefused(const QString& reason) {
+void MainWindow::requestCamera(int camera) {
+  // The strip and the menu go on showing the live camera until the worker reports another.
+  showLiveCamera();
+  if (camera == liveCamera_ || camera < 0 || camera >= cameraStrip_->cameraCount()) return;
+  if (analysisRunning_) {
+    statusBar()->showMessage(tr("An analysis is running: pick the camera again once it has finished"), 5000);
+    return;
+  }
+  if (camera < info_.cameras.size())
+    statusBar()->showMessage(tr("Switching to %1…").arg(displayName(info_.cameras[camera])), 3000);
+  emit cameraSwitchRequested(camera);
+}
+
+void MainWindow::showLiveCamera() {
   cameraStrip_->setCurrent(liveCamera_);
+  for (int k = 0; k < cameraActions_.size(); ++k) cameraActions_[k]->setChecked(k == liveCamera_);
+}
+
+void MainWindow::showCameraSwitchRefused(const QString& reason) {
+  showLiveCamera();
   statusBar()->showMessage(tr("The camera stays: %1").arg(reason), 8000);
 }
 
@@ -575,7 +588,17 @@ void MainWindow::showStation(const widgets::StationInfo& info) {
   if (liveCamera_ != info.cameraIndex && liveCamera_ < cameraStrip_->cameraCount())
     cameraStrip_->setHealth(liveCamera_, tr("preview"), true);
   liveCamera_ = std::clamp(info.cameraIndex, 0, cameraStrip_->cameraCount() - 1);
-  cameraStrip_->setCurrent(liveCamera_);
+  // View > Live camera, Alt+1 … Alt+9 (Ctrl+digit are the lights).
+  while (cameraActions_.size() < cameras.size()) {
+    const int k = static_cast<int>(cameraActions_.size());
+    auto* action = new QAction(this);
+    action->setCheckable(true);
+    if (k < 9) action->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_1 + k)));
+    connect(action, &QAction::triggered, this, [this, k] { requestCamera(k); });
+    camerasMenu_->addAction(action);
+    cameraActions_.push_back(action);
+  }
+  showLiveCamera();
   statusBar()->showMessage(tr("Connected to %1").arg(shown.sourceName), 5000);
   retranslate();
   updateLiveRegion();

@@ -111,6 +111,8 @@ class MainWindow : public QMainWindow {
   void showLightStates(const QVector<bool>& states);
   // The source failed: back to "No signal", with the reason in the status bar.
   void showSourceError(const QString& message);
+  // Asks for camera `camera` to be made live (the strip's click, View > Live camera, Alt+N).
+  void requestCamera(int camera);
   // The live camera stays (the reason is shown).
   void showCameraSwitchRefused(const QString& reason);
   // A camera that is not live: its tile's picture (null: it could not be made).
@@ -199,6 +201,9 @@ class MainWindow : public QMainWindow {
   widgets::CameraStrip* cameraStrip_ = nullptr;
   QDockWidget* camerasDock_ = nullptr;
   int liveCamera_ = 0;  // the strip's tile of the live camera
+  QMenu* camerasMenu_ = nullptr;  // View > Live camera
+  void showLiveCamera();          // the strip's tile and the menu's check
+  QVector<QAction*> cameraActions_;
   QElapsedTimer thumbnailClock_;  // the strip's picture is renewed once a second
   mutable QElapsedTimer statusClock_;  // the frame's texts, 4 times a second
   mutable bool frameTextsDirty_ = false;

@@ -409,11 +409,24 @@ TEST_F(MainWindowTest, TheCameraStripSwitchesTheLiveCamera) {
   window.showCameraSwitchRefused(QStringLiteral("the commissioning window is open"));
   EXPECT_EQ(strip->current(), 2);
 
+  // The keyboard's way: View > Live camera, Alt+N.
+  QMenu* cameras = window.findChild<QMenu*>(QStringLiteral("camerasMenu"));
+  ASSERT_NE(cameras, nullptr);
+  ASSERT_EQ(cameras->actions().size(), 3);
+  EXPECT_EQ(cameras->actions()[0]->shortcut(), QKeySequence(QStringLiteral("Alt+1")));
+  EXPECT_EQ(cameras->actions()[1]->text().remove(u'&'), QStringLiteral("Camera 2: simulated station (platform 2)"));
+  EXPECT_TRUE(cameras->actions()[2]->isChecked());
+  cameras->actions()[0]->trigger();
+  ASSERT_EQ(switchRequested.count(), 3);
+  EXPECT_EQ(switchRequested.back().front().toInt(), 0);
+  EXPECT_TRUE(cameras->actions()[2]->isChecked()) << "the live one until the worker reports another";
+  EXPECT_FALSE(cameras->actions()[0]->isChecked());
+
   // While an analysis runs, no switch is asked for.
   window.showAnalysisStarted();  // as AnalysisRun reports it
   ASSERT_TRUE(window.analysisRunning());
   QTest::mouseClick(strip->findChildren<QToolButton*>().value(0), Qt::LeftButton);
-  EXPECT_EQ(switchRequested.count(), 2);
+  EXPECT_EQ(switchRequested.count(), 3);
   EXPECT_EQ(strip->current(), 2);
 }
 
