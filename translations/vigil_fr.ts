@@ -813,6 +813,10 @@
         <source>Camera &amp;%1: %2</source>
         <translation>Caméra &amp;%1 : %2</translation>
     </message>
+    <message>
+        <source>Another camera is being made live: draw the region on its picture</source>
+        <translation>Une autre caméra passe en direct : tracez la région sur son image</translation>
+    </message>
 </context>
 <context>
     <name>vigil::gui::ReviewWindow</name>

@@ -476,6 +476,9 @@ void MainWindow::requestCamera(int camera) {
   }
   if (camera < info_.cameras.size())
     statusBar()->showMessage(tr("Switching to %1…").arg(displayName(info_.cameras[camera])), 3000);
+  // Until the new camera is live, the region still lies on the old one's picture.
+  switchPending_ = true;
+  updateAnalysisActions();
   emit cameraSwitchRequested(camera);
 }
 
@@ -485,6 +488,8 @@ void MainWindow::showLiveCamera() {
 }
 
 void MainWindow::showCameraSwitchRefused(const QString& reason) {
+  switchPending_ = false;
+  updateAnalysisActions();
   showLiveCamera();
   statusBar()->showMessage(tr("The camera stays: %1").arg(reason), 8000);
 }
@@ -561,6 +566,7 @@ QString MainWindow::statusText(const QString& key) const {
 
 void MainWindow::showStation(const widgets::StationInfo& info) {
   const bool otherCamera = connected_ && info.sourceName != info_.sourceName;
+  switchPending_ = false;
   info_ = info;
   connected_ = true;
   if (otherCamera) {
@@ -636,6 +642,7 @@ void MainWindow::showLightStates(const QVector<bool>& states) {
 
 void MainWindow::showSourceError(const QString& message) {
   sourceError_ = message;
+  switchPending_ = false;
   updateLiveRegion();
   cameraView_->clear();
   cameraStrip_->setThumbnail(liveCamera_, QImage());
@@ -648,7 +655,7 @@ void MainWindow::showSourceError(const QString& message) {
 
 void MainWindow::updateAnalysisActions() {
   analyseAction_->setEnabled(roiTool_->hasRoi() && !analysisRunning_ && connected_ &&
-                             sourceError_.isEmpty());
+                             sourceError_.isEmpty() && !switchPending_);
   cancelAnalysisAction_->setEnabled(analysisRunning_);
 }
 
@@ -756,6 +763,10 @@ void MainWindow::showLiveMapError(const QString& message) {
 void MainWindow::analyse() {
   if (!roiTool_->hasRoi()) {
     statusBar()->showMessage(tr("Draw a region on the camera first"), 5000);
+    return;
+  }
+  if (switchPending_) {
+    statusBar()->showMessage(tr("Another camera is being made live: draw the region on its picture"), 5000);
     return;
   }
   if (analysisRunning_) return;

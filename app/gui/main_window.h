@@ -201,6 +201,7 @@ class MainWindow : public QMainWindow {
   widgets::CameraStrip* cameraStrip_ = nullptr;
   QDockWidget* camerasDock_ = nullptr;
   int liveCamera_ = 0;  // the strip's tile of the live camera
+  bool switchPending_ = false;  // asked for another camera, not live yet
   QMenu* camerasMenu_ = nullptr;  // View > Live camera
   void showLiveCamera();          // the strip's tile and the menu's check
   QVector<QAction*> cameraActions_;

@@ -393,6 +393,10 @@ TEST_F(MainWindowTest, TheCameraStripSwitchesTheLiveCamera) {
   QTest::mouseClick(tile, Qt::LeftButton);
   ASSERT_EQ(switchRequested.count(), 1);
   EXPECT_EQ(switchRequested.front().front().toInt(), 2);
+  EXPECT_FALSE(window.analyseAction()->isEnabled()) << "the region lies on the old camera's picture";
+  QSignalSpy analysisRequested(&window, &MainWindow::analysisRequested);
+  window.analyse();
+  EXPECT_EQ(analysisRequested.count(), 0);
 
   // The worker reports camera 3 live.
   info.sourceName = info.cameras[2];
