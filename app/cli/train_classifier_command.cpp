@@ -1,14 +1,16 @@
 // vigil-cli train-classifier: the thesis's tree classifier (object_classifier.h) trained on
-// simulated station scenes. Samples: the knife and umbrella scenes of sim_cases (held at
-// -90..90°, loose rectangles) and station scenes (the nearest bench and the held item). The
-// simulator renders no shelter and no dustbin: the tree knows the five classes but is trained
-// on bench, knife and umbrella only, and the JSON says so. Every case gives two samples, with
-// the size in metres (calibrated) and without (-1), so the model serves both. A quarter of the
-// cases (every fourth knife/umbrella pair of each kind of scene) are held out and scored. Same
-// seed and count → the same model file.
+// simulated station scenes, all five classes. Samples: the knife and umbrella scenes of
+// sim_cases (held at -90..90°, loose rectangles), station scenes (the nearest bench and the
+// held item) and furniture scenes (the target the rig is aimed at: a bench, a shelter or a
+// dustbin at 3-15 m, in turn). Every case gives two samples, with the size in metres
+// (calibrated) and without (-1), so the model serves both; both are scored apart. A quarter of
+// the cases (every fourth knife/umbrella pair of each kind of scene, every fourth
+// bench/shelter/dustbin triple of furniture scenes) are held out and scored. Same seed and
+// count → the same model file.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <opencv2/imgproc.hpp>
 
@@ -24,6 +26,8 @@ struct Sample {
   ObjectFeatures features;
   ObjectClass objectClass = ObjectClass::Bench;
   bool heldOut = false;
+  bool calibrated = false;  // the size features are in metres (else -1)
+  const char* scene = "";   // the kind of scene it came from
 };
 
 // Distance over focal length at the object's visible pixels (the calibrated pixel size).
@@ -48,7 +52,8 @@ bool addObject(const sim::RenderedSet& set, const cv::Mat& pixels, ObjectClass c
   const PhotometricStereo ps(set.sim.rig.lights);
   const Verdict v = classifyRoi(ps, set.lit, set.ambient, roi);
   for (double mpp : {metresPerPixel(set, pixels), 0.0})
-    out.push_back({describeObject(v, set.lit, set.ambient, mpp), c, heldOut});
+    out.push_back({describeObject(v, set.lit, set.ambient, mpp), c, heldOut, mpp > 0.0,
+                   sim::toString(set.sim.options.kind)});
   return true;
 }
 
@@ -58,7 +63,8 @@ int objectIdNamed(const sim::RenderedSet& set, const std::string& name) {
   return 0;
 }
 
-// The samples of `count` knife, `count` umbrella and `count` station scenes from `seed`.
+// The samples of `count` knife, `count` umbrella, `count` station and 3 × `count` furniture
+// scenes from `seed`.
 std::vector<Sample> makeSamples(std::uint32_t seed, int count) {
   std::vector<Sample> out;
   int caseIndex = 0;
@@ -94,7 +100,66 @@ std::vector<Sample> makeSamples(std::uint32_t seed, int count) {
       if (largest == 0 || stats.at<int>(k, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA)) largest = k;
     if (largest > 0) addObject(set, labels == largest, ObjectClass::Bench, heldOut, rng, out);
   }
+  const char* furniture[3] = {"bench", "shelter", "dustbin"};
+  for (int i = 0; i < 3 * count; ++i) {
+    std::seed_seq seq{seed, static_cast<std::uint32_t>(i), 0x4655u};
+    std::mt19937 rng(seq);
+    sim::SceneOptions o;
+    o.kind = sim::SceneKind::Furniture;
+    o.seed = rng();
+    o.item = furniture[i % 3];
+    // Full size, as the station: a dustbin 15 m away is some 30 px wide.
+    const sim::RenderedSet set = sim::renderSet(o);
+    const bool heldOut = (i / 3) % 4 == 3;  // a bench, a shelter and a dustbin of every four triples
+    const sim::ItemTruth& target = set.sim.items.at(0);
+    addObject(set, set.buffers.objectId == target.objectId, objectClassFromString(target.label), heldOut,
+              rng, out);
+  }
   return out;
+}
+
+// Per class, the median of each feature over its calibrated samples: what tells the classes
+// apart (the size in metres, the shape distances, the colour), for the reader of the JSON.
+nlohmann::json featureMedians(const std::vector<Sample>& samples) {
+  nlohmann::json out = nlohmann::json::object();
+  for (int c = 0; c < kObjectClassCount; ++c) {
+    nlohmann::json medians = nlohmann::json::object();
+    for (int k = 0; k < ObjectFeatures::kCount; ++k) {
+      std::vector<float> v;
+      for (const Sample& s : samples)
+        if (s.calibrated && static_cast<int>(s.objectClass) == c) v.push_back(s.features.values[k]);
+      if (v.empty()) break;
+      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+      medians[ObjectFeatures::names()[k]] = std::round(v[v.size() / 2] * 1000.0) / 1000.0;
+    }
+    if (!medians.empty()) out[toString(static_cast<ObjectClass>(c))] = medians;
+  }
+  return out;
+}
+
+// The folder of a file to write must exist: checked before the scenes are rendered (minutes).
+void checkFolderOf(const std::string& file, const char* what) {
+  const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+  if (!folder.empty() && !std::filesystem::is_directory(folder))
+    throw OutputError(std::string("cannot write the ") + what + " " + file + ": folder " + folder.string() +
+                      " does not exist");
+}
+
+// One line per sample: where it came from, its class, the tree's answer and its features.
+void writeSamplesCsv(const std::string& path, const std::vector<Sample>& samples,
+                     const std::vector<ObjectClass>& predicted) {
+  std::ofstream csv(path);
+  csv << "scene,class,part,calibrated,predicted";
+  for (const char* n : ObjectFeatures::names()) csv << ',' << n;
+  csv << '\n';
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const Sample& s = samples[i];
+    csv << s.scene << ',' << toString(s.objectClass) << ',' << (s.heldOut ? "held_out" : "train") << ','
+        << (s.calibrated ? 1 : 0) << ',' << toString(predicted[i]);
+    for (float v : s.features.values) csv << ',' << v;
+    csv << '\n';
+  }
+  if (!csv.flush()) throw OutputError("cannot write the samples file " + path);
 }
 
 struct Score {
@@ -119,9 +184,13 @@ class TrainClassifierCommand : public Command {
   void define(CLI::App& app) override {
     app.add_option("--out", out_, "Model file to write (YAML)");
     app.add_option("--seed", seed_, "Seed of the scenes, 0..4294967295 (default 1)");
-    app.add_option("--count", count_, "Scenes of each of knife, umbrella and station, 1..1000 (default 20)");
+    app.add_option("--count", count_,
+                   "Scenes of each of knife, umbrella, station and of each furniture target (bench, "
+                   "shelter, dustbin), 1..1000 (default 20)");
     app.add_option("--max-depth", maxDepth_, "Tree depth, 1..25 (default 8)");
     app.add_option("--evaluate", evaluate_, "Score this model on the scenes instead of training");
+    app.add_option("--samples-csv", samplesCsv_,
+                   "Also write every sample (scene, class, part, calibrated, predicted, features) as CSV");
     app.add_flag("--json", json_, "Print the result as JSON");
   }
 
@@ -132,13 +201,9 @@ class TrainClassifierCommand : public Command {
                "--seed must lie in 0..4294967295, got " + std::to_string(seed_));
     checkInput(maxDepth_ >= 1 && maxDepth_ <= 25, "--max-depth must lie in 1..25, got " + std::to_string(maxDepth_));
     checkInput(out_.empty() != evaluate_.empty(), "give either --out (train) or --evaluate MODEL");
-    if (!out_.empty()) {
-      // Checked before the scenes are rendered (minutes); save() still reports a failed write.
-      const std::filesystem::path folder = std::filesystem::path(out_).parent_path();
-      if (!folder.empty() && !std::filesystem::is_directory(folder))
-        throw OutputError("cannot write the model file " + out_ + ": folder " + folder.string() +
-                          " does not exist");
-    }
+    // save() and the CSV writer still report a failed write.
+    if (!out_.empty()) checkFolderOf(out_, "model file");
+    if (!samplesCsv_.empty()) checkFolderOf(samplesCsv_, "samples file");
     // A model to score is read before the scenes are rendered: a bad file fails at once.
     const ObjectClassifier loaded = evaluate_.empty() ? ObjectClassifier() : ObjectClassifier::load(evaluate_);
     const std::vector<Sample> samples = makeSamples(static_cast<std::uint32_t>(seed_), count_);
@@ -150,15 +215,31 @@ class TrainClassifierCommand : public Command {
       if (c.is_null()) c = evaluate_.empty() ? nlohmann::json{{"train", 0}, {"held_out", 0}} : nlohmann::json{{"samples", 0}};
       c[part] = c[part].get<int>() + 1;
     }
+    // Classes that no scene gave a sample of (none since the furniture scenes).
+    nlohmann::json missing = nlohmann::json::array();
+    for (int k = 0; k < kObjectClassCount; ++k)
+      if (!perClass.contains(toString(static_cast<ObjectClass>(k)))) missing.push_back(toString(static_cast<ObjectClass>(k)));
     nlohmann::json out = {{"seed", seed_}, {"count", count_}, {"samples", samples.size()},
+                          {"scenes", {{"knife", count_}, {"umbrella", count_}, {"station", count_},
+                                      {"furniture", 3 * count_}}},
                           {"per_class", perClass}, {"features", ObjectFeatures::names()},
-                          {"classes_not_rendered", {"shelter", "dustbin"}}};
+                          {"classes_not_rendered", missing},
+                          {"feature_medians_calibrated", featureMedians(samples)}};
+    std::vector<ObjectClass> answers;
     if (!evaluate_.empty()) {
-      Score all;
-      for (const Sample& s : samples) all.add(s.objectClass, loaded.predict(s.features).objectClass);
+      Score all, calibrated, uncalibrated;
+      for (const Sample& s : samples) {
+        const ObjectClass predicted = loaded.predict(s.features).objectClass;
+        answers.push_back(predicted);
+        all.add(s.objectClass, predicted);
+        (s.calibrated ? calibrated : uncalibrated).add(s.objectClass, predicted);
+      }
       out["model"] = evaluate_;
       out["accuracy"] = all.rate();
       out["confusion"] = all.confusion;
+      out["accuracy_calibrated"] = calibrated.rate();
+      out["accuracy_uncalibrated"] = uncalibrated.rate();
+      out["confusion_uncalibrated"] = uncalibrated.confusion;
     } else {
       std::vector<ObjectFeatures> features;
       std::vector<ObjectClass> classes;
@@ -167,9 +248,13 @@ class TrainClassifierCommand : public Command {
       TreeOptions options;
       options.maxDepth = maxDepth_;
       const ObjectClassifier tree = ObjectClassifier::train(features, classes, options);
-      Score held, train;
-      for (const Sample& s : samples)
-        (s.heldOut ? held : train).add(s.objectClass, tree.predict(s.features).objectClass);
+      Score held, train, heldCalibrated, heldUncalibrated;
+      for (const Sample& s : samples) {
+        const ObjectClass predicted = tree.predict(s.features).objectClass;
+        answers.push_back(predicted);
+        (s.heldOut ? held : train).add(s.objectClass, predicted);
+        if (s.heldOut) (s.calibrated ? heldCalibrated : heldUncalibrated).add(s.objectClass, predicted);
+      }
       checkInput(held.count > 0, "no held-out samples: raise --count to at least 4");
       tree.save(out_);
       out["out"] = out_;
@@ -177,6 +262,13 @@ class TrainClassifierCommand : public Command {
       out["held_out_accuracy"] = held.rate();
       out["held_out"] = held.count;
       out["confusion_held_out"] = held.confusion;
+      out["held_out_accuracy_calibrated"] = heldCalibrated.rate();
+      out["held_out_accuracy_uncalibrated"] = heldUncalibrated.rate();
+      out["confusion_held_out_uncalibrated"] = heldUncalibrated.confusion;
+    }
+    if (!samplesCsv_.empty()) {
+      writeSamplesCsv(samplesCsv_, samples, answers);
+      out["samples_csv"] = samplesCsv_;
     }
     out["ms"] = millisecondsSince(start);
     if (json_) {
@@ -192,7 +284,7 @@ class TrainClassifierCommand : public Command {
   }
 
  private:
-  std::string out_, evaluate_;
+  std::string out_, evaluate_, samplesCsv_;
   long long seed_ = 1;
   int count_ = 20, maxDepth_ = 8;
   bool json_ = false;

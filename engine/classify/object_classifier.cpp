@@ -12,7 +12,9 @@ namespace {
 
 constexpr const char* kClassNames[kObjectClassCount] = {"bench", "shelter", "dustbin", "knife",
                                                         "umbrella"};
-constexpr const char* kFormat = "vigil-object-tree-1";
+constexpr const char* kFormat = "vigil-object-tree-2";
+constexpr const char* kOneTreeFormat = "vigil-object-tree-1";  // before the sized/unsized split
+constexpr int kLengthFeature = 7;                                // length_m: -1 when not calibrated
 
 cv::Mat bgr8(const cv::Mat& im) {
   cv::Mat out = im;
@@ -157,6 +159,95 @@ ObjectFeatures describeObject(const Verdict& v, const std::vector<cv::Mat>& imag
   return f;
 }
 
+namespace {
+
+// One tree on these samples; an empty Tree when they hold fewer than two classes.
+ObjectClassifier::Tree trainTree(const std::vector<ObjectFeatures>& samples,
+                                 const std::vector<ObjectClass>& classes, const TreeOptions& options) {
+  ObjectClassifier::Tree t;
+  std::array<int, kObjectClassCount> present{};
+  for (ObjectClass c : classes) ++present[static_cast<int>(c)];
+  if (std::count_if(present.begin(), present.end(), [](int n) { return n > 0; }) < 2) return t;
+  cv::Mat responses(static_cast<int>(classes.size()), 1, CV_32S);
+  for (size_t i = 0; i < classes.size(); ++i) responses.at<int>(static_cast<int>(i)) = static_cast<int>(classes[i]);
+  t.tree = cv::ml::DTrees::create();
+  t.tree->setMaxDepth(options.maxDepth);
+  t.tree->setMinSampleCount(options.minSampleCount);
+  t.tree->setCVFolds(0);  // no cross-validation pruning: it draws from a global RNG
+  t.tree->setUseSurrogates(false);
+  t.tree->setUse1SERule(false);
+  t.tree->setTruncatePrunedTree(false);
+  t.tree->setMaxCategories(kObjectClassCount);
+  cv::Mat varType(ObjectFeatures::kCount + 1, 1, CV_8U, cv::Scalar(cv::ml::VAR_ORDERED));
+  varType.at<std::uint8_t>(ObjectFeatures::kCount) = cv::ml::VAR_CATEGORICAL;
+  const cv::Ptr<cv::ml::TrainData> data = cv::ml::TrainData::create(
+      toRows(samples), cv::ml::ROW_SAMPLE, responses, cv::noArray(), cv::noArray(), cv::noArray(), varType);
+  checkInput(t.tree->train(data), "the tree could not be trained on these samples");
+  // Through the file format and back: the node numbering the leaf shares refer to is then the
+  // one every later load() rebuilds.
+  {
+    cv::FileStorage out(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+    out << "tree" << "{";
+    t.tree->write(out);
+    out << "}";
+    const std::string text = out.releaseAndGetString();
+    cv::FileStorage in(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    t.tree = cv::ml::DTrees::create();
+    t.tree->read(in["tree"]);
+  }
+  // Class shares per leaf, from the training samples (the tree's confidence).
+  const std::vector<cv::ml::DTrees::Node>& nodes = t.tree->getNodes();
+  std::vector<std::array<int, kObjectClassCount>> counts(nodes.size(), std::array<int, kObjectClassCount>{});
+  for (size_t i = 0; i < samples.size(); ++i) ++counts[leafOf(*t.tree, samples[i])][static_cast<int>(classes[i])];
+  t.leafShares.assign(nodes.size(), std::array<float, kObjectClassCount>{});
+  for (size_t n = 0; n < nodes.size(); ++n) {
+    int total = 0;
+    for (int k : counts[n]) total += k;
+    for (int k = 0; k < kObjectClassCount && total > 0; ++k)
+      t.leafShares[n][k] = static_cast<float>(counts[n][k]) / total;
+  }
+  return t;
+}
+
+void writeTree(cv::FileStorage& fs, const char* name, const ObjectClassifier::Tree& t) {
+  if (t.tree.empty()) return;
+  fs << name << "{";
+  cv::Mat shares(static_cast<int>(t.leafShares.size()), kObjectClassCount, CV_32F);
+  for (size_t n = 0; n < t.leafShares.size(); ++n)
+    for (int k = 0; k < kObjectClassCount; ++k) shares.at<float>(static_cast<int>(n), k) = t.leafShares[n][k];
+  fs << "leaf_shares" << shares;
+  fs << "tree" << "{";
+  t.tree->write(fs);
+  fs << "}";
+  fs << "}";
+}
+
+// An empty Tree when the file has none under this name.
+ObjectClassifier::Tree readTree(const cv::FileNode& node, const std::string& path) {
+  ObjectClassifier::Tree t;
+  if (node.empty()) return t;
+  t.tree = cv::ml::DTrees::create();
+  try {
+    t.tree->read(node["tree"]);
+  } catch (const cv::Exception&) {
+    throw InputError("model file " + path + " holds a damaged tree");
+  }
+  checkInput(!t.tree->getRoots().empty() && !t.tree->getNodes().empty(), "model file " + path + " holds no tree");
+  cv::Mat shares;
+  node["leaf_shares"] >> shares;
+  checkInput(shares.type() == CV_32F && shares.cols == kObjectClassCount &&
+                 shares.rows == static_cast<int>(t.tree->getNodes().size()),
+             "model file " + path + " has leaf shares that do not match its tree");
+  t.leafShares.resize(shares.rows);
+  for (int n = 0; n < shares.rows; ++n)
+    for (int k = 0; k < kObjectClassCount; ++k) t.leafShares[n][k] = shares.at<float>(n, k);
+  return t;
+}
+
+}  // namespace
+
+bool ObjectClassifier::sized(const ObjectFeatures& f) { return f.values[kLengthFeature] >= 0.0f; }
+
 ObjectClassifier ObjectClassifier::train(const std::vector<ObjectFeatures>& samples,
                                          const std::vector<ObjectClass>& classes,
                                          const TreeOptions& options) {
@@ -164,56 +255,23 @@ ObjectClassifier ObjectClassifier::train(const std::vector<ObjectFeatures>& samp
   checkInput(samples.size() == classes.size(), "as many classes as samples are needed");
   checkInput(options.maxDepth >= 1 && options.maxDepth <= 25, "tree depth must lie in 1..25");
   checkInput(options.minSampleCount >= 1, "minimum samples per node must be >= 1");
-  cv::Mat responses(static_cast<int>(classes.size()), 1, CV_32S);
-  std::array<int, kObjectClassCount> present{};
-  for (size_t i = 0; i < classes.size(); ++i) {
-    responses.at<int>(static_cast<int>(i)) = static_cast<int>(classes[i]);
-    ++present[static_cast<int>(classes[i])];
+  std::vector<ObjectFeatures> part[2];
+  std::vector<ObjectClass> partClasses[2];
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const int k = sized(samples[i]) ? 0 : 1;
+    part[k].push_back(samples[i]);
+    partClasses[k].push_back(classes[i]);
   }
-  checkInput(std::count_if(present.begin(), present.end(), [](int n) { return n > 0; }) >= 2,
-             "training needs samples of at least two classes");
   ObjectClassifier c;
-  c.tree_ = cv::ml::DTrees::create();
-  c.tree_->setMaxDepth(options.maxDepth);
-  c.tree_->setMinSampleCount(options.minSampleCount);
-  c.tree_->setCVFolds(0);  // no cross-validation pruning: it draws from a global RNG
-  c.tree_->setUseSurrogates(false);
-  c.tree_->setUse1SERule(false);
-  c.tree_->setTruncatePrunedTree(false);
-  c.tree_->setMaxCategories(kObjectClassCount);
-  cv::Mat varType(ObjectFeatures::kCount + 1, 1, CV_8U, cv::Scalar(cv::ml::VAR_ORDERED));
-  varType.at<std::uint8_t>(ObjectFeatures::kCount) = cv::ml::VAR_CATEGORICAL;
-  const cv::Ptr<cv::ml::TrainData> data = cv::ml::TrainData::create(
-      toRows(samples), cv::ml::ROW_SAMPLE, responses, cv::noArray(), cv::noArray(), cv::noArray(), varType);
-  checkInput(c.tree_->train(data), "the tree could not be trained on these samples");
-  // Through the file format and back: the node numbering the leaf shares refer to is then the
-  // one every later load() rebuilds.
-  {
-    cv::FileStorage out(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
-    out << "tree" << "{";
-    c.tree_->write(out);
-    out << "}";
-    const std::string text = out.releaseAndGetString();
-    cv::FileStorage in(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
-    c.tree_ = cv::ml::DTrees::create();
-    c.tree_->read(in["tree"]);
-  }
-  // Class shares per leaf, from the training samples (the tree's confidence).
-  const std::vector<cv::ml::DTrees::Node>& nodes = c.tree_->getNodes();
-  std::vector<std::array<int, kObjectClassCount>> counts(nodes.size(), std::array<int, kObjectClassCount>{});
-  for (size_t i = 0; i < samples.size(); ++i) ++counts[leafOf(*c.tree_, samples[i])][static_cast<int>(classes[i])];
-  c.leafShares_.assign(nodes.size(), std::array<float, kObjectClassCount>{});
-  for (size_t n = 0; n < nodes.size(); ++n) {
-    int total = 0;
-    for (int k : counts[n]) total += k;
-    for (int k = 0; k < kObjectClassCount && total > 0; ++k)
-      c.leafShares_[n][k] = static_cast<float>(counts[n][k]) / total;
-  }
+  c.sized_ = trainTree(part[0], partClasses[0], options);
+  c.unsized_ = trainTree(part[1], partClasses[1], options);
+  checkInput(!c.sized_.tree.empty() || !c.unsized_.tree.empty(),
+             "training needs samples of at least two classes");
   return c;
 }
 
 void ObjectClassifier::save(const std::string& path) const {
-  checkInput(!tree_.empty(), "no trained tree to save");
+  checkInput(!sized_.tree.empty() || !unsized_.tree.empty(), "no trained tree to save");
   cv::FileStorage fs;
   try {
     fs.open(path, cv::FileStorage::WRITE);
@@ -227,13 +285,8 @@ void ObjectClassifier::save(const std::string& path) const {
   fs << "classes" << "[";
   for (const char* n : kClassNames) fs << n;
   fs << "]";
-  cv::Mat shares(static_cast<int>(leafShares_.size()), kObjectClassCount, CV_32F);
-  for (size_t n = 0; n < leafShares_.size(); ++n)
-    for (int k = 0; k < kObjectClassCount; ++k) shares.at<float>(static_cast<int>(n), k) = leafShares_[n][k];
-  fs << "leaf_shares" << shares;
-  fs << "tree" << "{";
-  tree_->write(fs);
-  fs << "}";
+  writeTree(fs, "sized", sized_);
+  writeTree(fs, "unsized", unsized_);
   fs.release();
 }
 
@@ -245,8 +298,10 @@ ObjectClassifier ObjectClassifier::load(const std::string& path) {
     throw InputError("model file " + path + " is not a readable YAML/XML file");
   }
   checkInput(fs.isOpened(), "cannot read the model file " + path);
-  checkInput(static_cast<std::string>(fs["format"]) == kFormat,
-             "model file " + path + " is not a Vigil object tree (" + kFormat + ")");
+  const std::string format = static_cast<std::string>(fs["format"]);
+  checkInput(format != kOneTreeFormat, "model file " + path + " is an earlier one-tree Vigil object tree (" +
+                                           kOneTreeFormat + "): train it again with vigil-cli train-classifier");
+  checkInput(format == kFormat, "model file " + path + " is not a Vigil object tree (" + kFormat + ")");
   const cv::FileNode features = fs["features"];
   checkInput(features.isSeq() && static_cast<int>(features.size()) == ObjectFeatures::kCount,
              "model file " + path + " was trained on other features");
@@ -254,33 +309,26 @@ ObjectClassifier ObjectClassifier::load(const std::string& path) {
     checkInput(static_cast<std::string>(features[k]) == ObjectFeatures::names()[k],
                "model file " + path + " was trained on other features");
   ObjectClassifier c;
-  c.tree_ = cv::ml::DTrees::create();
-  try {
-    c.tree_->read(fs["tree"]);
-  } catch (const cv::Exception&) {
-    throw InputError("model file " + path + " holds a damaged tree");
-  }
-  checkInput(!c.tree_->getRoots().empty() && !c.tree_->getNodes().empty(),
-             "model file " + path + " holds no tree");
-  cv::Mat shares;
-  fs["leaf_shares"] >> shares;
-  checkInput(shares.type() == CV_32F && shares.cols == kObjectClassCount &&
-                 shares.rows == static_cast<int>(c.tree_->getNodes().size()),
-             "model file " + path + " has leaf shares that do not match its tree");
-  c.leafShares_.resize(shares.rows);
-  for (int n = 0; n < shares.rows; ++n)
-    for (int k = 0; k < kObjectClassCount; ++k) c.leafShares_[n][k] = shares.at<float>(n, k);
+  c.sized_ = readTree(fs["sized"], path);
+  c.unsized_ = readTree(fs["unsized"], path);
+  checkInput(!c.sized_.tree.empty() || !c.unsized_.tree.empty(), "model file " + path + " holds no tree");
   return c;
 }
 
+const ObjectClassifier::Tree& ObjectClassifier::treeFor(const ObjectFeatures& f) const {
+  const Tree& own = sized(f) ? sized_ : unsized_;
+  return own.tree.empty() ? (sized(f) ? unsized_ : sized_) : own;
+}
+
 ObjectPrediction ObjectClassifier::predict(const ObjectFeatures& features) const {
-  checkInput(!tree_.empty(), "the object tree is not trained or loaded");
+  checkInput(!sized_.tree.empty() || !unsized_.tree.empty(), "the object tree is not trained or loaded");
+  const Tree& t = treeFor(features);
   ObjectPrediction p;
-  const int leaf = leafOf(*tree_, features);
-  const int label = cvRound(tree_->getNodes()[leaf].value);
+  const int leaf = leafOf(*t.tree, features);
+  const int label = cvRound(t.tree->getNodes()[leaf].value);
   checkInput(label >= 0 && label < kObjectClassCount, "the object tree gave an unknown class");
   p.objectClass = static_cast<ObjectClass>(label);
-  p.confidence = leafShares_[leaf][label];
+  p.confidence = t.leafShares[leaf][label];
   p.functionality = &functionalityOf(p.objectClass);
   return p;
 }

@@ -5,6 +5,12 @@
 // functionality (table 28: the behaviour the object implies, normal and abnormal).
 // cv::ml::DTrees, trained without cross-validation pruning so that training is deterministic
 // (same samples in the same order → the same model file, byte for byte).
+// Two trees: one for items whose size in metres is known (calibrated camera), one for items
+// whose size is not. In a single tree the rows without a size (-1) sit beside those with one,
+// so a split on the size is never much purer than one on colour or shape and the greedy
+// search passes it by; yet the size is what tells a dustbin from a folded umbrella and a
+// shelter from a bench (thesis l.6503: "shelters are usually bigger than benches, themselves
+// usually bigger than bins").
 
 #include <array>
 #include <string>
@@ -64,22 +70,34 @@ struct TreeOptions {
 
 class ObjectClassifier {
  public:
-  // Trains on samples (one per row) and their classes. Throws InputError on no samples, a
-  // count mismatch or fewer than two classes present.
+  // Trains on samples (one per row) and their classes: the samples with a size (length_m >=
+  // 0) make the sized tree, the others the unsized one; a part with fewer than two classes
+  // makes no tree, and the other tree then serves its samples too. Throws InputError on no
+  // samples, a count mismatch or fewer than two classes in both parts.
   static ObjectClassifier train(const std::vector<ObjectFeatures>& samples,
                                 const std::vector<ObjectClass>& classes,
                                 const TreeOptions& options = {});
-  // Throws InputError when the file is missing, unreadable or not a Vigil object tree.
+  // Throws InputError when the file is missing, unreadable, not a Vigil object tree or of the
+  // earlier one-tree format.
   static ObjectClassifier load(const std::string& path);
   // Throws OutputError when the file cannot be written.
   void save(const std::string& path) const;
 
   ObjectPrediction predict(const ObjectFeatures& features) const;
 
+  // Whether a sample's size is known (length_m >= 0): which tree predicts it.
+  static bool sized(const ObjectFeatures& features);
+
+  struct Tree {
+    cv::Ptr<cv::ml::DTrees> tree;
+    // Per leaf (node index): the share of each class among its training samples.
+    std::vector<std::array<float, kObjectClassCount>> leafShares;
+  };
+
  private:
-  cv::Ptr<cv::ml::DTrees> tree_;
-  // Per leaf (node index): the share of each class among its training samples.
-  std::vector<std::array<float, kObjectClassCount>> leafShares_;
+  const Tree& treeFor(const ObjectFeatures& features) const;
+
+  Tree sized_, unsized_;
 };
 
 }  // namespace vigil

@@ -1,6 +1,7 @@
 // The object tree (thesis future work): training on separable features recovers the classes,
 // confidence from the leaf shares, a save/load round trip keeps every prediction and the file
-// bytes, bad model files are named, and the functionality table follows the thesis (table 28).
+// bytes, samples with a size go to the sized tree and the others to the unsized one, bad model
+// files are named, and the functionality table follows the thesis (table 28).
 
 #include <gtest/gtest.h>
 #include <cstdio>
@@ -65,6 +66,72 @@ TEST(ObjectClassifier, LearnsSeparableClassesAndRoundTrips) {
   std::remove(b.c_str());
 }
 
+// A dustbin and a folded umbrella that only their size tells apart when it is known; without
+// it, only their colour (chroma_b, index 10), which the sized samples do not follow.
+ObjectFeatures sizedOrNot(ObjectClass c, bool sized, bool colourSaysDustbin, std::mt19937& rng) {
+  std::normal_distribution<float> n(0.0f, 0.02f);
+  ObjectFeatures f;
+  f.values = {0.1f, 0.4f, 0.3f, 0.7f, 0.6f, 0.9f, 4.0f, -1.0f, -1.0f, 0.4f, 0.3f, 0.33f, 0.2f, 0.15f};
+  for (float& v : f.values) v += n(rng);
+  const bool dustbin = c == ObjectClass::Dustbin;
+  if (sized) {
+    f.values[7] = (dustbin ? 0.9f : 0.65f) + n(rng);
+    f.values[8] = (dustbin ? 0.45f : 0.07f) + n(rng);
+  } else {
+    f.values[7] = f.values[8] = -1.0f;
+  }
+  f.values[10] = (colourSaysDustbin ? 0.2f : 0.45f) + n(rng);
+  return f;
+}
+
+TEST(ObjectClassifier, SizedSamplesGoToTheSizedTree) {
+  std::mt19937 rng(5);
+  std::vector<ObjectFeatures> x;
+  std::vector<ObjectClass> y;
+  const ObjectClass kinds[] = {ObjectClass::Dustbin, ObjectClass::Umbrella};
+  for (int i = 0; i < 80; ++i) {
+    const ObjectClass c = kinds[i % 2];
+    // Sized: the colour is drawn at random; unsized: the colour follows the class.
+    x.push_back(sizedOrNot(c, true, rng() % 2 == 0, rng));
+    y.push_back(c);
+    x.push_back(sizedOrNot(c, false, c == ObjectClass::Dustbin, rng));
+    y.push_back(c);
+  }
+  const ObjectClassifier tree = ObjectClassifier::train(x, y);
+  std::mt19937 test(17);
+  for (int i = 0; i < 40; ++i) {
+    const ObjectClass c = kinds[i % 2];
+    // The colour lies here: only the size (sized tree) gives the class.
+    const ObjectFeatures lying = sizedOrNot(c, true, c != ObjectClass::Dustbin, test);
+    EXPECT_TRUE(ObjectClassifier::sized(lying));
+    EXPECT_EQ(tree.predict(lying).objectClass, c) << i;
+    const ObjectFeatures unsized = sizedOrNot(c, false, c == ObjectClass::Dustbin, test);
+    EXPECT_FALSE(ObjectClassifier::sized(unsized));
+    EXPECT_EQ(tree.predict(unsized).objectClass, c) << i;
+  }
+  // Both trees go into the file and come back.
+  const std::string path = ::testing::TempDir() + "vigil_tree_sized.yml";
+  tree.save(path);
+  const std::string text = slurp(path);
+  EXPECT_NE(text.find("sized:"), std::string::npos);
+  EXPECT_NE(text.find("unsized:"), std::string::npos);
+  const ObjectClassifier loaded = ObjectClassifier::load(path);
+  for (const ObjectFeatures& f : x) EXPECT_EQ(loaded.predict(f).objectClass, tree.predict(f).objectClass);
+  std::remove(path.c_str());
+
+  // Unsized samples of one class only make no tree: the sized tree serves them too.
+  std::vector<ObjectFeatures> x2;
+  std::vector<ObjectClass> y2;
+  for (size_t i = 0; i < x.size(); ++i)
+    if (ObjectClassifier::sized(x[i]) || y[i] == ObjectClass::Dustbin) x2.push_back(x[i]), y2.push_back(y[i]);
+  const ObjectClassifier sizedOnly = ObjectClassifier::train(x2, y2);
+  const ObjectPrediction p = sizedOnly.predict(sizedOrNot(ObjectClass::Umbrella, false, false, test));
+  EXPECT_TRUE(p.objectClass == ObjectClass::Dustbin || p.objectClass == ObjectClass::Umbrella);
+  sizedOnly.save(path);
+  EXPECT_EQ(slurp(path).find("unsized:"), std::string::npos);
+  std::remove(path.c_str());
+}
+
 TEST(ObjectClassifier, BadInputIsNamed) {
   EXPECT_THROW(ObjectClassifier::train({}, {}), InputError);
   std::mt19937 rng(1);
@@ -77,6 +144,13 @@ TEST(ObjectClassifier, BadInputIsNamed) {
     ADD_FAILURE() << "a foreign file loaded";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("not a Vigil object tree"), std::string::npos) << e.what();
+  }
+  std::ofstream(junk) << "%YAML:1.0\n---\nformat: vigil-object-tree-1\n";
+  try {
+    ObjectClassifier::load(junk);
+    ADD_FAILURE() << "a one-tree file loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("train it again"), std::string::npos) << e.what();
   }
   std::ofstream(junk) << "not yaml at all: [";
   EXPECT_THROW(ObjectClassifier::load(junk), InputError);
