@@ -24,3 +24,6 @@ target_compile_definitions(tst_engine_segment_threshold_skimage PRIVATE
   VIGIL_SKIMAGE_PYTHON="${VIGIL_SKIMAGE_PYTHON}"
   VIGIL_SKIMAGE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/skimage_thresholds.py")
 vigil_add_test(engine segment_peaks SOURCES tst_histogram_peaks.cpp DEPS vigil_engine opencv_imgproc)
+# The private pixel-key code of the FCM passes, every vector path against the plain one.
+vigil_add_test(engine segment_pixel_codes SOURCES tst_pixel_codes.cpp DEPS vigil_engine)
+target_include_directories(tst_engine_segment_pixel_codes PRIVATE ${PROJECT_SOURCE_DIR}/engine/segment)
