@@ -148,15 +148,24 @@ NormalMap PhotometricStereo::solveImages(const std::vector<cv::Mat>& images, con
     cv::Mat f = toLuminance(im, options_.saturationLevel);
     if (sigma > 0.0 && !region.empty()) {
       // Saturated pixels stay saturated (1.0) after smoothing: smooth, then put them back.
-      // On a sub-rectangle the filter's border comes from the pixels around it (OpenCV's ROI
-      // borders), so the smoothed values match the whole-image filter there (to rounding).
+      // The filter reads `radius` pixels around the rectangle, so the smoothed values match
+      // the whole-image filter there (to rounding). Those pixels go to it inside a matrix of
+      // their own (the rectangle grown by the radius, clipped to the image), not as an ROI's
+      // outside: OpenCV 4.6's float bilateral filter sizes its weight table from the value
+      // range of the matrix it is given and read past the table (freed memory: valgrind, and
+      // features that changed from run to run) where the pixels around an ROI lay outside it.
+      const int radius = static_cast<int>(std::ceil(2.0 * sigma));
+      const cv::Rect whole(0, 0, f.cols, f.rows);
+      const cv::Rect grown =
+          cv::Rect(region.x - radius, region.y - radius, region.width + 2 * radius, region.height + 2 * radius) & whole;
+      const cv::Mat around = grown == whole ? f : f(grown).clone();
+      cv::Mat smooth;
+      cv::bilateralFilter(around, smooth, 2 * radius + 1, options_.smoothRange, sigma, cv::BORDER_REPLICATE);
       cv::Mat part = f(region);
       const cv::Mat saturated = part >= static_cast<float>(options_.saturationLevel);
-      cv::Mat smooth;
-      cv::bilateralFilter(part, smooth, 2 * static_cast<int>(std::ceil(2.0 * sigma)) + 1,
-                          options_.smoothRange, sigma, cv::BORDER_REPLICATE);
-      smooth.setTo(1.0f, saturated);
-      smooth.copyTo(part);
+      cv::Mat inner = smooth(region - grown.tl());
+      inner.setTo(1.0f, saturated);
+      inner.copyTo(part);
     }
     return f;
   };

@@ -285,5 +285,27 @@ TEST(Photometric, BadInputNamesTheProblem) {
   EXPECT_NEAR(parseLightSpec("3,0,4").direction.x(), 0.6, 1e-12);
 }
 
+// A smoothing region whose own values span a narrow range inside much brighter surroundings:
+// OpenCV 4.6's float bilateral filter, given the region as an ROI, sized its weight table from
+// the region's range and read far past it for the surrounding pixels (garbage weights; valgrind
+// showed reads in freed memory). Inside the region the result must match smoothing everything.
+TEST(PhotometricStereo, SmoothingRegionInBrightSurroundingsMatchesTheWholeImage) {
+  const PhotometricStereo ps({LightSource::distant({-1.0, 0.0, 1.0}), LightSource::distant({1.0, 0.0, 1.0})});
+  std::vector<cv::Mat> images;
+  for (int k = 0; k < 2; ++k) {
+    cv::Mat im(120, 160, CV_8U, cv::Scalar(230));
+    const cv::Rect inner(40, 30, 80, 60);
+    for (int y = inner.y; y < inner.br().y; ++y)
+      for (int x = inner.x; x < inner.br().x; ++x) im.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(76 + (x + y + k) % 3);
+    images.push_back(im);
+  }
+  const cv::Mat ambient(120, 160, CV_8U, cv::Scalar(0));
+  const cv::Rect region(40, 30, 80, 60);
+  const NormalMap all = ps.solveImages(images, ambient);
+  const NormalMap some = ps.solveImages(images, ambient, region);
+  EXPECT_LT(cv::norm(all.nx(region), some.nx(region), cv::NORM_INF), 1e-4);
+  EXPECT_LT(cv::norm(all.albedo(region), some.albedo(region), cv::NORM_INF), 1e-4);
+}
+
 }  // namespace
 }  // namespace vigil
