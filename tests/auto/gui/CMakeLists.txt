@@ -45,7 +45,8 @@ set_tests_properties(gui/scene_overlays gui/latency_probe PROPERTIES RUN_SERIAL 
 # French complete: no tr() string of the workstation without a translation.
 add_test(NAME gui/french_complete
          COMMAND ${CMAKE_COMMAND} -DLUPDATE=$<TARGET_FILE:Qt6::lupdate>
-                 -DPROJECT=${PROJECT_BINARY_DIR}/app/gui/.lupdate/vigil_project.json
+                 -DPROJECT=${PROJECT_BINARY_DIR}/app/gui/.lupdate/vigil_project.cmake
+                 -DGENERATOR=${Qt6LinguistTools_DIR}/GenerateLUpdateProject.cmake
                  -DTS=${PROJECT_SOURCE_DIR}/translations/vigil_fr.ts
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/french_complete
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/french_complete.cmake)

@@ -2,10 +2,18 @@
 # the French catalogue from the sources' tr() strings as they are now (the same project file
 # as the update_translations target); a string added or changed in the code and not yet
 # translated comes out unfinished, and the test fails naming how many.
-# Inputs: LUPDATE, PROJECT (lupdate's JSON project), TS (the catalogue), WORK (scratch folder).
+# Inputs: LUPDATE, PROJECT (lupdate's project as qt_add_translations writes it at configure
+# time, .cmake), GENERATOR (Qt's script that turns it into lupdate's JSON, which the build
+# itself only makes for the update_translations target), TS (the catalogue), WORK (scratch).
 file(MAKE_DIRECTORY ${WORK})
 file(COPY_FILE ${TS} ${WORK}/vigil_fr.ts)
-execute_process(COMMAND ${LUPDATE} -project ${PROJECT} -no-obsolete -locations none
+execute_process(COMMAND ${CMAKE_COMMAND} -DIN_FILE=${PROJECT} -DOUT_FILE=${WORK}/project.json
+                        -P ${GENERATOR}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the lupdate project could not be made (${rc}):\n${out}\n${err}")
+endif()
+execute_process(COMMAND ${LUPDATE} -project ${WORK}/project.json -no-obsolete -locations none
                         -ts ${WORK}/vigil_fr.ts
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
