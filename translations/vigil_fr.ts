@@ -133,8 +133,8 @@
         <translation>langue</translation>
     </message>
     <message>
-        <source>Simulated scene: station, board, knife or umbrella (default: station).</source>
-        <translation>Scène simulée&#xa0;: station, board, knife ou umbrella (par défaut&#xa0;: station).</translation>
+        <source>Simulated scene: station, board, knife, umbrella or furniture (default: station).</source>
+        <translation>Scène simulée&#xa0;: station, board, knife, umbrella ou furniture (par défaut&#xa0;: station).</translation>
     </message>
     <message>
         <source>scene</source>
@@ -177,8 +177,8 @@
         <translation>langue inconnue «&#xa0;%1&#xa0;»&#xa0;: utilisez fr ou en</translation>
     </message>
     <message>
-        <source>unknown scene &apos;%1&apos;: use station, board, knife or umbrella</source>
-        <translation>scène inconnue «&#xa0;%1&#xa0;»&#xa0;: utilisez station, board, knife ou umbrella</translation>
+        <source>unknown scene &apos;%1&apos;: use station, board, knife, umbrella or furniture</source>
+        <translation>scène inconnue «&#xa0;%1&#xa0;»&#xa0;: utilisez station, board, knife, umbrella ou furniture</translation>
     </message>
     <message>
         <source>the seed must be a whole number from 0 to 4294967295, not &apos;%1&apos;</source>

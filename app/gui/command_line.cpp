@@ -17,7 +17,7 @@ CommandLine::CommandLine()
                    "system's language)."),
                 tr("language")),
       scene_(QStringLiteral("scene"),
-             tr("Simulated scene: station, board, knife or umbrella (default: station)."),
+             tr("Simulated scene: station, board, knife, umbrella or furniture (default: station)."),
              tr("scene"), QStringLiteral("station")),
       seed_(QStringLiteral("seed"), tr("Seed of the simulated scene (default: 1)."), tr("N"),
             QStringLiteral("1")),
@@ -122,7 +122,7 @@ CommandLine::Action CommandLine::parse(const QStringList& arguments) {
   try {
     sim::sceneKindFromString(options_.scene.toStdString());
   } catch (const InputError&) {
-    error_ = tr("unknown scene '%1': use station, board, knife or umbrella").arg(options_.scene);
+    error_ = tr("unknown scene '%1': use station, board, knife, umbrella or furniture").arg(options_.scene);
     return Action::Error;
   }
 
