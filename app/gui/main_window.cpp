@@ -125,9 +125,8 @@ void MainWindow::createDocks() {
   alarmsDock_ = new QDockWidget(this);
   alarmsDock_->setObjectName(QStringLiteral("alarmsDock"));
   alarmsDock_->setWidget(sceneOverlays_->alarmList());
-  // The cameras' strip (one tile per camera with its picture and health; a click makes that
-  // camera live). It shares a tab with the station's details and the zone alarms, which
-  // stay in front: the night shift watches the alarms.
+  // The cameras' strip: one tile per camera with its picture and health; a click makes that
+  // camera live.
   cameraStrip_ = new widgets::CameraStrip;
   cameraStrip_->setObjectName(QStringLiteral("cameraStrip"));
   connect(cameraStrip_, &widgets::CameraStrip::cameraRequested, this, &MainWindow::requestCamera);
@@ -135,7 +134,8 @@ void MainWindow::createDocks() {
   camerasDock_->setObjectName(QStringLiteral("camerasDock"));
   camerasDock_->setWidget(cameraStrip_);
   // Stacked beside the picture by default, where a 4:3 picture leaves room on a wide screen;
-  // side by side when the operator docks it above or below.
+  // side by side when the operator docks it above or below. The station's details share a
+  // tab with the zone alarms, which stay in front: the night shift watches the alarms.
   addDockWidget(Qt::LeftDockWidgetArea, camerasDock_);
   cameraStrip_->setOrientation(Qt::Vertical);
   connect(camerasDock_, &QDockWidget::dockLocationChanged, this, [this](Qt::DockWidgetArea area) {
