@@ -51,3 +51,28 @@ TEST(CameraStripTest, TilesShowNameHealthAndPictureAndAskForTheirCamera) {
 }
 
 }  // namespace
+
+namespace {
+
+// Beside the picture the tiles are stacked, above or below it they sit side by side.
+TEST(CameraStripTest, TilesAreStackedOrSideBySide) {
+  vigil::test::ensureApplication();
+  vigil::widgets::CameraStrip strip;
+  strip.addCamera(QStringLiteral("one"));
+  strip.addCamera(QStringLiteral("two"));
+  strip.resize(600, 600);
+  strip.show();
+  auto tile = [&](int k) { return strip.findChild<QToolButton*>(QStringLiteral("cameraTile%1").arg(k)); };
+  ASSERT_NE(tile(0), nullptr);
+  ASSERT_NE(tile(1), nullptr);
+  EXPECT_EQ(strip.orientation(), Qt::Horizontal);
+  QCoreApplication::processEvents();
+  EXPECT_GT(tile(1)->geometry().left(), tile(0)->geometry().right());
+  strip.setOrientation(Qt::Vertical);
+  EXPECT_EQ(strip.orientation(), Qt::Vertical);
+  QCoreApplication::processEvents();
+  EXPECT_GT(tile(1)->geometry().top(), tile(0)->geometry().bottom());
+  EXPECT_EQ(tile(1)->geometry().left(), tile(0)->geometry().left());
+}
+
+}  // namespace
