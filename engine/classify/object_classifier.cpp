@@ -262,6 +262,17 @@ ObjectClassifier ObjectClassifier::train(const std::vector<ObjectFeatures>& samp
     part[k].push_back(samples[i]);
     partClasses[k].push_back(classes[i]);
   }
+  // A part of one class would make no tree, and its objects would go to the other part's tree,
+  // where a size of -1 falls below every size split: refused instead.
+  for (int k = 0; k < 2; ++k) {
+    if (partClasses[k].empty()) continue;
+    const ObjectClass first = partClasses[k].front();
+    const bool oneClass = std::all_of(partClasses[k].begin(), partClasses[k].end(),
+                                      [first](ObjectClass c) { return c == first; });
+    checkInput(!oneClass, std::string("the samples whose size ") + (k == 0 ? "is known" : "is unknown") +
+                              " are all of one class (" + toString(first) +
+                              "): each part needs at least two classes, or no samples");
+  }
   ObjectClassifier c;
   c.sized_ = trainTree(part[0], partClasses[0], options);
   c.unsized_ = trainTree(part[1], partClasses[1], options);
@@ -316,8 +327,11 @@ ObjectClassifier ObjectClassifier::load(const std::string& path) {
 }
 
 const ObjectClassifier::Tree& ObjectClassifier::treeFor(const ObjectFeatures& f) const {
+  // Never the other part's tree: there a size of -1 (or a real one) means nothing.
   const Tree& own = sized(f) ? sized_ : unsized_;
-  return own.tree.empty() ? (sized(f) ? unsized_ : sized_) : own;
+  checkInput(!own.tree.empty(), sized(f) ? "the object tree was trained without objects of known size (in metres)"
+                                         : "the object tree was trained without objects of unknown size");
+  return own;
 }
 
 ObjectPrediction ObjectClassifier::predict(const ObjectFeatures& features) const {

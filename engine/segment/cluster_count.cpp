@@ -28,6 +28,13 @@ void AutoClusterOptions::check() const {
 
 ClusterCandidate scoreClustering(const ColourHistogram& histogram,
                                  const std::vector<cv::Vec3d>& centres, double m) {
+  checkInput(!centres.empty() && centres.size() <= 255,
+             "scoring needs 1..255 centres, got " + std::to_string(centres.size()));
+  for (const cv::Vec3d& c : centres)
+    checkInput(std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]), "a centre is not finite");
+  checkInput(std::isfinite(m) && m > 1.0 && m <= 50.0,
+             "the fuzzifier m must be > 1 (and at most 50), got " + std::to_string(m));
+  checkInput(histogram.totalWeight > 0.0, "scoring needs a histogram with some weight");
   const detail::Points points(histogram);
   detail::Accumulator acc(static_cast<int>(centres.size()));
   detail::fcmPass(points, centres, m, acc);

@@ -64,14 +64,17 @@ __attribute__((target_clones("avx2", "default")))
 void fcmPass(const Points& p, const std::vector<cv::Vec3d>& centres, double m, Accumulator& acc) {
   const int c = static_cast<int>(centres.size());
   const auto cs = static_cast<std::size_t>(c);
-  // Per cluster: d2, then w u^m; float sums of the last blocks; double sums of the rest.
-  acc.scratch.assign(6 * cs * kLanes, 0.0f);
+  // Per cluster: d2, then w u^m; float sums of the last blocks; double sums of the rest;
+  // then one lane's d2 and w u^m for the point-by-point path (sized by c: no fixed bound).
+  acc.scratch.assign(6 * cs * kLanes + 2 * cs, 0.0f);
   Lanes* __restrict d2 = reinterpret_cast<Lanes*>(acc.scratch.data());
   Lanes* __restrict wum = d2 + cs;
   Lanes* __restrict fb = wum + cs;
   Lanes* __restrict fg = fb + cs;
   Lanes* __restrict fr = fg + cs;
   Lanes* __restrict fd = fr + cs;
+  float* const d2l = acc.scratch.data() + 6 * cs * kLanes;
+  float* const wuml = d2l + cs;
   const Lanes zero = {};
   acc.sums.assign((4 * cs + 2) * kLanes, 0.0);
   double* __restrict nb = acc.sums.data();  // [cluster][lane]
@@ -113,7 +116,6 @@ void fcmPass(const Points& p, const std::vector<cv::Vec3d>& centres, double m, A
       }
       pc = sumUm;
     } else {
-      float d2l[256], wuml[256];
       for (int l = 0; l < kLanes; ++l) {
         for (std::size_t i = 0; i < cs; ++i) d2l[i] = d2[i][l];
         const LaneTerms t = laneMemberships(d2l, c, w[l], m, wuml);

@@ -60,7 +60,7 @@ __attribute__((target("ssse3"))) void binKeysSsse3(const std::uint8_t* p, int n,
       _mm_storeu_si128(reinterpret_cast<__m128i*>(lows + x),
                        _mm_madd_epi16(_mm_maddubs_epi16(_mm_and_si128(v, low), lowPairs), lowWords));
   }
-  binKeysPlain<kBits, kLows>(p + 3 * x, n - x, keys + x, lows + x);
+  binKeysPlain<kBits, kLows>(p + 3 * x, n - x, keys + x, kLows ? lows + x : nullptr);  // (no offset on null)
 }
 
 // The same eight pixels per step: the two 128-bit halves hold pixels 0-3 and 4-7.
@@ -89,7 +89,7 @@ __attribute__((target("avx2"))) void binKeysAvx2(const std::uint8_t* p, int n, s
       _mm256_storeu_si256(reinterpret_cast<__m256i*>(lows + x),
                           _mm256_madd_epi16(_mm256_maddubs_epi16(_mm256_and_si256(v, low), lowPairs), lowWords));
   }
-  binKeysSsse3<kBits, kLows>(p + 3 * x, n - x, keys + x, lows + x);
+  binKeysSsse3<kBits, kLows>(p + 3 * x, n - x, keys + x, kLows ? lows + x : nullptr);
 }
 
 inline bool hasSsse3() {

@@ -119,16 +119,29 @@ TEST(ObjectClassifier, SizedSamplesGoToTheSizedTree) {
   for (const ObjectFeatures& f : x) EXPECT_EQ(loaded.predict(f).objectClass, tree.predict(f).objectClass);
   std::remove(path.c_str());
 
-  // Unsized samples of one class only make no tree: the sized tree serves them too.
+  // Unsized samples of one class only would make no tree: refused, naming the part.
   std::vector<ObjectFeatures> x2;
   std::vector<ObjectClass> y2;
   for (size_t i = 0; i < x.size(); ++i)
     if (ObjectClassifier::sized(x[i]) || y[i] == ObjectClass::Dustbin) x2.push_back(x[i]), y2.push_back(y[i]);
-  const ObjectClassifier sizedOnly = ObjectClassifier::train(x2, y2);
-  const ObjectPrediction p = sizedOnly.predict(sizedOrNot(ObjectClass::Umbrella, false, false, test));
-  EXPECT_TRUE(p.objectClass == ObjectClass::Dustbin || p.objectClass == ObjectClass::Umbrella);
+  try {
+    ObjectClassifier::train(x2, y2);
+    ADD_FAILURE() << "a one-class part was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("size is unknown are all of one class (dustbin)"), std::string::npos) << e.what();
+  }
+  // Sized samples only: one tree, and an object of unknown size is refused, not given to it.
+  std::vector<ObjectFeatures> x3;
+  std::vector<ObjectClass> y3;
+  for (size_t i = 0; i < x.size(); ++i)
+    if (ObjectClassifier::sized(x[i])) x3.push_back(x[i]), y3.push_back(y[i]);
+  const ObjectClassifier sizedOnly = ObjectClassifier::train(x3, y3);
+  const ObjectFeatures bin = sizedOrNot(ObjectClass::Dustbin, true, false, test);
+  EXPECT_EQ(sizedOnly.predict(bin).objectClass, ObjectClass::Dustbin);
+  EXPECT_THROW(sizedOnly.predict(sizedOrNot(ObjectClass::Umbrella, false, false, test)), InputError);
   sizedOnly.save(path);
   EXPECT_EQ(slurp(path).find("unsized:"), std::string::npos);
+  EXPECT_EQ(ObjectClassifier::load(path).predict(bin).objectClass, ObjectClass::Dustbin);
   std::remove(path.c_str());
 }
 

@@ -349,3 +349,28 @@ TEST(FcmBadInput, DegenerateButValidImages) {
 
 }  // namespace
 }  // namespace vigil::segment
+
+namespace {
+
+// scoreClustering is public: any centres reach the FCM pass through it. Bad ones are named;
+// many centres at m != 2 (the point-by-point path) are scored, not a stack overrun.
+TEST(ScoreClustering, BadCentresAndFuzzifierAreNamed) {
+  cv::Mat image(64, 64, CV_8UC3);
+  cv::randu(image, cv::Scalar::all(0), cv::Scalar::all(256));
+  const vigil::segment::ColourHistogram h = vigil::segment::buildColourHistogram(image, 6);
+  std::vector<cv::Vec3d> many(255);
+  for (std::size_t i = 0; i < many.size(); ++i) many[i] = cv::Vec3d(i, 255.0 - i, (3.0 * i) - 256.0 * std::floor(3.0 * i / 256.0));
+  const vigil::segment::ClusterCandidate score = vigil::segment::scoreClustering(h, many, 3.0);
+  EXPECT_EQ(score.clusters, 255);
+  EXPECT_TRUE(std::isfinite(score.objective));
+  EXPECT_GT(score.partitionCoefficient, 0.0);
+  many.push_back(cv::Vec3d(1, 2, 3));
+  EXPECT_THROW(vigil::segment::scoreClustering(h, many, 3.0), vigil::InputError);
+  EXPECT_THROW(vigil::segment::scoreClustering(h, {}, 2.0), vigil::InputError);
+  EXPECT_THROW(vigil::segment::scoreClustering(h, {cv::Vec3d(1, 2, 3)}, 1.0), vigil::InputError);
+  EXPECT_THROW(vigil::segment::scoreClustering(h, {cv::Vec3d(1, std::nan(""), 3)}, 2.0), vigil::InputError);
+  EXPECT_THROW(vigil::segment::scoreClustering(vigil::segment::ColourHistogram(), {cv::Vec3d(1, 2, 3)}, 2.0),
+               vigil::InputError);
+}
+
+}  // namespace

@@ -22,7 +22,8 @@ void expectSameAsPlain(void (*path)(const std::uint8_t*, int, std::uint32_t*, st
     for (auto& b : row) b = static_cast<std::uint8_t>(byte(rng));
     row[0] = 255, row[row.size() - 1] = 0;  // extremes in the first and last pixel
     std::vector<std::uint32_t> keys(n), lows(n), plainKeys(n), plainLows(n);
-    path(row.data(), n, keys.data(), lows.data());
+    // Without low parts the passes give no array for them (a null pointer).
+    path(row.data(), n, keys.data(), kLows ? lows.data() : nullptr);
     binKeysPlain<kBits, kLows>(row.data(), n, plainKeys.data(), plainLows.data());
     EXPECT_EQ(keys, plainKeys) << kBits << " bits, " << n << " pixels";
     if (kLows) EXPECT_EQ(lows, plainLows) << kBits << " bits, " << n << " pixels";
@@ -41,8 +42,9 @@ void checkBits() {
     expectSameAsPlain<kBits, false>(&binKeysAvx2<kBits, false>);
   }
 #endif
-  // The dispatcher, whatever it picks here.
+  // The dispatcher, whatever it picks here, with and without low parts.
   expectSameAsPlain<kBits, true>(&binKeys<kBits, true>);
+  expectSameAsPlain<kBits, false>(&binKeys<kBits, false>);
 }
 
 TEST(PixelCodes, VectorPathsGiveThePlainKeysAndLowParts) {
