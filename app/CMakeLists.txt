@@ -10,6 +10,10 @@ target_include_directories(vigil-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(vigil-cli PRIVATE vigil_engine vigil_hw vigil_app_common CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 vigil_warnings(vigil-cli)
+# `planes` exists when the engine could build its planes concern (PCL found).
+if(TARGET vigil_engine_planes)
+  target_compile_definitions(vigil-cli PRIVATE VIGIL_HAVE_PLANES)
+endif()
 
 if(VIGIL_BUILD_GUI)
   # The PDF report (Qt Gui only); vigil-cli links it for `incidents export --pdf` alone.

@@ -1,0 +1,44 @@
+#pragma once
+// 3D planes of a point cloud (SPEC.md "3D planes", thesis chapter 5): sequential RANSAC.
+// Fit a plane ax + by + cz + d = 0 (unit normal) to the remaining points, keep the points
+// within `threshold` metres of it as that plane's inliers, remove them and repeat, until
+// `maxPlanes` planes are found or the best plane has fewer than `minInliers` points. Each
+// plane is refitted by least squares (PCA) on its inliers before they are taken. Seeded
+// and deterministic.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "vigil/core/progress.h"
+
+namespace vigil::planes {
+
+struct PlaneOptions {
+  double threshold = 0.02;   // metres: |ax + by + cz + d| below this is an inlier
+  int maxPlanes = 8;
+  int minInliers = 50;       // a plane with fewer inliers ends the search
+  int maxIterations = 2000;  // RANSAC samples per plane at most (fewer once 99 % sure)
+  std::uint32_t seed = 1;
+  // Throws InputError naming the bad value.
+  void check() const;
+};
+
+struct Plane {
+  // Unit normal (a, b, c), oriented towards the sensor (the origin lies on its positive
+  // side; for a plane through the origin, b >= 0).
+  double a = 0, b = 0, c = 0, d = 0;
+  int inliers = 0;
+};
+
+struct PlaneResult {
+  std::vector<Plane> planes;  // in the order found (largest first, as RANSAC takes them)
+  std::vector<int> labels;    // per input point: its plane's index, or -1
+};
+
+// Non-finite points are never inliers (label -1). Throws InputError for bad options or
+// fewer than 3 finite points.
+PlaneResult extractPlanes(const std::vector<Eigen::Vector3f>& points, const PlaneOptions& options,
+                          Progress& progress = Progress::none());
+
+}  // namespace vigil::planes
