@@ -4,4 +4,11 @@
 add_executable(vigil_bench bench_main.cpp bench_render.cpp bench_segment.cpp bench_vp.cpp bench_photometric.cpp bench_incidents.cpp)
 target_link_libraries(vigil_bench PRIVATE vigil_hw benchmark::benchmark opencv_core)
 vigil_warnings(vigil_bench)
+# The planes against PCL's own RANSAC (the one other PCL translation unit).
+if(TARGET vigil_engine_planes)
+  target_sources(vigil_bench PRIVATE bench_planes.cpp)
+  target_link_libraries(vigil_bench PRIVATE vigil_engine_planes ${PCL_LIBRARIES})
+  target_include_directories(vigil_bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  target_compile_definitions(vigil_bench PRIVATE ${PCL_DEFINITIONS})
+endif()
 add_custom_target(bench DEPENDS vigil_bench)
