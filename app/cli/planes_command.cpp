@@ -43,6 +43,8 @@ class PlanesCommand : public Command {
     app.add_option("--max-planes", options_.maxPlanes, "At most this many planes, 1..64 (default 8)");
     app.add_option("--min-inliers", options_.minInliers, "A plane with fewer inliers ends the search (default 50)");
     app.add_option("--iterations", options_.maxIterations, "RANSAC samples per plane at most (default 2000)");
+    app.add_option("--region-gap", options_.regionGap,
+                   "Coplanar parts further apart than this (metres) are separate regions (default 0.1)");
     app.add_option("--seed", seed_, "Random seed, 0..4294967295 (default 1)");
     app.add_option("--out", out_, "PLY file of the cloud coloured by plane");
     app.add_flag("--json", json_, "Print JSON");
@@ -64,7 +66,14 @@ class PlanesCommand : public Command {
     nlohmann::json list = nlohmann::json::array();
     int onPlanes = 0;
     for (const planes::Plane& p : result.planes) {
-      list.push_back({{"a", p.a}, {"b", p.b}, {"c", p.c}, {"d", p.d}, {"inliers", p.inliers}});
+      nlohmann::json regions = nlohmann::json::array();
+      for (const planes::PlaneRegion& r : p.regions)
+        regions.push_back({{"inliers", r.inliers},
+                           {"centre", {r.centre.x(), r.centre.y(), r.centre.z()}},
+                           {"min", {r.min.x(), r.min.y(), r.min.z()}},
+                           {"max", {r.max.x(), r.max.y(), r.max.z()}}});
+      list.push_back({{"a", p.a}, {"b", p.b}, {"c", p.c}, {"d", p.d}, {"inliers", p.inliers},
+                      {"regions", regions}, {"fragment_points", p.fragmentPoints}});
       onPlanes += p.inliers;
     }
     const nlohmann::json out = {{"planes", list},
@@ -77,7 +86,8 @@ class PlanesCommand : public Command {
     } else {
       for (std::size_t i = 0; i < result.planes.size(); ++i) {
         const planes::Plane& p = result.planes[i];
-        std::printf("plane %zu: %.4f x %+.4f y %+.4f z %+.4f = 0, %d inliers\n", i + 1, p.a, p.b, p.c, p.d, p.inliers);
+        std::printf("plane %zu: %.4f x %+.4f y %+.4f z %+.4f = 0, %d inliers in %zu region(s)\n", i + 1, p.a, p.b,
+                    p.c, p.d, p.inliers, p.regions.size());
       }
       std::printf("%zu points, %d on no plane\n", points.size(), static_cast<int>(points.size()) - onPlanes);
     }

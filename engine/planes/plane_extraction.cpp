@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <unordered_map>
 
 #include "vigil/core/error.h"
 
@@ -60,6 +61,58 @@ void orient(Candidate& p) {
   if (flip) p.n = -p.n, p.d = -p.d;
 }
 
+// The connected parts of the points `members` (indices into points): points in the same or
+// in touching cells of a regionGap grid are joined, so parts closer than the gap always
+// join and parts more than 2√3 gaps apart never do.
+void splitRegions(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& members, double gap,
+                  int minRegion, Plane& plane) {
+  std::unordered_map<std::int64_t, int> cellOf;  // cell key -> cell index
+  std::vector<Eigen::Vector3i> cells;
+  std::vector<int> cellOfPoint(members.size());
+  auto key = [](const Eigen::Vector3i& c) {
+    return (static_cast<std::int64_t>(c.x() & 0x1fffff) << 42) | (static_cast<std::int64_t>(c.y() & 0x1fffff) << 21) |
+           static_cast<std::int64_t>(c.z() & 0x1fffff);
+  };
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    const Eigen::Vector3f& p = points[members[k]];
+    const Eigen::Vector3i c((p / static_cast<float>(gap)).array().floor().cast<int>());
+    const auto [it, added] = cellOf.emplace(key(c), static_cast<int>(cells.size()));
+    if (added) cells.push_back(c);
+    cellOfPoint[k] = it->second;
+  }
+  std::vector<int> parent(cells.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  auto find = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it = cellOf.find(key(cells[i] + Eigen::Vector3i(dx, dy, dz)));
+          if (it != cellOf.end()) parent[find(static_cast<int>(i))] = find(it->second);
+        }
+  std::unordered_map<int, PlaneRegion> byRoot;
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    PlaneRegion& r = byRoot[find(cellOfPoint[k])];
+    const Eigen::Vector3d p = points[members[k]].cast<double>();
+    if (r.inliers == 0) r.min = r.max = p;
+    r.min = r.min.cwiseMin(p), r.max = r.max.cwiseMax(p);
+    r.centre += p;
+    ++r.inliers;
+  }
+  for (auto& [root, r] : byRoot) {
+    r.centre /= r.inliers;
+    if (r.inliers >= minRegion) plane.regions.push_back(r);
+    else plane.fragmentPoints += r.inliers;
+  }
+  std::sort(plane.regions.begin(), plane.regions.end(), [](const PlaneRegion& a, const PlaneRegion& b) {
+    if (a.inliers != b.inliers) return a.inliers > b.inliers;
+    return std::lexicographical_compare(a.centre.data(), a.centre.data() + 3, b.centre.data(), b.centre.data() + 3);
+  });
+}
+
 }  // namespace
 
 void PlaneOptions::check() const {
@@ -70,6 +123,8 @@ void PlaneOptions::check() const {
   checkInput(minInliers >= 3, "a plane needs at least 3 inliers, got " + std::to_string(minInliers));
   checkInput(maxIterations >= 1 && maxIterations <= 1000000,
              "RANSAC iterations must lie in 1..1000000, got " + std::to_string(maxIterations));
+  checkInput(std::isfinite(regionGap) && regionGap >= 1e-3 && regionGap <= 100.0,
+             "the region gap must lie in [0.001, 100] metres, got " + std::to_string(regionGap));
 }
 
 PlaneResult extractPlanes(const std::vector<Eigen::Vector3f>& points, const PlaneOptions& options,
@@ -119,9 +174,15 @@ PlaneResult extractPlanes(const std::vector<Eigen::Vector3f>& points, const Plan
     if (in.size() < first.size()) refined = best, in = first;
     orient(refined);
     const int index = static_cast<int>(result.planes.size());
-    result.planes.push_back({refined.n.x(), refined.n.y(), refined.n.z(), refined.d, static_cast<int>(in.size())});
+    Plane plane;
+    plane.a = refined.n.x(), plane.b = refined.n.y(), plane.c = refined.n.z(), plane.d = refined.d;
+    plane.inliers = static_cast<int>(in.size());
     std::vector<char> taken(free.size(), 0);
-    for (int k : in) taken[k] = 1, result.labels[free[k]] = index;
+    std::vector<int> members;
+    members.reserve(in.size());
+    for (int k : in) taken[k] = 1, result.labels[free[k]] = index, members.push_back(free[k]);
+    splitRegions(points, members, options.regionGap, std::max(3, options.minInliers / 10), plane);
+    result.planes.push_back(std::move(plane));
     std::vector<int> rest;
     rest.reserve(free.size() - in.size());
     for (int k = 0; k < static_cast<int>(free.size()); ++k)

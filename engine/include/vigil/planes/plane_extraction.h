@@ -20,8 +20,19 @@ struct PlaneOptions {
   int minInliers = 50;       // a plane with fewer inliers ends the search
   int maxIterations = 2000;  // RANSAC samples per plane at most (fewer once 99 % sure)
   std::uint32_t seed = 1;
+  // Coplanar but disjoint parts of a plane (two table tops at one height) are told apart:
+  // inliers linked by steps shorter than `regionGap` metres form one region (steps longer
+  // than 2√3 gaps never link).
+  double regionGap = 0.1;
   // Throws InputError naming the bad value.
   void check() const;
+};
+
+// A connected part of a plane's inliers.
+struct PlaneRegion {
+  int inliers = 0;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // mean of its points
+  Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();  // bounding box
 };
 
 struct Plane {
@@ -29,6 +40,10 @@ struct Plane {
   // side; for a plane through the origin, b >= 0).
   double a = 0, b = 0, c = 0, d = 0;
   int inliers = 0;
+  // Largest first; parts of fewer than max(3, minInliers / 10) points are not listed
+  // (`fragmentPoints` counts them).
+  std::vector<PlaneRegion> regions;
+  int fragmentPoints = 0;
 };
 
 struct PlaneResult {

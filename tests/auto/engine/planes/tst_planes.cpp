@@ -63,6 +63,35 @@ TEST(Planes, FloorThenWallOfANoisyRoom) {
   EXPECT_EQ(again.planes[0].a, r.planes[0].a);
 }
 
+// Two table tops at one height, 1 m apart: one plane, two regions (the thesis's boundary
+// improvement); the floor of the room is one region.
+TEST(Planes, CoplanarButDisjointPartsAreSeparateRegions) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(0.0f, 0.6f);
+  std::vector<Eigen::Vector3f> p;
+  for (int i = 0; i < 2000; ++i) p.emplace_back(-1.6f + u(rng), -0.5f, -2.0f - u(rng));  // left top
+  for (int i = 0; i < 1000; ++i) p.emplace_back(0.0f + u(rng), -0.5f, -2.0f - u(rng));   // right top, 1 m on
+  PlaneOptions o;
+  o.maxPlanes = 2;
+  const PlaneResult r = extractPlanes(p, o);
+  ASSERT_EQ(r.planes.size(), 1u);
+  ASSERT_EQ(r.planes[0].regions.size(), 2u);
+  EXPECT_EQ(r.planes[0].regions[0].inliers, 2000) << "largest first";
+  EXPECT_EQ(r.planes[0].regions[1].inliers, 1000);
+  EXPECT_NEAR(r.planes[0].regions[0].centre.x(), -1.3, 0.02);
+  EXPECT_NEAR(r.planes[0].regions[1].centre.x(), 0.3, 0.02);
+  EXPECT_NEAR(r.planes[0].regions[1].min.x(), 0.0, 0.01);
+  EXPECT_NEAR(r.planes[0].regions[1].max.x(), 0.6, 0.01);
+  EXPECT_EQ(r.planes[0].fragmentPoints, 0);
+  // A gap wider than the tables' distance joins them.
+  o.regionGap = 1.5;
+  EXPECT_EQ(extractPlanes(p, o).planes.at(0).regions.size(), 1u);
+  const PlaneResult roomPlanes = extractPlanes(room(3), PlaneOptions());
+  EXPECT_EQ(roomPlanes.planes.at(0).regions.size(), 1u) << "the floor is one piece";
+  o.regionGap = 0;
+  EXPECT_THROW(extractPlanes(p, o), InputError);
+}
+
 TEST(Planes, ATighterThresholdTakesFewerNoisyPoints) {
   const std::vector<Eigen::Vector3f> points = room(4);
   PlaneOptions options;
