@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "command.h"
+#include "number_list.h"
 #include "quiet_stderr.h"
 #include "vigil/calib/radial_from_lines.h"
 #include "vigil/calib/vp_calibration.h"
@@ -16,18 +17,7 @@ namespace {
 
 // "x,y" or "x,y,w" (w = 0: at infinity).
 VanishingPoint parseVp(const std::string& text) {
-  std::vector<double> v;
-  std::stringstream in(text);
-  std::string part;
-  while (std::getline(in, part, ',')) {
-    try {
-      size_t used = 0;
-      v.push_back(std::stod(part, &used));
-      checkInput(used == part.size(), "");
-    } catch (const std::exception&) {
-      throw InputError("--vp \"" + text + "\" is not x,y or x,y,w");
-    }
-  }
+  const std::vector<double> v = parseNumberList<double>(text, "--vp \"" + text + "\" is not x,y or x,y,w");
   checkInput((v.size() == 2 || v.size() == 3) && std::isfinite(v[0]) && std::isfinite(v[1]),
              "--vp \"" + text + "\" is not x,y or x,y,w");
   VanishingPoint vp;

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "command.h"
+#include "number_list.h"
 #include "photometric_inputs.h"
 #include "vigil/classify/object_classifier.h"
 #include "vigil/classify/verdict.h"
@@ -13,19 +14,9 @@ namespace vigil::cli {
 namespace {
 
 cv::Rect parseRoi(const std::string& text) {
-  std::vector<int> v;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    try {
-      size_t used = 0;
-      v.push_back(std::stoi(item, &used));
-      checkInput(used == item.size(), "");
-    } catch (const std::exception&) {
-      throw InputError("--roi \"" + text + "\" is not x,y,w,h (four integers, pixels)");
-    }
-  }
-  checkInput(v.size() == 4, "--roi \"" + text + "\" is not x,y,w,h (four integers, pixels)");
+  const std::string problem = "--roi \"" + text + "\" is not x,y,w,h (four integers, pixels)";
+  const std::vector<int> v = parseNumberList<int>(text, problem);
+  checkInput(v.size() == 4, problem);
   return {v[0], v[1], v[2], v[3]};
 }
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "command.h"
+#include "number_list.h"
 #include "quiet_stderr.h"
 #include "vigil/core/error.h"
 #include "vigil/planes/cloud_io.h"
@@ -14,19 +15,9 @@ namespace vigil::cli {
 namespace {
 
 planes::DepthIntrinsics parseIntrinsics(const std::string& text) {
-  std::vector<double> v;
-  std::stringstream in(text);
-  std::string part;
-  while (std::getline(in, part, ',')) {
-    try {
-      size_t used = 0;
-      v.push_back(std::stod(part, &used));
-      checkInput(used == part.size(), "");
-    } catch (const std::exception&) {
-      throw InputError("--intrinsics \"" + text + "\" is not fx,fy,cx,cy");
-    }
-  }
-  checkInput(v.size() == 4, "--intrinsics \"" + text + "\" is not fx,fy,cx,cy");
+  const std::string problem = "--intrinsics \"" + text + "\" is not fx,fy,cx,cy";
+  const std::vector<double> v = parseNumberList<double>(text, problem);
+  checkInput(v.size() == 4, problem);
   return {v[0], v[1], v[2], v[3]};
 }
 

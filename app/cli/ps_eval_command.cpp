@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "command.h"
+#include "number_list.h"
 #include "vigil/core/error.h"
 #include "vigil/photometric/diligent_dataset.h"
 
@@ -17,18 +18,7 @@ std::vector<int> parseLights(const std::string& text, int count) {
     for (int k = 1; k <= count; ++k) out.push_back(k);
     return out;
   }
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    try {
-      size_t used = 0;
-      out.push_back(std::stoi(item, &used));
-      checkInput(used == item.size(), "");
-    } catch (const std::exception&) {
-      throw InputError("--lights \"" + text + "\" is not a list of light numbers like 44,92 or all");
-    }
-  }
-  return out;
+  return parseNumberList<int>(text, "--lights \"" + text + "\" is not a list of light numbers like 44,92 or all");
 }
 
 class PsEvalCommand : public Command {
