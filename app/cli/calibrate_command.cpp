@@ -1,7 +1,6 @@
 // vigil-cli calibrate: focal length, principal point and rotation from two or three VPs,
 // given (--vp) or detected on an image (--image).
 #include <cmath>
-#include <sstream>
 
 #include "command.h"
 #include "number_list.h"

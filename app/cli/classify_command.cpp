@@ -1,6 +1,5 @@
 // vigil-cli classify: knife / umbrella / uncertain for the item inside a rectangle.
 
-#include <sstream>
 
 #include "command.h"
 #include "number_list.h"

@@ -2,7 +2,6 @@
 // camera's intrinsics) by sequential RANSAC (engine/planes), with a PLY coloured by plane.
 #ifdef VIGIL_HAVE_PLANES
 #include <cmath>
-#include <sstream>
 
 #include "command.h"
 #include "number_list.h"
