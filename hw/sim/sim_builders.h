@@ -10,6 +10,10 @@ namespace vigil::sim {
 LightRig cameraLightRig(const SceneOptions& o, double halfBaseline, const Eigen::Vector3d& aimVigil,
                         bool nearLights, double intensity);
 
+// The vanishing points of the world's axes: Y (labelled `alongY`: the tracks at the station),
+// X (horizontal) and Z (vertical), in that order.
+void addWorldAxisVps(SimScene& s, VpLabel alongY);
+
 // The furniture scene (sim_scene.h).
 SimScene buildFurniture(const SceneOptions& o);
 

@@ -210,12 +210,7 @@ SimScene buildFurniture(const SceneOptions& o) {
   s.rig = cameraLightRig(o, 3.95, s.items[0].centre, o.nearLights.value_or(true), 0.65 + 0.3 * u(rng));
   s.rig.beamSigmaDeg = 12.0;
   s.sensor.noiseSigma = o.noiseSigma;
-  s.vps.push_back(VanishingPoint::fromHomogeneous(s.camera.vanishingPoint(Eigen::Vector3d::UnitY()),
-                                                  VpLabel::Other));
-  s.vps.push_back(VanishingPoint::fromHomogeneous(s.camera.vanishingPoint(Eigen::Vector3d::UnitX()),
-                                                  VpLabel::Horizontal));
-  s.vps.push_back(VanishingPoint::fromHomogeneous(s.camera.vanishingPoint(Eigen::Vector3d::UnitZ()),
-                                                  VpLabel::Vertical));
+  addWorldAxisVps(s, VpLabel::Other);
   return s;
 }
 

@@ -61,8 +61,10 @@ std::vector<Eigen::Vector3d> lightOffsets(int count, double halfBaseline) {
   return out;
 }
 
-LightRig makeRig(const SceneOptions& o, double halfBaseline, const Eigen::Vector3d& aimVigil,
-                 bool nearLights, double intensity) {
+}  // namespace
+
+LightRig cameraLightRig(const SceneOptions& o, double halfBaseline, const Eigen::Vector3d& aimVigil,
+                        bool nearLights, double intensity) {
   LightRig rig;
   rig.ambient = o.ambient;
   for (const Eigen::Vector3d& offset : lightOffsets(o.lightCount, halfBaseline)) {
@@ -74,6 +76,16 @@ LightRig makeRig(const SceneOptions& o, double halfBaseline, const Eigen::Vector
   }
   return rig;
 }
+
+void addWorldAxisVps(SimScene& s, VpLabel alongY) {
+  s.vps.push_back(VanishingPoint::fromHomogeneous(s.camera.vanishingPoint(Eigen::Vector3d::UnitY()), alongY));
+  s.vps.push_back(VanishingPoint::fromHomogeneous(s.camera.vanishingPoint(Eigen::Vector3d::UnitX()),
+                                                  VpLabel::Horizontal));
+  s.vps.push_back(VanishingPoint::fromHomogeneous(s.camera.vanishingPoint(Eigen::Vector3d::UnitZ()),
+                                                  VpLabel::Vertical));
+}
+
+namespace {
 
 // The held item in a close-up or the station: knife (handle + flat blade) or folded
 // umbrella (canopy cylinder + handle). centre is the middle of the analysed part; axis its
@@ -172,7 +184,7 @@ SimScene buildBoard(const SceneOptions& o) {
   }
   scene.build();
   const bool nearLights = o.nearLights.value_or(false);
-  s.rig = makeRig(o, 0.76, {0.0, 0.0, boardZ}, nearLights, 0.75);
+  s.rig = cameraLightRig(o, 0.76, {0.0, 0.0, boardZ}, nearLights, 0.75);
   s.sensor.noiseSigma = o.noiseSigma;
   // The board's own directions lie in the image plane: both VPs at infinity.
   s.vps.push_back(VanishingPoint::fromHomogeneous(
@@ -215,7 +227,7 @@ SimScene buildCloseUp(const SceneOptions& o, bool knife) {
   scene.nameObject(kItemHandle, knife ? "knife handle" : "umbrella handle");
   scene.nameObject(kHand, "hand");
   scene.build();
-  s.rig = makeRig(o, 0.76, centre, o.nearLights.value_or(false), 0.75);
+  s.rig = cameraLightRig(o, 0.76, centre, o.nearLights.value_or(false), 0.75);
   s.sensor.noiseSigma = o.noiseSigma;
   ItemTruth item;
   item.objectId = kItem;
@@ -474,24 +486,14 @@ SimScene buildStation(const SceneOptions& o) {
   s.walkers = buildWalkers(o, o.timeSeconds, &s.people);
 
   // Long-range rig of the thesis: lights 7.9 m apart beside the camera, aimed at the item.
-  s.rig = makeRig(o, 3.95, item.centre, o.nearLights.value_or(true), 0.8);
+  s.rig = cameraLightRig(o, 3.95, item.centre, o.nearLights.value_or(true), 0.8);
   s.rig.beamSigmaDeg = 12.0;  // spotlights: they light the target, not the whole station
   s.sensor.noiseSigma = o.noiseSigma;
-  s.vps.push_back(VanishingPoint::fromHomogeneous(s.camera.vanishingPoint(Eigen::Vector3d::UnitY()),
-                                                  VpLabel::Tracks));
-  s.vps.push_back(VanishingPoint::fromHomogeneous(s.camera.vanishingPoint(Eigen::Vector3d::UnitX()),
-                                                  VpLabel::Horizontal));
-  s.vps.push_back(VanishingPoint::fromHomogeneous(s.camera.vanishingPoint(Eigen::Vector3d::UnitZ()),
-                                                  VpLabel::Vertical));
+  addWorldAxisVps(s, VpLabel::Tracks);
   return s;
 }
 
 }  // namespace
-
-LightRig cameraLightRig(const SceneOptions& o, double halfBaseline, const Eigen::Vector3d& aimVigil,
-                        bool nearLights, double intensity) {
-  return makeRig(o, halfBaseline, aimVigil, nearLights, intensity);
-}
 
 const char* toString(SceneKind kind) {
   switch (kind) {
