@@ -800,16 +800,10 @@ void MainWindow::updateAnalysisTexts() {
           .arg(locale.toString(100.0 * result.validFraction, 'f', 0))
           .arg(locale.toString(result.captureMs, 'f', 0))
           .arg(locale.toString(result.solveMs, 'f', 0)));
-  if (result.hasVerdict) {
-    verdictPanel_->showVerdict(result.verdict, result.confidence, result.reason,
-                               result.distances);
-    const widgets::ProfileSet profiles = profileSetOf(result);
-    if (profiles.isEmpty())
-      verdictPanel_->showNoProfile(tr("No profile: too few measured pixels across the item."));
-    else
-      verdictPanel_->setProfiles(profiles);
-  } else
-    verdictPanel_->showUnavailable();
+  // The verdict panel and its charts retranslate themselves; only this window's own text
+  // about a missing profile is set again here.
+  if (result.hasVerdict && profileSetOf(result).isEmpty())
+    verdictPanel_->showNoProfile(tr("No profile: too few measured pixels across the item."));
 }
 
 void MainWindow::showAnalysisResult(const AnalysisResult& result) {
@@ -821,6 +815,14 @@ void MainWindow::showAnalysisResult(const AnalysisResult& result) {
   analysisProgress_->hide();
   cancelButton_->hide();
   normalMapView_->setNormalMap(result.map);
+  // The charts are built once per result (updateAnalysisTexts() runs on every retranslate).
+  if (result.hasVerdict) {
+    verdictPanel_->showVerdict(result.verdict, result.confidence, result.reason, result.distances);
+    const widgets::ProfileSet profiles = profileSetOf(result);
+    if (!profiles.isEmpty()) verdictPanel_->setProfiles(profiles);
+  } else {
+    verdictPanel_->showUnavailable();
+  }
   updateAnalysisTexts();
   const QLocale locale;
   statusBar()->showMessage(tr("Analysis done: %1 % of the region measured")
