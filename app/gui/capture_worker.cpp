@@ -132,6 +132,10 @@ bool CaptureWorker::openCurrent() {
   return true;
 }
 
+void CaptureWorker::announceZones() {
+  if (station_) emit zonesFound(stationZones());
+}
+
 void CaptureWorker::switchCamera(int index) {
   if (index < 0 || index >= cameras_.size() || (index == current_ && camera_)) return;
   const bool looping = camera_ != nullptr;

@@ -93,6 +93,8 @@ class CaptureWorker : public QObject {
   // light cycle stops), then opened(), zonesFound() and the lights' states follow as at
   // start. Out of range or already live: nothing.
   void switchCamera(int index);
+  // zonesFound() again for the live camera (after a technician saved its zones).
+  void announceZones();
 
  signals:
   void opened(const vigil::widgets::StationInfo& info);

@@ -112,6 +112,10 @@ void LiveStation::setLight(int light, bool on) {
                             Q_ARG(bool, on));
 }
 
+void LiveStation::reloadZones() {
+  QMetaObject::invokeMethod(worker_.get(), &CaptureWorker::announceZones, Qt::QueuedConnection);
+}
+
 void LiveStation::switchCamera(int index) {
   if (!lockReason_.isEmpty()) {
     emit switchRefused(lockReason_);

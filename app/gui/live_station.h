@@ -47,6 +47,9 @@ class LiveStation : public QObject {
   // Queued to the worker.
   void setLight(int light, bool on);
   void allOff();
+  // The live camera's zones announced again (queued to the worker): a zones file saved
+  // meanwhile is applied (preferSavedZones).
+  void reloadZones();
   // Makes camera `index` live (queued to the worker), unless the camera is locked: then
   // switchRefused() says why.
   void switchCamera(int index);

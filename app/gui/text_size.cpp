@@ -46,18 +46,15 @@ TextSize::TextSize(QObject* parent) : QObject(parent) {
   smaller_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Minus));
   normal_ = new QAction(this);
   normal_->setObjectName(QStringLiteral("normalTextAction"));
-  connect(larger_, &QAction::triggered, this, [this] {
-    setScale(scale() + kStep);
-    updateActions();
-  });
-  connect(smaller_, &QAction::triggered, this, [this] {
-    setScale(scale() - kStep);
-    updateActions();
-  });
-  connect(normal_, &QAction::triggered, this, [this] {
-    setScale(1.0);
-    updateActions();
-  });
+  auto scaleTo = [this](auto target) {
+    return [this, target] {
+      setScale(target());
+      updateActions();
+    };
+  };
+  connect(larger_, &QAction::triggered, this, scaleTo([] { return scale() + kStep; }));
+  connect(smaller_, &QAction::triggered, this, scaleTo([] { return scale() - kStep; }));
+  connect(normal_, &QAction::triggered, this, scaleTo([] { return 1.0; }));
   retranslate();
 }
 

@@ -53,6 +53,8 @@ void CameraStrip::setThumbnail(int index, const QImage& image) {
 
 void CameraStrip::setHealth(int index, const QString& text, bool healthy) {
   if (index < 0 || index >= tiles_.size()) return;
+  // The live tile's health comes 4 times a second: restyle only on a change.
+  if (tiles_[index].health == text && tiles_[index].healthy == healthy) return;
   tiles_[index].health = text;
   tiles_[index].healthy = healthy;
   refresh(index);

@@ -4,10 +4,6 @@
 #include "commissioning_window.h"
 #include "live_station.h"
 #include "session_controller.h"
-#include "zone_watch.h"
-#include "vigil/zones/zone.h"
-
-#include <QDir>
 
 namespace vigil::gui {
 
@@ -32,20 +28,15 @@ void CommissioningRoute::open(const QString& technician) {
     window_->setAttribute(Qt::WA_QuitOnClose, false);
     connect(station_.worker(), &CaptureWorker::frameReady, window_,
             [w = window_.data()](const QImage& image, quint64, qint64) { w->showLiveFrame(image); });
-    connect(window_, &CommissioningWindow::zonesSaved, this, [this](const QString&, const QString& file) {
-      // The live alarms use the technician's zones from now on (the file was just checked
-      // and written by the engine).
-      try {
-        station_.zoneWatch()->setZones(zones::loadZones(QDir::toNativeSeparators(file).toStdString()));
-      } catch (const std::exception&) {
-        // The watch keeps its zones; the editor has already said whether the save worked.
-      }
-    });
+    // The live alarms use the technician's zones from now on: the worker announces the
+    // camera's zones again and the station applies the saved file, scaled to the frames
+    // (preferSavedZones), off the GUI thread.
+    connect(window_, &CommissioningWindow::zonesSaved, &station_, &LiveStation::reloadZones);
   }
   // Its zones and VP checks are this camera's: the operator's strip keeps it live meanwhile.
   station_.lockCamera(tr("the commissioning window is open for this camera: close it first"));
   connect(window_, &QObject::destroyed, &station_, &LiveStation::unlockCamera, Qt::UniqueConnection);
-    window_->setCamera(camera_.isEmpty() ? QStringLiteral("camera") : camera_);
+  window_->setCamera(camera_.isEmpty() ? QStringLiteral("camera") : camera_);
   window_->setTechnician(technician);
   window_->show();
   window_->raise();

@@ -1,11 +1,17 @@
 // LiveStation + CaptureWorker: frames arrive in the GUI thread from the capture thread,
 // light commands go through the worker, stop() joins the thread and leaves every light off.
 #include "live_station.h"
+#include "zone_watch.h"
+#include "zones_file.h"
+#include "vigil/zones/zone.h"
 #include "qt_test_application.h"
 
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
 #include <QMap>
 #include <QThread>
 
@@ -186,6 +192,45 @@ TEST(LiveStation, OtherCamerasSendPreviewsAndOneCanBeMadeLive) {
   EXPECT_EQ(opened.size(), 3);
   station.stop();
   EXPECT_EQ(worker->lightStates(), (QVector<bool>{false, false}));
+}
+
+}  // namespace
+
+namespace {
+
+// After a technician saves the live camera's zones, reloadZones() has the zone watch use
+// them (read off the GUI thread, through preferSavedZones like at start).
+TEST(LiveStation, SavedZonesReachTheWatchOnReload) {
+  vigil::test::ensureApplication();
+  vigil::hw::SimStationOptions options;  // the station: its yellow band
+  options.scene.width = 320;
+  options.scene.height = 240;
+  LiveStation station(options, 1);
+  QStringList names;
+  QObject context;
+  QObject::connect(station.zoneWatch(), &vigil::gui::ZoneWatch::statusChanged, &context,
+                   [&](const vigil::gui::ZoneStatus& s) {
+                     names = s.names;
+                     station.zoneWatch()->acknowledgeStatus();
+                   });
+  const QString file = vigil::gui::zonesFilePath(QStringLiteral("simulated station"));
+  QFile::remove(file);
+  station.start();
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return names.contains(QStringLiteral("yellow band")); }, 30000));
+  vigil::zones::CameraZones saved;
+  saved.camera = "simulated station";
+  saved.imageSize = cv::Size(640, 480);  // saved at another size: scaled to the frames
+  vigil::zones::Zone zone;
+  zone.name = "test zone";
+  zone.polygon = {{10, 10}, {200, 10}, {200, 200}, {10, 200}};
+  saved.zones.push_back(zone);
+  ASSERT_TRUE(QDir().mkpath(QFileInfo(file).absolutePath()));
+  vigil::zones::saveZones(saved, file.toStdString());
+  station.reloadZones();
+  EXPECT_TRUE(vigil::test::waitUntil([&] { return names == QStringList{QStringLiteral("test zone")}; }, 30000))
+      << names.join(u',').toStdString();
+  station.stop();
+  QFile::remove(file);
 }
 
 }  // namespace

@@ -12,7 +12,6 @@ class HeadlineLabel : public QLabel {
 
  public:
   explicit HeadlineLabel(double factor, QWidget* parent = nullptr);
-  double factor() const { return factor_; }
 
  private:
   void followApplicationFont();
