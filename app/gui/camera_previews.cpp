@@ -1,6 +1,5 @@
 #include "camera_previews.h"
 
-#include "vigil/hw/sim/render_set.h"
 #include "vigil/widgets/image_conversion.h"
 
 #include <algorithm>
@@ -40,10 +39,9 @@ void CameraPreviews::renderNext() {
       station = std::make_shared<hw::SimStation>(small);
     }
     const hw::Clock::time_point now = hw::Clock::now();
-    const auto slot = static_cast<int>(
-        static_cast<long long>(std::chrono::duration<double>(now - station->start()).count() *
-                               station->options().fps) % 1000000);
-    const cv::Mat frame = station->render(now, sim::frameNoiseSeed(station->options().scene.seed, slot + 16));
+    const auto slot = static_cast<std::uint64_t>(
+        std::max(0.0, std::chrono::duration<double>(now - station->start()).count() * station->options().fps));
+    const cv::Mat frame = station->render(now, station->frameSeed(slot));
     emit previewReady(index, widgets::toQImage(frame));
   } catch (const std::exception&) {
     station.reset();  // tried again at its next turn

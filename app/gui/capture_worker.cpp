@@ -65,7 +65,6 @@ CaptureWorker::CaptureWorker(const hw::SimStationOptions& options, QObject* pare
 CaptureWorker::CaptureWorker(const QVector<hw::SimStationOptions>& cameras, QObject* parent)
     : QObject(parent), cameras_(cameras) {
   if (cameras_.isEmpty()) cameras_.push_back(hw::SimStationOptions());
-  options_ = cameras_.front();
 }
 
 QVector<hw::SimStationOptions> CaptureWorker::simulatedCameras(const hw::SimStationOptions& first,
@@ -104,24 +103,21 @@ void CaptureWorker::open() {
 }
 
 bool CaptureWorker::openCurrent() {
-  options_ = cameras_[current_];
   try {
-    station_ = std::make_shared<hw::SimStation>(options_);
+    station_ = std::make_shared<hw::SimStation>(liveOptions());
     camera_ = std::make_unique<hw::SimCamera>(station_);
     lights_ = std::make_unique<hw::SimLights>(station_);
     lights_->allOff();
   } catch (const std::exception& e) {
-    camera_.reset();
-    lights_.reset();
-    station_.reset();
+    closeCurrent();
     emit failed(QString::fromStdString(e.what()));
     return false;
   }
   widgets::StationInfo info;
   info.sourceName = QString::fromStdString(camera_->name());
-  info.scene = QString::fromLatin1(sim::toString(options_.scene.kind));
-  info.seed = options_.scene.seed;
-  info.frameSize = QSize(options_.scene.width, options_.scene.height);
+  info.scene = QString::fromLatin1(sim::toString(liveOptions().scene.kind));
+  info.seed = liveOptions().scene.seed;
+  info.frameSize = QSize(liveOptions().scene.width, liveOptions().scene.height);
   info.nominalFps = camera_->nominalFps();
   info.lightCount = lights_->lightCount();
   for (const hw::SimStationOptions& c : cameras_) info.cameras.push_back(QString::fromStdString(c.cameraName));
@@ -130,6 +126,12 @@ bool CaptureWorker::openCurrent() {
   emit zonesFound(stationZones());
   reportLights();
   return true;
+}
+
+void CaptureWorker::closeCurrent() {
+  camera_.reset();
+  lights_.reset();
+  station_.reset();
 }
 
 void CaptureWorker::announceZones() {
@@ -141,9 +143,7 @@ void CaptureWorker::switchCamera(int index) {
   const bool looping = camera_ != nullptr;
   if (cycling_) stopCycling();
   switchAllOff();
-  camera_.reset();
-  lights_.reset();
-  station_.reset();
+  closeCurrent();
   current_ = index;
   if (openCurrent() && !looping)
     QMetaObject::invokeMethod(this, &CaptureWorker::step, Qt::QueuedConnection);
@@ -247,7 +247,7 @@ void CaptureWorker::stepCycling() {
 zones::CameraZones CaptureWorker::stationZones() const {
   zones::CameraZones z;
   z.camera = camera_ ? camera_->name() : std::string();
-  z.imageSize = cv::Size(options_.scene.width, options_.scene.height);
+  z.imageSize = cv::Size(liveOptions().scene.width, liveOptions().scene.height);
   const std::vector<Eigen::Vector2d> band = sim::bandInImage(station_->world(), 0.0);
   if (band.empty()) return z;
   std::vector<cv::Point2d> quad;

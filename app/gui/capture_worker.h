@@ -123,6 +123,8 @@ class CaptureWorker : public QObject {
  private:
   // Opens cameras_[current_]; false (after failed()) when it cannot be opened.
   bool openCurrent();
+  void closeCurrent();  // the live camera's station, camera and lights let go
+  const hw::SimStationOptions& liveOptions() const { return cameras_[current_]; }
   void step();
   void stepCycling();
   void stopCycling();
@@ -136,7 +138,6 @@ class CaptureWorker : public QObject {
 
   QVector<hw::SimStationOptions> cameras_;
   int current_ = 0;
-  hw::SimStationOptions options_;  // the live camera's
   std::shared_ptr<hw::SimStation> station_;
   std::unique_ptr<hw::FrameSource> camera_;
   std::unique_ptr<hw::LightController> lights_;

@@ -72,6 +72,10 @@ cv::Mat SimStation::render(Clock::time_point t, std::uint64_t noiseSeed,
   return sim::composeFrame(work_, world_.rig, lights, world_.sensor, noiseSeed);
 }
 
+std::uint64_t SimStation::frameSeed(std::uint64_t slot) const {
+  return sim::frameNoiseSeed(options_.scene.seed, static_cast<int>(slot % 1000000) + 16);
+}
+
 SimCamera::SimCamera(std::shared_ptr<SimStation> station) : station_(std::move(station)) {}
 
 std::string SimCamera::name() const { return station_->options().cameraName; }
@@ -109,8 +113,7 @@ std::optional<Frame> SimCamera::deliver(std::uint64_t slot, std::chrono::millise
   }
   // Render while waiting for the exposure (people's positions at that time are known), with
   // the lights as they are now; if a switch lands before the exposure, render again.
-  const std::uint64_t seed = sim::frameNoiseSeed(station_->options().scene.seed,
-                                                 static_cast<int>(slot % 1000000) + 16);
+  const std::uint64_t seed = station_->frameSeed(slot);
   std::vector<bool> used;
   cv::Mat image = station_->render(exposure, seed, &used);
   std::this_thread::sleep_until(exposure);

@@ -45,6 +45,8 @@ class SimStation {
   // For a future t it uses the lights as they are now; *lightsUsed tells which.
   cv::Mat render(Clock::time_point t, std::uint64_t noiseSeed,
                  std::vector<bool>* lightsUsed = nullptr) const;
+  // The sensor-noise seed of frame slot `slot` (exposed at start() + slot / fps).
+  std::uint64_t frameSeed(std::uint64_t slot) const;
   // Ground-truth buffers at t (people moved), for tests and the training mode.
   sim::GeometryBuffers buffersAt(Clock::time_point t) const;
 
