@@ -51,9 +51,12 @@ bool addObject(const sim::RenderedSet& set, const cv::Mat& pixels, ObjectClass c
   if (roi.width < 8 || roi.height < 8) return false;
   const PhotometricStereo ps(set.sim.rig.lights);
   const Verdict v = classifyRoi(ps, set.lit, set.ambient, roi);
-  for (double mpp : {metresPerPixel(set, pixels), 0.0})
-    out.push_back({describeObject(v, set.lit, set.ambient, mpp), c, heldOut, mpp > 0.0,
-                   sim::toString(set.sim.options.kind)});
+  // Calibrated, and the same features without the size (computed once).
+  const double mpp = metresPerPixel(set, pixels);
+  const ObjectFeatures sized = describeObject(v, set.lit, set.ambient, mpp);
+  const char* scene = sim::toString(set.sim.options.kind);
+  out.push_back({sized, c, heldOut, mpp > 0.0, scene});
+  out.push_back({sized.withoutSize(), c, heldOut, false, scene});
   return true;
 }
 

@@ -1,4 +1,5 @@
 #include "vigil/classify/object_classifier.h"
+#include "any_to_bgr8.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,14 +16,7 @@ constexpr const char* kClassNames[kObjectClassCount] = {"bench", "shelter", "dus
 constexpr const char* kFormat = "vigil-object-tree-2";
 constexpr const char* kOneTreeFormat = "vigil-object-tree-1";  // before the sized/unsized split
 constexpr int kLengthFeature = 7;                                // length_m: -1 when not calibrated
-
-cv::Mat bgr8(const cv::Mat& im) {
-  cv::Mat out = im;
-  if (im.depth() == CV_16U) im.convertTo(out, CV_8U, 1.0 / 257.0);
-  if (out.channels() == 1) cv::cvtColor(out, out, cv::COLOR_GRAY2BGR);
-  if (out.channels() == 4) cv::cvtColor(out, out, cv::COLOR_BGRA2BGR);
-  return out;
-}
+constexpr int kWidthFeature = 8;                                 // width_m: the same
 
 // The leaf a sample reaches, walking the tree as cv::ml does for ordered variables
 // (value <= c goes left, "inversed" flips it). Every feature is ordered and always present.
@@ -95,6 +89,12 @@ const std::array<const char*, ObjectFeatures::kCount>& ObjectFeatures::names() {
   return n;
 }
 
+ObjectFeatures ObjectFeatures::withoutSize() const {
+  ObjectFeatures f = *this;
+  f.values[kLengthFeature] = f.values[kWidthFeature] = -1.0f;
+  return f;
+}
+
 ObjectFeatures describeObject(const Verdict& v, const std::vector<cv::Mat>& images,
                               const cv::Mat& ambient, double metresPerPixel) {
   checkInput(!images.empty() && !images[0].empty(), "no images to describe the object");
@@ -115,8 +115,8 @@ ObjectFeatures describeObject(const Verdict& v, const std::vector<cv::Mat>& imag
   f.values[4] = static_cast<float>(v.fit.curvature);
   f.values[5] = static_cast<float>(v.validFraction);
   f.values[6] = static_cast<float>(v.item.length / std::max(1.0, v.item.width));
-  f.values[7] = metresPerPixel > 0.0 ? static_cast<float>(v.item.length * metresPerPixel) : -1.0f;
-  f.values[8] = metresPerPixel > 0.0 ? static_cast<float>(v.item.width * metresPerPixel) : -1.0f;
+  f.values[kLengthFeature] = metresPerPixel > 0.0 ? static_cast<float>(v.item.length * metresPerPixel) : -1.0f;
+  f.values[kWidthFeature] = metresPerPixel > 0.0 ? static_cast<float>(v.item.width * metresPerPixel) : -1.0f;
 
   const cv::Mat& item = v.item.mask;
   std::vector<float> albedo;
@@ -134,12 +134,12 @@ ObjectFeatures describeObject(const Verdict& v, const std::vector<cv::Mat>& imag
   // Colour and texture from the frame without the lights (no cast shadows), else the lit mean.
   cv::Mat colour;
   if (!ambient.empty()) {
-    bgr8(ambient(v.patch)).convertTo(colour, CV_32FC3);
+    detail::anyToBgr8(ambient(v.patch)).convertTo(colour, CV_32FC3);
   } else {
     colour = cv::Mat::zeros(v.patch.size(), CV_32FC3);
     for (const cv::Mat& im : images) {
       cv::Mat c;
-      bgr8(im(v.patch)).convertTo(c, CV_32FC3);
+      detail::anyToBgr8(im(v.patch)).convertTo(c, CV_32FC3);
       colour += c;
     }
     colour /= static_cast<double>(images.size());
@@ -165,9 +165,7 @@ namespace {
 ObjectClassifier::Tree trainTree(const std::vector<ObjectFeatures>& samples,
                                  const std::vector<ObjectClass>& classes, const TreeOptions& options) {
   ObjectClassifier::Tree t;
-  std::array<int, kObjectClassCount> present{};
-  for (ObjectClass c : classes) ++present[static_cast<int>(c)];
-  if (std::count_if(present.begin(), present.end(), [](int n) { return n > 0; }) < 2) return t;
+  if (samples.empty()) return t;  // train() has refused parts of one class
   cv::Mat responses(static_cast<int>(classes.size()), 1, CV_32S);
   for (size_t i = 0; i < classes.size(); ++i) responses.at<int>(static_cast<int>(i)) = static_cast<int>(classes[i]);
   t.tree = cv::ml::DTrees::create();
@@ -276,9 +274,7 @@ ObjectClassifier ObjectClassifier::train(const std::vector<ObjectFeatures>& samp
   ObjectClassifier c;
   c.sized_ = trainTree(part[0], partClasses[0], options);
   c.unsized_ = trainTree(part[1], partClasses[1], options);
-  checkInput(!c.sized_.tree.empty() || !c.unsized_.tree.empty(),
-             "training needs samples of at least two classes");
-  return c;
+  return c;  // at least one part had samples, so at least one tree
 }
 
 void ObjectClassifier::save(const std::string& path) const {

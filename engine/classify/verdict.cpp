@@ -1,4 +1,5 @@
 #include "vigil/classify/verdict.h"
+#include "any_to_bgr8.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,14 +17,6 @@ std::string fixed(double v, int digits) {
   s.precision(digits);
   s << v;
   return s.str();
-}
-
-cv::Mat toBgr8(const cv::Mat& im) {
-  cv::Mat out = im;
-  if (im.depth() == CV_16U) im.convertTo(out, CV_8U, 1.0 / 257.0);
-  if (out.channels() == 1) cv::cvtColor(out, out, cv::COLOR_GRAY2BGR);
-  if (out.channels() == 4) cv::cvtColor(out, out, cv::COLOR_BGRA2BGR);
-  return out;
 }
 
 }  // namespace
@@ -118,7 +111,7 @@ Verdict classifyRoi(const PhotometricStereo& solver, const std::vector<cv::Mat>&
   cv::Mat colour8;
   if (!ambientCrop.empty()) {
     cv::Mat f;
-    toBgr8(ambientCrop).convertTo(f, CV_32FC3);
+    detail::anyToBgr8(ambientCrop).convertTo(f, CV_32FC3);
     cv::GaussianBlur(f, f, cv::Size(0, 0), 1.5);
     double lo = 0.0, hi = 0.0;
     cv::minMaxLoc(f.reshape(1), &lo, &hi);
@@ -127,7 +120,7 @@ Verdict classifyRoi(const PhotometricStereo& solver, const std::vector<cv::Mat>&
     cv::Mat colour = cv::Mat::zeros(patch.size(), CV_32FC3);
     for (const cv::Mat& c : crops) {
       cv::Mat f;
-      toBgr8(c).convertTo(f, CV_32FC3);
+      detail::anyToBgr8(c).convertTo(f, CV_32FC3);
       colour += f;
     }
     colour.convertTo(colour8, CV_8UC3, 1.0 / static_cast<double>(crops.size()));

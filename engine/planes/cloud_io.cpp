@@ -92,10 +92,12 @@ PcdLayout checkPcdHeader(const std::string& path) {
     checkInput(used == text.size() && v > 0 && v <= 100000000, bad + what + " \"" + text + "\" is not a positive count");
     return v;
   };
+  PcdLayout layout;
   long long row = 0;
   for (std::size_t i = 0; i < names.size(); ++i) {
     const long long size = positive(fields["SIZE"][i], "SIZE");
     const long long count = fields.count("COUNT") ? positive(fields["COUNT"][i], "COUNT") : 1;
+    layout.counts.push_back(count);
     const std::string& type = fields["TYPE"][i];
     checkInput(type == "F" || type == "I" || type == "U", bad + "unknown TYPE " + type);
     checkInput(size == 1 || size == 2 || size == 4 || size == 8, bad + "SIZE " + fields["SIZE"][i] + " is not 1, 2, 4 or 8");
@@ -106,11 +108,8 @@ PcdLayout checkPcdHeader(const std::string& path) {
   checkInput(width * height <= 100000000, bad + "more than 100 million points");
   if (fields.count("POINTS"))
     checkInput(positive(fields["POINTS"].front(), "POINTS") == width * height, bad + "POINTS is not WIDTH × HEIGHT");
-  PcdLayout layout;
   layout.data = data;
   layout.names = names;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    layout.counts.push_back(fields.count("COUNT") ? positive(fields["COUNT"][i], "COUNT") : 1);
   layout.points = width * height;
   layout.headerBytes = in.tellg();
   if (data == "binary") {
@@ -211,6 +210,21 @@ std::vector<Eigen::Vector3f> loadDepthPng(const std::string& path, const std::op
   return out;
 }
 
+// Binary PCD and PLY files, once their headers passed the checks above.
+std::vector<Eigen::Vector3f> readWithPcl(const std::string& path, const std::string& ext) {
+  // PCL reports its parsing problems on stderr itself; the caller says it in one line.
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  int status = -1;
+  try {
+    status = ext == ".pcd" ? pcl::io::loadPCDFile(path, cloud) : pcl::io::loadPLYFile(path, cloud);
+  } catch (const std::exception& e) {
+    throw InputError("point cloud " + path + " is not a readable " + ext.substr(1) + " file (" + e.what() + ")");
+  }
+  checkInput(status >= 0, "point cloud " + path + " is not a readable " + ext.substr(1) + " file");
+  return finitePoints(cloud);
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector3f> loadCloud(const std::string& path, const std::optional<DepthIntrinsics>& intrinsics) {
@@ -223,27 +237,13 @@ std::vector<Eigen::Vector3f> loadCloud(const std::string& path, const std::optio
     checkInput(ext == ".pcd" || ext == ".ply",
                "point cloud " + path + ": unknown format (use .pcd, .ply or a 16-bit depth .png)");
     checkInput(!intrinsics, "--intrinsics is for depth images; " + path + " holds 3D points already");
-    // PCL reports its parsing problems on stderr itself; the caller says it in one line.
-    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-    pcl::PointCloud<pcl::PointXYZ> cloud;
-    int status = -1;
     if (ext == ".pcd") {
       const PcdLayout layout = checkPcdHeader(path);
-      if (layout.data == "ascii") {
-        points = readAsciiPcd(path, layout);
-        checkInput(!points.empty(), "point cloud " + path + " holds no finite point");
-        return points;
-      }
+      points = layout.data == "ascii" ? readAsciiPcd(path, layout) : readWithPcl(path, ext);
     } else {
       checkPlyHeader(path);
+      points = readWithPcl(path, ext);
     }
-    try {
-      status = ext == ".pcd" ? pcl::io::loadPCDFile(path, cloud) : pcl::io::loadPLYFile(path, cloud);
-    } catch (const std::exception& e) {
-      throw InputError("point cloud " + path + " is not a readable " + ext.substr(1) + " file (" + e.what() + ")");
-    }
-    checkInput(status >= 0, "point cloud " + path + " is not a readable " + ext.substr(1) + " file");
-    points = finitePoints(cloud);
   }
   checkInput(!points.empty(), "point cloud " + path + " holds no finite point");
   return points;

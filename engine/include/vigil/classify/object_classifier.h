@@ -46,6 +46,9 @@ struct ObjectFeatures {
   // The features' names, in order (also the model file's documentation).
   static const std::array<const char*, kCount>& names();
   std::array<float, kCount> values{};
+  // The same object as seen by an uncalibrated camera: the size features -1, as
+  // describeObject(..., 0) gives them.
+  ObjectFeatures withoutSize() const;
 };
 
 // metresPerPixel: the size of one pixel at the item's distance (distance / focal length) when
@@ -71,9 +74,9 @@ struct TreeOptions {
 class ObjectClassifier {
  public:
   // Trains on samples (one per row) and their classes: the samples with a size (length_m >=
-  // 0) make the sized tree, the others the unsized one; a part with fewer than two classes
-  // makes no tree, and the other tree then serves its samples too. Throws InputError on no
-  // samples, a count mismatch or fewer than two classes in both parts.
+  // 0) make the sized tree, the others the unsized one. A part without samples makes no
+  // tree (predict() then refuses objects of that part). Throws InputError on no samples, a
+  // count mismatch or a part whose samples are all of one class.
   static ObjectClassifier train(const std::vector<ObjectFeatures>& samples,
                                 const std::vector<ObjectClass>& classes,
                                 const TreeOptions& options = {});
