@@ -66,7 +66,9 @@ std::optional<QLineF> VpOverlay::horizon() const {
 void VpOverlay::paint(QPainter& painter, const CameraView& view) const {
   const qreal dpr = view.devicePixelRatioF();
   const QSize size = (QSizeF(view.size()) * dpr).toSize();
-  if (!layerValid_ || layer_.size() != size || layerPicture_ != view.displayRect()) {
+  // The layer holds the horizon's label too: a new text size or language draws it again.
+  if (!layerValid_ || layer_.size() != size || layerPicture_ != view.displayRect() ||
+      layerFont_ != painter.font() || layerLabel_ != tr("horizon")) {
     layer_ = QImage(size, QImage::Format_ARGB32_Premultiplied);
     layer_.setDevicePixelRatio(dpr);
     layer_.fill(Qt::transparent);
@@ -74,6 +76,8 @@ void VpOverlay::paint(QPainter& painter, const CameraView& view) const {
     layerPainter.setFont(painter.font());
     paintLines(layerPainter, view);
     layerPicture_ = view.displayRect();
+    layerFont_ = painter.font();
+    layerLabel_ = tr("horizon");
     layerValid_ = true;
   }
   painter.drawImage(QPointF(0, 0), layer_);

@@ -8,8 +8,10 @@
 #include "vigil/widgets/camera_overlay.h"
 
 #include <QColor>
+#include <QFont>
 #include <QImage>
 #include <QLineF>
+#include <QString>
 #include <optional>
 
 namespace vigil::widgets {
@@ -37,13 +39,16 @@ class VpOverlay : public CameraOverlay {
   // The lines are drawn once into a transparent layer of the view's size and the layer is
   // blended on every frame: a few hundred antialiased support lines cost tens of ms to
   // draw, far too much for every frame of the live picture. Drawn again when the result,
-  // the view's size or the picture's place (zoom, pan) changes.
+  // the view's size, the picture's place (zoom, pan), the font or the label's language
+  // changes.
   void paintLines(QPainter& painter, const CameraView& view) const;
 
   vigil::VpResult result_;
   bool hasResult_ = false;
   mutable QImage layer_;
   mutable QRectF layerPicture_;
+  mutable QFont layerFont_;
+  mutable QString layerLabel_;
   mutable bool layerValid_ = false;
 };
 
