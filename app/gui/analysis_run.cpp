@@ -52,9 +52,9 @@ QString reasonText(const Verdict& v) {
   const QLocale locale;
   const QString shape = widgets::DistanceChart::displayName(QString::fromLatin1(toString(v.fit.best)));
   const auto d = v.fit.distances.find(v.fit.best);
-  const QString fits = AnalysisRun::tr("%1 fits best (d %2, curvature %3)")
-                           .arg(shape, locale.toString(d == v.fit.distances.end() ? 0.0 : d->second, 'f', 3),
-                                locale.toString(v.fit.curvature, 'f', 2));
+  const QString distance = locale.toString(d == v.fit.distances.end() ? 0.0 : d->second, 'f', 3);
+  const QString curvature = locale.toString(v.fit.curvature, 'f', 2);
+  const QString fits = AnalysisRun::tr("%1 fits best (d %2, curvature %3)").arg(shape, distance, curvature);
   switch (v.reasonCode) {
     case VerdictReason::TooFewValid:
       return AnalysisRun::tr("only %1 % of the item's pixels are valid: item in shadow, saturated or too dark")
@@ -66,8 +66,7 @@ QString reasonText(const Verdict& v) {
     case VerdictReason::NoTemplateFits:
       return AnalysisRun::tr("no template fits the item (nearest: %1, d %2, curvature %3): the item was not found "
                              "inside the rectangle, or it is another shape")
-          .arg(shape, locale.toString(d == v.fit.distances.end() ? 0.0 : d->second, 'f', 3),
-               locale.toString(v.fit.curvature, 'f', 2));
+          .arg(shape, distance, curvature);
     case VerdictReason::Faceted:
       return AnalysisRun::tr("%1: faceted, neither a flat blade nor a rounded canopy").arg(fits);
     case VerdictReason::TooClose:
