@@ -75,6 +75,7 @@ class AppTest : public ::testing::Test {
   ProcessResult runApp(const QStringList& arguments, bool withDisplay = true) {
     return runVigil(arguments, configHome(), dir_.path(), withDisplay);
   }
+  void expectDemoViewAndRefusalWithoutDemo(const QString& view, QRgb colour);
   QTemporaryDir dir_;
 };
 
@@ -183,46 +184,37 @@ TEST_F(AppTest, DemoScreenshotShowsTheNormalMaps) {
   EXPECT_TRUE(containsColour(shot, qRgb(0xfd, 0xe7, 0x25)));  // N_z: 1
 }
 
-// --view review --demo: the supervisor's review screen on demo incidents in a temporary
-// log: the newest incident (a knife) with its maps, the user's own log untouched.
-TEST_F(AppTest, ReviewDemoScreenshotShowsAnIncident) {
-  const QString file = path(QStringLiteral("review.png"));
-  const ProcessResult run = runApp({QStringLiteral("--screenshot"), file, QStringLiteral("--view"),
-                                    QStringLiteral("review"), QStringLiteral("--demo")});
-  ASSERT_TRUE(run.finished) << "vigil --view review --demo did not finish";
+// `vigil --screenshot F --view VIEW --demo`: it finishes with exit 0 and a wide picture that
+// shows `colour`; without --demo (nobody logged in) it refuses in one line, writing nothing.
+void AppTest::expectDemoViewAndRefusalWithoutDemo(const QString& view, QRgb colour) {
+  const QString file = path(view + QStringLiteral(".png"));
+  const ProcessResult run = runApp({QStringLiteral("--screenshot"), file, QStringLiteral("--view"), view,
+                                    QStringLiteral("--demo")});
+  ASSERT_TRUE(run.finished) << "vigil --view " << view.toStdString() << " --demo did not finish";
   EXPECT_EQ(run.exitCode, 0) << run.err.toStdString();
   const QImage shot(file);
   ASSERT_FALSE(shot.isNull());
   EXPECT_GE(shot.width(), 1024);
-  EXPECT_TRUE(containsColour(shot, qRgb(0xfd, 0xe7, 0x25)));  // N_z legend: maps shown
+  EXPECT_TRUE(containsColour(shot, colour));
 
   const QString none = path(QStringLiteral("none.png"));
-  const ProcessResult noLogin = runApp({QStringLiteral("--screenshot"), none, QStringLiteral("--view"),
-                                        QStringLiteral("review")});
-  EXPECT_EQ(noLogin.exitCode, 2);
-  EXPECT_EQ(countLines(noLogin.err), 1) << noLogin.err.toStdString();
+  const ProcessResult refused = runApp({QStringLiteral("--screenshot"), none, QStringLiteral("--view"), view});
+  EXPECT_EQ(refused.exitCode, 2);
+  EXPECT_EQ(countLines(refused.err), 1) << refused.err.toStdString();
   EXPECT_FALSE(QFileInfo::exists(none));
+}
+
+// --view review --demo: the supervisor's review screen on demo incidents in a temporary
+// log: the newest incident (a knife) with its maps (the N_z legend's end colour), the user's
+// own log untouched.
+TEST_F(AppTest, ReviewDemoScreenshotShowsAnIncident) {
+  expectDemoViewAndRefusalWithoutDemo(QStringLiteral("review"), qRgb(0xfd, 0xe7, 0x25));
 }
 
 // --view commissioning --demo: the technician's screen on a rendered station picture, the
 // band outlined (the zone overlay's amber outline) and clustered, in a temporary folder.
 TEST_F(AppTest, CommissioningDemoScreenshotShowsTheZones) {
-  const QString file = path(QStringLiteral("commissioning.png"));
-  const ProcessResult run = runApp({QStringLiteral("--screenshot"), file, QStringLiteral("--view"),
-                                    QStringLiteral("commissioning"), QStringLiteral("--demo")});
-  ASSERT_TRUE(run.finished) << "vigil --view commissioning --demo did not finish";
-  EXPECT_EQ(run.exitCode, 0) << run.err.toStdString();
-  const QImage shot(file);
-  ASSERT_FALSE(shot.isNull());
-  EXPECT_GE(shot.width(), 1024);
-  EXPECT_TRUE(containsColour(shot, qRgb(0xff, 0xc1, 0x07)));  // a zone outline
-
-  const QString none = path(QStringLiteral("none.png"));
-  const ProcessResult noDemo = runApp({QStringLiteral("--screenshot"), none, QStringLiteral("--view"),
-                                       QStringLiteral("commissioning")});
-  EXPECT_EQ(noDemo.exitCode, 2);
-  EXPECT_EQ(countLines(noDemo.err), 1) << noDemo.err.toStdString();
-  EXPECT_FALSE(QFileInfo::exists(none));
+  expectDemoViewAndRefusalWithoutDemo(QStringLiteral("commissioning"), qRgb(0xff, 0xc1, 0x07));
 }
 
 TEST_F(AppTest, UnwritableScreenshotExits2) {
