@@ -9,6 +9,7 @@ namespace vigil::incidents::detail {
 const char* const kRecordColumns =
     "id, time, operator, camera, roi_x, roi_y, roi_w, roi_h, verdict, shape, confidence, "
     "distances, reason, notes, tags, review, hold, clusters, vps";
+const char* const kAnalysisColumn = "analysis";
 const char* const kAuditColumns = "seq, time, actor, action, incident_id, detail, prev_sha256";
 
 std::string canonicalValue(sqlite3_stmt* stmt, int column) {
@@ -38,8 +39,27 @@ std::string canonicalValue(sqlite3_stmt* stmt, int column) {
 std::vector<std::pair<std::string, std::string>> canonicalRow(sqlite3_stmt* stmt) {
   std::vector<std::pair<std::string, std::string>> row;
   const int n = sqlite3_column_count(stmt);
-  for (int c = 0; c < n; ++c) row.emplace_back(sqlite3_column_name(stmt, c), canonicalValue(stmt, c));
+  for (int c = 0; c < n; ++c) {
+    std::string name = sqlite3_column_name(stmt, c);
+    std::string value = canonicalValue(stmt, c);
+    // An empty analysis is as if the column did not exist (records from before schema 3).
+    if (name == kAnalysisColumn && value == "t0:") continue;
+    row.emplace_back(std::move(name), std::move(value));
+  }
   return row;
+}
+
+std::string recordColumns(sqlite3* db, const std::string& schema) {
+  sqlite3_stmt* q = nullptr;
+  const std::string sql = "SELECT 1 FROM pragma_table_info('incidents', ?) WHERE name = ?";
+  bool has = false;
+  if (sqlite3_prepare_v2(db, sql.c_str(), -1, &q, nullptr) == SQLITE_OK) {
+    sqlite3_bind_text(q, 1, schema.c_str(), -1, SQLITE_TRANSIENT);
+    sqlite3_bind_text(q, 2, kAnalysisColumn, -1, SQLITE_STATIC);
+    has = sqlite3_step(q) == SQLITE_ROW;
+  }
+  sqlite3_finalize(q);
+  return std::string(kRecordColumns) + (has ? std::string(", ") + kAnalysisColumn : std::string());
 }
 
 std::string rowSha256(sqlite3_stmt* stmt) {

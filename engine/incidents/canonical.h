@@ -13,6 +13,13 @@ namespace vigil::incidents::detail {
 
 // Columns of the incidents table covered by the record hash, in order.
 extern const char* const kRecordColumns;  // "id, time, operator, ..."
+// A column added after the first release (schema 3): hashed after the others, and only when
+// it holds something, so that records and evidence files written before it keep their hashes.
+extern const char* const kAnalysisColumn;  // "analysis"
+
+// kRecordColumns, plus kAnalysisColumn when table `schema.incidents` has it (evidence files
+// exported before schema 3 do not).
+std::string recordColumns(sqlite3* db, const std::string& schema = "main");
 // Columns of the audit table covered by the row hash (everything but sha256), in order.
 extern const char* const kAuditColumns;
 

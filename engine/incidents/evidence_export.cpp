@@ -152,7 +152,7 @@ ExportResult IncidentStore::exportIncident(const Actor& actor, std::int64_t id, 
       a.run();
     }
     Transaction t(out.db);
-    const std::string record = std::string(detail::kRecordColumns) + ", record_sha256";
+    const std::string record = detail::recordColumns(out.db, "src") + ", record_sha256";
     {
       Statement c(out.db, "INSERT INTO main.incidents (" + record + ") SELECT " + record +
                               " FROM src.incidents WHERE id = ?");
@@ -277,7 +277,7 @@ VerifyReport verifyEvidence(sqlite3* db) {
 
   const std::int64_t id = manifest["incident"].get<std::int64_t>();
   const std::string who = "incident " + std::to_string(id);
-  const std::string record = std::string(detail::kRecordColumns) + ", record_sha256";
+  const std::string record = detail::recordColumns(db) + ", record_sha256";
   bool found = false;
   {
     Statement q(db, "SELECT " + record + " FROM incidents");
@@ -298,7 +298,7 @@ VerifyReport verifyEvidence(sqlite3* db) {
       const std::string hash = sha256Hex(fieldsText(row, row.size() - 1));
       if (hash != manifest.value("record_sha256", ""))
         problem(who + ": record does not match the manifest's record_sha256");
-      if (q.text(static_cast<int>(row.size()) - 1) != hash)
+      if (q.text(sqlite3_column_count(q.raw()) - 1) != hash)
         problem(who + ": field record_sha256 does not match the record");
     }
   }

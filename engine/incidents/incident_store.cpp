@@ -197,7 +197,7 @@ void IncidentStore::appendAudit(const std::string& actor, const std::string& act
 void IncidentStore::rehashRecord(std::int64_t id) {
   std::string hash;
   {
-    Statement q(db_, std::string("SELECT ") + detail::kRecordColumns + " FROM incidents WHERE id = ?");
+    Statement q(db_, "SELECT " + detail::recordColumns(db_) + " FROM incidents WHERE id = ?");
     q.bind(1, id);
     if (!q.step()) throw InputError("no incident " + std::to_string(id));
     hash = detail::rowSha256(q.raw());
@@ -368,13 +368,13 @@ std::int64_t IncidentStore::insert(const Actor& actor, const NewIncident& incide
   Transaction t(db_);
   Statement ins(db_,
                 "INSERT INTO incidents (time, operator, camera, roi_x, roi_y, roi_w, roi_h, verdict, shape, "
-                "confidence, distances, reason, notes, tags, review, hold, clusters, vps, record_sha256) "
-                "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, 'new', 0, ?15, ?16, '')");
+                "confidence, distances, reason, notes, tags, review, hold, clusters, vps, analysis, record_sha256) "
+                "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, 'new', 0, ?15, ?16, ?17, '')");
   ins.bind(1, now()).bind(2, actor.name()).bind(3, incident.camera);
   ins.bind(4, incident.roi.x).bind(5, incident.roi.y).bind(6, incident.roi.width).bind(7, incident.roi.height);
   ins.bind(8, incident.verdict).bind(9, incident.shape).bind(10, incident.confidence);
   ins.bind(11, incident.distancesJson).bind(12, incident.reason).bind(13, incident.notes);
-  ins.bind(14, incident.tags).bind(15, incident.clustersJson).bind(16, incident.vpsJson);
+  ins.bind(14, incident.tags).bind(15, incident.clustersJson).bind(16, incident.vpsJson).bind(17, incident.analysisJson);
   ins.run();
   const std::int64_t id = sqlite3_last_insert_rowid(db_);
   std::string evidenceList;
@@ -486,7 +486,7 @@ Incident IncidentStore::get(const Actor& actor, std::int64_t id, bool withBlobDa
   {
     Statement q(db_,
                 "SELECT id, time, operator, camera, verdict, confidence, review, hold, roi_x, roi_y, roi_w, roi_h, "
-                "shape, distances, reason, notes, tags, clusters, vps, record_sha256 FROM incidents WHERE id = ?");
+                "shape, distances, reason, notes, tags, clusters, vps, record_sha256, analysis FROM incidents WHERE id = ?");
     q.bind(1, id);
     if (!q.step() || !maySee(actor, q.text(3))) throw InputError("no incident " + std::to_string(id));
     inc.summary = readSummary(q);
@@ -500,6 +500,7 @@ Incident IncidentStore::get(const Actor& actor, std::int64_t id, bool withBlobDa
     inc.clustersJson = q.text(17);
     inc.vpsJson = q.text(18);
     inc.recordSha256 = q.text(19);
+    inc.analysisJson = q.text(20);
   }
   {
     Statement q(db_, std::string("SELECT name, format, width, height, sha256") + (withBlobData ? ", data" : "") +

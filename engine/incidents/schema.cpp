@@ -80,6 +80,11 @@ CREATE INDEX incidents_verdict_time ON incidents (verdict, time);
 CREATE INDEX incidents_review_time ON incidents (review, time);
 CREATE INDEX audit_incident ON audit (incident_id);
 )SQL"},
+    // The analysis behind the verdict as the engine wrote it (JSON: reason code and its numbers,
+    // the English reason, the object class and functionality, where the light geometry came from).
+    {3, R"SQL(
+ALTER TABLE incidents ADD COLUMN analysis TEXT NOT NULL DEFAULT '';
+)SQL"},
 };
 
 std::string single(sqlite3* db, const std::string& sql) {
@@ -102,7 +107,8 @@ CREATE TABLE incidents (
   roi_x INTEGER NOT NULL, roi_y INTEGER NOT NULL, roi_w INTEGER NOT NULL, roi_h INTEGER NOT NULL,
   verdict TEXT NOT NULL, shape TEXT NOT NULL, confidence REAL NOT NULL, distances TEXT NOT NULL,
   reason TEXT NOT NULL, notes TEXT NOT NULL, tags TEXT NOT NULL, review TEXT NOT NULL,
-  hold INTEGER NOT NULL, clusters TEXT NOT NULL, vps TEXT NOT NULL, record_sha256 TEXT NOT NULL);
+  hold INTEGER NOT NULL, clusters TEXT NOT NULL, vps TEXT NOT NULL, record_sha256 TEXT NOT NULL,
+  analysis TEXT NOT NULL DEFAULT '');
 CREATE TABLE evidence (
   incident_id INTEGER NOT NULL, name TEXT NOT NULL, format TEXT NOT NULL,
   width INTEGER NOT NULL, height INTEGER NOT NULL, data BLOB NOT NULL, sha256 TEXT NOT NULL,
@@ -223,7 +229,7 @@ VerifyReport verifyDatabase(sqlite3* db) {
     }
   }
   {
-    Statement q(db, std::string("SELECT ") + kRecordColumns + ", record_sha256 FROM incidents ORDER BY id");
+    Statement q(db, "SELECT " + recordColumns(db) + ", record_sha256 FROM incidents ORDER BY id");
     while (q.step()) {
       ++report.incidents;
       const std::int64_t id = q.integer(0);
@@ -231,7 +237,7 @@ VerifyReport verifyDatabase(sqlite3* db) {
       const auto row = canonicalRow(q.raw());
       for (size_t c = 0; c + 1 < row.size(); ++c) text += row[c].first + "=" + row[c].second + "\n";
       const std::string hash = sha256Hex(text);
-      const std::string stored = q.text(static_cast<int>(row.size()) - 1);
+      const std::string stored = q.text(sqlite3_column_count(q.raw()) - 1);
       if (hash != stored) report.problems.push_back("incident " + std::to_string(id) + ": record does not match its sha256");
       const auto a = recordInAudit.find(id);
       if (a == recordInAudit.end())

@@ -44,6 +44,9 @@ struct NewIncident {
   std::string tags;                   // comma-separated
   std::string clustersJson = "[]";
   std::string vpsJson = "[]";
+  // The engine's account of the analysis (JSON object, see vigil/classify/analysis_record.h),
+  // in English and with its reason code and numbers, so a reader can word it in their language.
+  std::string analysisJson;
 };
 
 // A stored evidence blob: its encoded bytes and the SHA-256 stored beside them.
@@ -73,6 +76,7 @@ struct Incident {
   IncidentSummary summary;
   cv::Rect roi;
   std::string shape, distancesJson, reason, notes, tags, clustersJson, vpsJson;
+  std::string analysisJson;  // "" for incidents recorded before schema 3
   std::string recordSha256;
   std::vector<EvidenceBlob> evidence;  // without data unless asked for
 };

@@ -84,7 +84,7 @@ struct ExportResult {
 
 class IncidentStore {
  public:
-  static constexpr int kSchemaVersion = 2;
+  static constexpr int kSchemaVersion = 3;
   static constexpr int kMaxFailedLogins = 5;
 
   // Opens (creating, mode 600) the database and migrates it. Throws SchemaError for a file

@@ -30,6 +30,8 @@ incidents::NewIncident makeIncident(int seed, int w, int h, const std::string& c
   n.reason = "test";
   n.notes = "note " + std::to_string(seed);
   n.tags = "test,seed" + std::to_string(seed);
+  // Every third incident without an analysis, as recorded before schema 3.
+  if (seed % 3 != 0) n.analysisJson = R"({"reason_code":"decided","object_class":"knife"})";
   return n;
 }
 

@@ -87,6 +87,28 @@ TEST(EvidenceExport, ExportedFileVerifiesAndIsOwnerOnly) {
                vigil::InputError);
 }
 
+TEST(EvidenceExport, FilesExportedBeforeTheAnalysisColumnStillVerify) {
+  TempDir dir;
+  const std::string db = dir.file("log.db");
+  const std::string file = dir.file("evidence.sqlite");
+  IncidentStore store(db);
+  Actor root = store.bootstrapUser("root", Role::Admin, kPassword);
+  store.addUser(root, "sup", Role::Supervisor, kPassword);
+  const std::int64_t id = store.insert(root, makeIncident(3));  // no analysis, as before schema 3
+  const StationKey key = StationKey::loadOrCreate(StationKey::pathForDatabase(db));
+  store.exportIncident(store.login("sup", kPassword), id, file, key);
+  {
+    RawDb raw(file);
+    ASSERT_EQ(raw.exec("ALTER TABLE incidents DROP COLUMN analysis"), SQLITE_OK);
+  }
+  // Any change breaks the file's own signature; every field, the record, the evidence and the
+  // audit rows still verify against the manifest without the column.
+  const VerifyReport r = verifyFile(file);
+  ASSERT_EQ(r.problems.size(), 1u) << r.problems.back();
+  EXPECT_NE(r.problems.front().find("its bytes differ"), std::string::npos) << r.problems.front();
+  EXPECT_EQ(r.incidents, 1);
+}
+
 TEST(EvidenceExport, NamesTheFieldThatWasChanged) {
   Exported e;
   const std::string id = std::to_string(e.id);

@@ -76,11 +76,11 @@ TEST(IncidentStore, MigratesAnOlderSchemaKeepingItsData) {
     EXPECT_EQ(raw.scalar("SELECT count(*) FROM pragma_table_info('users') WHERE name = 'cameras'"), 0);
   }
   IncidentStore store(path);
-  EXPECT_EQ(store.schemaVersion(), 2);
+  EXPECT_EQ(store.schemaVersion(), IncidentStore::kSchemaVersion);
   Actor root = store.login("root", kPassword);  // the v1 user survived; v2 reads cameras
   EXPECT_EQ(root.role(), Role::Admin);
   RawDb raw(path);
-  EXPECT_EQ(raw.scalar("SELECT count(*) FROM schema_version"), 2);
+  EXPECT_EQ(raw.scalar("SELECT count(*) FROM schema_version"), IncidentStore::kSchemaVersion);
   EXPECT_EQ(raw.scalar("SELECT count(*) FROM sqlite_master WHERE name = 'incidents_camera_time'"), 1);
 }
 
@@ -287,6 +287,26 @@ TEST(IncidentStore, HashChainAndRecordHashesDetectTampering) {
   // A swapped blob.
   ASSERT_EQ(raw.exec("UPDATE evidence SET data = X'00' WHERE incident_id = 1 AND name = 'light1'"), SQLITE_OK);
   EXPECT_TRUE(anyProblemContains(s.store.verify(), "incident 1: evidence light1 does not match"));
+}
+
+TEST(IncidentStore, AnalysisIsStoredAndCoveredByTheRecordHash) {
+  TempDir dir;
+  const std::string path = dir.file("log.db");
+  Station s(path);
+  Actor op = s.as("op");
+  const std::int64_t with = s.store.insert(op, makeIncident(1));
+  const std::int64_t without = s.store.insert(op, makeIncident(3));
+  EXPECT_EQ(s.store.get(op, with).analysisJson, makeIncident(1).analysisJson);
+  EXPECT_EQ(s.store.get(op, without).analysisJson, "");
+  ASSERT_TRUE(s.store.verify().ok()) << s.store.verify().problems.front();
+  RawDb raw(path);
+  ASSERT_EQ(raw.exec("UPDATE incidents SET analysis = '{}' WHERE id = " + std::to_string(with)), SQLITE_OK);
+  EXPECT_TRUE(anyProblemContains(s.store.verify(), "incident " + std::to_string(with) + ": record does not match"));
+  // An analysis slipped into a record that had none is caught too.
+  ASSERT_EQ(raw.exec("UPDATE incidents SET analysis = '{\"object_class\":\"umbrella\"}' WHERE id = " +
+                     std::to_string(without)),
+            SQLITE_OK);
+  EXPECT_TRUE(anyProblemContains(s.store.verify(), "incident " + std::to_string(without) + ": record does not match"));
 }
 
 TEST(IncidentStore, FullDiskIsAClearErrorAndNothingCommittedIsLost) {
