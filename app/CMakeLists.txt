@@ -20,6 +20,7 @@ if(VIGIL_BUILD_GUI)
   add_subdirectory(report)
   target_link_libraries(vigil-cli PRIVATE vigil_report)
   target_compile_definitions(vigil-cli PRIVATE VIGIL_HAVE_REPORT)
+  add_subdirectory(gui/station_files)
   add_subdirectory(gui)
   # The review screen and the login (their own folders under gui/, linked into vigil).
   add_subdirectory(gui/review)

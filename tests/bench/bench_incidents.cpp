@@ -209,12 +209,25 @@ void BM_IncidentList100Of10000_Baseline(benchmark::State& state) {
                      "SELECT id, time, operator, camera, verdict, confidence, review, hold FROM incidents "
                      "NOT INDEXED WHERE camera = 'cam-3' AND time >= '2026-01-10' ORDER BY time DESC, id DESC LIMIT 100",
                      -1, &page, nullptr);
+  std::vector<std::int64_t> ids;
   for (auto _ : state) {
     sqlite3_step(count);
     benchmark::DoNotOptimize(sqlite3_column_int64(count, 0));
     sqlite3_reset(count);
-    while (sqlite3_step(page) == SQLITE_ROW) benchmark::DoNotOptimize(sqlite3_column_int64(page, 0));
+    ids.clear();
+    while (sqlite3_step(page) == SQLITE_ROW) ids.push_back(sqlite3_column_int64(page, 0));
     sqlite3_reset(page);
+  }
+  // The same page as the store's list.
+  {
+    IncidentStore store(path);
+    IncidentFilter f;
+    f.camera = "cam-3";
+    f.since = "2026-01-10";
+    f.limit = 100;
+    std::vector<std::int64_t> listed;
+    for (const IncidentSummary& s : store.list(store.login("op", kPw), f).incidents) listed.push_back(s.id);
+    if (listed != ids) state.SkipWithError("outputs differ: the plain query's page is not the store's");
   }
   sqlite3_finalize(count);
   sqlite3_finalize(page);

@@ -94,11 +94,17 @@ void BM_FcmHistogram_Baseline(benchmark::State& state) {
   const cv::Mat& image = scene().image;
   const FcmResult fast = fuzzyCMeans(image, options());  // same start as the histogram run
   int iterations = 0;
+  cv::Mat labels;
   for (auto _ : state) {
-    const cv::Mat labels = perPixelFcm(image, fast.initialCentres, options().eps, options().maxIterations, &iterations);
+    labels = perPixelFcm(image, fast.initialCentres, options().eps, options().maxIterations, &iterations);
     benchmark::DoNotOptimize(labels.data);
   }
   state.counters["iterations"] = iterations;
+  // Same start, same clusters: the hard labels agree (the histogram's quantisation may move
+  // a pixel on a boundary, no more).
+  const double agree = 1.0 - static_cast<double>(cv::countNonZero(labels != fast.labels)) / static_cast<double>(labels.total());
+  state.counters["label_agreement"] = agree;
+  if (agree < 0.999) state.SkipWithError("outputs differ: per-pixel FCM labels disagree with the histogram FCM's");
 }
 BENCHMARK(BM_FcmHistogram_Baseline)->Iterations(1)->Unit(benchmark::kMillisecond);
 
@@ -107,15 +113,31 @@ BENCHMARK(BM_FcmVsKmeans)->Unit(benchmark::kMillisecond);
 
 void BM_FcmVsKmeans_Baseline(benchmark::State& state) {
   const cv::Mat& image = scene().image;
+  cv::Mat labels;
   for (auto _ : state) {
     cv::Mat data;
     image.reshape(1, static_cast<int>(image.total())).convertTo(data, CV_32F);
-    cv::Mat labels, centres;
+    cv::Mat centres;
     cv::theRNG().state = 1;
     cv::kmeans(data, 6, labels, cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 300, 0.02), 1,
                cv::KMEANS_PP_CENTERS, centres);
     benchmark::DoNotOptimize(labels.data);
   }
+  // Another algorithm, the same six regions: each k-means cluster matched to the FCM cluster it
+  // overlaps most, the partitions agree.
+  const cv::Mat fcm = fuzzyCMeans(image, options()).labels;
+  cv::Mat overlap = cv::Mat::zeros(6, 6, CV_64F);
+  const int* k = labels.ptr<int>();
+  for (int i = 0; i < static_cast<int>(image.total()); ++i) overlap.at<double>(k[i], fcm.ptr<std::uint8_t>()[i]) += 1;
+  double matched = 0.0;
+  for (int r = 0; r < 6; ++r) {
+    double best = 0.0;
+    cv::minMaxLoc(overlap.row(r), nullptr, &best);
+    matched += best;
+  }
+  const double agree = matched / static_cast<double>(image.total());
+  state.counters["label_agreement"] = agree;
+  if (agree < 0.95) state.SkipWithError("outputs differ: k-means and FCM partition the regions differently");
 }
 BENCHMARK(BM_FcmVsKmeans_Baseline)->Unit(benchmark::kMillisecond);
 

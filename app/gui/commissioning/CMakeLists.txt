@@ -3,13 +3,13 @@
 # points against lines drawn by hand.
 vigil_add_library(vigil_gui_commissioning
   SOURCES
-    zones_file.h zones_file.cpp
     still_picture.h still_picture.cpp
     zone_editor.h zone_editor.cpp
     vp_check.h vp_check.cpp
     commissioning_window.h commissioning_window.cpp
     commissioning_demo.h commissioning_demo.cpp
-  PUBLIC_DEPS vigil_widgets_commissioning vigil_widgets vigil_engine Qt6::Widgets Qt6::Concurrent
+  PUBLIC_DEPS vigil_gui_station_files vigil_widgets_commissioning vigil_widgets vigil_engine Qt6::Widgets
+              Qt6::Concurrent
   PRIVATE_DEPS vigil_hw)
 target_include_directories(vigil_gui_commissioning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(vigil_gui_commissioning PROPERTIES AUTOMOC ON)
