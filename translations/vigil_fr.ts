@@ -41,6 +41,89 @@
     </message>
 </context>
 <context>
+    <name>vigil::Functionality</name>
+    <message>
+        <source>a seat</source>
+        <translation>un siège</translation>
+    </message>
+    <message>
+        <source>someone sits on the bench</source>
+        <translation>quelqu&apos;un s&apos;assoit sur le banc</translation>
+    </message>
+    <message>
+        <source>a bag is placed on the bench</source>
+        <translation>un sac est posé sur le banc</translation>
+    </message>
+    <message>
+        <source>someone is lying on the bench</source>
+        <translation>quelqu&apos;un est allongé sur le banc</translation>
+    </message>
+    <message>
+        <source>someone stands up on the bench</source>
+        <translation>quelqu&apos;un se tient debout sur le banc</translation>
+    </message>
+    <message>
+        <source>a bag is abandoned on the bench</source>
+        <translation>un sac est abandonné sur le banc</translation>
+    </message>
+    <message>
+        <source>shelter from rain and wind while waiting</source>
+        <translation>abri contre la pluie et le vent pendant l&apos;attente</translation>
+    </message>
+    <message>
+        <source>people wait inside the shelter</source>
+        <translation>des personnes attendent dans l&apos;abri</translation>
+    </message>
+    <message>
+        <source>someone climbs on the shelter</source>
+        <translation>quelqu&apos;un grimpe sur l&apos;abri</translation>
+    </message>
+    <message>
+        <source>a bag is abandoned in the shelter</source>
+        <translation>un sac est abandonné dans l&apos;abri</translation>
+    </message>
+    <message>
+        <source>someone stays in the shelter long after the trains have gone</source>
+        <translation>quelqu&apos;un reste dans l&apos;abri longtemps après le départ des trains</translation>
+    </message>
+    <message>
+        <source>a bin for litter</source>
+        <translation>une poubelle pour les déchets</translation>
+    </message>
+    <message>
+        <source>someone throws litter into the dustbin</source>
+        <translation>quelqu&apos;un jette des déchets dans la poubelle</translation>
+    </message>
+    <message>
+        <source>a bag or parcel is left beside or inside the dustbin</source>
+        <translation>un sac ou un colis est laissé à côté ou dans la poubelle</translation>
+    </message>
+    <message>
+        <source>someone searches the dustbin</source>
+        <translation>quelqu&apos;un fouille la poubelle</translation>
+    </message>
+    <message>
+        <source>a blade for cutting</source>
+        <translation>une lame pour couper</translation>
+    </message>
+    <message>
+        <source>a knife is held or shown on the platform</source>
+        <translation>un couteau est tenu ou montré sur le quai</translation>
+    </message>
+    <message>
+        <source>protection from rain</source>
+        <translation>protection contre la pluie</translation>
+    </message>
+    <message>
+        <source>an umbrella is carried folded or held open in the rain</source>
+        <translation>un parapluie est porté replié ou tenu ouvert sous la pluie</translation>
+    </message>
+    <message>
+        <source>an umbrella is brandished like a weapon</source>
+        <translation>un parapluie est brandi comme une arme</translation>
+    </message>
+</context>
+<context>
     <name>vigil::gui::AnalysisRun</name>
     <message>
         <source>the region lies outside the camera picture</source>
@@ -75,36 +158,16 @@
         <translation>Terminé</translation>
     </message>
     <message>
-        <source>%1 fits best (d %2, curvature %3)</source>
-        <translation>%1 convient le mieux (d %2, courbure %3)</translation>
+        <source>the object tree %1 cannot be used: %2</source>
+        <translation>l&apos;arbre d&apos;objets %1 est inutilisable : %2</translation>
     </message>
     <message>
-        <source>only %1 % of the item&apos;s pixels are valid: item in shadow, saturated or too dark</source>
-        <translation>seulement %1 % des pixels de l&apos;objet sont valides : objet dans l&apos;ombre, saturé ou trop sombre</translation>
+        <source>no object tree found (looked for %1)</source>
+        <translation>aucun arbre d&apos;objets trouvé (cherché : %1)</translation>
     </message>
     <message>
-        <source>item axis lies along the light baseline (%1 degrees from vertical): curvature not observable with these two lights</source>
-        <translation>l&apos;axe de l&apos;objet suit la ligne des éclairages (%1 degrés de la verticale) : courbure non observable avec ces deux éclairages</translation>
-    </message>
-    <message>
-        <source>no template fits the item (nearest: %1, d %2, curvature %3): the item was not found inside the rectangle, or it is another shape</source>
-        <translation>aucun modèle ne correspond à l&apos;objet (le plus proche : %1, d %2, courbure %3) : l&apos;objet n&apos;a pas été trouvé dans le rectangle, ou c&apos;est une autre forme</translation>
-    </message>
-    <message>
-        <source>%1: faceted, neither a flat blade nor a rounded canopy</source>
-        <translation>%1 : à facettes, ni une lame plate ni une toile arrondie</translation>
-    </message>
-    <message>
-        <source>%1, but the templates are too close to tell (confidence %2)</source>
-        <translation>%1, mais les modèles sont trop proches pour trancher (confiance %2)</translation>
-    </message>
-    <message>
-        <source>%1: flat like a blade</source>
-        <translation>%1 : plat comme une lame</translation>
-    </message>
-    <message>
-        <source>%1: rounded like a folded umbrella</source>
-        <translation>%1 : arrondi comme un parapluie replié</translation>
+        <source>cancelled</source>
+        <translation>annulée</translation>
     </message>
 </context>
 <context>
@@ -1930,10 +1993,6 @@ précédent %3</translation>
         <translation>Pas de verdict</translation>
     </message>
     <message>
-        <source>Classification not available in this build: only the normal maps are shown.</source>
-        <translation>Classification non disponible dans cette version&#xa0;: seules les cartes des normales sont affichées.</translation>
-    </message>
-    <message>
         <source>…</source>
         <translation>…</translation>
     </message>
@@ -1941,6 +2000,17 @@ précédent %3</translation>
         <source>Analysing…</source>
         <translation>Analyse en cours…</translation>
     </message>
+    <message>
+        <source>Confidence: %1 %</source>
+        <translation>Confiance&#xa0;: %1&#xa0;%</translation>
+    </message>
+    <message>
+        <source>Object class not available: %1</source>
+        <translation>Classe d&apos;objet indisponible : %1</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::widgets::VerdictWording</name>
     <message>
         <source>KNIFE</source>
         <translation>COUTEAU</translation>
@@ -1954,8 +2024,68 @@ précédent %3</translation>
         <translation>INCERTAIN</translation>
     </message>
     <message>
-        <source>Confidence: %1 %</source>
-        <translation>Confiance&#xa0;: %1&#xa0;%</translation>
+        <source>%1 fits best (d %2, curvature %3)</source>
+        <translation>%1 convient le mieux (d %2, courbure %3)</translation>
+    </message>
+    <message>
+        <source>only %1 % of the item&apos;s pixels are valid: item in shadow, saturated or too dark</source>
+        <translation>seulement %1 % des pixels de l&apos;objet sont valides : objet dans l&apos;ombre, saturé ou trop sombre</translation>
+    </message>
+    <message>
+        <source>item axis lies along the light baseline (%1 degrees from vertical): curvature not observable with these two lights</source>
+        <translation>l&apos;axe de l&apos;objet suit la ligne des éclairages (%1 degrés de la verticale) : courbure non observable avec ces deux éclairages</translation>
+    </message>
+    <message>
+        <source>no template fits the item (nearest: %1, d %2, curvature %3): the item was not found inside the rectangle, or it is another shape</source>
+        <translation>aucun modèle ne correspond à l&apos;objet (le plus proche : %1, d %2, courbure %3) : l&apos;objet n&apos;a pas été trouvé dans le rectangle, ou c&apos;est une autre forme</translation>
+    </message>
+    <message>
+        <source>%1: faceted, neither a flat blade nor a rounded canopy</source>
+        <translation>%1 : à facettes, ni une lame plate ni une toile arrondie</translation>
+    </message>
+    <message>
+        <source>%1, but the templates are too close to tell (confidence %2)</source>
+        <translation>%1, mais les modèles sont trop proches pour trancher (confiance %2)</translation>
+    </message>
+    <message>
+        <source>%1: flat like a blade</source>
+        <translation>%1 : plat comme une lame</translation>
+    </message>
+    <message>
+        <source>%1: rounded like a folded umbrella</source>
+        <translation>%1 : arrondi comme un parapluie replié</translation>
+    </message>
+    <message>
+        <source>bench</source>
+        <translation>banc</translation>
+    </message>
+    <message>
+        <source>shelter</source>
+        <translation>abri</translation>
+    </message>
+    <message>
+        <source>dustbin</source>
+        <translation>poubelle</translation>
+    </message>
+    <message>
+        <source>knife</source>
+        <translation>couteau</translation>
+    </message>
+    <message>
+        <source>umbrella</source>
+        <translation>parapluie</translation>
+    </message>
+    <message>
+        <source>Object: %1 (%2 %) · %3</source>
+        <translation>Objet : %1 (%2 %) · %3</translation>
+    </message>
+    <message>
+        <source>Alert if: %1</source>
+        <translation>Alerter si : %1</translation>
+    </message>
+    <message>
+        <source>Object: not classified (the item&apos;s shape was not measured)</source>
+        <translation>Objet : non classé (la forme de l&apos;objet n&apos;a pas été mesurée)</translation>
     </message>
 </context>
 <context>

@@ -24,6 +24,7 @@ vigil_add_library(vigil_widgets
     include/vigil/widgets/false_colour.h common/false_colour.cpp
     include/vigil/widgets/normal_map_view.h analysis/normal_map_view.cpp
     include/vigil/widgets/verdict_panel.h analysis/verdict_panel.cpp
+    include/vigil/widgets/verdict_wording.h analysis/verdict_wording.cpp
     include/vigil/widgets/chart_style.h analysis/chart_style.cpp
     include/vigil/widgets/distance_chart.h analysis/distance_chart.cpp
     include/vigil/widgets/profile_chart.h analysis/profile_chart.cpp
@@ -32,7 +33,7 @@ vigil_add_library(vigil_widgets
     include/vigil/widgets/light_panel.h station/light_panel.cpp
     include/vigil/widgets/station_panel.h station/station_panel.cpp
   PUBLIC_DEPS Qt6::Widgets Qt6::Charts opencv_core vigil_engine_photometric vigil_engine_vp
-              vigil_engine_segment
+              vigil_engine_segment vigil_engine_record
   PRIVATE_DEPS vigil_engine_core)
 set_target_properties(vigil_widgets PROPERTIES AUTOMOC ON)
 

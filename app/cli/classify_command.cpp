@@ -5,7 +5,8 @@
 #include "number_list.h"
 #include "photometric_inputs.h"
 #include "vigil/classify/object_classifier.h"
-#include "vigil/classify/verdict.h"
+#include "vigil/classify/region_analysis.h"
+#include "vigil/record/analysis_record.h"
 #include "vigil/core/error.h"
 #include "vigil/photometric/photometric_files.h"
 
@@ -51,30 +52,28 @@ class ClassifyCommand : public Command {
     // The model is read before the images: a bad file fails at once.
     const ObjectClassifier tree = model_.empty() ? ObjectClassifier() : ObjectClassifier::load(model_);
     const PhotometricSet set = inputs_.load();
-    const PhotometricStereo ps(set.lights, options);
-    const Verdict v = classifyRoi(ps, set.images, set.ambient, roi);
-    nlohmann::json distances = nlohmann::json::object();
-    for (const auto& [name, d] : v.distances) distances[name] = d;
-    nlohmann::json out = {
-        {"shape", toString(v.shape)}, {"verdict", v.verdict}, {"confidence", v.confidence},
-        {"distances", distances}, {"valid_fraction", v.validFraction}, {"reason", v.reason},
-        {"axis_deg", v.item.axisAngleDeg}, {"curvature", v.fit.curvature},
-        {"ms", millisecondsSince(start)}};
-    out["profile"] = profileJson(v.fit.profile);
+    RegionAnalysisOptions analysis;
+    analysis.photometric = options;
     if (!model_.empty()) {
+      analysis.classifier = &tree;
       // Calibrated size only when the focal length is given: pixel size = distance / focal.
-      const double mpp = inputs_.focal > 0.0 ? inputs_.distance / inputs_.focal : 0.0;
-      const ObjectPrediction p = tree.predict(describeObject(v, set.images, set.ambient, mpp));
-      out["object"] = {{"class", toString(p.objectClass)}, {"confidence", p.confidence},
-                       {"function", p.functionality->function},
-                       {"normal_behaviour", p.functionality->normal},
-                       {"abnormal_behaviour", p.functionality->abnormal},
-                       {"functionality_source", p.functionality->source}};
+      analysis.metresPerPixel = inputs_.focal > 0.0 ? inputs_.distance / inputs_.focal : 0.0;
     }
+    const RegionAnalysis a = analyseRegion({set.images, set.ambient, set.lights}, roi, analysis);
+    const Verdict& v = a.verdict;
+    nlohmann::json out = {
+        {"shape", toString(a.fit.best)}, {"verdict", toString(v.label)}, {"confidence", v.confidence},
+        {"distances", nlohmann::json::parse(distancesJson(a.fit))}, {"valid_fraction", a.fit.validFraction},
+        {"reason", v.reason}, {"reason_code", toString(v.reasonCode)},
+        {"axis_deg", a.item.axisAngleDeg}, {"curvature", a.fit.curvature},
+        {"ms", millisecondsSince(start)}};
+    out["profile"] = profileJson(a.fit.profile);
+    // The object class as the incident log records it (the same keys).
+    if (a.object) out["object"] = nlohmann::json::parse(analysisJson(a)).at("object");
     if (json_) {
       printJson(out);
     } else {
-      std::cout << v.verdict << " (" << toString(v.shape) << ", confidence " << v.confidence
+      std::cout << toString(v.label) << " (" << toString(a.fit.best) << ", confidence " << v.confidence
                 << "): " << v.reason << std::endl;
     }
     return 0;

@@ -8,7 +8,7 @@
 
 #include "command.h"
 #include "sim_cases.h"
-#include "vigil/classify/verdict.h"
+#include "vigil/classify/region_analysis.h"
 #include "vigil/core/error.h"
 
 namespace vigil::cli {
@@ -55,48 +55,49 @@ class ClassifyEvalCommand : public Command {
     nlohmann::json failures = nlohmann::json::array();
     double classifyMs = 0.0;
     int classified = 0;
-    auto fail = [&](const SimCase& c, const std::string& truth, const Verdict& v) {
+    auto fail = [&](const SimCase& c, const std::string& truth, const RegionAnalysis& a) {
       if (static_cast<int>(failures.size()) >= showFailures_) return;
       failures.push_back({{"case", c.index}, {"scene", sim::toString(c.kind)},
                           {"scene_seed", c.sceneSeed}, {"angle", c.angleDeg}, {"truth", truth},
-                          {"shape", toString(v.shape)}, {"verdict", v.verdict},
-                          {"axis_deg", v.item.axisAngleDeg}, {"reason", v.reason}});
+                          {"shape", toString(a.fit.best)}, {"verdict", toString(a.verdict.label)},
+                          {"axis_deg", a.item.axisAngleDeg}, {"reason", a.verdict.reason}});
     };
     for (const SimCase& c : cases) {
       const sim::RenderedSet set =
           sim::renderSet(sceneOptions(c, width_, height_, lights_, ambient_, noise_));
-      const PhotometricStereo ps(set.sim.rig.lights);
+      const LightCapture capture{set.lit, set.ambient, set.sim.rig.lights};
       std::mt19937 rng(c.rectSeed);
       for (const sim::ItemTruth& truth : set.sim.items) {
         const cv::Rect box = sim::visibleBox(set.buffers.objectId, truth.objectId);
         if (box.width < 8 || box.height < 8) continue;
         const cv::Rect roi = looseRectangle(box, rng, set.ambient.size());
         const long long t0 = nowNanoseconds();
-        const Verdict v = classifyRoi(ps, set.lit, set.ambient, roi);
+        const RegionAnalysis a = analyseRegion(capture, roi);
+        const VerdictLabel label = a.verdict.label;
         classifyMs += millisecondsSince(t0);
         ++classified;
         const bool curved = truth.label == "half-cylinder" || truth.label == "umbrella";
         if (curved) {
-          const double e = meanNormalErrorDeg(v.normals, v.patch, set, truth.objectId);
+          const double e = meanNormalErrorDeg(a.normals, a.patch, set, truth.objectId);
           if (e >= 0.0) curvedErrors.push_back(e);
         }
         if (c.kind == sim::SceneKind::Board) {
-          const bool ok = truth.label == toString(v.shape);
+          const bool ok = truth.label == toString(a.fit.best);
           shapes[truth.label].add(ok);
-          if (!ok) fail(c, truth.label, v);
+          if (!ok) fail(c, truth.label, a);
           continue;
         }
-        const bool correct = v.verdict == truth.label;
-        const bool isWrong = v.verdict != "uncertain" && !correct;
+        const bool correct = toString(label) == truth.label;
+        const bool isWrong = label != VerdictLabel::Uncertain && !correct;
         heldAll[truth.label].add(correct);
         wrong.add(isWrong);
-        uncertainAll.add(v.verdict == "uncertain");
+        uncertainAll.add(label == VerdictLabel::Uncertain);
         if (std::abs(c.angleDeg) <= 45.0) {
           nearVertical[truth.label].add(correct);
           nearVertical["all"].add(correct);
-          if (!correct) fail(c, truth.label, v);
+          if (!correct) fail(c, truth.label, a);
         } else if (isWrong) {
-          fail(c, truth.label, v);
+          fail(c, truth.label, a);
         }
       }
     }

@@ -17,6 +17,7 @@
 #include "command.h"
 #include "sim_cases.h"
 #include "vigil/classify/object_classifier.h"
+#include "vigil/classify/region_analysis.h"
 #include "vigil/core/error.h"
 
 namespace vigil::cli {
@@ -49,11 +50,10 @@ bool addObject(const sim::RenderedSet& set, const cv::Mat& pixels, ObjectClass c
   if (box.width < 8 || box.height < 8) return false;
   const cv::Rect roi = looseRectangle(box, rng, set.ambient.size());
   if (roi.width < 8 || roi.height < 8) return false;
-  const PhotometricStereo ps(set.sim.rig.lights);
-  const Verdict v = classifyRoi(ps, set.lit, set.ambient, roi);
+  const RegionAnalysis a = analyseRegion({set.lit, set.ambient, set.sim.rig.lights}, roi);
   // Calibrated, and the same features without the size (computed once).
   const double mpp = metresPerPixel(set, pixels);
-  const ObjectFeatures sized = describeObject(v, set.lit, set.ambient, mpp);
+  const ObjectFeatures sized = describeObject(a, set.lit, set.ambient, mpp);
   const char* scene = sim::toString(set.sim.options.kind);
   out.push_back({sized, c, heldOut, mpp > 0.0, scene});
   out.push_back({sized.withoutSize(), c, heldOut, false, scene});

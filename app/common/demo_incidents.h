@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 
+#include "vigil/classify/object_classifier.h"
 #include "vigil/incidents/incident.h"
 
 namespace vigil::app {
@@ -16,6 +17,8 @@ struct DemoIncidentOptions {
   std::uint32_t firstSeed = 1;
   int width = 320, height = 240;
   std::string camera = "sim-station-1";
+  // The object tree for the object class (not owned; null: the incidents have none).
+  const ObjectClassifier* classifier = nullptr;
 };
 
 // The `index`-th demo incident (scene kind index % 3, seed firstSeed + index). Throws

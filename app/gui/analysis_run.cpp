@@ -1,88 +1,73 @@
 #include "analysis_run.h"
 
-#include "vigil/photometric/photometric_stereo.h"
-#ifdef VIGIL_HAVE_CLASSIFY
-#include "vigil/classify/verdict.h"
-#endif
+#include "vigil/classify/object_classifier.h"
 
-#include "vigil/widgets/distance_chart.h"
-
+#include <QCoreApplication>
+#include <QDir>
 #include <QElapsedTimer>
-#include <QLocale>
+#include <QFileInfo>
 #include <QMetaObject>
 #include <QtConcurrent/QtConcurrentRun>
 
-#include <cmath>
 #include <exception>
 
 namespace vigil::gui {
 
-bool classificationAvailable() {
-#ifdef VIGIL_HAVE_CLASSIFY
-  return true;
-#else
-  return false;
-#endif
-}
-
 vigil::widgets::ProfileSet profileSetOf(const AnalysisResult& result) {
   vigil::widgets::ProfileSet set;
-  auto points = [&](const QVector<double>& values) {
+  if (!result.analysis) return set;
+  const CrossProfile& profile = result.analysis->fit.profile;
+  auto points = [&](const std::vector<double>& values) {
     QVector<QPointF> p;
-    for (qsizetype i = 0; i < values.size() && i < result.profileOffset.size(); ++i)
-      p.append(QPointF(result.profileOffset[i], values[i]));
+    for (std::size_t i = 0; i < values.size() && i < profile.offset.size(); ++i)
+      p.append(QPointF(profile.offset[i], values[i]));
     return p;
   };
-  if (result.profileOffset.isEmpty()) return set;
-  set.measuredNx = points(result.profileNx);
-  set.measuredNz = points(result.profileNz);
-  for (auto it = result.templateNx.cbegin(); it != result.templateNx.cend(); ++it)
-    set.templateNx.insert(it.key(), points(it.value()));
-  for (auto it = result.templateNz.cbegin(); it != result.templateNz.cend(); ++it)
-    set.templateNz.insert(it.key(), points(it.value()));
+  if (profile.offset.empty()) return set;
+  set.measuredNx = points(profile.measuredNx);
+  set.measuredNz = points(profile.measuredNz);
+  for (const auto& [kind, nx] : profile.templateNx) {
+    const QString name = QString::fromLatin1(toString(kind));
+    set.templateNx.insert(name, points(nx));
+    set.templateNz.insert(name, points(profile.templateNz.at(kind)));
+  }
   return set;
 }
 
-#ifdef VIGIL_HAVE_CLASSIFY
-namespace {
-
-// The verdict's reason in the operator's language, from what decided it and its numbers
-// (the engine's own `reason` is English).
-QString reasonText(const Verdict& v) {
-  const QLocale locale;
-  const QString shape = widgets::DistanceChart::displayName(QString::fromLatin1(toString(v.fit.best)));
-  const auto d = v.fit.distances.find(v.fit.best);
-  const QString distance = locale.toString(d == v.fit.distances.end() ? 0.0 : d->second, 'f', 3);
-  const QString curvature = locale.toString(v.fit.curvature, 'f', 2);
-  const QString fits = AnalysisRun::tr("%1 fits best (d %2, curvature %3)").arg(shape, distance, curvature);
-  switch (v.reasonCode) {
-    case VerdictReason::TooFewValid:
-      return AnalysisRun::tr("only %1 % of the item's pixels are valid: item in shadow, saturated or too dark")
-          .arg(locale.toString(100.0 * v.fit.validFraction, 'f', 0));
-    case VerdictReason::AlongBaseline:
-      return AnalysisRun::tr("item axis lies along the light baseline (%1 degrees from vertical): curvature not "
-                             "observable with these two lights")
-          .arg(locale.toString(std::abs(v.item.axisAngleDeg), 'f', 0));
-    case VerdictReason::NoTemplateFits:
-      return AnalysisRun::tr("no template fits the item (nearest: %1, d %2, curvature %3): the item was not found "
-                             "inside the rectangle, or it is another shape")
-          .arg(shape, distance, curvature);
-    case VerdictReason::Faceted:
-      return AnalysisRun::tr("%1: faceted, neither a flat blade nor a rounded canopy").arg(fits);
-    case VerdictReason::TooClose:
-      return AnalysisRun::tr("%1, but the templates are too close to tell (confidence %2)")
-          .arg(fits, locale.toString(v.confidence, 'f', 2));
-    case VerdictReason::Decided:
-      return v.fit.best == ShapeKind::Cuboid ? AnalysisRun::tr("%1: flat like a blade").arg(fits)
-                                             : AnalysisRun::tr("%1: rounded like a folded umbrella").arg(fits);
-  }
-  return QString::fromStdString(v.reason);
+QMap<QString, double> distancesOf(const AnalysisResult& result) {
+  QMap<QString, double> out;
+  if (!result.analysis) return out;
+  for (const auto& [kind, d] : result.analysis->fit.distances) out.insert(QString::fromLatin1(toString(kind)), d);
+  return out;
 }
 
-}  // namespace
+std::shared_ptr<const ObjectClassifier> loadObjectTree(QString* problem) {
+  QStringList candidates;
+  const QString env = qEnvironmentVariable("VIGIL_OBJECT_TREE");
+  if (!env.isEmpty()) {
+    candidates << env;
+  } else {
+    const QDir bin(QCoreApplication::applicationDirPath());
+    candidates << bin.filePath(QStringLiteral("../share/vigil/object_tree.yml"));
+#ifdef VIGIL_SOURCE_RESOURCES_DIR
+    candidates << QDir(QStringLiteral(VIGIL_SOURCE_RESOURCES_DIR)).filePath(QStringLiteral("object_tree.yml"));
 #endif
+  }
+  for (const QString& path : candidates) {
+    if (!QFileInfo::exists(path)) continue;
+    try {
+      return std::make_shared<const ObjectClassifier>(ObjectClassifier::load(path.toStdString()));
+    } catch (const std::exception& e) {
+      if (problem) *problem = AnalysisRun::tr("the object tree %1 cannot be used: %2").arg(path, QString::fromStdString(e.what()));
+      return nullptr;
+    }
+  }
+  if (problem) *problem = AnalysisRun::tr("no object tree found (looked for %1)").arg(candidates.join(QStringLiteral(", ")));
+  return nullptr;
+}
 
-AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi) {
+AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi, const ObjectClassifier* tree,
+                              Progress& progress) {
   AnalysisResult result;
   result.roi = roi;
   result.captureMs = set.totalMs;
@@ -90,48 +75,24 @@ AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi) {
   try {
     QElapsedTimer timer;
     timer.start();
-    PhotometricOptions options;
-    options.focalPx = set.focalPx;
-    options.nearDistance = set.nearDistance;
-    const PhotometricStereo solver(set.lights, options);
-    // Solved on the whole frame (near lights are modelled through the full image's
-    // pinhole), then cut to the region.
-    const NormalMap full = solver.solveImages(set.lit, set.ambient);
     const cv::Rect r = cv::Rect(roi.x(), roi.y(), roi.width(), roi.height()) &
-                       cv::Rect(0, 0, full.width(), full.height());
+                       cv::Rect(0, 0, set.ambient.cols, set.ambient.rows);
     if (r.width < 1 || r.height < 1) {
       result.error = AnalysisRun::tr("the region lies outside the camera picture");
       return result;
     }
-    auto cut = [&r](const cv::Mat& m) { return m.empty() ? cv::Mat() : m(r).clone(); };
-    result.map.nx = cut(full.nx);
-    result.map.ny = cut(full.ny);
-    result.map.nz = cut(full.nz);
-    result.map.albedo = cut(full.albedo);
-    result.map.mask = cut(full.mask);
-    result.map.completed = cut(full.completed);
+    RegionAnalysisOptions options;
+    options.photometric.focalPx = set.focalPx;
+    options.photometric.nearDistance = set.nearDistance;
+    options.classifier = tree;
+    auto analysis = std::make_shared<RegionAnalysis>(
+        analyseRegion({set.lit, set.ambient, set.lights}, r, options, progress));
+    result.map = analysis->regionNormals();
     result.validFraction = result.map.validFraction();
-#ifdef VIGIL_HAVE_CLASSIFY
-    const Verdict verdict = classifyRoi(solver, set.lit, set.ambient, r);
-    result.hasVerdict = true;
-    result.verdict = QString::fromStdString(verdict.verdict);
-    result.shape = QString::fromLatin1(toString(verdict.shape));
-    result.confidence = verdict.confidence;
-    result.reason = reasonText(verdict);
-    for (const auto& [name, d] : verdict.distances)
-      result.distances.insert(QString::fromStdString(name), d);
-    const CrossProfile& profile = verdict.fit.profile;
-    auto qvec = [](const std::vector<double>& v) { return QVector<double>(v.begin(), v.end()); };
-    result.profileOffset = qvec(profile.offset);
-    result.profileNx = qvec(profile.measuredNx);
-    result.profileNz = qvec(profile.measuredNz);
-    for (const auto& [kind, nx] : profile.templateNx) {
-      const QString name = QString::fromLatin1(toString(kind));
-      result.templateNx.insert(name, qvec(nx));
-      result.templateNz.insert(name, qvec(profile.templateNz.at(kind)));
-    }
-#endif
+    result.analysis = std::move(analysis);
     result.solveMs = timer.nsecsElapsed() / 1e6;
+  } catch (const Cancelled&) {
+    result.error = AnalysisRun::tr("cancelled");
   } catch (const std::exception& e) {
     result.error = QString::fromStdString(e.what());
   }
@@ -139,7 +100,7 @@ AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi) {
 }
 
 AnalysisRun::AnalysisRun(CaptureWorker* worker, QObject* parent)
-    : QObject(parent), worker_(worker) {
+    : QObject(parent), worker_(worker), tree_(loadObjectTree(&treeProblem_)) {
   qRegisterMetaType<vigil::gui::CapturedSet>();
   qRegisterMetaType<vigil::gui::AnalysisResult>();
   connect(worker_, &CaptureWorker::sequenceProgress, this,
@@ -177,8 +138,9 @@ void AnalysisRun::cancel() {
   if (!busy_ || cancelRequested_) return;
   cancelRequested_ = true;
   worker_->cancelSequence();
-  // A solve already running cannot be interrupted; its result is dropped.
+  // A running analysis stops at its next stage; its result is dropped.
   if (watcher_.isRunning()) {
+    if (solveProgress_) solveProgress_->cancel();
     end();
     emit failed(tr("Analysis cancelled"), true);
   }
@@ -193,7 +155,16 @@ void AnalysisRun::captured(quint64 id, const CapturedSet& set) {
   }
   emit progress(0.8, tr("Computing the normals…"));
   solveId_ = id;
-  watcher_.setFuture(QtConcurrent::run(analyseCapture, set, roi_));
+  solveProgress_ = std::make_shared<CancellableProgress>();
+  const auto progress = solveProgress_;
+  const auto tree = tree_;
+  const QString treeProblem = treeProblem_;
+  const QRect roi = roi_;
+  watcher_.setFuture(QtConcurrent::run([set, roi, tree, treeProblem, progress] {
+    AnalysisResult r = analyseCapture(set, roi, tree.get(), *progress);
+    r.objectTreeProblem = treeProblem;
+    return r;
+  }));
 }
 
 void AnalysisRun::captureFailed(quint64 id, const QString& message, bool cancelled) {

@@ -1,10 +1,12 @@
 #pragma once
 // Illuminate & analyse, as wiring: asks the capture worker for one capture sequence (in the
-// capture thread, which owns the camera), then runs the photometric solve (and the verdict,
-// when the build has a classifier) on a QtConcurrent worker, and reports back by signals.
+// capture thread, which owns the camera), then runs the engine's region analysis (one solve,
+// the verdict, the object class) on a QtConcurrent worker, and reports back by signals.
 // The GUI thread only starts, cancels and receives; nothing here blocks it.
 
 #include "capture_worker.h"
+#include "vigil/classify/region_analysis.h"
+#include "vigil/core/progress.h"
 #include "vigil/photometric/normal_map.h"
 #include "vigil/widgets/profile_chart.h"
 
@@ -15,38 +17,39 @@
 #include <QString>
 #include <QVector>
 
+#include <memory>
+
 namespace vigil::gui {
 
 struct AnalysisResult {
   QRect roi;                 // image pixels
-  vigil::NormalMap map;      // the maps inside roi (roi-sized)
+  // The engine's analysis (normals, item, fit, verdict, object class), carried unchanged to
+  // the widgets; null when the analysis failed.
+  std::shared_ptr<const vigil::RegionAnalysis> analysis;
+  vigil::NormalMap map;      // analysis->regionNormals(): the maps the verdict used, roi-sized
   double validFraction = 0;  // of roi
   double captureMs = 0;
   double solveMs = 0;
-  bool hasVerdict = false;   // false: this build has no classifier
-  QString verdict;           // knife, umbrella, uncertain
-  QString shape;             // the fitted template: half-cylinder, prism, cuboid
-  double confidence = 0;
-  QString reason;
-  QMap<QString, double> distances;
-  // The normals' profile across the item (with a verdict): position t across the item in
-  // [-1, 1], the measured N_x / N_z (medians along the item) and each template's (engine name
-  // → values) at the same t. Empty without a verdict or without valid pixels on the item.
-  QVector<double> profileOffset, profileNx, profileNz;
-  QMap<QString, QVector<double>> templateNx, templateNz;
-  QString error;             // non-empty: the solve failed (the rest is unset)
+  QString objectTreeProblem; // why there is no object class (no model file, ...), else empty
+  QString error;             // non-empty: the analysis failed (the rest is unset)
   CapturedSet capture;       // the frames analysed (whole pictures), kept for the evidence
+
+  bool hasVerdict() const { return analysis != nullptr; }
 };
 
 // The profile of a result as the verdict panel's chart takes it (empty when there is none).
 vigil::widgets::ProfileSet profileSetOf(const AnalysisResult& result);
+// The template distances keyed by engine name, as the verdict panel takes them.
+QMap<QString, double> distancesOf(const AnalysisResult& result);
 
-// Whether this build links the engine's classifier.
-bool classificationAvailable();
+// The object tree the workstation classifies with: VIGIL_OBJECT_TREE when set, else the
+// installed or source tree's resources/object_tree.yml. Null with the reason in `problem`.
+std::shared_ptr<const vigil::ObjectClassifier> loadObjectTree(QString* problem);
 
 // The analysis of one captured set inside roi (any thread). Never throws: failures come
-// back in AnalysisResult::error.
-AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi);
+// back in AnalysisResult::error ("cancelled" when progress was cancelled).
+AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi, const vigil::ObjectClassifier* tree,
+                              vigil::Progress& progress);
 
 class AnalysisRun : public QObject {
   Q_OBJECT
@@ -56,6 +59,8 @@ class AnalysisRun : public QObject {
   ~AnalysisRun() override;
 
   bool busy() const { return busy_; }
+  // Why analyses have no object class (empty when the tree loaded).
+  QString objectTreeProblem() const { return treeProblem_; }
   // The settle time after each light switch (ms).
   void setSettleMs(int ms) { settleMs_ = ms; }
 
@@ -84,6 +89,9 @@ class AnalysisRun : public QObject {
   quint64 solveId_ = 0;  // id_ of the solve the watcher runs
   bool busy_ = false;
   bool cancelRequested_ = false;
+  std::shared_ptr<vigil::CancellableProgress> solveProgress_;  // the running solve's
+  std::shared_ptr<const vigil::ObjectClassifier> tree_;
+  QString treeProblem_;
   int settleMs_ = 100;
   QRect roi_;
 };

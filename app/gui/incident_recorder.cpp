@@ -1,9 +1,10 @@
 #include "incident_recorder.h"
 
+#include "vigil/core/error.h"
+#include "vigil/record/analysis_record.h"
+
 #include <QDir>
 #include <QFileInfo>
-#include <QJsonDocument>
-#include <QJsonObject>
 #include <QStandardPaths>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -33,32 +34,13 @@ QString IncidentRecorder::databasePath() {
 }
 
 incidents::NewIncident makeIncident(const AnalysisResult& result, const IncidentContext& context) {
-  incidents::NewIncident n;
-  n.camera = context.camera.toStdString();
-  n.roi = cv::Rect(result.roi.x(), result.roi.y(), result.roi.width(), result.roi.height());
+  checkInput(result.analysis != nullptr, "no analysis to record");
   const CapturedSet& set = result.capture;
-  if (!set.ambient.empty()) n.images.push_back({"ambient", set.ambient});
-  for (std::size_t k = 0; k < set.lit.size(); ++k)
-    n.images.push_back({"light" + std::to_string(k + 1), set.lit[k]});
-  const NormalMap& map = result.map;
-  if (!map.nx.empty()) n.images.push_back({"nx", map.nx});
-  if (!map.ny.empty()) n.images.push_back({"ny", map.ny});
-  if (!map.nz.empty()) n.images.push_back({"nz", map.nz});
-  if (!map.albedo.empty()) n.images.push_back({"albedo", map.albedo});
-  if (!map.mask.empty()) n.images.push_back({"mask", map.mask});
-  // Without a classifier the analysis has no verdict: the log says so, it never guesses.
-  n.verdict = result.hasVerdict ? result.verdict.toStdString() : "uncertain";
-  n.shape = result.shape.toStdString();
-  n.confidence = result.hasVerdict ? result.confidence : 0.0;
-  QJsonObject distances;
-  for (auto it = result.distances.cbegin(); it != result.distances.cend(); ++it)
-    distances.insert(it.key(), it.value());
-  n.distancesJson = QJsonDocument(distances).toJson(QJsonDocument::Compact).toStdString();
-  n.reason = result.hasVerdict ? result.reason.toStdString()
-                               : std::string("no classifier in this build: normals only");
-  if (!context.vpsJson.isEmpty()) n.vpsJson = context.vpsJson.toStdString();
-  if (!context.clustersJson.isEmpty()) n.clustersJson = context.clustersJson.toStdString();
-  return n;
+  vigil::IncidentContext c;
+  c.camera = context.camera.toStdString();
+  const cv::Mat& frame = set.ambient.empty() ? set.lit.front() : set.ambient;
+  c.scene = studyScene(frame);
+  return incidentFromAnalysis(*result.analysis, {set.lit, set.ambient, set.lights}, c);
 }
 
 IncidentRecorder::IncidentRecorder(QObject* parent) : QObject(parent) {
@@ -119,7 +101,7 @@ void IncidentRecorder::raise(const AnalysisResult& result, const IncidentContext
     emit failed(tr("an incident is being stored; try again in a moment"));
     return;
   }
-  if (!result.error.isEmpty() || result.map.mask.empty()) {
+  if (!result.error.isEmpty() || !result.analysis) {
     emit failed(tr("no analysis to raise: run Illuminate & analyse first"));
     return;
   }

@@ -20,15 +20,15 @@
 
 namespace vigil::gui {
 
-// What an incident records beyond the analysis itself.
+// What an incident records beyond the analysis itself (the VPs and colour clusters come from
+// the analysed frame, found when the incident is stored).
 struct IncidentContext {
-  QString camera;        // the camera's name
-  QString vpsJson;       // [{"x","y","w","label","vote"}] of the last VP detection, or "[]"
-  QString clustersJson;  // [{"b","g","r","share"}] of the last clustering, or "[]"
+  QString camera;  // the camera's name
 };
 
-// Turns an analysis into the store's NewIncident (evidence: ambient, light1..N, nx, ny when
-// measured, nz, albedo, mask). Any thread.
+// Turns an analysis into the store's NewIncident (the engine's incidentFromAnalysis, with the
+// VPs and clusters of the analysed ambient frame). Any thread; throws InputError for a result
+// without an analysis.
 incidents::NewIncident makeIncident(const AnalysisResult& result, const IncidentContext& context);
 
 class IncidentRecorder : public QObject {

@@ -164,15 +164,6 @@ void MainWindow::createDocks() {
   resizeDocks({verdictDock_, lightsDock_, stationDock_}, {560, 120, 200}, Qt::Vertical);
   resizeDocks({liveDock_, mapsDock_}, {500, 500}, Qt::Horizontal);
   resizeDocks({liveDock_}, {280}, Qt::Vertical);
-  setClassificationAvailable(false);
-}
-
-void MainWindow::setClassificationAvailable(bool available) {
-  classificationAvailable_ = available;
-  if (available)
-    verdictPanel_->clear();
-  else
-    verdictPanel_->showUnavailable();
 }
 
 void MainWindow::createActions() {
@@ -660,7 +651,8 @@ void MainWindow::updateAnalysisActions() {
 }
 
 void MainWindow::updateIncidentTexts() {
-  const bool can = !incidentUser_.isEmpty() && hasAnalysis_ && !raising_ && !raisedThisAnalysis_;
+  const bool can = !incidentUser_.isEmpty() && hasAnalysis_ && lastResult_.hasVerdict() && !raising_ &&
+                   !raisedThisAnalysis_;
   raiseIncidentAction_->setEnabled(can);
   if (incidentUser_.isEmpty())
     raiseIncidentAction_->setToolTip(tr("Raise incident (Ctrl+R): log in first"));
@@ -679,8 +671,6 @@ void MainWindow::updateIncidentTexts() {
 IncidentContext MainWindow::incidentContext() const {
   IncidentContext context;
   context.camera = info_.sourceName;
-  context.vpsJson = sceneOverlays_->vanishingPointsJson();
-  context.clustersJson = sceneOverlays_->clustersJson();
   return context;
 }
 
@@ -778,7 +768,7 @@ void MainWindow::showAnalysisStarted() {
   analysisProgress_->setValue(0);
   analysisProgress_->show();
   cancelButton_->show();
-  if (classificationAvailable_) verdictPanel_->showPending();
+  verdictPanel_->showPending();
   updateAnalysisActions();
 }
 
@@ -802,7 +792,7 @@ void MainWindow::updateAnalysisTexts() {
           .arg(locale.toString(result.solveMs, 'f', 0)));
   // The verdict panel and its charts retranslate themselves; only this window's own text
   // about a missing profile is set again here.
-  if (result.hasVerdict && profileSetOf(result).isEmpty())
+  if (result.hasVerdict() && profileSetOf(result).isEmpty())
     verdictPanel_->showNoProfile(tr("No profile: too few measured pixels across the item."));
 }
 
@@ -816,12 +806,10 @@ void MainWindow::showAnalysisResult(const AnalysisResult& result) {
   cancelButton_->hide();
   normalMapView_->setNormalMap(result.map);
   // The charts are built once per result (updateAnalysisTexts() runs on every retranslate).
-  if (result.hasVerdict) {
-    verdictPanel_->showVerdict(result.verdict, result.confidence, result.reason, result.distances);
+  if (result.hasVerdict()) {
+    verdictPanel_->showVerdict(verdictAccountOf(*result.analysis), distancesOf(result), result.objectTreeProblem);
     const widgets::ProfileSet profiles = profileSetOf(result);
     if (!profiles.isEmpty()) verdictPanel_->setProfiles(profiles);
-  } else {
-    verdictPanel_->showUnavailable();
   }
   updateAnalysisTexts();
   const QLocale locale;
@@ -846,8 +834,8 @@ void MainWindow::showAnalysisFailure(const QString& message, bool cancelled) {
     normalMapView_->clear();
     normalMapView_->setCaption(QString());
     normalMapView_->setPlaceholder(message);
-    if (classificationAvailable_) verdictPanel_->showFailure(message);
-  } else if (classificationAvailable_ && !hasAnalysis_) {
+    verdictPanel_->showFailure(message);
+  } else if (!hasAnalysis_) {
     verdictPanel_->clear();
   }
   statusBar()->showMessage(message, 15000);

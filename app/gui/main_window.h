@@ -94,8 +94,6 @@ class MainWindow : public QMainWindow {
   QAction* analyseAction() const { return analyseAction_; }
   QAction* cancelAnalysisAction() const { return cancelAnalysisAction_; }
   bool analysisRunning() const { return analysisRunning_; }
-  // Whether classify results will come (false: the verdict dock says it is unavailable).
-  void setClassificationAvailable(bool available);
   // The status bar's fields, for tests: "source", "fps", "frame", "lights".
   QString statusText(const QString& key) const;
 
@@ -229,7 +227,6 @@ class MainWindow : public QMainWindow {
   QProgressBar* analysisProgress_ = nullptr;
   QToolButton* cancelButton_ = nullptr;
   bool analysisRunning_ = false;
-  bool classificationAvailable_ = false;
   bool hasAnalysis_ = false;
   QString lastAnalysisError_;
   AnalysisResult lastResult_;

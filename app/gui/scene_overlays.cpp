@@ -8,9 +8,6 @@
 
 #include <QAction>
 #include <QApplication>
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonObject>
 #include <QKeySequence>
 #include <QLabel>
 #include <QLocale>
@@ -135,7 +132,6 @@ void SceneOverlays::forgetScene() {
   vp_->clear();
   clusters_->clear();
   zones_->clear();
-  lastClusters_ = {};
   lastVpMs_ = lastClustersMs_ = -1;
   hasStatus_ = false;
   lastStatus_ = {};
@@ -154,7 +150,6 @@ void SceneOverlays::showVanishingPoints(const VpResult& result, double ms) {
 
 void SceneOverlays::showClusters(const segment::FcmResult& result, double ms) {
   clusters_->setResult(result);
-  lastClusters_ = result;
   lastClustersMs_ = ms;
   ++clustersShown_;
 }
@@ -219,30 +214,6 @@ void SceneOverlays::updateZoneTexts() {
       zoneStatus_->setStyleSheet(QStringLiteral("QLabel { background:#c62828; color:white; font-weight:bold; }"));
       break;
   }
-}
-
-QString SceneOverlays::vanishingPointsJson() const {
-  QJsonArray vps;
-  for (const VanishingPoint& vp : vp_->result().vps)
-    vps.append(QJsonObject{{QStringLiteral("x"), vp.x},
-                           {QStringLiteral("y"), vp.y},
-                           {QStringLiteral("w"), vp.w},
-                           {QStringLiteral("label"), QString::fromLatin1(toString(vp.label))},
-                           {QStringLiteral("vote"), vp.vote}});
-  return QString::fromUtf8(QJsonDocument(vps).toJson(QJsonDocument::Compact));
-}
-
-QString SceneOverlays::clustersJson() const {
-  QJsonArray clusters;
-  for (std::size_t i = 0; i < lastClusters_.centres.size(); ++i) {
-    const cv::Vec3d& c = lastClusters_.centres[i];
-    clusters.append(QJsonObject{
-        {QStringLiteral("b"), c[0]},
-        {QStringLiteral("g"), c[1]},
-        {QStringLiteral("r"), c[2]},
-        {QStringLiteral("share"), i < lastClusters_.share.size() ? lastClusters_.share[i] : 0.0}});
-  }
-  return QString::fromUtf8(QJsonDocument(clusters).toJson(QJsonDocument::Compact));
 }
 
 }  // namespace vigil::gui

@@ -54,9 +54,6 @@ class SceneOverlays : public QObject {
   // The overlays' states (the needles' action is the window's, kept here too).
   void restoreSettings(const QSettings& settings, QAction* needles);
   void saveSettings(QSettings& settings, const QAction* needles) const;
-  // For an incident: the last VPs and clusters as the incident log stores them.
-  QString vanishingPointsJson() const;
-  QString clustersJson() const;
   // A zone's name as the operator reads it (translated when known).
   static QString displayZone(const QString& engineName);
   void retranslate();
@@ -96,7 +93,6 @@ class SceneOverlays : public QObject {
   QTimer timer_;
   ZoneStatus lastStatus_;
   bool hasStatus_ = false;
-  segment::FcmResult lastClusters_;
   double lastVpMs_ = -1, lastClustersMs_ = -1;
   quint64 alarmsShown_ = 0, vpShown_ = 0, clustersShown_ = 0;
 };

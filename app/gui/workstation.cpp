@@ -4,13 +4,13 @@
 #include "incident_recorder.h"
 #include "live_station.h"
 #include "main_window.h"
+#include "vigil/classify/region_analysis.h"
 #include "vigil/widgets/camera_view.h"
 #include "vigil/widgets/roi_tool.h"
 
 #include <QMetaObject>
 #include <QStatusBar>
 
-#include <algorithm>
 
 namespace vigil::gui {
 
@@ -51,7 +51,6 @@ void connectWorkstation(MainWindow& window, LiveStation& station, AnalysisRun& a
   QObject::connect(overlays, &SceneOverlays::clustersRequested, studies,
                    [studies] { studies->requestClusters(); }, Qt::DirectConnection);
 
-  window.setClassificationAvailable(classificationAvailable());
   QObject::connect(&window, &MainWindow::analysisRequested, &analysis, &AnalysisRun::start);
   QObject::connect(&window, &MainWindow::analysisCancelRequested, &analysis,
                    &AnalysisRun::cancel);
@@ -84,11 +83,10 @@ void startDemo(MainWindow& window, LiveStation& station) {
               MainWindow::tr("The simulated scene holds no item to analyse"), false);
           return;
         }
-        // As an operator draws it: a fifth of the item's size as margin on every side (the
-        // 10-25 % the item finder is built for), inside the frame.
-        const int mx = std::max(2, box.width() / 5), my = std::max(2, box.height() / 5);
-        const QRect frame(QPoint(0, 0), window.cameraView()->image().size());
-        window.roiTool()->setRoi(box.adjusted(-mx, -my, mx, my) & frame);
+        const QSize frame = window.cameraView()->image().size();
+        const cv::Rect r = operatorRectangle(cv::Rect(box.x(), box.y(), box.width(), box.height()),
+                                             cv::Size(frame.width(), frame.height()));
+        window.roiTool()->setRoi(QRect(r.x, r.y, r.width, r.height));
         window.analyse();
       });
   QMetaObject::invokeMethod(worker, &CaptureWorker::findHeldItem, Qt::QueuedConnection);

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ml.hpp>
 
+#include "vigil/classify/region_analysis.h"
 #include "vigil/core/error.h"
 
 namespace vigil {
@@ -95,25 +96,25 @@ ObjectFeatures ObjectFeatures::withoutSize() const {
   return f;
 }
 
-ObjectFeatures describeObject(const Verdict& v, const std::vector<cv::Mat>& images,
+ObjectFeatures describeObject(const RegionAnalysis& v, const std::vector<cv::Mat>& images,
                               const cv::Mat& ambient, double metresPerPixel) {
   checkInput(!images.empty() && !images[0].empty(), "no images to describe the object");
   checkInput(std::isfinite(metresPerPixel) && metresPerPixel >= 0.0,
              "metres per pixel must be >= 0 (0: not calibrated)");
   const cv::Rect whole(0, 0, images[0].cols, images[0].rows);
   checkInput(!v.patch.empty() && (v.patch & whole) == v.patch && v.item.mask.size() == v.patch.size(),
-             "the verdict does not belong to these images (classifyRoi's patch and item)");
+             "the analysis does not belong to these images (analyseRegion's patch and item)");
   ObjectFeatures f;
-  auto d = [&](const char* name) {
-    const auto it = v.distances.find(name);
-    return it == v.distances.end() ? 2.0f : static_cast<float>(it->second);
+  auto d = [&](ShapeKind kind) {
+    const auto it = v.fit.distances.find(kind);
+    return it == v.fit.distances.end() ? 2.0f : static_cast<float>(it->second);
   };
-  f.values[0] = d("half-cylinder");
-  f.values[1] = d("prism");
-  f.values[2] = d("cuboid");
+  f.values[0] = d(ShapeKind::HalfCylinder);
+  f.values[1] = d(ShapeKind::Prism);
+  f.values[2] = d(ShapeKind::Cuboid);
   f.values[3] = static_cast<float>(v.fit.margin);
   f.values[4] = static_cast<float>(v.fit.curvature);
-  f.values[5] = static_cast<float>(v.validFraction);
+  f.values[5] = static_cast<float>(v.fit.validFraction);
   f.values[6] = static_cast<float>(v.item.length / std::max(1.0, v.item.width));
   f.values[kLengthFeature] = metresPerPixel > 0.0 ? static_cast<float>(v.item.length * metresPerPixel) : -1.0f;
   f.values[kWidthFeature] = metresPerPixel > 0.0 ? static_cast<float>(v.item.width * metresPerPixel) : -1.0f;

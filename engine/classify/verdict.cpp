@@ -1,9 +1,7 @@
 #include "vigil/classify/verdict.h"
-#include "any_to_bgr8.h"
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "vigil/core/error.h"
@@ -21,13 +19,48 @@ std::string fixed(double v, int digits) {
 
 }  // namespace
 
+const char* toString(VerdictLabel label) {
+  switch (label) {
+    case VerdictLabel::Knife: return "knife";
+    case VerdictLabel::Umbrella: return "umbrella";
+    case VerdictLabel::Uncertain: return "uncertain";
+  }
+  return "uncertain";
+}
+
+VerdictLabel verdictLabelFromString(const std::string& text) {
+  for (VerdictLabel l : {VerdictLabel::Knife, VerdictLabel::Umbrella, VerdictLabel::Uncertain})
+    if (text == toString(l)) return l;
+  throw InputError("unknown verdict \"" + text + "\" (knife, umbrella or uncertain)");
+}
+
+namespace {
+constexpr VerdictReason kReasons[] = {VerdictReason::TooFewValid, VerdictReason::AlongBaseline,
+                                      VerdictReason::NoTemplateFits, VerdictReason::Faceted,
+                                      VerdictReason::TooClose, VerdictReason::Decided};
+}  // namespace
+
+const char* toString(VerdictReason reason) {
+  switch (reason) {
+    case VerdictReason::TooFewValid: return "too-few-valid";
+    case VerdictReason::AlongBaseline: return "along-baseline";
+    case VerdictReason::NoTemplateFits: return "no-template-fits";
+    case VerdictReason::Faceted: return "faceted";
+    case VerdictReason::TooClose: return "too-close";
+    case VerdictReason::Decided: return "decided";
+  }
+  return "too-few-valid";
+}
+
+VerdictReason verdictReasonFromString(const std::string& text) {
+  for (VerdictReason r : kReasons)
+    if (text == toString(r)) return r;
+  throw InputError("unknown verdict reason \"" + text +
+                   "\" (too-few-valid, along-baseline, no-template-fits, faceted, too-close, decided)");
+}
+
 Verdict decide(const ItemRegion& item, const ShapeFit& fit, const VerdictOptions& options) {
   Verdict v;
-  v.item = item;
-  v.fit = fit;
-  v.shape = fit.best;
-  v.validFraction = fit.validFraction;
-  for (const auto& [kind, d] : fit.distances) v.distances[toString(kind)] = d;
   const double fromVertical = std::abs(item.axisAngleDeg);
   const double obsLimit = std::cos(options.maxAxisFromVerticalDeg * M_PI / 180.0);
   if (fit.validFraction < options.minValidFraction || fit.samples < 20) {
@@ -71,64 +104,9 @@ Verdict decide(const ItemRegion& item, const ShapeFit& fit, const VerdictOptions
                fixed(v.confidence, 2) + ")";
     return v;
   }
-  v.verdict = fit.best == ShapeKind::Cuboid ? "knife" : "umbrella";
+  v.label = fit.best == ShapeKind::Cuboid ? VerdictLabel::Knife : VerdictLabel::Umbrella;
   v.reasonCode = VerdictReason::Decided;
   v.reason = shapeText + (fit.best == ShapeKind::Cuboid ? ": flat like a blade" : ": rounded like a folded umbrella");
-  return v;
-}
-
-Verdict classifyRoi(const PhotometricStereo& solver, const std::vector<cv::Mat>& images,
-                    const cv::Mat& ambient, const cv::Rect& roi, const VerdictOptions& options) {
-  checkInput(!images.empty() && !images[0].empty(), "no images to classify");
-  checkSameSize(images, ambient);
-  const cv::Rect whole(0, 0, images[0].cols, images[0].rows);
-  checkInput(roi.width >= 8 && roi.height >= 8,
-             "the rectangle is " + sizeToString(roi.width, roi.height) + ": at least 8×8 needed");
-  checkInput((roi & whole) == roi, "the rectangle (" + std::to_string(roi.x) + "," +
-                                       std::to_string(roi.y) + " " +
-                                       sizeToString(roi.width, roi.height) +
-                                       ") is not inside the " + sizeToString(whole.width, whole.height) +
-                                       " image");
-  // Context around the rectangle for the item search: a quarter of its size on each side.
-  const int px = std::max(4, roi.width / 4), py = std::max(4, roi.height / 4);
-  const cv::Rect patch = cv::Rect(roi.x - px, roi.y - py, roi.width + 2 * px, roi.height + 2 * py) & whole;
-  std::vector<cv::Mat> crops;
-  for (const cv::Mat& im : images) crops.push_back(im(patch));
-  const cv::Mat ambientCrop = ambient.empty() ? cv::Mat() : ambient(patch);
-  // Near lights: keep the full frame's geometry for the crop.
-  PhotometricOptions o = solver.options();
-  o.principalX = (o.principalX >= 0.0 ? o.principalX : (whole.width - 1) / 2.0) - patch.x;
-  o.principalY = (o.principalY >= 0.0 ? o.principalY : (whole.height - 1) / 2.0) - patch.y;
-  if (o.focalPx <= 0.0) o.focalPx = whole.width;
-  const PhotometricStereo cropSolver(solver.lights(), o);
-  // Smoothing (the costliest step) only where the item is measured: inside the rectangle. The
-  // context around it feeds the item search's reduced (area-averaged) features only.
-  const cv::Rect local(roi.x - patch.x, roi.y - patch.y, roi.width, roi.height);
-  const NormalMap normals = cropSolver.solveImages(crops, ambientCrop, local);
-
-  // The item search looks at colour without cast shadows: the ambient frame (lights off) when
-  // there is one, stretched to full range and smoothed against noise; else the mean lit frame.
-  cv::Mat colour8;
-  if (!ambientCrop.empty()) {
-    cv::Mat f;
-    detail::anyToBgr8(ambientCrop).convertTo(f, CV_32FC3);
-    cv::GaussianBlur(f, f, cv::Size(0, 0), 1.5);
-    double lo = 0.0, hi = 0.0;
-    cv::minMaxLoc(f.reshape(1), &lo, &hi);
-    f.convertTo(colour8, CV_8UC3, hi > lo ? 255.0 / (hi - lo) : 1.0, hi > lo ? -lo * 255.0 / (hi - lo) : 0.0);
-  } else {
-    cv::Mat colour = cv::Mat::zeros(patch.size(), CV_32FC3);
-    for (const cv::Mat& c : crops) {
-      cv::Mat f;
-      detail::anyToBgr8(c).convertTo(f, CV_32FC3);
-      colour += f;
-    }
-    colour.convertTo(colour8, CV_8UC3, 1.0 / static_cast<double>(crops.size()));
-  }
-  const ItemRegion item = findItem(colour8, normals, local);
-  Verdict v = decide(item, fitShapes(normals, item), options);
-  v.patch = patch;
-  v.normals = normals;
   return v;
 }
 

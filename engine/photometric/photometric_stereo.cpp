@@ -45,7 +45,8 @@ void PhotometricOptions::check() const {
   checkInput(std::isfinite(nearDistance) && nearDistance > 0.0,
              "near-light target distance must be positive, got " + num(nearDistance) + " m");
   checkInput(std::isfinite(focalPx), "focal length must be finite");
-  checkInput(std::isfinite(principalX) && std::isfinite(principalY), "principal point must be finite");
+  checkInput(!principalPoint || (std::isfinite(principalPoint->x) && std::isfinite(principalPoint->y)),
+             "principal point must be finite");
   checkInput(std::isfinite(smoothSigma) && smoothSigma >= 0.0 && smoothSigma <= 20.0,
              "smoothing sigma must lie in [0, 20] px, got " + num(smoothSigma));
   checkInput(std::isfinite(smoothRange) && smoothRange > 0.0,
@@ -378,8 +379,8 @@ void PhotometricStereo::solveGeneral(const std::vector<cv::Mat>& f, const cv::Ma
   const double minAlbedo = options_.minAlbedo;
   const double maxCond2 = options_.maxConditionNumber * options_.maxConditionNumber;
   const double focal = options_.focalPx > 0.0 ? options_.focalPx : static_cast<double>(cols);
-  const double cx = options_.principalX >= 0.0 ? options_.principalX : (cols - 1) / 2.0;
-  const double cy = options_.principalY >= 0.0 ? options_.principalY : (rows - 1) / 2.0;
+  const double cx = options_.principalPoint ? options_.principalPoint->x : (cols - 1) / 2.0;
+  const double cy = options_.principalPoint ? options_.principalPoint->y : (rows - 1) / 2.0;
   const double dist = options_.nearDistance;
   const int minLights = d3 ? 3 : 2;
 

@@ -12,3 +12,14 @@ if(TARGET vigil_engine_planes)
   target_compile_definitions(vigil_bench PRIVATE ${PCL_DEFINITIONS})
 endif()
 add_custom_target(bench DEPENDS vigil_bench)
+
+# The GUI thread's stalls over a run of the real window (a measurement, not a test: it prints
+# its numbers). VIGIL_PROBE_SECONDS sets the length (default 60):
+#   QT_QPA_PLATFORM=offscreen build/release/tests/bench/vigil_latency_probe
+if(TARGET vigil_gui AND TARGET vigil_qt_test_support)
+  add_executable(vigil_latency_probe latency_probe.cpp)
+  target_link_libraries(vigil_latency_probe PRIVATE vigil_gui vigil_qt_test_support vigil_test_support Qt6::Test
+                                                    GTest::gtest)
+  vigil_warnings(vigil_latency_probe)
+  add_dependencies(bench vigil_latency_probe)
+endif()

@@ -131,7 +131,7 @@ BENCHMARK(BM_FourLightNormals)->Unit(benchmark::kMillisecond);
 
 // The verdict for a 200×200 rectangle (crop with context, normals, item search, templates),
 // and its two costliest stages alone, for profiling (1280×960 umbrella render).
-#include "vigil/classify/verdict.h"
+#include "vigil/classify/region_analysis.h"
 #include "vigil/shape/item_region.h"
 
 namespace {
@@ -159,15 +159,15 @@ struct ClassifyFixture {
 
 void BM_Classify200(benchmark::State& state) {
   const ClassifyFixture& f = ClassifyFixture::get();
-  const vigil::PhotometricStereo ps(f.set.sim.rig.lights);
+  const vigil::LightCapture capture{f.set.lit, f.set.ambient, f.set.sim.rig.lights};
   for (auto _ : state) {
-    const vigil::Verdict v = vigil::classifyRoi(ps, f.set.lit, f.set.ambient, f.roi);
-    benchmark::DoNotOptimize(v.confidence);
+    const vigil::RegionAnalysis a = vigil::analyseRegion(capture, f.roi);
+    benchmark::DoNotOptimize(a.verdict.confidence);
   }
 }
 BENCHMARK(BM_Classify200)->Unit(benchmark::kMillisecond);
 
-// Stage: normals of the 300×300 patch, smoothing inside the rectangle only (as classifyRoi).
+// Stage: normals of the 300×300 patch, smoothing inside the rectangle only (as analyseRegion).
 void BM_Classify200StageNormals(benchmark::State& state) {
   const ClassifyFixture& f = ClassifyFixture::get();
   const vigil::PhotometricStereo ps(f.set.sim.rig.lights);
@@ -184,8 +184,7 @@ BENCHMARK(BM_Classify200StageNormals)->Unit(benchmark::kMillisecond);
 // Stage: the item search (bar search on rotated integral images, full-resolution mask, ends).
 void BM_Classify200StageFindItem(benchmark::State& state) {
   const ClassifyFixture& f = ClassifyFixture::get();
-  const vigil::PhotometricStereo ps(f.set.sim.rig.lights);
-  const vigil::Verdict v = vigil::classifyRoi(ps, f.set.lit, f.set.ambient, f.roi);
+  const vigil::RegionAnalysis v = vigil::analyseRegion({f.set.lit, f.set.ambient, f.set.sim.rig.lights}, f.roi);
   cv::Mat colour;
   f.set.ambient(v.patch).copyTo(colour);
   for (auto _ : state) {

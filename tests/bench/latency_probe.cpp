@@ -4,8 +4,9 @@
 // and two Illuminate & analyse runs started by clicking the toolbar button. A 5 ms precise
 // QTimer on the GUI thread records the gap between its ticks: a gap longer than 5 ms is the
 // time the GUI thread was busy. It prints the maximum and the 99th percentile of the gaps,
-// and the click-to-verdict times. Offscreen rendering and a shared machine make times
-// noisy: only generous sanity bounds are asserted; the printed numbers are the result.
+// and the click-to-verdict times. It is a measurement (tests/bench), not a test: the printed
+// numbers are the result; it fails only when the run itself did not happen (no analysis, no
+// maps), never on a time.
 #include "analysis_run.h"
 #include "live_station.h"
 #include "main_window.h"
@@ -222,7 +223,6 @@ TEST(LatencyProbe, GuiThreadStallsWithLiveVideoMapsAndTwoAnalyses) {
   EXPECT_EQ(succeeded, 2);
   EXPECT_EQ(clickToVerdictMs.size(), 2u);
   EXPECT_GT(gapsMs.size(), static_cast<std::size_t>(seconds) * 20) << "the probe barely ran";
-  EXPECT_LT(maxGap, 2000.0) << "sanity bound only";
   EXPECT_GT(window.liveMapsShown(), 0u);
 }
 

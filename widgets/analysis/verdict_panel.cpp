@@ -2,6 +2,7 @@
 #include "vigil/widgets/headline_label.h"
 
 #include "vigil/widgets/distance_chart.h"
+#include "vigil/widgets/verdict_wording.h"
 
 #include <QAction>
 #include <QEvent>
@@ -24,7 +25,14 @@ VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent) {
   detail_ = new QLabel(this);
   detail_->setAlignment(Qt::AlignHCenter | Qt::AlignTop);
   detail_->setWordWrap(true);
+  detail_->setTextFormat(Qt::PlainText);
   layout->addWidget(detail_);
+  object_ = new QLabel(this);
+  object_->setAlignment(Qt::AlignHCenter | Qt::AlignTop);
+  object_->setWordWrap(true);
+  object_->setTextFormat(Qt::PlainText);
+  object_->hide();
+  layout->addWidget(object_);
   distanceChart_ = new DistanceChart(this);
   layout->addWidget(distanceChart_, 2);
   profileChart_ = new ProfileChart(this);
@@ -43,24 +51,34 @@ VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent) {
   refresh();
 }
 
-QColor VerdictPanel::colourFor(const QString& verdict) {
-  if (verdict == QLatin1String("knife")) return {0xe5, 0x39, 0x35};
-  if (verdict == QLatin1String("umbrella")) return {0x43, 0xa0, 0x47};
+QColor VerdictPanel::colourFor(vigil::VerdictLabel label) {
+  switch (label) {
+    case vigil::VerdictLabel::Knife: return {0xe5, 0x39, 0x35};
+    case vigil::VerdictLabel::Umbrella: return {0x43, 0xa0, 0x47};
+    case vigil::VerdictLabel::Uncertain: break;
+  }
   return {0xff, 0xb3, 0x00};
 }
 
-void VerdictPanel::showVerdict(const QString& verdict, double confidence, const QString& reason,
-                               const QMap<QString, double>& distances) {
+void VerdictPanel::showVerdict(const vigil::VerdictAccount& verdict, const QMap<QString, double>& distances,
+                               const QString& objectProblem) {
   state_ = State::Shown;
   verdict_ = verdict;
-  confidence_ = confidence;
-  reason_ = reason;
+  objectProblem_ = objectProblem;
+  storedReason_.reset();
   distances_ = distances;
   refresh();
 }
 
-void VerdictPanel::showUnavailable() {
-  state_ = State::Unavailable;
+void VerdictPanel::showStoredVerdict(vigil::VerdictLabel label, double confidence, const QString& storedReason,
+                                     const QMap<QString, double>& distances) {
+  state_ = State::Shown;
+  verdict_ = {};
+  verdict_.label = label;
+  verdict_.confidence = confidence;
+  objectProblem_.clear();
+  storedReason_ = storedReason;
+  distances_ = distances;
   refresh();
 }
 
@@ -98,21 +116,17 @@ QString VerdictPanel::incidentText() const { return incident_->text(); }
 
 QString VerdictPanel::verdictText() const { return title_->text(); }
 QString VerdictPanel::detailText() const { return detail_->text(); }
+QString VerdictPanel::objectText() const { return object_->text(); }
 
 QColor VerdictPanel::verdictColour() const { return colour_; }
 
 void VerdictPanel::refresh() {
   QColor colour = QColor(0x3a, 0x3e, 0x44);
-  QString title, detail;
+  QString title, detail, object;
   switch (state_) {
     case State::Empty:
       title = tr("—");
       detail = tr("No verdict yet.");
-      break;
-    case State::Unavailable:
-      colour = QColor(0x9e, 0x9e, 0x9e);
-      title = tr("No verdict");
-      detail = tr("Classification not available in this build: only the normal maps are shown.");
       break;
     case State::Pending:
       title = tr("…");
@@ -124,18 +138,17 @@ void VerdictPanel::refresh() {
       detail = failure_;
       break;
     case State::Shown: {
-      colour = colourFor(verdict_);
-      if (verdict_ == QLatin1String("knife"))
-        title = tr("KNIFE");
-      else if (verdict_ == QLatin1String("umbrella"))
-        title = tr("UMBRELLA");
-      else
-        title = tr("UNCERTAIN");
+      colour = colourFor(verdict_.label);
+      title = verdictTitle(verdict_.label);
       const QLocale locale;
       QStringList lines;
-      lines << tr("Confidence: %1 %").arg(locale.toString(confidence_ * 100.0, 'f', 0));
-      if (!reason_.isEmpty()) lines << reason_;
+      lines << tr("Confidence: %1 %").arg(locale.toString(verdict_.confidence * 100.0, 'f', 0));
+      const QString reason = storedReason_ ? *storedReason_ : verdictReasonText(verdict_);
+      if (!reason.isEmpty()) lines << reason;
       detail = lines.join(QLatin1Char('\n'));
+      object = objectLine(verdict_);
+      if (object.isEmpty() && !objectProblem_.isEmpty())
+        object = tr("Object class not available: %1").arg(objectProblem_);
       break;
     }
   }
@@ -149,6 +162,8 @@ void VerdictPanel::refresh() {
   distanceChart_->setVisible(state_ == State::Shown && !distances_.isEmpty());
   title_->setText(title);
   detail_->setText(detail);
+  object_->setText(object);
+  object_->setVisible(!object.isEmpty());
 }
 
 void VerdictPanel::changeEvent(QEvent* event) {

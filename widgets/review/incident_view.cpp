@@ -257,7 +257,14 @@ void IncidentView::setIncident(const IncidentDetails& d) {
                           .arg(d.maps.height())
                           .arg(QLocale().toString(100.0 * d.maps.validFraction(), 'f', 0)));
   }
-  verdict_->showVerdict(q(s.verdict), s.confidence, q(inc.reason), d.distances);
+  if (d.account) {
+    verdict_->showVerdict(*d.account, d.distances);
+  } else {
+    vigil::VerdictLabel label = vigil::VerdictLabel::Uncertain;
+    for (vigil::VerdictLabel l : {vigil::VerdictLabel::Knife, vigil::VerdictLabel::Umbrella})
+      if (s.verdict == vigil::toString(l)) label = l;
+    verdict_->showStoredVerdict(label, s.confidence, q(inc.reason), d.distances);
+  }
 
   tags_->setText(tr("Tags: %1").arg(inc.tags.empty() ? tr("none") : q(inc.tags)));
   notes_->setPlainText(q(inc.notes));

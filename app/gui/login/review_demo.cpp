@@ -1,5 +1,7 @@
 #include "review_demo.h"
 
+#include "analysis_run.h"
+
 #include <QApplication>
 #include <QFutureWatcher>
 #include <QTemporaryDir>
@@ -44,6 +46,9 @@ Prepared prepare(const QString& path) {
     const incidents::Actor op =
         p.store->login(demoOperatorName().toStdString(), demoOperatorPassword().toStdString());
     app::DemoIncidentOptions options;
+    // With the object class when the workstation has its tree (no tree: incidents without one).
+    const auto tree = loadObjectTree(nullptr);
+    options.classifier = tree.get();
     for (int i = 0; i < kDemoIncidents; ++i) p.store->insert(op, app::makeDemoIncident(i, options));
     p.supervisor.emplace(p.store->login(demoSupervisorName().toStdString(), supervisorPassword.toStdString()));
     // A reviewed and an escalated incident, one on hold, a note: the screen shows each state.

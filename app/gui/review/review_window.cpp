@@ -21,6 +21,8 @@
 #include <exception>
 
 #include "evidence_images.h"
+#include "vigil/core/error.h"
+#include "vigil/record/analysis_record.h"
 #include "incident_table_model.h"
 #include "report_from_store.h"
 #include "vigil/incidents/station_key.h"
@@ -236,6 +238,13 @@ void ReviewWindow::loadIncident(qint64 id) {
       d.frames = report::frameImages(d.incident);
       d.maps = report::normalMapOf(d.incident);
       d.distances = report::distancesOf(d.incident);
+      if (!d.incident.analysisJson.empty()) {
+        try {
+          d.account = vigil::parseAnalysisJson(d.incident.analysisJson);
+        } catch (const vigil::InputError&) {
+          // Shown with the reason as it was stored.
+        }
+      }
       for (incidents::EvidenceBlob& b : d.incident.evidence) std::string().swap(b.data);  // shown decoded
       if (withAudit) d.audit = s->audit(a, id);
     } catch (const std::exception& e) {

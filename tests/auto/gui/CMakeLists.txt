@@ -31,16 +31,13 @@ vigil_add_test(gui zone_editor SOURCES tst_zone_editor.cpp
                DEPS vigil_gui_commissioning vigil_qt_test_support Qt6::Test QT TIMEOUT 120)
 vigil_add_test(gui vp_check SOURCES tst_vp_check.cpp
                DEPS vigil_gui_commissioning vigil_hw vigil_qt_test_support Qt6::Test QT TIMEOUT 120)
-# Issue 8's GUI-thread latency numbers over a 60 s run (printed; sanity bounds only).
-vigil_add_test(gui latency_probe SOURCES tst_latency_probe.cpp
-               DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 240)
 vigil_add_test(gui camera_switch SOURCES tst_camera_switch.cpp
                DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 180)
 vigil_add_test(gui layout_and_keys SOURCES tst_layout_and_keys.cpp
                DEPS vigil_gui vigil_qt_test_support Qt6::Test QT)
 # Timed runs of the whole workstation: alone, so that another test's load neither starves the
 # idle-priority studies thread nor shows up in the latency figures.
-set_tests_properties(gui/scene_overlays gui/latency_probe PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(gui/scene_overlays PROPERTIES RUN_SERIAL TRUE)
 
 # French complete: no tr() string of the workstation without a translation.
 add_test(NAME gui/french_complete

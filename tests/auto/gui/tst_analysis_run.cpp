@@ -83,21 +83,23 @@ TEST_F(AnalysisRunTest, CapturesThenSolvesInsideTheRegion) {
   EXPECT_GT(result.validFraction, 0.5);
   // The knife's blade faces the camera: N_z near 1 where measured.
   EXPECT_GT(cv::mean(result.map.nz, result.map.mask)[0], 0.9);
-  EXPECT_EQ(result.hasVerdict, vigil::gui::classificationAvailable());
-  if (result.hasVerdict) {
-    EXPECT_EQ(result.verdict, QStringLiteral("knife"));
+  ASSERT_TRUE(result.hasVerdict());
+  {
+    EXPECT_EQ(result.analysis->verdict.label, vigil::VerdictLabel::Knife);
+    // The maps shown are the ones the verdict used.
+    const vigil::NormalMap used = result.analysis->regionNormals();
+    EXPECT_EQ(cv::norm(used.nx, result.map.nx, cv::NORM_INF), 0.0);
     // The profile across the blade, with the three templates at the same samples.
-    ASSERT_GE(result.profileOffset.size(), 8);
-    EXPECT_EQ(result.profileNx.size(), result.profileOffset.size());
-    EXPECT_EQ(result.profileNz.size(), result.profileOffset.size());
-    EXPECT_EQ(result.templateNx.size(), 3);
-    EXPECT_EQ(result.templateNx.value(QStringLiteral("cuboid")).size(), result.profileOffset.size());
+    const vigil::CrossProfile& profile = result.analysis->fit.profile;
+    ASSERT_GE(profile.offset.size(), 8u);
+    EXPECT_EQ(profile.measuredNx.size(), profile.offset.size());
+    EXPECT_EQ(profile.measuredNz.size(), profile.offset.size());
+    EXPECT_EQ(profile.templateNx.size(), 3u);
+    EXPECT_EQ(profile.templateNx.at(vigil::ShapeKind::Cuboid).size(), profile.offset.size());
     const vigil::widgets::ProfileSet set = vigil::gui::profileSetOf(result);
-    EXPECT_EQ(set.measuredNx.size(), result.profileOffset.size());
+    EXPECT_EQ(static_cast<std::size_t>(set.measuredNx.size()), profile.offset.size());
     EXPECT_EQ(set.templateNz.size(), 3);
-    EXPECT_DOUBLE_EQ(set.measuredNz.front().x(), result.profileOffset.front());
-  } else {
-    EXPECT_TRUE(vigil::gui::profileSetOf(result).isEmpty());
+    EXPECT_DOUBLE_EQ(set.measuredNz.front().x(), profile.offset.front());
   }
   station.stop();
 }
@@ -164,10 +166,7 @@ TEST_F(AnalysisRunTest, DragThenSpaceShowsTheMaps) {
   EXPECT_TRUE(shown.at(0).at(0).toBool());
   EXPECT_TRUE(window.normalMapView()->hasMaps());
   EXPECT_EQ(window.normalMapView()->panelImage(0).size(), QSize(50, 120));
-  EXPECT_EQ(window.verdictPanel()->state(),
-            vigil::gui::classificationAvailable()
-                ? vigil::widgets::VerdictPanel::State::Shown
-                : vigil::widgets::VerdictPanel::State::Unavailable);
+  EXPECT_EQ(window.verdictPanel()->state(), vigil::widgets::VerdictPanel::State::Shown);
   // The live picture carries on afterwards.
   const quint64 before = window.cameraView()->framesShown();
   ASSERT_TRUE(vigil::test::waitUntil(
@@ -177,7 +176,7 @@ TEST_F(AnalysisRunTest, DragThenSpaceShowsTheMaps) {
 
 TEST_F(AnalysisRunTest, ARegionOutsideThePictureIsAClearFailure) {
   vigil::gui::CapturedSet set;
-  const AnalysisResult result = vigil::gui::analyseCapture(set, QRect(0, 0, 10, 10));
+  const AnalysisResult result = vigil::gui::analyseCapture(set, QRect(0, 0, 10, 10), nullptr, vigil::Progress::none());
   EXPECT_FALSE(result.error.isEmpty());
 }
 

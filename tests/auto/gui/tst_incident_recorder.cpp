@@ -13,6 +13,9 @@
 
 #include <gtest/gtest.h>
 
+#include "vigil/record/analysis_record.h"
+#include "vigil/vp/vp_detector.h"
+
 #include <QAction>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -46,7 +49,10 @@ AnalysisResult knifeAnalysis() {
   const cv::Rect box = vigil::sim::visibleBox(rendered.buffers.objectId, rendered.sim.items.front().objectId);
   const QRect roi = QRect(box.x, box.y, box.width, box.height).adjusted(-6, -6, 6, 6) &
                     QRect(0, 0, options.width, options.height);
-  return vigil::gui::analyseCapture(set, roi);
+  QString problem;
+  const auto tree = vigil::gui::loadObjectTree(&problem);
+  EXPECT_TRUE(tree) << problem.toStdString();
+  return vigil::gui::analyseCapture(set, roi, tree.get(), vigil::Progress::none());
 }
 
 TEST_F(IncidentRecorderTest, StoresTheFramesMapsAndVerdictAndReportsTheId) {
@@ -65,7 +71,6 @@ TEST_F(IncidentRecorderTest, StoresTheFramesMapsAndVerdictAndReportsTheId) {
   EXPECT_EQ(recorder.userName(), QStringLiteral("demo"));
   vigil::gui::IncidentContext context;
   context.camera = QStringLiteral("simulated station");
-  context.vpsJson = QStringLiteral("[{\"x\":1,\"y\":2,\"w\":1,\"label\":\"tracks\",\"vote\":3}]");
   recorder.raise(analysis, context);
   ASSERT_TRUE(vigil::test::waitUntil([&] { return raised.count() + failed.count() > 1; }, 30000));
   ASSERT_EQ(raised.count(), 1) << failed.back().at(0).toString().toStdString();
@@ -79,9 +84,16 @@ TEST_F(IncidentRecorderTest, StoresTheFramesMapsAndVerdictAndReportsTheId) {
   EXPECT_EQ(stored.summary.camera, "simulated station");
   EXPECT_EQ(stored.summary.operatorName, "demo");
   EXPECT_EQ(stored.roi, cv::Rect(analysis.roi.x(), analysis.roi.y(), analysis.roi.width(), analysis.roi.height()));
-  EXPECT_EQ(QString::fromStdString(stored.summary.verdict),
-            analysis.hasVerdict ? analysis.verdict : QStringLiteral("uncertain"));
-  EXPECT_NE(stored.vpsJson.find("tracks"), std::string::npos);
+  EXPECT_EQ(stored.summary.verdict, vigil::toString(analysis.analysis->verdict.label));
+  // The VPs and clusters of the analysed frame itself.
+  EXPECT_EQ(stored.vpsJson, vigil::vanishingPointsJson(vigil::detectVanishingPoints(analysis.capture.ambient).vps));
+  EXPECT_NE(stored.clustersJson, "[]");
+  // The engine's account: English reason, its code, the object class of the tree.
+  const vigil::VerdictAccount account = vigil::parseAnalysisJson(stored.analysisJson);
+  EXPECT_EQ(account.reasonCode, analysis.analysis->verdict.reasonCode);
+  EXPECT_EQ(account.reason, analysis.analysis->verdict.reason);
+  ASSERT_TRUE(account.objectClass.has_value());
+  EXPECT_EQ(*account.objectClass, analysis.analysis->object->objectClass);
   std::set<std::string> names;
   for (const inc::EvidenceBlob& blob : stored.evidence) names.insert(blob.name);
   for (const char* name : {"ambient", "light1", "light2", "nx", "nz", "albedo", "mask"})
@@ -105,10 +117,8 @@ TEST_F(IncidentRecorderTest, TheWindowOffersItOnceWithAUserAndShowsTheId) {
   QAction* raise = window.raiseIncidentAction();
   EXPECT_FALSE(raise->isEnabled());
 
-  AnalysisResult result;
-  result.roi = QRect(10, 10, 4, 4);
-  result.map.mask = cv::Mat(4, 4, CV_8U, cv::Scalar(255));
-  result.map.nx = result.map.nz = cv::Mat(4, 4, CV_32F, cv::Scalar(0.5));
+  const AnalysisResult result = knifeAnalysis();
+  ASSERT_TRUE(result.hasVerdict()) << result.error.toStdString();
   window.showAnalysisResult(result);
   EXPECT_FALSE(raise->isEnabled());  // nobody logged in
 

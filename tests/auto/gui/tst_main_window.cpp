@@ -307,8 +307,7 @@ TEST_F(MainWindowTest, AnalyseNeedsARegionAndShowsResultsAndFailures) {
   EXPECT_FALSE(window.analyseAction()->isEnabled());
   EXPECT_TRUE(window.cancelAnalysisAction()->isEnabled());
 
-  // Without a classifier the verdict dock says so, and shows no verdict.
-  window.setClassificationAvailable(false);
+  // Normal maps alone (no analysis behind them): the maps, and no verdict.
   vigil::gui::AnalysisResult result;
   result.roi = QRect(100, 120, 40, 60);
   result.map.nx = cv::Mat(60, 40, CV_32F, cv::Scalar(0.5f));
@@ -322,27 +321,30 @@ TEST_F(MainWindowTest, AnalyseNeedsARegionAndShowsResultsAndFailures) {
   EXPECT_TRUE(shown.at(0).at(0).toBool());
   EXPECT_TRUE(window.normalMapView()->hasMaps());
   EXPECT_EQ(window.normalMapView()->panelCount(), 3);
-  EXPECT_EQ(window.verdictPanel()->state(), vigil::widgets::VerdictPanel::State::Unavailable);
-  EXPECT_TRUE(window.verdictPanel()->detailText().contains(QStringLiteral("not available")));
+  EXPECT_NE(window.verdictPanel()->state(), vigil::widgets::VerdictPanel::State::Shown);
+  EXPECT_NE(window.verdictPanel()->verdictText(), QStringLiteral("KNIFE"));
   EXPECT_TRUE(window.analyseAction()->isEnabled());
 
-  // With one, the verdict in its colour.
-  window.setClassificationAvailable(true);
-  result.hasVerdict = true;
-  result.verdict = QStringLiteral("knife");
-  result.confidence = 0.9;
-  result.reason = QStringLiteral("flat like a blade");
+  // With the engine's analysis, the verdict in its colour.
+  auto analysis = std::make_shared<vigil::RegionAnalysis>();
+  analysis->verdict.label = vigil::VerdictLabel::Knife;
+  analysis->verdict.confidence = 0.9;
+  analysis->verdict.reasonCode = vigil::VerdictReason::Decided;
+  analysis->fit.best = vigil::ShapeKind::Cuboid;
+  result.analysis = analysis;
   window.showAnalysisResult(result);
   EXPECT_EQ(window.verdictPanel()->verdictText(), QStringLiteral("KNIFE"));
   EXPECT_EQ(window.verdictPanel()->verdictColour(),
-            vigil::widgets::VerdictPanel::colourFor(QStringLiteral("knife")));
+            vigil::widgets::VerdictPanel::colourFor(vigil::VerdictLabel::Knife));
+  EXPECT_TRUE(window.verdictPanel()->detailText().contains(QStringLiteral("flat like a blade")));
   EXPECT_FALSE(window.verdictPanel()->profileChart()->hasProfiles());
   // With the profile across the item: the measured curves and the templates' on the chart.
-  result.profileOffset = {-1.0, 0.0, 1.0};
-  result.profileNx = {-0.5, 0.0, 0.5};
-  result.profileNz = {0.8, 1.0, 0.8};
-  result.templateNx.insert(QStringLiteral("prism"), {-0.7, 0.7, 0.7});
-  result.templateNz.insert(QStringLiteral("prism"), {0.7, 0.7, 0.7});
+  vigil::CrossProfile& profile = analysis->fit.profile;
+  profile.offset = {-1.0, 0.0, 1.0};
+  profile.measuredNx = {-0.5, 0.0, 0.5};
+  profile.measuredNz = {0.8, 1.0, 0.8};
+  profile.templateNx[vigil::ShapeKind::Prism] = {-0.7, 0.7, 0.7};
+  profile.templateNz[vigil::ShapeKind::Prism] = {0.7, 0.7, 0.7};
   window.showAnalysisResult(result);
   EXPECT_TRUE(window.verdictPanel()->profileChart()->hasProfiles());
   EXPECT_EQ(window.verdictPanel()->profileChart()->seriesCount(0), 2);

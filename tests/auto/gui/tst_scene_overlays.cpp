@@ -18,6 +18,8 @@
 
 #include <gtest/gtest.h>
 
+#include "vigil/record/scene_evidence.h"
+
 #include <QAction>
 #include <QLabel>
 #include <QLocale>
@@ -148,7 +150,7 @@ TEST_F(SceneOverlaysTest, AZoneAlarmReachesTheWindowInASimulatedRun) {
   EXPECT_FALSE(o->vpOverlay()->result().vps.empty()) << "the platform has VPs";
   EXPECT_EQ(o->clusterOverlay()->clusterCount(), vigil::gui::FrameStudies::kClusters);
   EXPECT_EQ(o->clusterOverlay()->tint().size(), QSize(640, 480));
-  EXPECT_NE(o->vanishingPointsJson(), QStringLiteral("[]"));
+  EXPECT_NE(vigil::vanishingPointsJson(o->vpOverlay()->result().vps), "[]");
 
   ASSERT_TRUE(vigil::test::waitUntil([&] { return o->alarmsShown() >= 1; }, 40000))
       << "no alarm by t = " << station.zoneWatch()->processed() << " frames";

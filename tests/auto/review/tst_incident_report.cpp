@@ -78,7 +78,9 @@ TEST_F(IncidentReportTest, StoredEvidenceDecodesIntoFramesAndMaps) {
   EXPECT_EQ(frames[0].first, QStringLiteral("ambient"));
   EXPECT_EQ(frames[0].second.size(), QSize(128, 96));
   const vigil::NormalMap map = report::normalMapOf(inc, &problems);
-  EXPECT_EQ(map.width(), 128);
+  // The maps of the operator's rectangle, as the workstation stores them.
+  EXPECT_EQ(map.width(), inc.roi.width);
+  EXPECT_EQ(map.height(), inc.roi.height);
   EXPECT_EQ(map.nx.size(), map.mask.size());
   EXPECT_TRUE(problems.isEmpty()) << problems.join(QLatin1Char(';')).toStdString();
   EXPECT_FALSE(report::distancesOf(inc).isEmpty());

@@ -85,19 +85,39 @@ TEST_F(AnalysisViewsTest, NormalMapViewShowsOnePanelPerMap) {
 
 TEST_F(AnalysisViewsTest, VerdictPanelNeverFakesAVerdict) {
   VerdictPanel panel;
-  panel.showUnavailable();
-  EXPECT_EQ(panel.state(), VerdictPanel::State::Unavailable);
-  EXPECT_TRUE(panel.detailText().contains(QStringLiteral("not available in this build")));
+  panel.showPending();
+  EXPECT_NE(panel.verdictText(), QStringLiteral("KNIFE"));
+  panel.showFailure(QStringLiteral("the lights did not switch"));
+  EXPECT_EQ(panel.state(), VerdictPanel::State::Failed);
   EXPECT_NE(panel.verdictText(), QStringLiteral("KNIFE"));
 
-  panel.showVerdict(QStringLiteral("umbrella"), 0.82, QStringLiteral("rounded"),
-                    {{QStringLiteral("half-cylinder"), 0.01}});
+  vigil::VerdictAccount v;
+  v.label = vigil::VerdictLabel::Umbrella;
+  v.confidence = 0.82;
+  v.reasonCode = vigil::VerdictReason::Decided;
+  v.shape = vigil::ShapeKind::HalfCylinder;
+  panel.showVerdict(v, {{QStringLiteral("half-cylinder"), 0.01}});
   EXPECT_EQ(panel.verdictText(), QStringLiteral("UMBRELLA"));
-  EXPECT_EQ(panel.verdictColour(), VerdictPanel::colourFor(QStringLiteral("umbrella")));
+  EXPECT_EQ(panel.verdictColour(), VerdictPanel::colourFor(vigil::VerdictLabel::Umbrella));
   EXPECT_TRUE(panel.detailText().contains(QStringLiteral("82")));
   EXPECT_TRUE(panel.detailText().contains(QStringLiteral("rounded")));
-  EXPECT_NE(VerdictPanel::colourFor(QStringLiteral("knife")),
-            VerdictPanel::colourFor(QStringLiteral("uncertain")));
+  EXPECT_NE(VerdictPanel::colourFor(vigil::VerdictLabel::Knife),
+            VerdictPanel::colourFor(vigil::VerdictLabel::Uncertain));
+  // Without the tree's answer the object line says why; with it, the class and its use.
+  EXPECT_TRUE(panel.objectText().isEmpty());
+  panel.showVerdict(v, {}, QStringLiteral("no object tree found"));
+  EXPECT_TRUE(panel.objectText().contains(QStringLiteral("no object tree found")));
+  v.objectClass = vigil::ObjectClass::Umbrella;
+  v.objectConfidence = 0.9;
+  panel.showVerdict(v);
+  EXPECT_TRUE(panel.objectText().contains(QStringLiteral("umbrella"))) << panel.objectText().toStdString();
+  EXPECT_TRUE(panel.objectText().contains(QStringLiteral("protection from rain")));
+  EXPECT_TRUE(panel.objectText().contains(QStringLiteral("brandished")));
+  // An item that was not measured gets no class, and the panel says why.
+  vigil::VerdictAccount unmeasured;
+  unmeasured.reasonCode = vigil::VerdictReason::TooFewValid;
+  panel.showVerdict(unmeasured);
+  EXPECT_TRUE(panel.objectText().contains(QStringLiteral("not classified"))) << panel.objectText().toStdString();
 }
 
 // The profile chart draws the measured curve and one dashed curve per template on both charts,

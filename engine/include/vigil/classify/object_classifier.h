@@ -18,13 +18,13 @@
 
 #include <opencv2/core.hpp>
 
-#include "vigil/classify/verdict.h"
-
 namespace cv::ml {
 class DTrees;
 }
 
 namespace vigil {
+
+struct RegionAnalysis;  // vigil/classify/region_analysis.h
 
 enum class ObjectClass { Bench, Shelter, Dustbin, Knife, Umbrella };
 constexpr int kObjectClassCount = 5;
@@ -40,7 +40,7 @@ struct Functionality {
 };
 const Functionality& functionalityOf(ObjectClass c);
 
-// The characteristics of the item found by classifyRoi, as the tree's input.
+// The characteristics of the item found by analyseRegion, as the tree's input.
 struct ObjectFeatures {
   static constexpr int kCount = 14;
   // The features' names, in order (also the model file's documentation).
@@ -53,9 +53,9 @@ struct ObjectFeatures {
 
 // metresPerPixel: the size of one pixel at the item's distance (distance / focal length) when
 // the camera is calibrated, 0 when not: the size features are then -1 (a value no real size
-// takes; the shipped model is trained with both). images/ambient: the frames classifyRoi was
+// takes; the shipped model is trained with both). images/ambient: the frames analyseRegion was
 // given (colour and texture come from the ambient frame, else the mean lit frame).
-ObjectFeatures describeObject(const Verdict& verdict, const std::vector<cv::Mat>& images,
+ObjectFeatures describeObject(const RegionAnalysis& analysis, const std::vector<cv::Mat>& images,
                               const cv::Mat& ambient, double metresPerPixel);
 
 struct ObjectPrediction {

@@ -4,11 +4,9 @@
 // (half-cylinder). Two horizontal lights only observe curvature along x, so an item whose axis
 // lies near the light baseline is "uncertain", never a guess.
 
-#include <map>
 #include <string>
-#include <vector>
 
-#include "vigil/photometric/photometric_stereo.h"
+#include "vigil/shape/item_region.h"
 #include "vigil/shape/shape_fit.h"
 
 namespace vigil {
@@ -35,31 +33,24 @@ enum class VerdictReason {
   Decided          // knife (cuboid) or umbrella (half-cylinder)
 };
 
+enum class VerdictLabel { Knife, Umbrella, Uncertain };
+const char* toString(VerdictLabel label);  // "knife", "umbrella", "uncertain"
+// Throws InputError naming the known labels.
+VerdictLabel verdictLabelFromString(const std::string& text);
+const char* toString(VerdictReason reason);  // "too-few-valid", "along-baseline", ...
+// Throws InputError naming the known reasons.
+VerdictReason verdictReasonFromString(const std::string& text);
+
+// The decision alone: the shape, distances and valid share it rests on are the fit's
+// (RegionAnalysis::fit), never copied here.
 struct Verdict {
-  ShapeKind shape = ShapeKind::Cuboid;
-  std::string verdict = "uncertain";  // knife, umbrella, uncertain
-  double confidence = 0.0;            // [0, 1]
-  std::map<std::string, double> distances;  // template name → thesis d
-  double validFraction = 0.0;         // of the item's pixels
-  std::string reason;
+  VerdictLabel label = VerdictLabel::Uncertain;
+  double confidence = 0.0;  // [0, 1]
   VerdictReason reasonCode = VerdictReason::TooFewValid;
-  ItemRegion item;
-  ShapeFit fit;
-  // classifyRoi: the analysed patch (the rectangle with context, image coordinates) and its
-  // normals; item.mask and item.roi are in this patch's coordinates.
-  cv::Rect patch;
-  NormalMap normals;
+  std::string reason;       // English, from reasonCode and the fit's numbers
 };
 
 // The verdict from a fitted shape (pure decision rules).
 Verdict decide(const ItemRegion& item, const ShapeFit& fit, const VerdictOptions& options = {});
-
-// The whole chain on one rectangle: crop the frames around roi (with context for the item
-// search), photometric stereo on the crop, item search, templates, verdict. images: one per
-// light, 8/16-bit, grey or colour; ambient optional. Throws InputError when roi is not inside
-// the images or smaller than 8×8 (and on the solver's bad inputs).
-Verdict classifyRoi(const PhotometricStereo& solver, const std::vector<cv::Mat>& images,
-                    const cv::Mat& ambient, const cv::Rect& roi,
-                    const VerdictOptions& options = {});
 
 }  // namespace vigil

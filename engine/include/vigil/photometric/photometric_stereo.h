@@ -14,6 +14,7 @@
 // through a pinhole of the given focal length centred in the image.
 
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,9 +54,10 @@ struct PhotometricOptions {
   // camera; focal <= 0 means "the image width".
   double nearDistance = 2.0;
   double focalPx = 0.0;
-  // Near lights: the principal point (pixels) in the frames given; negative = their centre.
-  // A caller that solves a crop passes the full image's centre minus the crop's origin.
-  double principalX = -1.0, principalY = -1.0;
+  // Near lights: the principal point (pixels) in the frames given; empty = their centre.
+  // A caller that solves a crop passes the full image's principal point minus the crop's
+  // origin, which lies outside the crop (negative even) when the crop is off-centre.
+  std::optional<cv::Point2d> principalPoint;
 
   // Throws InputError naming the offending value.
   void check() const;

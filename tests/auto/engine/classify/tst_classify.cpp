@@ -7,7 +7,7 @@
 #include <iostream>
 #include <random>
 
-#include "vigil/classify/verdict.h"
+#include "vigil/classify/region_analysis.h"
 #include "vigil/core/error.h"
 #include "vigil/hw/sim/render_set.h"
 
@@ -31,10 +31,11 @@ sim::RenderedSet render(sim::SceneKind kind, std::uint32_t seed, double angle) {
   return sim::renderSet(o);
 }
 
-Verdict classifySet(const sim::RenderedSet& set, const cv::Rect& roi) {
-  const PhotometricStereo ps(set.sim.rig.lights);
-  return classifyRoi(ps, set.lit, set.ambient, roi);
+RegionAnalysis classifySet(const sim::RenderedSet& set, const cv::Rect& roi) {
+  return analyseRegion({set.lit, set.ambient, set.sim.rig.lights}, roi);
 }
+
+std::string label(const RegionAnalysis& a) { return toString(a.verdict.label); }
 
 TEST(Classify, TemplatesAreTheThesisShapes) {
   // Vertical axis, two lights: half-cylinder N_x runs from -1 to 1 across, prism steps at 45°,
@@ -59,12 +60,12 @@ TEST(Classify, BoardShapesRecognised) {
     const sim::RenderedSet set = render(sim::SceneKind::Board, 100 + i, angle(rng));
     for (int id : {2, 3, 4}) {
       const cv::Rect box = sim::visibleBox(set.buffers.objectId, id);
-      const Verdict v = classifySet(set, loose(box, margin(rng), set.ambient.size()));
+      const RegionAnalysis v = classifySet(set, loose(box, margin(rng), set.ambient.size()));
       ++total[id];
-      correct[id] += std::string(toString(v.shape)) == names[id];
-      if (std::string(toString(v.shape)) != names[id])
-        std::cout << "board seed " << 100 + i << " " << names[id] << " -> " << toString(v.shape)
-                  << " (" << v.reason << ")" << std::endl;
+      correct[id] += std::string(toString(v.fit.best)) == names[id];
+      if (std::string(toString(v.fit.best)) != names[id])
+        std::cout << "board seed " << 100 + i << " " << names[id] << " -> " << toString(v.fit.best)
+                  << " (" << v.verdict.reason << ")" << std::endl;
     }
   }
   for (int id : {2, 3, 4}) {
@@ -84,22 +85,22 @@ TEST(Classify, KnifeAndUmbrellaNeverTheWrongClass) {
       const sim::RenderedSet set = render(knife ? sim::SceneKind::Knife : sim::SceneKind::Umbrella, 200 + i, a);
       const auto& r = set.truth["roi"];
       const cv::Rect box(r[0], r[1], r[2], r[3]);
-      const Verdict v = classifySet(set, loose(box, margin(rng), set.ambient.size()));
+      const RegionAnalysis v = classifySet(set, loose(box, margin(rng), set.ambient.size()));
       const std::string truth = knife ? "knife" : "umbrella";
       ++all;
-      const bool isWrong = v.verdict != "uncertain" && v.verdict != truth;
+      const bool isWrong = label(v) != "uncertain" && label(v) != truth;
       wrong += isWrong;
       if (std::abs(a) <= 45.0) {
         ++nearVertical;
-        nearVerticalCorrect += v.verdict == truth;
+        nearVerticalCorrect += label(v) == truth;
       }
-      std::cout << truth << " at " << a << " deg -> " << v.verdict << " (" << v.confidence << "; axis "
-                << v.item.axisAngleDeg << "; " << v.reason << ")" << std::endl;
-      EXPECT_GE(v.confidence, 0.0);
-      EXPECT_LE(v.confidence, 1.0);
-      EXPECT_EQ(v.distances.size(), 3u);
+      std::cout << truth << " at " << a << " deg -> " << label(v) << " (" << v.verdict.confidence << "; axis "
+                << v.item.axisAngleDeg << "; " << v.verdict.reason << ")" << std::endl;
+      EXPECT_GE(v.verdict.confidence, 0.0);
+      EXPECT_LE(v.verdict.confidence, 1.0);
+      EXPECT_EQ(v.fit.distances.size(), 3u);
       // A class is given exactly when the reason code says it was decided.
-      EXPECT_EQ(v.verdict != "uncertain", v.reasonCode == VerdictReason::Decided) << v.reason;
+      EXPECT_EQ(label(v) != "uncertain", v.verdict.reasonCode == VerdictReason::Decided) << v.verdict.reason;
     }
   }
   std::cout << "within 45 deg of vertical: " << nearVerticalCorrect << "/" << nearVertical
@@ -114,10 +115,10 @@ TEST(Classify, KnifeAndUmbrellaNeverTheWrongClass) {
 TEST(Classify, AxisAlongTheBaselineIsUncertain) {
   const sim::RenderedSet set = render(sim::SceneKind::Umbrella, 3, 88.0);
   const auto& r = set.truth["roi"];
-  const Verdict v = classifySet(set, loose(cv::Rect(r[0], r[1], r[2], r[3]), 0.15, set.ambient.size()));
-  EXPECT_EQ(v.verdict, "uncertain");
-  EXPECT_NE(v.reason.find("light baseline"), std::string::npos) << v.reason;
-  EXPECT_EQ(v.reasonCode, VerdictReason::AlongBaseline);
+  const RegionAnalysis v = classifySet(set, loose(cv::Rect(r[0], r[1], r[2], r[3]), 0.15, set.ambient.size()));
+  EXPECT_EQ(label(v), "uncertain");
+  EXPECT_NE(v.verdict.reason.find("light baseline"), std::string::npos) << v.verdict.reason;
+  EXPECT_EQ(v.verdict.reasonCode, VerdictReason::AlongBaseline);
 }
 
 // Three lights (the third above the baseline, sim rig) give full 3D normals, so the curvature
@@ -139,13 +140,13 @@ TEST(Classify, ThreeLightsResolveAnItemAlongTheBaseline) {
       const sim::RenderedSet three = sim::renderSet(o);
       const auto& r = three.truth["roi"];
       const cv::Rect roi = loose(cv::Rect(r[0], r[1], r[2], r[3]), 0.15, three.ambient.size());
-      const Verdict v2 = classifySet(two, roi), v3 = classifySet(three, roi);
-      std::cout << truth << " at " << angle << " deg: 2 lights -> " << v2.verdict << ", 3 lights -> "
-                << v3.verdict << " (" << v3.confidence << "; " << v3.reason << ")" << std::endl;
+      const RegionAnalysis v2 = classifySet(two, roi), v3 = classifySet(three, roi);
+      std::cout << truth << " at " << angle << " deg: 2 lights -> " << label(v2) << ", 3 lights -> "
+                << label(v3) << " (" << v3.verdict.confidence << "; " << v3.verdict.reason << ")" << std::endl;
       ASSERT_TRUE(v3.normals.full3d());
       EXPECT_FALSE(v2.normals.full3d());
-      EXPECT_EQ(v2.verdict, "uncertain") << truth << " " << angle;
-      EXPECT_EQ(v3.verdict, truth) << angle << ": " << v3.reason;
+      EXPECT_EQ(label(v2), "uncertain") << truth << " " << angle;
+      EXPECT_EQ(label(v3), truth) << angle << ": " << v3.verdict.reason;
       EXPECT_DOUBLE_EQ(v3.fit.observability, 1.0);
       // Full 3D normals: the curvature across a horizontal axis shows in N_y, not N_x.
       double ny = 0.0;
@@ -163,10 +164,10 @@ TEST(Classify, ThreeLightsResolveAnItemAlongTheBaseline) {
 
 TEST(Classify, BadRectangles) {
   const sim::RenderedSet set = render(sim::SceneKind::Knife, 1, 0.0);
-  const PhotometricStereo ps(set.sim.rig.lights);
-  EXPECT_THROW(classifyRoi(ps, set.lit, set.ambient, cv::Rect(600, 400, 100, 100)), InputError);
-  EXPECT_THROW(classifyRoi(ps, set.lit, set.ambient, cv::Rect(10, 10, 7, 40)), InputError);
-  EXPECT_THROW(classifyRoi(ps, set.lit, set.ambient, cv::Rect(-1, 10, 40, 40)), InputError);
+  const LightCapture capture{set.lit, set.ambient, set.sim.rig.lights};
+  EXPECT_THROW(analyseRegion(capture, cv::Rect(600, 400, 100, 100)), InputError);
+  EXPECT_THROW(analyseRegion(capture, cv::Rect(10, 10, 7, 40)), InputError);
+  EXPECT_THROW(analyseRegion(capture, cv::Rect(-1, 10, 40, 40)), InputError);
 }
 
 }  // namespace

@@ -12,10 +12,12 @@
 #include <QString>
 #include <QVector>
 #include <QWidget>
+#include <optional>
 #include <vector>
 
 #include "vigil/incidents/incident.h"
 #include "vigil/photometric/normal_map.h"
+#include "vigil/record/analysis_record.h"
 
 class QLabel;
 class QLineEdit;
@@ -36,6 +38,9 @@ struct IncidentDetails {
   QVector<QPair<QString, QImage>> frames;     // "ambient", "light1", ... as display images
   vigil::NormalMap maps;                      // nx, nz, albedo, mask (empty without maps)
   QMap<QString, double> distances;            // per template, from the stored JSON
+  // The engine's account of the verdict (incident.analysisJson), worded in the reader's
+  // language; empty for incidents stored before it was kept (their reason is shown as stored).
+  std::optional<vigil::VerdictAccount> account;
   std::vector<incidents::AuditRow> audit;     // empty when the user may not read it
 };
 

@@ -4,13 +4,15 @@
 // the template distances as a bar chart and the normals' profile across the item against
 // the templates' (when the engine gives it). Under them the "Raise incident" button (an
 // action of the window) and the id of the incident raised.
-// It shows what the engine decided; when the build has no classifier it says so instead
-// of showing anything that could pass for a verdict.
+// It shows what the engine decided, worded in the reader's language when it is shown (and
+// again when the language changes), with the tree's object class and its functionality.
 
 #include <QMap>
+#include <optional>
 #include <QString>
 #include <QWidget>
 
+#include "vigil/record/analysis_record.h"
 #include "vigil/widgets/profile_chart.h"
 
 class QAction;
@@ -25,16 +27,17 @@ class VerdictPanel : public QWidget {
   Q_OBJECT
 
  public:
-  enum class State { Empty, Unavailable, Pending, Shown, Failed };
+  enum class State { Empty, Pending, Shown, Failed };
 
   explicit VerdictPanel(QWidget* parent = nullptr);
 
-  // `verdict`: "knife", "umbrella" or "uncertain" (anything else shows as uncertain);
-  // confidence in [0, 1]; reason as the engine gave it; distances per template.
-  void showVerdict(const QString& verdict, double confidence, const QString& reason,
-                   const QMap<QString, double>& distances = {});
-  // This build has no classifier.
-  void showUnavailable();
+  // The engine's verdict; distances per template (engine names: "half-cylinder", ...);
+  // without an object class, why there is none (objectProblem, shown as it is).
+  void showVerdict(const vigil::VerdictAccount& verdict, const QMap<QString, double>& distances = {},
+                   const QString& objectProblem = QString());
+  // A verdict stored before the engine kept its reason code: the reason as it was stored.
+  void showStoredVerdict(vigil::VerdictLabel label, double confidence, const QString& storedReason,
+                         const QMap<QString, double>& distances = {});
   void showPending();
   void showFailure(const QString& message);
   void clear();
@@ -42,10 +45,12 @@ class VerdictPanel : public QWidget {
   State state() const { return state_; }
   QString verdictText() const;
   QString detailText() const;
+  // The object class and its functionality (empty without a tree's answer).
+  QString objectText() const;
   // The colour of the verdict's type (for tests).
   QColor verdictColour() const;
 
-  static QColor colourFor(const QString& verdict);
+  static QColor colourFor(vigil::VerdictLabel label);
 
   // The profile across the item, or why there is none.
   void setProfiles(const ProfileSet& profiles);
@@ -66,11 +71,13 @@ class VerdictPanel : public QWidget {
   void refresh();
 
   State state_ = State::Empty;
-  QString verdict_, reason_, failure_;
-  double confidence_ = 0;
+  vigil::VerdictAccount verdict_;
+  QString failure_, objectProblem_;
+  std::optional<QString> storedReason_;  // showStoredVerdict's
   QMap<QString, double> distances_;
   QLabel* title_ = nullptr;
   QLabel* detail_ = nullptr;
+  QLabel* object_ = nullptr;
   DistanceChart* distanceChart_ = nullptr;
   ProfileChart* profileChart_ = nullptr;
   QToolButton* raiseButton_ = nullptr;

@@ -1,0 +1,29 @@
+#pragma once
+// The engine's verdict in the reader's language: the engine keeps its reasons in English with
+// a reason code and the numbers they quote (VerdictAccount); these words are made from the
+// code and the numbers when they are shown, so a French operator's incident reads in English
+// to an English supervisor and the other way round.
+
+#include <QString>
+#include <QStringList>
+
+#include "vigil/classify/object_classifier.h"
+#include "vigil/record/analysis_record.h"
+
+namespace vigil::widgets {
+
+// "KNIFE", "UMBRELLA", "UNCERTAIN" (translated).
+QString verdictTitle(VerdictLabel label);
+// The reason, from the code and the numbers (translated, locale's number format).
+QString verdictReasonText(const VerdictAccount& account);
+// "bench", "shelter", ... (translated).
+QString objectClassName(ObjectClass c);
+// The class's function and the behaviour around it that should alert the operator (thesis
+// table 28), translated from the engine's English table.
+QString objectFunctionText(ObjectClass c);
+QStringList abnormalBehaviourTexts(ObjectClass c);
+// One line for a panel: "Object: bench (92 %) · a seat" and what should alert the operator;
+// without a class, why when the item was not measured, else empty.
+QString objectLine(const VerdictAccount& account);
+
+}  // namespace vigil::widgets
