@@ -60,6 +60,8 @@ if(VIGIL_BUILD_GUI)
   add_subdirectory(translations)
 endif()
 add_subdirectory(app)
+# install() rules and the Debian package (cpack -G DEB)
+add_subdirectory(packaging)
 
 if(VIGIL_BUILD_TESTS)
   add_subdirectory(tests/auto)

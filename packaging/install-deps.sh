@@ -26,6 +26,8 @@ packages=(
   umockdev libumockdev-dev python3-skimage python3-numpy
   # GUI under a virtual display, screenshots
   xvfb xauth fonts-dejavu-core
+  # the Debian package (cpack -G DEB, dpkg-shlibdeps), its icons and its checks (smoke-test.sh)
+  dpkg-dev fakeroot file librsvg2-bin lintian appstream desktop-file-utils man-db
 )
 
 missing=()

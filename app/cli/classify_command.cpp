@@ -4,6 +4,7 @@
 #include "command.h"
 #include "number_list.h"
 #include "photometric_inputs.h"
+#include "resource_dir.h"
 #include "vigil/classify/object_classifier.h"
 #include "vigil/classify/verdict.h"
 #include "vigil/core/error.h"
@@ -40,6 +41,9 @@ class ClassifyCommand : public Command {
     app.add_option("--roi", roi_, "The operator's rectangle x,y,w,h (pixels)")->required();
     app.add_option("--model", model_,
                    "Object tree (train-classifier): adds the object class and its functionality");
+    app.add_flag("--object-class", objectClass_,
+                 "Adds the object class and its functionality with the object tree installed "
+                 "with Vigil (share/vigil/object_tree.yml); --model FILE takes another tree");
     app.add_flag("--json", json_, "Print the verdict as JSON");
   }
 
@@ -48,6 +52,7 @@ class ClassifyCommand : public Command {
     const cv::Rect roi = parseRoi(roi_);
     const PhotometricOptions options = inputs_.options();
     options.check();
+    if (objectClass_ && model_.empty()) model_ = vigil::app::findResource("object_tree.yml");
     // The model is read before the images: a bad file fails at once.
     const ObjectClassifier tree = model_.empty() ? ObjectClassifier() : ObjectClassifier::load(model_);
     const PhotometricSet set = inputs_.load();
@@ -84,6 +89,7 @@ class ClassifyCommand : public Command {
   PhotometricInputs inputs_;
   std::string roi_, model_;
   bool json_ = false;
+  bool objectClass_ = false;
 };
 
 std::unique_ptr<Command> makeClassifyCommand() { return std::make_unique<ClassifyCommand>(); }

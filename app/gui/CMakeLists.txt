@@ -18,6 +18,7 @@ vigil_add_library(vigil_gui
     quit_on_signal.h quit_on_signal.cpp
     scene_overlays.h scene_overlays.cpp
     screenshot_run.h screenshot_run.cpp
+    startup_checks.h startup_checks.cpp
     text_size.h text_size.cpp
     translations.h translations.cpp
     workstation.h workstation.cpp

@@ -1,7 +1,7 @@
 // vigil: the operator workstation. The composition root: parses the options, builds the
 // main window and the capture thread, connects them, and tears down in order (worker
 // stopped, thread joined, lights off). Exit codes: 0 success, 1 the camera gave nothing (or
-// failed), 2 bad options or a screenshot file that cannot be written.
+// failed), 2 bad options, a screenshot file that cannot be written or no writable data folder.
 
 #include "analysis_run.h"
 #include "command_line.h"
@@ -15,6 +15,7 @@
 #include "screenshot_run.h"
 #include "text_size.h"
 #include "session_controller.h"
+#include "startup_checks.h"
 #include "translations.h"
 #include "workstation.h"
 #include "vigil/core/version.h"
@@ -104,6 +105,10 @@ int main(int argc, char** argv) {
   }
   const vigil::gui::LaunchOptions options = commandLine.options();
   vigil::widgets::applyDarkTheme(app);
+  // Before anything reads the settings (the text size does): a corrupt file is set aside.
+  const QString settingsNote = vigil::gui::StartupChecks::setAsideCorruptSettings();
+  if (!settingsNote.isEmpty())
+    vigil::gui::StartupChecks::tell(settingsNote, options.screenshotPath.isEmpty(), false);
   vigil::gui::TextSize::applySaved();  // before any window: headline sizes follow the font
 
   const bool screenshotRun = !options.screenshotPath.isEmpty();
@@ -125,6 +130,14 @@ int main(int argc, char** argv) {
     return vigil::gui::runCommissioningDemo(options.screenshotPath, options.timeoutSeconds);
   if (options.view == QLatin1String("review") && options.demo)
     return vigil::gui::runReviewDemo(options.screenshotPath, options.timeoutSeconds);
+
+  // The incident log, zones and commissioning logs live in the data folder: without a
+  // writable one nothing could be kept, so the workstation says so and does not start.
+  const QString dataProblem = vigil::gui::StartupChecks::dataFolderProblem();
+  if (!dataProblem.isEmpty()) {
+    vigil::gui::StartupChecks::tell(dataProblem, !screenshotRun, true);
+    return 2;
+  }
 
   vigil::hw::SimStationOptions stationOptions;
   stationOptions.scene.kind = vigil::sim::sceneKindFromString(options.scene.toStdString());

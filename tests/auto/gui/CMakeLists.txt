@@ -50,3 +50,6 @@ add_test(NAME gui/french_complete
                  -DTS=${PROJECT_SOURCE_DIR}/translations/vigil_fr.ts
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/french_complete
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/french_complete.cmake)
+# Issue 17: a corrupt settings file set aside, no writable data folder named.
+vigil_add_test(gui startup_checks SOURCES tst_startup_checks.cpp
+               DEPS vigil_gui vigil_qt_test_support QT)
