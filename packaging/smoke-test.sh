@@ -31,7 +31,14 @@ fail() { echo "smoke-test: FAILED: $*" >&2; exit 1; }
 
 scratch=$(mktemp -d /tmp/vigil-smoke.XXXXXX)
 away=""
+installed=0 had_group=1 had_dir=1 evidence=""
 restore() {
+  if [ "$installed" -eq 1 ]; then  # --system: leave the machine as it was
+    dpkg -P vigil >/dev/null 2>&1 || true
+    [ -z "$evidence" ] || rm -f "$evidence"
+    [ "$had_dir" -eq 1 ] || rmdir /var/lib/vigil 2>/dev/null || true
+    [ "$had_group" -eq 1 ] || delgroup --system --quiet vigil 2>/dev/null || true
+  fi
   if [ -n "$away" ] && [ -d "$away" ]; then mv "$away" "$build" && echo "smoke-test: $build restored"; fi
   rm -rf "$scratch"
 }
@@ -52,7 +59,9 @@ echo "package: $(basename "$deb"), $((size / 1024)) KiB"
 dpkg-deb --field "$deb" Package Version Architecture Depends
 
 step "lintian (errors fail; accepted warnings: packaging/debian/lintian-overrides)"
-lintian --fail-on error --no-tag-display-limit "$deb" || fail "lintian reported errors"
+lintian --fail-on error --tag-display-limit 0 "$deb" 2>&1 | grep -v "running with root privileges" ||
+  true
+lintian --fail-on error --tag-display-limit 0 "$deb" >/dev/null 2>&1 || fail "lintian reported errors"
 
 # --- 2. into a scratch root -----------------------------------------------------------------
 step "dpkg -x into a scratch root, build folder moved away"
@@ -110,7 +119,7 @@ python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print('verdict:', d
 
 step "vigil --screenshot (the simulated station)"
 shot_start=$(date +%s.%N)
-gui "$bin/vigil" --screenshot "$scratch/first.png" --timeout 60
+gui "$bin/vigil" --screenshot "$scratch/first.png" --timeout 60 2>&1 | grep -v XDG_RUNTIME_DIR || true
 shot_seconds=$(seconds_since "$shot_start")
 python3 packaging/check_png.py "$scratch/first.png" || fail "the screenshot is not a picture"
 first_picture=$(python3 -c "print(f'{float(\"$unpack_seconds\") + float(\"$shot_seconds\"):.1f}')")
@@ -118,19 +127,20 @@ echo "install to first picture: ${first_picture} s (dpkg -x ${unpack_seconds} s,
 
 step "bad input: a corrupt settings file, no writable data folder"
 conf="$HOME/.config/Vigil/vigil.conf"
+mkdir -p "$(dirname "$conf")"
 printf '[General\n\x01garbage=' >"$conf"
-gui "$bin/vigil" --screenshot "$scratch/second.png" --timeout 60 2>"$scratch/settings.err"
+gui "$bin/vigil" --lang en --screenshot "$scratch/second.png" --timeout 60 2>"$scratch/settings.err"
 grep -q "set aside" "$scratch/settings.err" || { cat "$scratch/settings.err"; fail "the corrupt settings were not named"; }
 ls "$conf".corrupt-* >/dev/null || fail "the corrupt settings file was not kept aside"
-head -1 "$scratch/settings.err"
+grep "set aside" "$scratch/settings.err"
 touch "$scratch/not-a-folder"
 set +e
-XDG_DATA_HOME="$scratch/not-a-folder" gui "$bin/vigil" --screenshot "$scratch/third.png" 2>"$scratch/data.err"
+XDG_DATA_HOME="$scratch/not-a-folder" gui "$bin/vigil" --lang en --screenshot "$scratch/third.png" 2>"$scratch/data.err"
 code=$?
 set -e
 [ "$code" -eq 2 ] || fail "no writable data folder: exit $code, want 2"
 grep -q "no writable data folder" "$scratch/data.err" || { cat "$scratch/data.err"; fail "no clear message"; }
-head -1 "$scratch/data.err"
+grep "data folder" "$scratch/data.err"
 
 # --- 3. into this machine (optional) --------------------------------------------------------
 if [ "$system" -eq 1 ]; then
@@ -140,26 +150,29 @@ if [ "$system" -eq 1 ]; then
     fail "a vigil package is already installed here; not touching it"
   had_group=0; getent group vigil >/dev/null && had_group=1
   had_dir=0; [ -d /var/lib/vigil ] && had_dir=1
+  installed=1
   apt_start=$(date +%s.%N)
   DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "$deb" >"$scratch/apt.log" 2>&1 ||
     { tail -20 "$scratch/apt.log"; fail "apt-get install"; }
   apt_seconds=$(seconds_since "$apt_start")
   shot_start=$(date +%s.%N)
-  gui vigil --screenshot "$scratch/system.png" --timeout 60
-  echo "apt-get install to first picture: $(python3 -c "print(f'{$apt_seconds + float(\"$(seconds_since "$shot_start")\"):.1f}')") s"
+  gui vigil --screenshot "$scratch/system.png" --timeout 60 2>&1 | grep -v XDG_RUNTIME_DIR || true
+  [ -s "$scratch/system.png" ] || fail "the installed vigil gave no screenshot"
+  shot_seconds=$(seconds_since "$shot_start")
+  echo "apt-get install to first picture: $(python3 -c "print(f'{$apt_seconds + $shot_seconds:.1f}')") s" \
+       "(apt-get install ${apt_seconds} s, vigil start to saved screenshot ${shot_seconds} s)"
   getent group vigil >/dev/null || fail "no vigil group"
   [ "$(stat -c %G:%a /var/lib/vigil)" = "vigil:2770" ] || fail "/var/lib/vigil is $(stat -c %G:%a /var/lib/vigil)"
   evidence=/var/lib/vigil/smoke-test-evidence.sqlite
   sqlite3 "$evidence" "create table t(x); insert into t values (42);"
-  dpkg -i "$deb" >/dev/null
+  dpkg -i "$deb" >/dev/null  # over itself: the upgrade path of the maintainer scripts
+  [ "$(stat -c %G:%a /var/lib/vigil)" = "vigil:2770" ] || fail "reinstalling changed /var/lib/vigil"
   dpkg -r vigil >/dev/null
   [ ! -e /usr/bin/vigil ] || fail "vigil still installed after remove"
-  dpkg -P vigil >/dev/null 2>"$scratch/purge.err"
+  dpkg -P vigil 2>&1 | grep -v "^(Reading" || true
+  getent group vigil >/dev/null || fail "purge removed the vigil group"
   [ "$(sqlite3 "$evidence" "select x from t")" = 42 ] || fail "the incident database did not survive"
-  echo "reinstall, remove and purge kept $evidence"
-  rm -f "$evidence"
-  [ "$had_dir" -eq 1 ] || rmdir /var/lib/vigil
-  [ "$had_group" -eq 1 ] || delgroup --system --quiet vigil
+  echo "reinstall, remove and purge kept $evidence and the vigil group"
 fi
 
 step "passed in $(seconds_since "$started") s"
