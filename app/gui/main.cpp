@@ -24,6 +24,7 @@
 #include "vigil/widgets/dark_theme.h"
 
 #include <QApplication>
+#include <QIcon>
 #include <QSettings>
 #include <QStringList>
 
@@ -85,6 +86,9 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   setApplicationNames();
   QApplication::setApplicationDisplayName(QStringLiteral("Vigil"));
+  // The installed desktop entry and icon (packaging/desktop): window and task bar match them.
+  QGuiApplication::setDesktopFileName(QStringLiteral("org.vigilproject.Vigil"));
+  QApplication::setWindowIcon(QIcon::fromTheme(QStringLiteral("org.vigilproject.Vigil")));
   {
     // Once untranslated to learn the language, then again for translated messages.
     CommandLine probe;
