@@ -80,6 +80,12 @@ file(GLOB vigil_guides CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
 install(FILES ${vigil_guides} DESTINATION ${docdir})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/screenshots DESTINATION ${docdir}
         FILES_MATCHING PATTERN "*.png")
+install(CODE "
+  file(GLOB shots \"${PROJECT_SOURCE_DIR}/docs/screenshots/*.png\")
+  if(NOT shots)
+    message(WARNING \"docs/screenshots has no pictures: the installed guides will show none. \"
+                    \"Make them first: cmake --build . --target docs\")
+  endif()")
 install(FILES debian/lintian-overrides DESTINATION ${CMAKE_INSTALL_DATADIR}/lintian/overrides
         RENAME vigil)
 

@@ -23,6 +23,10 @@ for arg in "$@"; do
   esac
 done
 [ -x "$build/app/vigil-cli" ] || { echo "smoke-test: $build/app/vigil-cli is not built" >&2; exit 2; }
+for tool in cpack dpkg-deb dpkg-shlibdeps lintian appstreamcli desktop-file-validate rsvg-convert xvfb-run man; do
+  command -v "$tool" >/dev/null ||
+    { echo "smoke-test: $tool is missing: run packaging/install-deps.sh" >&2; exit 2; }
+done
 
 started=$(date +%s.%N)
 seconds_since() { python3 -c "import sys; print(f'{float(sys.argv[2]) - float(sys.argv[1]):.1f}')" "$1" "$(date +%s.%N)"; }
