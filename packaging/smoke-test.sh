@@ -51,7 +51,9 @@ trap restore EXIT
 # --- 1. the package -------------------------------------------------------------------------
 step "the guides' screenshots, then cpack -G DEB"
 cmake --build "$build" --target vigil vigil-cli vigil_package_files >/dev/null
-bash docs/make-screenshots.sh "$build/app/gui/vigil" 2>&1 | grep -v XDG_RUNTIME_DIR
+bash docs/make-screenshots.sh "$build/app/gui/vigil" >"$scratch/shots.log" 2>&1 ||
+  { cat "$scratch/shots.log"; fail "docs/make-screenshots.sh"; }
+grep -v XDG_RUNTIME_DIR "$scratch/shots.log" || true
 rm -f "$build"/vigil_*.deb
 (cd "$build" && cpack -G DEB >"$scratch/cpack.log" 2>&1) || { cat "$scratch/cpack.log"; fail "cpack"; }
 deb=$(ls "$build"/vigil_*.deb)
@@ -63,9 +65,11 @@ echo "package: $(basename "$deb"), $((size / 1024)) KiB"
 dpkg-deb --field "$deb" Package Version Architecture Depends
 
 step "lintian (errors fail; accepted warnings: packaging/debian/lintian-overrides)"
-lintian --fail-on error --tag-display-limit 0 "$deb" 2>&1 | grep -v "running with root privileges" ||
-  true
-lintian --fail-on error --tag-display-limit 0 "$deb" >/dev/null 2>&1 || fail "lintian reported errors"
+code=0
+lintian --fail-on error --tag-display-limit 0 "$deb" >"$scratch/lintian.log" 2>&1 || code=$?
+grep -v "running with root privileges" "$scratch/lintian.log" || true
+[ "$code" -eq 0 ] || fail "lintian reported errors (exit $code)"
+echo "lintian: no errors"
 
 # --- 2. into a scratch root -----------------------------------------------------------------
 step "dpkg -x into a scratch root, build folder moved away"
