@@ -28,7 +28,7 @@ class EnhanceCommand : public Command {
     app.add_flag("--estimate-k1", estimateK1_,
                  "Estimate k1 from the straightness of the long edges of the first frame and remove it")
         ->excludes(k1);
-    app.add_option("--iterations", options_.iterations, "Back-projection passes (default 12)");
+    app.add_option("--iterations", options_.iterations, "Back-projection passes (default 4)");
     app.add_option("--out", out_, "Output image (.png)")->required();
     app.add_flag("--json", json_, "Print JSON");
   }

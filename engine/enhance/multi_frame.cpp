@@ -1,7 +1,9 @@
 #include "vigil/enhance/multi_frame.h"
 
 #include <opencv2/imgproc.hpp>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "vigil/core/error.h"
 
@@ -16,20 +18,130 @@ cv::Mat toGreyFloat(const cv::Mat& m) {
   return f;
 }
 
-// Translates by (dx, dy) pixels: out(x, y) = in(x − dx, y − dy).
-cv::Mat shifted(const cv::Mat& in, double dx, double dy) {
-  const cv::Mat t = (cv::Mat_<double>(2, 3) << 1, 0, dx, 0, 1, dy);
-  cv::Mat out;
-  cv::warpAffine(in, out, t, in.size(), cv::INTER_CUBIC, cv::BORDER_REFLECT);
-  return out;
+// One axis of frame k's observation model as a short filter: the high-resolution image
+// moved by `fineShift` pixels with OpenCV's bicubic kernel (a = −0.75), then averaged over
+// `scale` pixels: coarse(c) = Σ_j taps[j] · fine(clamp(scale·c + origin + j)). The shift is
+// one fraction for the whole frame, so the warp and the area average fold into s + 3 taps
+// per axis, applied as contiguous multiply-adds the compiler vectorises (a general warp
+// and resize per pass cost about twenty times more; bench_enhance.cpp).
+struct AxisModel {
+  std::vector<float> taps;
+  int origin = 0, scale = 1, coarse = 0, fine = 0;
+  int lo = 0, hi = 0;  // the fine positions the taps reach, border pixels repeated outside
+  int n() const { return int(taps.size()); }
+  int clamped(int q) const { return std::clamp(q, 0, fine - 1); }
+};
+
+AxisModel axisModel(double fineShift, int scale, int coarse, int fine) {
+  // moved(u) = fine(u − t); u − t = (u − ⌊t⌋ − 1) + α with α = 1 − (t − ⌊t⌋).
+  const double floorT = std::floor(fineShift);
+  const double a = 1.0 - (fineShift - floorT);
+  const double A = -0.75;
+  double cubic[4];
+  cubic[0] = ((A * (a + 1) - 5 * A) * (a + 1) + 8 * A) * (a + 1) - 4 * A;
+  cubic[1] = ((A + 2) * a - (A + 3)) * a * a + 1;
+  cubic[2] = ((A + 2) * (1 - a) - (A + 3)) * (1 - a) * (1 - a) + 1;
+  cubic[3] = 1.0 - cubic[0] - cubic[1] - cubic[2];
+  AxisModel m;
+  m.origin = -int(floorT) - 2;  // the first cubic sample is base − 1
+  m.scale = scale, m.coarse = coarse, m.fine = fine;
+  m.taps.assign(scale + 3, 0.0f);
+  for (int j = 0; j < scale; ++j)
+    for (int c = 0; c < 4; ++c) m.taps[j + c] += float(cubic[c] / scale);
+  m.lo = std::min(0, m.origin);
+  m.hi = std::max(fine - 1, scale * (coarse - 1) + m.origin + m.n() - 1);
+  return m;
 }
 
-// Observation model: the high-resolution estimate moved by frame k's shift (in fine
-// pixels), then area-averaged down to the frame's grid.
-cv::Mat observe(const cv::Mat& fine, const cv::Point2d& shift, int scale, const cv::Size& coarse) {
-  cv::Mat moved = shifted(fine, shift.x * scale, shift.y * scale), down;
-  cv::resize(moved, down, coarse, 0, 0, cv::INTER_AREA);
-  return down;
+// Row buffers of one pass along x (ch interleaved channels).
+struct RowScratch {
+  std::vector<float> padded, full;
+};
+
+// coarse row = the x model applied to one fine row.
+void observeRow(const float* __restrict in, const AxisModel& m, int ch, RowScratch& s, float* __restrict out) {
+  const int span = m.hi - m.lo + 1, L = (m.scale * (m.coarse - 1) + 1) * ch;
+  s.padded.resize(size_t(span) * ch);
+  s.full.resize(size_t(L));
+  float* __restrict pad = s.padded.data();
+  // The row itself in the middle, its border pixels repeated outside.
+  std::copy(in, in + m.fine * ch, pad + (0 - m.lo) * ch);
+  for (int q = m.lo; q < 0; ++q) std::copy(in, in + ch, pad + (q - m.lo) * ch);
+  for (int q = m.fine; q <= m.hi; ++q) std::copy(in + (m.fine - 1) * ch, in + m.fine * ch, pad + (q - m.lo) * ch);
+  float* __restrict full = s.full.data();
+  const float* src = pad + (m.origin - m.lo) * ch;
+  const float t0 = m.taps[0];
+  for (int k = 0; k < L; ++k) full[k] = t0 * src[k];
+  for (int j = 1; j < m.n(); ++j) {
+    const float t = m.taps[j];
+    const float* sj = src + j * ch;
+    for (int k = 0; k < L; ++k) full[k] += t * sj[k];
+  }
+  for (int x = 0; x < m.coarse; ++x)
+    for (int c = 0; c < ch; ++c) out[x * ch + c] = full[m.scale * x * ch + c];
+}
+
+// fine row += the adjoint of observeRow() applied to one coarse row.
+void adjointRow(const float* __restrict in, const AxisModel& m, int ch, RowScratch& s, float* __restrict out) {
+  const int span = m.hi - m.lo + 1, L = (m.scale * (m.coarse - 1) + 1) * ch;
+  s.padded.assign(size_t(span) * ch, 0.0f);
+  s.full.assign(size_t(L), 0.0f);
+  float* __restrict up = s.full.data();
+  for (int x = 0; x < m.coarse; ++x)
+    for (int c = 0; c < ch; ++c) up[m.scale * x * ch + c] = in[x * ch + c];
+  float* __restrict pad = s.padded.data();
+  float* dst = pad + (m.origin - m.lo) * ch;
+  for (int j = 0; j < m.n(); ++j) {
+    const float t = m.taps[j];
+    float* dj = dst + j * ch;
+    for (int k = 0; k < L; ++k) dj[k] += t * up[k];
+  }
+  const float* mid = pad + (0 - m.lo) * ch;
+  for (int i = 0; i < m.fine * ch; ++i) out[i] += mid[i];
+  for (int q = m.lo; q < 0; ++q)
+    for (int c = 0; c < ch; ++c) out[c] += pad[(q - m.lo) * ch + c];
+  for (int q = m.fine; q <= m.hi; ++q)
+    for (int c = 0; c < ch; ++c) out[(m.fine - 1) * ch + c] += pad[(q - m.lo) * ch + c];
+}
+
+// coarse = D W_k fine (fine and coarse CV_32FC(ch)); rows: scratch of coarse rows × fine
+// columns.
+void observe(const cv::Mat& fine, const AxisModel& mx, const AxisModel& my, cv::Mat& rows, RowScratch& scratch,
+             cv::Mat& coarse) {
+  const int ch = fine.channels(), fineRow = fine.cols * ch;
+  for (int y = 0; y < coarse.rows; ++y) {
+    float* __restrict out = rows.ptr<float>(y);
+    const int first = my.scale * y + my.origin;
+    const float* src = fine.ptr<float>(my.clamped(first));
+    const float t0 = my.taps[0];
+    for (int i = 0; i < fineRow; ++i) out[i] = t0 * src[i];
+    for (int j = 1; j < my.n(); ++j) {
+      const float* __restrict r = fine.ptr<float>(my.clamped(first + j));
+      const float t = my.taps[j];
+      for (int i = 0; i < fineRow; ++i) out[i] += t * r[i];
+    }
+    observeRow(out, mx, ch, scratch, coarse.ptr<float>(y));
+  }
+}
+
+// fine += gain · (D W_k)ᵀ coarse: the exact adjoint of observe().
+void addAdjoint(const cv::Mat& coarse, const AxisModel& mx, const AxisModel& my, float gain, cv::Mat& rows,
+                RowScratch& scratch, cv::Mat& fine) {
+  const int ch = fine.channels(), fineRow = fine.cols * ch;
+  std::vector<float> scaled(size_t(coarse.cols) * ch);
+  for (int y = 0; y < coarse.rows; ++y) {
+    const float* in = coarse.ptr<float>(y);
+    for (size_t i = 0; i < scaled.size(); ++i) scaled[i] = gain * in[i];
+    float* __restrict row = rows.ptr<float>(y);
+    std::fill(row, row + fineRow, 0.0f);
+    adjointRow(scaled.data(), mx, ch, scratch, row);
+    const int first = my.scale * y + my.origin;
+    for (int j = 0; j < my.n(); ++j) {
+      float* __restrict r = fine.ptr<float>(my.clamped(first + j));
+      const float t = my.taps[j];
+      for (int i = 0; i < fineRow; ++i) r[i] += t * row[i];
+    }
+  }
 }
 
 }  // namespace
@@ -82,31 +194,53 @@ EnhanceResult enhanceFrames(const std::vector<cv::Mat>& frames, const EnhanceOpt
   }
 
   const int s = options.scale;
+  const int K = int(frames.size()), ch = first.channels();
   const cv::Size coarse = first.size(), fine(first.cols * s, first.rows * s);
-  std::vector<cv::Mat> observed;
-  for (const cv::Mat& f : frames) {
-    cv::Mat fl;
-    f.convertTo(fl, CV_32F);
-    observed.push_back(fl);
+  std::vector<cv::Mat> observed(K);
+  std::vector<AxisModel> mx(K), my(K);
+  for (int k = 0; k < K; ++k) {
+    frames[k].convertTo(observed[k], CV_32F);
+    mx[k] = axisModel(result.shifts[k].x * s, s, coarse.width, fine.width);
+    my[k] = axisModel(result.shifts[k].y * s, s, coarse.height, fine.height);
   }
-  // Shift-and-add: every frame up-sampled and moved back onto frame 1's grid.
-  cv::Mat estimate = cv::Mat::zeros(fine, CV_32FC(first.channels()));
-  for (size_t k = 0; k < frames.size(); ++k) {
-    cv::Mat up;
-    cv::resize(observed[k], up, fine, 0, 0, cv::INTER_CUBIC);
-    estimate += shifted(up, -result.shifts[k].x * s, -result.shifts[k].y * s);
+  cv::Mat rows(coarse.height, fine.width, CV_32FC(ch)), residual(coarse, CV_32FC(ch));
+  RowScratch scratch;
+  // Shift-and-add: every frame put back on the fine grid by the adjoint of its model and
+  // normalised by the weight each fine pixel received.
+  // The weights are separable per frame: the adjoint of a row of ones along each axis.
+  cv::Mat estimate = cv::Mat::zeros(fine, CV_32FC(ch)), weight = cv::Mat::zeros(fine, CV_32F);
+  for (int k = 0; k < K; ++k) {
+    addAdjoint(observed[k], mx[k], my[k], 1.0f, rows, scratch, estimate);
+    std::vector<float> onesX(coarse.width, 1.0f), onesY(coarse.height, 1.0f);
+    std::vector<float> wx(fine.width, 0.0f), wy(fine.height, 0.0f);
+    adjointRow(onesX.data(), mx[k], 1, scratch, wx.data());
+    adjointRow(onesY.data(), my[k], 1, scratch, wy.data());
+    for (int y = 0; y < fine.height; ++y) {
+      float* w = weight.ptr<float>(y);
+      for (int x = 0; x < fine.width; ++x) w[x] += wy[y] * wx[x];
+    }
   }
-  estimate /= static_cast<double>(frames.size());
-  // Iterative back-projection.
+  cv::max(weight, 1e-6, weight);
+  for (int y = 0; y < fine.height; ++y) {
+    float* e = estimate.ptr<float>(y);
+    const float* w = weight.ptr<float>(y);
+    for (int x = 0; x < fine.width; ++x)
+      for (int c = 0; c < ch; ++c) e[x * ch + c] /= w[x];
+  }
+  // Iterative back-projection (Landweber on the observation model): the residual of every
+  // frame back through the model's adjoint, scaled by s² so that a pure area average is
+  // undone in one step at λ = 1.
+  const float gain = float(options.step * s * s / K);
+  cv::Mat correction(fine, CV_32FC(ch));
   for (int it = 0; it < options.iterations; ++it) {
     progress.checkCancelled();
-    cv::Mat correction = cv::Mat::zeros(fine, estimate.type());
-    for (size_t k = 0; k < frames.size(); ++k) {
-      cv::Mat error = observed[k] - observe(estimate, result.shifts[k], s, coarse), up;
-      cv::resize(error, up, fine, 0, 0, cv::INTER_CUBIC);
-      correction += shifted(up, -result.shifts[k].x * s, -result.shifts[k].y * s);
+    correction.setTo(0);
+    for (int k = 0; k < K; ++k) {
+      observe(estimate, mx[k], my[k], rows, scratch, residual);
+      cv::subtract(observed[k], residual, residual);
+      addAdjoint(residual, mx[k], my[k], gain, rows, scratch, correction);
     }
-    estimate += correction * (options.step / static_cast<double>(frames.size()));
+    estimate += correction;
     progress.report(0.3 + 0.7 * (it + 1) / std::max(1, options.iterations), "back-projection");
   }
   estimate.convertTo(result.image, CV_8U);

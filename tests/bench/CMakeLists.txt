@@ -1,7 +1,7 @@
 # Google Benchmark programs. Each reports medians and, for every BM_X with a BM_X_Baseline,
 # the ratio baseline / X measured in the same process (bench_main.cpp). Run them all with
 #   cmake --build --preset release --target bench && build/release/tests/bench/vigil_bench
-add_executable(vigil_bench bench_main.cpp bench_render.cpp bench_segment.cpp bench_vp.cpp bench_photometric.cpp bench_incidents.cpp)
+add_executable(vigil_bench bench_main.cpp bench_render.cpp bench_segment.cpp bench_vp.cpp bench_photometric.cpp bench_incidents.cpp bench_enhance.cpp)
 target_link_libraries(vigil_bench PRIVATE vigil_hw benchmark::benchmark opencv_core)
 vigil_warnings(vigil_bench)
 # The planes against PCL's own RANSAC (the one other PCL translation unit).

@@ -4,8 +4,9 @@
 // differ by sub-pixel shakes of the mount) are registered to the first with sub-pixel
 // phase correlation and fused on a finer grid by shift-and-add followed by iterative
 // back-projection (Irani & Peleg 1991):
-//   X ← X + λ · (1/K) Σ_k W_k⁻¹ U (Y_k − D W_k X)
-// with W_k the shift of frame k, D area averaging down by `scale`, U bicubic up-sampling.
+//   X ← X + λ · (1/K) Σ_k U_k (Y_k − D W_k X)
+// with W_k the shift of frame k (bicubic), D area averaging down by `scale`, and U = s²·(D W_k)ᵀ
+// the model's own adjoint (Landweber's iteration), started from the shift-and-add image.
 // Radial lens distortion k1 (r normalised by the half diagonal) is then removed.
 
 #include <opencv2/core.hpp>
@@ -17,7 +18,10 @@ namespace vigil {
 
 struct EnhanceOptions {
   int scale = 2;           // output grid, 2 = 640×480 → 1280×960
-  int iterations = 12;     // back-projection passes
+  // Back-projection passes. Few on purpose: with sensor noise the iteration converges
+  // towards a noise-amplifying solution after a few passes (semi-convergence); 4 gave the
+  // best PSNR at noise σ = 2 and 1–2 px shifts (tst_multi_frame.cpp), 12 lost 0.3 dB.
+  int iterations = 4;
   double step = 1.0;       // λ
   double k1 = 0.0;         // radial distortion to remove: x_d = x_u (1 + k1 r²); 0 = none
   void check() const;      // throws InputError

@@ -26,9 +26,9 @@ struct Sequence {
   std::vector<cv::Point2d> shifts;  // low-resolution pixels
 };
 
-Sequence makeSequence(const cv::Mat& truth, int n, double noise, std::uint32_t seed) {
+Sequence makeSequence(const cv::Mat& truth, int n, double noise, std::uint32_t seed, double reach = 1.0) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_real_distribution<double> u(-reach, reach);
   Sequence s;
   cv::RNG noiseRng(seed);
   for (int k = 0; k < n; ++k) {
@@ -77,6 +77,22 @@ TEST(MultiFrame, BeatsBicubicUpscalingOfOneFrame) {
     std::cout << "seed " << seed << ": enhanced " << croppedPsnr(truth, r.image) << " dB, bicubic "
               << croppedPsnr(truth, bicubic) << " dB, gain " << gain << " dB\n";
     EXPECT_GE(gain, 1.5);
+  }
+}
+
+// The setting: 6 frames, random shifts of up to ±2 low-resolution pixels, 2× area
+// down-sampling, noise σ = 2; the gain over bicubic up-scaling of frame 1 holds ≥ 1.5 dB
+// (accuracy only; the time is measured in tests/bench/bench_enhance.cpp).
+TEST(MultiFrame, GainOverBicubicWithTwoPixelShifts) {
+  const cv::Mat truth = sharpStation();
+  for (std::uint32_t seed : {11u, 12u, 13u, 14u}) {
+    const Sequence seq = makeSequence(truth, 6, 2.0, seed, 2.0);
+    const EnhanceResult r = enhanceFrames(seq.frames, EnhanceOptions{});
+    cv::Mat bicubic;
+    cv::resize(seq.frames[0], bicubic, truth.size(), 0, 0, cv::INTER_CUBIC);
+    const double gain = croppedPsnr(truth, r.image) - croppedPsnr(truth, bicubic);
+    std::cout << "±2 px, seed " << seed << ": gain " << gain << " dB\n";
+    EXPECT_GE(gain, 1.5) << seed;
   }
 }
 
