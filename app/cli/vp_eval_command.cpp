@@ -9,7 +9,14 @@
 // noise 1–4): the detection with the ground truth's label (tracks, horizontal, vertical),
 // its thesis ratio and 3D angular error with the render's K; for manhattan also with the
 // render's focal length given ("hits_known_focal"), as calibration would give it.
+// Bench (--bench N, vp_bench_scenes.h): N scenes of each half (tuning, held-back; or one
+// with --half), scored like the station renders (per label, plus "secondary" for the
+// non-Manhattan VPs against the detections labelled other), only the VPs the image shows
+// enough of; and the detector's own horizon against the exact one.
+// The horizon scored everywhere is the detector's own (VpResult::horizon); folders also
+// report "horizon_from_vps", the line through the two best non-vertical VPs, for comparison.
 #include <algorithm>
+#include <opencv2/imgcodecs.hpp>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -19,6 +26,7 @@
 #include "quiet_stderr.h"
 #include "vigil/core/error.h"
 #include "vigil/hw/sim/render_set.h"
+#include "vigil/vp/vp_bench_scenes.h"
 #include "vigil/vp/vp_detector.h"
 #include "vigil/vp/vp_ground_truth.h"
 #include "vigil/vp/vp_metrics.h"
@@ -63,6 +71,9 @@ class VpEvalCommand : public Command {
     app.add_option("--images", images_, "Folder of the images named in the CSV");
     app.add_option("--gt", gt_, "Ground-truth CSV (Eurasian Cities format)");
     app.add_option("--station", station_, "Render and score N station scenes (seeds 1..N)");
+    app.add_option("--bench", bench_, "Generate and score N bench scenes of each half (tuning, held-back)");
+    app.add_option("--save", save_, "With --bench: also write each scene's image into this folder");
+    app.add_option("--half", half_, "With --bench: tuning, held-back or both (default)");
     app.add_option("--method", method_, "manhattan (default), station, station-thesis");
     app.add_option("--limit", limit_, "Score only the first N images of the CSV");
     app.add_flag("--per-image", perImage_, "List every image's scores in the JSON");
@@ -71,10 +82,20 @@ class VpEvalCommand : public Command {
 
   int run() override {
     const VpMethod method = vpMethodFromString(method_);
-    checkInput(station_ > 0 || (!images_.empty() && !gt_.empty()),
-               "give --images DIR and --gt CSV, or --station N");
+    checkInput(station_ > 0 || bench_ > 0 || (!images_.empty() && !gt_.empty()),
+               "give --images DIR and --gt CSV, --station N or --bench N");
     checkInput(station_ >= 0 && station_ <= 10000, "--station must lie in 0..10000");
-    nlohmann::json out = station_ > 0 ? evalStation(method) : evalFolder(method);
+    checkInput(bench_ >= 0 && bench_ <= 10000, "--bench must lie in 0..10000");
+    checkInput(half_ == "both" || half_ == "tuning" || half_ == "held-back",
+               "--half must be tuning, held-back or both, got \"" + half_ + "\"");
+    nlohmann::json out;
+    if (bench_ > 0) {
+      out["scenes_per_half"] = bench_;
+      if (half_ != "held-back") out["tuning"] = evalBench(method, VpBenchHalf::Tuning);
+      if (half_ != "tuning") out["held_back"] = evalBench(method, VpBenchHalf::HeldBack);
+    } else {
+      out = station_ > 0 ? evalStation(method) : evalFolder(method);
+    }
     out["method"] = toString(method);
     if (json_) {
       printJson(out);
@@ -89,7 +110,7 @@ class VpEvalCommand : public Command {
     const std::vector<GtImage> gt = readVpGroundTruth(gt_);
     checkInput(std::filesystem::is_directory(images_), "--images \"" + images_ + "\" is not a folder");
     std::map<std::string, Tally> byKind;
-    std::vector<std::optional<double>> horizon;
+    std::vector<std::optional<double>> horizon, horizonFromVps;
     std::vector<double> times;
     nlohmann::json perImage = nlohmann::json::array();
     int done = 0;
@@ -113,8 +134,10 @@ class VpEvalCommand : public Command {
         byKind["all"].add(best);
         ratios.push_back(std::isfinite(best) ? nlohmann::json(best) : nlohmann::json(nullptr));
       }
-      const std::optional<double> e = horizonError(r.vps, g.horizonY0, g.horizonYW, g.width, g.height);
+      const std::optional<double> e =
+          r.horizon ? horizonLineError(r.horizon->line, g.horizonY0, g.horizonYW, g.width, g.height) : std::nullopt;
       horizon.push_back(e);
+      horizonFromVps.push_back(horizonError(r.vps, g.horizonY0, g.horizonYW, g.width, g.height));
       if (perImage_)
         perImage.push_back({{"image", g.image}, {"ratios", ratios}, {"detections", r.vps.size()},
                             {"horizon_error", e ? nlohmann::json(*e) : nlohmann::json(nullptr)},
@@ -127,6 +150,7 @@ class VpEvalCommand : public Command {
     nlohmann::json out = {{"images", done}, {"hits", hits},
                           {"horizon", {{"auc_0.25", horizonAuc(horizon)}, {"median_error", percentile(herr, 50)},
                                        {"failures", std::count(horizon.begin(), horizon.end(), std::nullopt)}}},
+                          {"horizon_from_vps", {{"auc_0.25", horizonAuc(horizonFromVps)}}},
                           {"ms", {{"p50", percentile(times, 50)}, {"p90", percentile(times, 90)},
                                   {"max", percentile(times, 100)}}}};
     if (perImage_) out["per_image"] = perImage;
@@ -186,8 +210,75 @@ class VpEvalCommand : public Command {
     return out;
   }
 
-  std::string images_, gt_, method_ = "manhattan";
-  int station_ = 0, limit_ = 0;
+  nlohmann::json evalBench(VpMethod method, VpBenchHalf half) {
+    std::map<std::string, Tally> byLabel, byLabelKnown;
+    std::vector<double> times, horizonErrors;
+    std::vector<std::optional<double>> horizon;
+    nlohmann::json perImage = nlohmann::json::array();
+    for (int i = 0; i < bench_; ++i) {
+      const VpBenchScene scene = makeVpBenchScene(half, i);
+      if (!save_.empty()) {
+        std::filesystem::create_directories(save_);
+        const std::string file = (std::filesystem::path(save_) / (std::string(toString(half)) + "_" + std::to_string(i) + ".png")).string();
+        checkInput(cv::imwrite(file, scene.image), "cannot write " + file);
+      }
+      const int W = scene.image.cols, H = scene.image.rows;
+      nlohmann::json scores;
+      for (int known = 0; known < 2; ++known) {
+        if (known && method != VpMethod::Manhattan) break;
+        const long long start = nowNanoseconds();
+        const VpResult r =
+            detectVanishingPoints(scene.image, {method, known ? std::optional<double>(scene.focal) : std::nullopt});
+        if (!known) {
+          times.push_back(millisecondsSince(start));
+          const Eigen::Vector3d& g = scene.horizon;
+          const std::optional<double> e =
+              r.horizon ? horizonLineError(r.horizon->line, -g.z() / g.y(), -(g.x() * W + g.z()) / g.y(), W, H)
+                        : std::nullopt;
+          horizon.push_back(e);
+          horizonErrors.push_back(e ? *e : 1e3);
+          scores["horizon_error"] = e ? nlohmann::json(*e) : nlohmann::json(nullptr);
+        }
+        for (const VpBenchTruth& t : scene.truth) {
+          if (!t.scorable) continue;
+          double ratio = std::numeric_limits<double>::infinity(), angle = 90.0;
+          for (const VanishingPoint& d : r.vps) {
+            if (d.label != t.vp.label) continue;
+            const double a = angularErrorDeg(d, t.vp, scene.focal, scene.cx, scene.cy);
+            // The labelled VP; among the secondary ones, the nearest.
+            if (t.vp.label != VpLabel::Other || a < angle)
+              angle = a, ratio = thesisRatio(d, t.vp, scene.cx, scene.cy);
+            if (t.vp.label != VpLabel::Other) break;
+          }
+          const std::string kind = t.vp.label == VpLabel::Other ? "secondary" : toString(t.vp.label);
+          Tally& tally = (known ? byLabelKnown : byLabel)[kind];
+          tally.add(ratio);
+          tally.angles.push_back(angle);
+          if (!known)
+            scores[t.name] = {{"ratio", std::isfinite(ratio) ? nlohmann::json(ratio) : nlohmann::json(nullptr)},
+                              {"angle_deg", angle}};
+        }
+      }
+      if (perImage_)
+        perImage.push_back({{"index", i}, {"render", scene.render}, {"clutter", scene.clutter},
+                            {"occluders", scene.occluders}, {"sparse", scene.sparse}, {"dark", scene.dark},
+                            {"focal", scene.focal}, {"pitch", scene.pitchDeg}, {"roll", scene.rollDeg},
+                            {"yaw", scene.yawDeg}, {"scores", scores}, {"ms", times.back()}});
+    }
+    nlohmann::json hits, hitsKnown;
+    for (const auto& [label, t] : byLabel) hits[label] = t.json();
+    for (const auto& [label, t] : byLabelKnown) hitsKnown[label] = t.json();
+    nlohmann::json out = {{"scenes", bench_}, {"hits", hits}, {"hits_known_focal", hitsKnown},
+                          {"horizon", {{"auc_0.25", horizonAuc(horizon)}, {"median_error", percentile(horizonErrors, 50)},
+                                       {"failures", std::count(horizon.begin(), horizon.end(), std::nullopt)}}},
+                          {"ms", {{"p50", percentile(times, 50)}, {"p90", percentile(times, 90)},
+                                  {"max", percentile(times, 100)}}}};
+    if (perImage_) out["per_image"] = perImage;
+    return out;
+  }
+
+  std::string images_, gt_, method_ = "manhattan", half_ = "both", save_;
+  int station_ = 0, limit_ = 0, bench_ = 0;
   bool perImage_ = false, json_ = false;
 };
 

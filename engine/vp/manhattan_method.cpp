@@ -17,6 +17,7 @@
 
 #include <Eigen/Dense>
 
+#include "manhattan_frame.h"
 #include "vigil/vp/segment_refine.h"
 #include "vigil/vp/vp_detector.h"
 
@@ -375,15 +376,19 @@ VpResult detectManhattan(const cv::Mat& grey8, std::optional<double> knownFocal)
 
   // Orientation statistics of each candidate's inliers.
   const int n = int(cands.size());
-  std::vector<double> fracVert(n, 0), fracOblique(n, 0);
+  // Upright: within 40° of the image vertical, which a vertical edge at the image border
+  // still is at a pitch of 25° and a roll of 15° with a short focal length.
+  std::vector<double> fracVert(n, 0), fracUpright(n, 0), fracOblique(n, 0);
   for (int k = 0; k < n; ++k) {
-    double tot = 0, v = 0, o = 0;
+    double tot = 0, v = 0, u = 0, o = 0;
     for (int i : cands[k].inliers) {
       tot += segs[i].len;
       if (segs[i].vertAngle < 20) v += segs[i].len;
+      if (segs[i].vertAngle < 40) u += segs[i].len;
       if (segs[i].vertAngle > 15 && segs[i].vertAngle < 75) o += segs[i].len;
     }
     fracVert[k] = tot > 0 ? v / tot : 0;
+    fracUpright[k] = tot > 0 ? u / tot : 0;
     fracOblique[k] = tot > 0 ? o / tot : 0;
   }
   auto isFiniteNear = [&](const Eigen::Vector3d& V, double diags) {
@@ -397,7 +402,7 @@ VpResult detectManhattan(const cv::Mat& grey8, std::optional<double> knownFocal)
                             ? std::abs(V.y()) > std::abs(V.x()) * std::tan(60 * kDeg)
                             : std::abs(V.y() / V.z()) > std::abs(V.x() / V.z()) * std::tan(60 * kDeg) &&
                                   std::hypot(V.x() / V.z(), V.y() / V.z()) > 0.6 * diag;
-    if (fracVert[k] >= 0.6 && upDown && (zen < 0 || cands[k].support > cands[zen].support)) zen = k;
+    if (fracUpright[k] >= 0.6 && upDown && (zen < 0 || cands[k].support > cands[zen].support)) zen = k;
   }
 
   auto toRay = [&](const Eigen::Vector3d& V, double fo) { return unit(Eigen::Vector3d(V.x() / fo, V.y() / fo, V.z())); };
@@ -444,6 +449,21 @@ VpResult detectManhattan(const cv::Mat& grey8, std::optional<double> knownFocal)
     }
   }
 
+  // The orthogonal frame: a pair of VPs orthogonal to each other (and to the zenith) given
+  // the focal length. Without a known focal length, the focal lengths that orthogonal pairs
+  // imply are tried too (a level camera's zenith is at infinity and gives none), and the one
+  // whose frame and horizon hold the most support wins.
+  std::vector<Eigen::Vector3d> candV;
+  std::vector<double> candSupport;
+  for (const Candidate& c : cands) candV.push_back(c.V), candSupport.push_back(c.support);
+  if (!knownFocal) {
+    std::vector<double> focals = vpdetail::pairFocals(candV, zen, 0.25 * diag, 3.0 * diag);
+    const vpdetail::OrthogonalFrame best = vpdetail::bestOrthogonalFrame(candV, candSupport, zen, focals);
+    const vpdetail::OrthogonalFrame now = vpdetail::bestOrthogonalFrame(candV, candSupport, zen, {f});
+    if (best.a >= 0 && best.score > 1.001 * now.score) f = best.focal;
+  }
+  const vpdetail::OrthogonalFrame frame = vpdetail::bestOrthogonalFrame(candV, candSupport, zen, {f});
+
   // Atlanta structure: horizontal VPs within 4° of the plane orthogonal to the zenith.
   std::vector<int> horiz;
   int tracks = -1, partner = -1;
@@ -455,8 +475,15 @@ VpResult detectManhattan(const cv::Mat& grey8, std::optional<double> knownFocal)
   } else {
     for (int k = 0; k < n; ++k) horiz.push_back(k);
   }
-  // Tracks: the finite VP nearest the image whose segments are mostly oblique.
+  // Tracks: of the frame's pair, the one nearer the optical axis (the receding direction);
+  // without a frame, the finite VP nearest the image whose segments are mostly oblique.
+  if (frame.a >= 0) {
+    const double za = std::abs(toRay(cands[frame.a].V, f).z()), zb = std::abs(toRay(cands[frame.b].V, f).z());
+    tracks = za >= zb ? frame.a : frame.b;
+    partner = za >= zb ? frame.b : frame.a;
+  }
   for (int k : horiz) {
+    if (frame.a >= 0) break;
     if (fracOblique[k] < 0.5 || !isFiniteNear(cands[k].V, 1.0)) continue;
     const double d = std::hypot(cands[k].V.x() / cands[k].V.z(), cands[k].V.y() / cands[k].V.z());
     if (tracks < 0 || d < std::hypot(cands[tracks].V.x() / cands[tracks].V.z(), cands[tracks].V.y() / cands[tracks].V.z()))
@@ -464,7 +491,7 @@ VpResult detectManhattan(const cv::Mat& grey8, std::optional<double> knownFocal)
   }
   // Its orthogonal partner among the horizontals (Manhattan), or the predicted one when
   // enough segments point at it.
-  if (zen >= 0 && tracks >= 0) {
+  if (zen >= 0 && tracks >= 0 && partner < 0) {
     const Eigen::Vector3d tRay = toRay(cands[tracks].V, f);
     const Eigen::Vector3d pred = unit(tRay.cross(zRay));
     double bestDot = std::sin(5.0 * kDeg);
@@ -498,7 +525,7 @@ VpResult detectManhattan(const cv::Mat& grey8, std::optional<double> knownFocal)
     for (int k : horiz) if (k != partner) hs.push_back(k);
     const int base = 2 + (freeFocal ? 1 : 0);
     Eigen::VectorXd p = Eigen::VectorXd::Zero(base + int(hs.size()));
-    auto frame = [&](const Eigen::VectorXd& q, Eigen::Vector3d& z, Eigen::Vector3d& a, Eigen::Vector3d& b, double& fo) {
+    auto frameOf = [&](const Eigen::VectorXd& q, Eigen::Vector3d& z, Eigen::Vector3d& a, Eigen::Vector3d& b, double& fo) {
       z = unit(z0 + q[0] * e1 + q[1] * e2);
       fo = freeFocal ? f * std::exp(q[2]) : f;
       a = unit(e1 - e1.dot(z) * z);
@@ -507,7 +534,7 @@ VpResult detectManhattan(const cv::Mat& grey8, std::optional<double> knownFocal)
     {  // initial angles
       Eigen::Vector3d z, a, b;
       double fo;
-      frame(p, z, a, b, fo);
+      frameOf(p, z, a, b, fo);
       for (size_t j = 0; j < hs.size(); ++j) {
         const Eigen::Vector3d r = toRay(cands[hs[j]].V, f);
         p[base + j] = std::atan2(r.dot(b), r.dot(a));
@@ -524,7 +551,7 @@ VpResult detectManhattan(const cv::Mat& grey8, std::optional<double> knownFocal)
     auto model = [&](const Eigen::VectorXd& q, std::vector<Eigen::Vector3d>& V) {
       Eigen::Vector3d z, a, b;
       double fo;
-      frame(q, z, a, b, fo);
+      frameOf(q, z, a, b, fo);
       V.assign(cands.size(), Eigen::Vector3d::Zero());
       V[zen] = toImage(z, fo);
       for (size_t j = 0; j < hs.size(); ++j) {
@@ -552,7 +579,19 @@ VpResult detectManhattan(const cv::Mat& grey8, std::optional<double> knownFocal)
       f = fo;
     }
   }
-  if (zen >= 0) result.focal = f;
+  if (zen >= 0) {
+    result.focal = f;
+    // The horizon: the image of the plane orthogonal to the zenith, a·x + b·y + c = 0 in
+    // centred pixels with (a, b, c) = (z_x / f, z_y / f, z_z), then moved to pixel origin.
+    const Eigen::Vector3d zr = toRay(cands[zen].V, f);
+    Eigen::Vector3d l(zr.x() / f, zr.y() / f, zr.z() - zr.x() / f * cx - zr.y() / f * cy);
+    const double norm = std::hypot(l.x(), l.y());
+    if (l.allFinite() && norm > 0) {
+      l /= norm;
+      if (l.y() < 0 || (l.y() == 0 && l.x() < 0)) l = -l;
+      result.horizon = VpHorizon{l, HorizonSource::Zenith};
+    }
+  }
 
   // Final assignment: every segment to the VP that explains it best.
   std::vector<double> votes(cands.size(), 0.0);

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vigil/core/error.h"
+#include "vigil/vp/vp_metrics.h"
 
 namespace vigil {
 
@@ -23,6 +24,15 @@ const char* toString(VpMethod method) {
     case VpMethod::Manhattan: return "manhattan";
   }
   return "manhattan";
+}
+
+const char* toString(HorizonSource source) {
+  switch (source) {
+    case HorizonSource::Zenith: return "zenith";
+    case HorizonSource::Vps: return "vps";
+    case HorizonSource::OneVp: return "one-vp";
+  }
+  return "vps";
 }
 
 std::optional<VanishingPoint> imageVp(const Eigen::Vector3d& h, int width, int height,
@@ -130,7 +140,21 @@ VpResult detectVanishingPoints(const cv::Mat& image, const VpOptions& options) {
       if (!vp.atInfinity()) vp.x = back(vp.x), vp.y = back(vp.y);
     for (VpLine& l : r.lines) l.x1 = back(l.x1), l.y1 = back(l.y1), l.x2 = back(l.x2), l.y2 = back(l.y2);
     if (r.focal) *r.focal /= factor;
+    if (r.horizon) {
+      // a·x_small + b·y_small + c with x_small = factor·(x + 0.5) − 0.5.
+      Eigen::Vector3d& l = r.horizon->line;
+      l = Eigen::Vector3d(l.x() * factor, l.y() * factor, l.z() + (l.x() + l.y()) * (0.5 * factor - 0.5));
+      l /= std::hypot(l.x(), l.y());
+    }
   }
+  if (!r.horizon) {
+    bool two = false;
+    if (const std::optional<Eigen::Vector3d> l = horizonThroughVps(r.vps, image.cols, image.rows, &two))
+      r.horizon = VpHorizon{*l, two ? HorizonSource::Vps : HorizonSource::OneVp};
+  }
+  r.support.assign(r.vps.size(), 0);
+  for (const VpLine& l : r.lines)
+    if (l.vp >= 0 && l.vp < int(r.vps.size())) ++r.support[l.vp];
   r.method = options.method;
   r.width = image.cols;
   r.height = image.rows;

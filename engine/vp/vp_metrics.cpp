@@ -31,8 +31,8 @@ double angularErrorDeg(const VanishingPoint& a, const VanishingPoint& b, double 
   return std::acos(c) * 180.0 / 3.14159265358979323846;
 }
 
-std::optional<double> horizonError(const std::vector<VanishingPoint>& d, double y0, double yW,
-                                   int width, int height) {
+std::optional<Eigen::Vector3d> horizonThroughVps(const std::vector<VanishingPoint>& d, int width,
+                                                 int height, bool* twoVps) {
   std::vector<const VanishingPoint*> hs;
   const VanishingPoint* vertical = nullptr;
   for (const VanishingPoint& v : d) {
@@ -59,12 +59,29 @@ std::optional<double> horizonError(const std::vector<VanishingPoint>& d, double 
     up.normalize();
     line = Eigen::Vector3d(up.x(), up.y(), -(up.x() * hs[0]->x + up.y() * hs[0]->y));
   }
-  if (!line.allFinite() || std::abs(line.y()) < 1e-12 * line.norm()) return std::nullopt;
+  const double n = std::hypot(line.x(), line.y());
+  if (!line.allFinite() || !(n > 0)) return std::nullopt;
+  line /= n;
+  if (line.y() < 0 || (line.y() == 0 && line.x() < 0)) line = -line;
+  if (twoVps) *twoVps = hs.size() == 2;
+  return line;
+}
+
+std::optional<double> horizonLineError(const Eigen::Vector3d& line, double y0, double yW, int width,
+                                       int height) {
+  if (!line.allFinite() || height <= 0 || std::abs(line.y()) < 1e-12 * line.norm()) return std::nullopt;
   const double e0 = -(line.z()) / line.y();
   const double eW = -(line.x() * width + line.z()) / line.y();
   const double err = std::max(std::abs(e0 - y0), std::abs(eW - yW)) / height;
   if (!std::isfinite(err)) return std::nullopt;
   return err;
+}
+
+std::optional<double> horizonError(const std::vector<VanishingPoint>& d, double y0, double yW,
+                                   int width, int height) {
+  const std::optional<Eigen::Vector3d> line = horizonThroughVps(d, width, height);
+  if (!line) return std::nullopt;
+  return horizonLineError(*line, y0, yW, width, height);
 }
 
 double horizonAuc(const std::vector<std::optional<double>>& errors, double limit) {

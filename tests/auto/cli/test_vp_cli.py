@@ -98,6 +98,45 @@ class VpCli(unittest.TestCase):
         self.assertBadInput("vp", os.path.join(self.dir, "light1.png"), "--method", "hough", "--json")
         self.assertBadInput("vp", os.path.join(self.dir, "light1.png"), "--focal", "-3", "--json")
 
+    def test_order_support_and_horizon(self):
+        d = self.vp()
+        self.assertEqual(d["order"], "best first")
+        self.assertEqual([v["rank"] for v in d["vps"]], list(range(1, len(d["vps"]) + 1)))
+        for i, v in enumerate(d["vps"]):
+            self.assertEqual(v["support"], sum(1 for l in d["lines"] if l["vp"] == i))
+        # The structure (vertical, tracks, horizontal) comes first, by decreasing vote.
+        structure = [v for v in d["vps"] if v["label"] != "other"]
+        self.assertEqual(d["vps"][:len(structure)], structure)
+        votes = [v["vote"] for v in structure]
+        self.assertEqual(votes, sorted(votes, reverse=True))
+        h = d["horizon"]
+        self.assertEqual(h["source"], "zenith")
+        self.assertAlmostEqual(math.hypot(h["a"], h["b"]), 1.0, places=9)
+        self.assertGreaterEqual(h["b"], 0)
+        # Through the true tracks and horizontal VPs (both finite in this render), within 1 %
+        # of the image height.
+        t = {v["label"]: v for v in self.truth["vps"]}
+        a, b = t["tracks"], t["horizontal"]
+        for x, y in ((0, h["y0"]), (1280, h["yW"])):
+            if a["w"] == 1 and b["w"] == 1:
+                gy = a["y"] + (b["y"] - a["y"]) * (x - a["x"]) / (b["x"] - a["x"])
+                self.assertLess(abs(y - gy) / 960, 0.01)
+            self.assertAlmostEqual(h["a"] * x + h["b"] * y + h["c"], 0.0, places=6)
+
+    def test_eval_on_both_bench_halves(self):
+        code, out, err = run("vp-eval", "--bench", "1", "--json")
+        self.assertEqual(code, 0, err)
+        d = json.loads(out)
+        self.assertEqual(d["scenes_per_half"], 1)
+        for half in ("tuning", "held_back"):
+            self.assertIn("hits", d[half])
+            self.assertIn("auc_0.25", d[half]["horizon"])
+        code, out, err = run("vp-eval", "--bench", "1", "--half", "tuning", "--json")
+        self.assertEqual(code, 0, err)
+        self.assertNotIn("held_back", json.loads(out))
+        self.assertBadInput("vp-eval", "--bench", "1", "--half", "nope", "--json")
+        self.assertBadInput("vp-eval", "--bench", "-1", "--json")
+
     def test_eval_on_station_renders(self):
         code, out, err = run("vp-eval", "--station", "2", "--json")
         self.assertEqual(code, 0, err)

@@ -56,12 +56,30 @@ struct VpLine {
   int vp = -1;
 };
 
+// The detector's own horizon: a·x + b·y + c = 0 in pixels, (a, b) a unit vector with b ≥ 0.
+enum class HorizonSource {
+  Zenith,  // the image of the plane orthogonal to the zenith, with the focal length used
+  Vps,     // through the two best non-vertical VPs
+  OneVp,   // through the best non-vertical VP, orthogonal to the vertical VP's direction
+};
+const char* toString(HorizonSource source);  // "zenith", "vps", "one-vp"
+
+struct VpHorizon {
+  Eigen::Vector3d line = Eigen::Vector3d(0, 1, 0);
+  HorizonSource source = HorizonSource::Vps;
+};
+
 struct VpResult {
   int width = 0, height = 0;
   VpMethod method = VpMethod::Manhattan;
-  std::vector<VanishingPoint> vps;  // strongest first
+  // Best first: the scene's structure (the zenith and the VPs on its horizon; every VP when
+  // no zenith is found) before the other VPs, each group by decreasing vote (the summed
+  // length in px of the lines assigned to it). `support[i]` counts vps[i]'s lines.
+  std::vector<VanishingPoint> vps;
+  std::vector<int> support;
   std::vector<VpLine> lines;
   std::optional<double> focal;      // manhattan: the focal length used or estimated (px)
+  std::optional<VpHorizon> horizon;  // none when no non-vertical VP and no zenith is found
 };
 
 // Throws InputError on a focal length that is not positive and finite.

@@ -26,6 +26,17 @@ double angularErrorDeg(const VanishingPoint& a, const VanishingPoint& b, double 
 std::optional<double> horizonError(const std::vector<VanishingPoint>& detections, double gtY0,
                                    double gtYW, int width, int height);
 
+// The horizon horizonError() scores, as a line a·x + b·y + c = 0 (pixels, (a, b) unit,
+// b ≥ 0), with `twoVps` telling whether it runs through two detections or one; nullopt as
+// above.
+std::optional<Eigen::Vector3d> horizonThroughVps(const std::vector<VanishingPoint>& detections,
+                                                 int width, int height, bool* twoVps = nullptr);
+
+// The error of a horizon line as horizonError() defines it; nullopt for a line that is
+// vertical in the image or not finite.
+std::optional<double> horizonLineError(const Eigen::Vector3d& line, double gtY0, double gtYW,
+                                       int width, int height);
+
 // Area under the cumulative curve of the errors up to `limit`, over `limit` (0..1); failed
 // images (nullopt) count as errors above the limit.
 double horizonAuc(const std::vector<std::optional<double>>& errors, double limit = 0.25);
