@@ -210,6 +210,14 @@ class VpEvalCommand : public Command {
     return out;
   }
 
+  static nlohmann::json truthJson(const VpBenchScene& scene) {
+    nlohmann::json t = nlohmann::json::array();
+    for (const VpBenchTruth& g : scene.truth)
+      t.push_back({{"name", g.name}, {"x", g.vp.x}, {"y", g.vp.y}, {"w", g.vp.w}, {"segments", g.segments},
+                   {"scorable", g.scorable}});
+    return t;
+  }
+
   nlohmann::json evalBench(VpMethod method, VpBenchHalf half) {
     std::map<std::string, Tally> byLabel, byLabelKnown;
     std::vector<double> times, horizonErrors;
@@ -263,7 +271,7 @@ class VpEvalCommand : public Command {
         perImage.push_back({{"index", i}, {"render", scene.render}, {"clutter", scene.clutter},
                             {"occluders", scene.occluders}, {"sparse", scene.sparse}, {"dark", scene.dark},
                             {"focal", scene.focal}, {"pitch", scene.pitchDeg}, {"roll", scene.rollDeg},
-                            {"yaw", scene.yawDeg}, {"scores", scores}, {"ms", times.back()}});
+                            {"yaw", scene.yawDeg}, {"scores", scores}, {"ms", times.back()}, {"truth", truthJson(scene)}});
     }
     nlohmann::json hits, hitsKnown;
     for (const auto& [label, t] : byLabel) hits[label] = t.json();

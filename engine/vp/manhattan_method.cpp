@@ -574,8 +574,14 @@ VpResult detectManhattan(const cv::Mat& grey8, std::optional<double> knownFocal)
     }, 20);
     const double fo = model(p, V);
     if (std::isfinite(fo) && fo > 0.1 * diag && fo < 10 * diag) {
+      // The tracks VP keeps the maximum-likelihood fit of its own segments: it is the
+      // best-measured direction (the longest edges, rails and platform lines, nearest the
+      // image), and the joint fit would move it by the errors of the weaker VPs (a zenith
+      // of few short edges, an uncertain focal length). Bench tuning half: tracks hits
+      // 84 → 89 %, median error 0.046° → 0.031°; the others keep the joint fit.
+      for (int c : horiz)
+        cands[c].V = c == tracks ? refineVp(segs, cands[c].inliers, cands[c].V, S, cons.tau) : V[c];
       cands[zen].V = V[zen];
-      for (int c : horiz) cands[c].V = V[c];
       f = fo;
     }
   }

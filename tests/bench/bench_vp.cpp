@@ -3,10 +3,12 @@
 // LSD + exhaustive scoring of every pair of the 200 longest segments (no sequential
 // removal, no joint fit) — what a J-Linkage-style preference computation costs.
 #include <benchmark/benchmark.h>
+#include <map>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "vigil/hw/sim/render_set.h"
+#include "vigil/vp/vp_bench_scenes.h"
 #include "vigil/vp/vp_detector.h"
 
 namespace {
@@ -83,5 +85,36 @@ void BM_VpStation_Baseline(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_VpStation_Baseline)->Unit(benchmark::kMillisecond);
+
+// The manhattan detector on the VP bench's scenes (vp_bench_scenes.h, tuning half, 1280×960):
+// clutter, occluders, dark frames and strong pitch/roll cost more than the station frame.
+// Baseline: OpenCV's LSD alone on the same frame at full resolution, the floor of any
+// segment-based detector.
+const cv::Mat& benchScene(int index) {
+  static std::map<int, cv::Mat> cache;
+  cv::setNumThreads(1);
+  if (!cache.count(index)) cache[index] = makeVpBenchScene(VpBenchHalf::Tuning, index).image;
+  return cache[index];
+}
+
+void BM_VpManhattanBenchScene(benchmark::State& state) {
+  const cv::Mat& f = benchScene(int(state.range(0)));
+  for (auto _ : state) {
+    const VpResult r = detectVanishingPoints(f, {VpMethod::Manhattan, std::nullopt});
+    benchmark::DoNotOptimize(r.vps.data());
+  }
+}
+BENCHMARK(BM_VpManhattanBenchScene)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+
+void BM_VpManhattanBenchScene_Baseline(benchmark::State& state) {
+  const cv::Mat& f = benchScene(int(state.range(0)));
+  for (auto _ : state) {
+    cv::Ptr<cv::LineSegmentDetector> lsd = cv::createLineSegmentDetector(cv::LSD_REFINE_STD);
+    std::vector<cv::Vec4f> segs;
+    lsd->detect(f, segs);
+    benchmark::DoNotOptimize(segs.data());
+  }
+}
+BENCHMARK(BM_VpManhattanBenchScene_Baseline)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 
 }  // namespace
