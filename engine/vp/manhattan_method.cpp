@@ -59,14 +59,16 @@ struct Consensus {
     return residual(s, V) <= tau && sinAngle(s, V) <= maxSin;
   }
   // The hot loop of the consensus: residual() and sinAngle() from one cross product.
+  // The outliers (most pairs) are rejected on squares, before any root or division.
   double score(const Segment& s, const Eigen::Vector3d& V) const {
     const double dx = V.x() - V.z() * s.mid.x(), dy = V.y() - V.z() * s.mid.y();
-    const double n = std::sqrt(dx * dx + dy * dy);
-    if (!(n > 1e-12)) return 0.0;
-    if (V.z() != 0.0 && n / std::abs(V.z()) < s.len / 2) return 0.0;
-    const double sine = std::abs(dx * s.dir.y() - dy * s.dir.x()) / n;
-    const double r = 0.5 * s.len * sine;
-    if (r > tau || sine > maxSin) return 0.0;
+    const double n2 = dx * dx + dy * dy;
+    if (!(n2 > 1e-24)) return 0.0;
+    if (V.z() != 0.0 && n2 < 0.25 * s.len * s.len * V.z() * V.z()) return 0.0;
+    const double cross = dx * s.dir.y() - dy * s.dir.x(), c2 = cross * cross;
+    const double limit = std::min(maxSin, 2.0 * tau / s.len);
+    if (c2 > limit * limit * n2) return 0.0;
+    const double r = 0.5 * s.len * std::abs(cross) / std::sqrt(n2);
     return s.len * (1.0 - (r / tau) * (r / tau));
   }
 };
