@@ -158,16 +158,12 @@
         <translation>Terminé</translation>
     </message>
     <message>
-        <source>the object tree %1 cannot be used: %2</source>
-        <translation>l&apos;arbre d&apos;objets %1 est inutilisable : %2</translation>
-    </message>
-    <message>
-        <source>no object tree found (looked for %1)</source>
-        <translation>aucun arbre d&apos;objets trouvé (cherché : %1)</translation>
-    </message>
-    <message>
         <source>cancelled</source>
         <translation>annulée</translation>
+    </message>
+    <message>
+        <source>no usable object tree: %1</source>
+        <translation>aucun arbre d&apos;objets utilisable : %1</translation>
     </message>
 </context>
 <context>
@@ -1069,6 +1065,37 @@
     <message>
         <source>&amp;Commissioning…</source>
         <translation>&amp;Mise en service…</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::gui::StartupChecks</name>
+    <message>
+        <source>no data folder: neither XDG_DATA_HOME nor HOME gives one; set XDG_DATA_HOME to a writable folder</source>
+        <translation>aucun dossier de données&#xa0;: ni XDG_DATA_HOME ni HOME n&apos;en donnent un&#xa0;; indiquez dans XDG_DATA_HOME un dossier accessible en écriture</translation>
+    </message>
+    <message>
+        <source>no writable data folder: %1 cannot be created (the incident log, zones and commissioning logs live there); make it writable or set XDG_DATA_HOME</source>
+        <translation>aucun dossier de données accessible en écriture&#xa0;: impossible de créer %1 (le journal des incidents, les zones et les journaux de mise en service s&apos;y trouvent)&#xa0;; rendez-le accessible en écriture ou définissez XDG_DATA_HOME</translation>
+    </message>
+    <message>
+        <source>no writable data folder: %1 cannot be written (%2; the incident log, zones and commissioning logs live there); make it writable or set XDG_DATA_HOME</source>
+        <translation>aucun dossier de données accessible en écriture&#xa0;: impossible d&apos;écrire dans %1 (%2&#xa0;; le journal des incidents, les zones et les journaux de mise en service s&apos;y trouvent)&#xa0;; rendez-le accessible en écriture ou définissez XDG_DATA_HOME</translation>
+    </message>
+    <message>
+        <source>the settings file %1 is corrupt and cannot be set aside: move it away by hand</source>
+        <translation>le fichier de réglages %1 est corrompu et ne peut pas être mis de côté&#xa0;: déplacez-le à la main</translation>
+    </message>
+    <message>
+        <source>the settings file %1 was corrupt: set aside as %2; the default settings apply</source>
+        <translation>le fichier de réglages %1 était corrompu&#xa0;: mis de côté sous le nom %2&#xa0;; les réglages par défaut s&apos;appliquent</translation>
+    </message>
+    <message>
+        <source>Vigil cannot start</source>
+        <translation>Vigil ne peut pas démarrer</translation>
+    </message>
+    <message>
+        <source>Vigil settings</source>
+        <translation>Réglages de Vigil</translation>
     </message>
 </context>
 <context>
@@ -2120,37 +2147,6 @@ précédent %3</translation>
     <message>
         <source>ALARM: someone in %1</source>
         <translation>ALARME&#xa0;: quelqu&apos;un dans %1</translation>
-    </message>
-</context>
-<context>
-    <name>vigil::gui::StartupChecks</name>
-    <message>
-        <source>no data folder: neither XDG_DATA_HOME nor HOME gives one; set XDG_DATA_HOME to a writable folder</source>
-        <translation>aucun dossier de données&#xa0;: ni XDG_DATA_HOME ni HOME n&apos;en donnent un&#xa0;; indiquez dans XDG_DATA_HOME un dossier accessible en écriture</translation>
-    </message>
-    <message>
-        <source>no writable data folder: %1 cannot be created (the incident log, zones and commissioning logs live there); make it writable or set XDG_DATA_HOME</source>
-        <translation>aucun dossier de données accessible en écriture&#xa0;: impossible de créer %1 (le journal des incidents, les zones et les journaux de mise en service s&apos;y trouvent)&#xa0;; rendez-le accessible en écriture ou définissez XDG_DATA_HOME</translation>
-    </message>
-    <message>
-        <source>no writable data folder: %1 cannot be written (%2; the incident log, zones and commissioning logs live there); make it writable or set XDG_DATA_HOME</source>
-        <translation>aucun dossier de données accessible en écriture&#xa0;: impossible d&apos;écrire dans %1 (%2&#xa0;; le journal des incidents, les zones et les journaux de mise en service s&apos;y trouvent)&#xa0;; rendez-le accessible en écriture ou définissez XDG_DATA_HOME</translation>
-    </message>
-    <message>
-        <source>the settings file %1 is corrupt and cannot be set aside: move it away by hand</source>
-        <translation>le fichier de réglages %1 est corrompu et ne peut pas être mis de côté&#xa0;: déplacez-le à la main</translation>
-    </message>
-    <message>
-        <source>the settings file %1 was corrupt: set aside as %2; the default settings apply</source>
-        <translation>le fichier de réglages %1 était corrompu&#xa0;: mis de côté sous le nom %2&#xa0;; les réglages par défaut s&apos;appliquent</translation>
-    </message>
-    <message>
-        <source>Vigil cannot start</source>
-        <translation>Vigil ne peut pas démarrer</translation>
-    </message>
-    <message>
-        <source>Vigil settings</source>
-        <translation>Réglages de Vigil</translation>
     </message>
 </context>
 </TS>

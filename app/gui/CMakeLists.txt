@@ -23,10 +23,8 @@ vigil_add_library(vigil_gui
     translations.h translations.cpp
     workstation.h workstation.cpp
     zone_watch.h zone_watch.cpp
-  PUBLIC_DEPS vigil_widgets vigil_hw vigil_engine vigil_gui_station_files Qt6::Widgets Qt6::Concurrent)
-# The object tree (resources/object_tree.yml) of the source tree, for runs from the build
-# folder; an installed vigil finds it under ../share/vigil.
-target_compile_definitions(vigil_gui PRIVATE VIGIL_SOURCE_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
+  PUBLIC_DEPS vigil_widgets vigil_hw vigil_engine vigil_gui_station_files vigil_app_common Qt6::Widgets
+              Qt6::Concurrent)
 # The headers sit beside the sources (no public include/ for an application).
 target_include_directories(vigil_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -1,11 +1,9 @@
 #include "analysis_run.h"
 
+#include "resource_dir.h"
 #include "vigil/classify/object_classifier.h"
 
-#include <QCoreApplication>
-#include <QDir>
 #include <QElapsedTimer>
-#include <QFileInfo>
 #include <QMetaObject>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -42,28 +40,14 @@ QMap<QString, double> distancesOf(const AnalysisResult& result) {
 }
 
 std::shared_ptr<const ObjectClassifier> loadObjectTree(QString* problem) {
-  QStringList candidates;
-  const QString env = qEnvironmentVariable("VIGIL_OBJECT_TREE");
-  if (!env.isEmpty()) {
-    candidates << env;
-  } else {
-    const QDir bin(QCoreApplication::applicationDirPath());
-    candidates << bin.filePath(QStringLiteral("../share/vigil/object_tree.yml"));
-#ifdef VIGIL_SOURCE_RESOURCES_DIR
-    candidates << QDir(QStringLiteral(VIGIL_SOURCE_RESOURCES_DIR)).filePath(QStringLiteral("object_tree.yml"));
-#endif
+  QString path = qEnvironmentVariable("VIGIL_OBJECT_TREE");
+  try {
+    if (path.isEmpty()) path = QString::fromStdString(app::findResource("object_tree.yml"));
+    return std::make_shared<const ObjectClassifier>(ObjectClassifier::load(path.toStdString()));
+  } catch (const std::exception& e) {
+    if (problem) *problem = AnalysisRun::tr("no usable object tree: %1").arg(QString::fromStdString(e.what()));
+    return nullptr;
   }
-  for (const QString& path : candidates) {
-    if (!QFileInfo::exists(path)) continue;
-    try {
-      return std::make_shared<const ObjectClassifier>(ObjectClassifier::load(path.toStdString()));
-    } catch (const std::exception& e) {
-      if (problem) *problem = AnalysisRun::tr("the object tree %1 cannot be used: %2").arg(path, QString::fromStdString(e.what()));
-      return nullptr;
-    }
-  }
-  if (problem) *problem = AnalysisRun::tr("no object tree found (looked for %1)").arg(candidates.join(QStringLiteral(", ")));
-  return nullptr;
 }
 
 AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi, const ObjectClassifier* tree,

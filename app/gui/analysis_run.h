@@ -43,7 +43,7 @@ vigil::widgets::ProfileSet profileSetOf(const AnalysisResult& result);
 QMap<QString, double> distancesOf(const AnalysisResult& result);
 
 // The object tree the workstation classifies with: VIGIL_OBJECT_TREE when set, else the
-// installed or source tree's resources/object_tree.yml. Null with the reason in `problem`.
+// installed object_tree.yml (app/common resource_dir.h). Null with the reason in `problem`.
 std::shared_ptr<const vigil::ObjectClassifier> loadObjectTree(QString* problem);
 
 // The analysis of one captured set inside roi (any thread). Never throws: failures come
