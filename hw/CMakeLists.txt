@@ -4,7 +4,7 @@
 vigil_add_library(vigil_hw_sim
   SOURCES sim/primitives.cpp sim/material.cpp sim/scene.cpp sim/renderer.cpp sim/sim_scene.cpp
           sim/sim_furniture.cpp
-          sim/render_set.cpp
+          sim/render_set.cpp sim/lab_cases.cpp
   PUBLIC_DEPS vigil_engine nlohmann_json::nlohmann_json opencv_core
   PRIVATE_DEPS opencv_imgproc)
 

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "command.h"
+#include "lab_bench_eval.h"
 #include "sim_cases.h"
 #include "vigil/classify/verdict.h"
 #include "vigil/core/error.h"
@@ -38,6 +39,11 @@ class ClassifyEvalCommand : public Command {
     app.add_option("--noise", noise_, "Sensor noise sigma, grey levels (default 2)");
     app.add_option("--show-failures", showFailures_, "List at most this many failures (default 20)");
     app.add_flag("--json", json_, "Print the scores as JSON");
+    app.add_option("--bench", bench_, "sim (the station's renders, default) or lab (analytic two-light bench)");
+    app.add_option("--recipe", lab_.recipe, "lab: issue (the held-out recipe, default) or varied");
+    app.add_option("--half", lab_.half, "lab: tune or held (default held)");
+    app.add_flag("!--no-completion", complete_,
+                 "Do not complete attached-shadow pixels (the solve before it was the policy)");
   }
 
   int run() override {
@@ -46,6 +52,12 @@ class ClassifyEvalCommand : public Command {
     checkInput(seed_ >= 0 && seed_ <= 4294967295LL,
                "--seed must lie in 0..4294967295, got " + std::to_string(seed_));
     checkInput(showFailures_ >= 0, "--show-failures must be >= 0");
+    checkInput(bench_ == "sim" || bench_ == "lab", "--bench must be sim or lab, got \"" + bench_ + "\"");
+    if (bench_ == "lab") {
+      lab_.seed = static_cast<std::uint32_t>(seed_), lab_.count = count_;
+      lab_.showFailures = showFailures_, lab_.json = json_, lab_.completeShadows = complete_;
+      return runLabBench(lab_);
+    }
     const std::vector<SimCase> cases = makeSimCases(static_cast<std::uint32_t>(seed_), count_);
     sceneOptions(cases[0], width_, height_, lights_, ambient_, noise_).check();
 
@@ -65,7 +77,9 @@ class ClassifyEvalCommand : public Command {
     for (const SimCase& c : cases) {
       const sim::RenderedSet set =
           sim::renderSet(sceneOptions(c, width_, height_, lights_, ambient_, noise_));
-      const PhotometricStereo ps(set.sim.rig.lights);
+      PhotometricOptions po = PhotometricOptions::policy();
+      po.completeShadows = complete_;
+      const PhotometricStereo ps(set.sim.rig.lights, po);
       std::mt19937 rng(c.rectSeed);
       for (const sim::ItemTruth& truth : set.sim.items) {
         const cv::Rect box = sim::visibleBox(set.buffers.objectId, truth.objectId);
@@ -155,6 +169,9 @@ class ClassifyEvalCommand : public Command {
   long long seed_ = 1;
   double ambient_ = 0.2, noise_ = 2.0;
   bool json_ = false;
+  std::string bench_ = "sim";
+  bool complete_ = true;
+  LabBenchArgs lab_;
 };
 
 std::unique_ptr<Command> makeClassifyEvalCommand() { return std::make_unique<ClassifyEvalCommand>(); }

@@ -19,7 +19,8 @@ struct PhotometricInputs {
     app.add_option("--image", images, "Image under light k (repeat, in light order)")->required();
     app.add_option("--light", lights,
                    "Light k: direction x,y,z (surface to light) or near position pos:x,y,z (m); "
-                   "camera frame x right, y up, z towards the camera")
+                   "camera frame x right, y up, z towards the camera; an optional fourth number "
+                   "is its relative intensity (default 1)")
         ->required();
     app.add_option("--ambient", ambient, "Frame with every light off (subtracted)");
     app.add_option("--distance", distance, "Near lights: target distance in m (default 2)");
@@ -28,7 +29,7 @@ struct PhotometricInputs {
 
   // Solver options with the near-light geometry filled in (not yet checked).
   PhotometricOptions options() const {
-    PhotometricOptions o;
+    PhotometricOptions o = PhotometricOptions::policy();
     o.nearDistance = distance;
     o.focalPx = focal;
     return o;

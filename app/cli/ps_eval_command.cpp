@@ -84,11 +84,10 @@ class PsEvalCommand : public Command {
   std::string dataset_, lights_ = "all";
   PhotometricOptions options_ = defaults();
   static PhotometricOptions defaults() {
-    PhotometricOptions o;
+    PhotometricOptions o = PhotometricOptions::policy();
     // DiLiGenT frames have no ambient and no noise floor beyond 8-bit quantisation: any
     // positive value is a measurement (frames are also dim once divided by the intensities).
     o.darkThreshold = 0.0;
-    o.completeShadows = true;
     return o;
   }
   bool json_ = false;

@@ -49,7 +49,7 @@ bool addObject(const sim::RenderedSet& set, const cv::Mat& pixels, ObjectClass c
   if (box.width < 8 || box.height < 8) return false;
   const cv::Rect roi = looseRectangle(box, rng, set.ambient.size());
   if (roi.width < 8 || roi.height < 8) return false;
-  const PhotometricStereo ps(set.sim.rig.lights);
+  const PhotometricStereo ps(set.sim.rig.lights, PhotometricOptions::policy());
   const Verdict v = classifyRoi(ps, set.lit, set.ambient, roi);
   // Calibrated, and the same features without the size (computed once).
   const double mpp = metresPerPixel(set, pixels);

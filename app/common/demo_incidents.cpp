@@ -30,7 +30,7 @@ incidents::NewIncident makeDemoIncident(int index, const DemoIncidentOptions& o)
   n.camera = o.camera;
   n.images.push_back({"ambient", set.ambient});
   for (size_t k = 0; k < set.lit.size(); ++k) n.images.push_back({"light" + std::to_string(k + 1), set.lit[k]});
-  PhotometricOptions po;
+  PhotometricOptions po = PhotometricOptions::policy();
   po.nearDistance = set.sim.items.empty() ? 2.0 : -set.sim.items.front().centre.z();
   po.focalPx = set.sim.camera.intrinsics().fx;
   const PhotometricStereo solver(set.sim.rig.lights, po);

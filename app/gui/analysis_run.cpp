@@ -90,7 +90,7 @@ AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi) {
   try {
     QElapsedTimer timer;
     timer.start();
-    PhotometricOptions options;
+    PhotometricOptions options = PhotometricOptions::policy();
     options.focalPx = set.focalPx;
     options.nearDistance = set.nearDistance;
     const PhotometricStereo solver(set.lights, options);

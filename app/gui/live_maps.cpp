@@ -76,7 +76,7 @@ void LiveMapsWorker::process() {
     const int x0 = std::min(crop.x, static_cast<int>(std::floor(cx)));
     const int y0 = std::min(crop.y, static_cast<int>(std::floor(cy)));
     crop = cv::Rect(x0, y0, crop.x + crop.width - x0, crop.y + crop.height - y0);
-    PhotometricOptions options;
+    PhotometricOptions options = PhotometricOptions::policy();
     options.focalPx = set.focalPx > 0 ? set.focalPx : frame.width;
     options.nearDistance = set.nearDistance;
     options.principalX = cx - crop.x;
@@ -92,6 +92,7 @@ void LiveMapsWorker::process() {
     live.map.nz = cut(solved.nz);
     live.map.albedo = cut(solved.albedo);
     live.map.mask = cut(solved.mask);
+    live.map.completed = cut(solved.completed);
     live.roi = QRect(r.x, r.y, r.width, r.height);
     live.solveMs = timer.nsecsElapsed() / 1e6;
   } catch (const std::exception& e) {

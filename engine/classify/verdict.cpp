@@ -30,9 +30,12 @@ Verdict decide(const ItemRegion& item, const ShapeFit& fit, const VerdictOptions
   for (const auto& [kind, d] : fit.distances) v.distances[toString(kind)] = d;
   const double fromVertical = std::abs(item.axisAngleDeg);
   const double obsLimit = std::cos(options.maxAxisFromVerticalDeg * M_PI / 180.0);
-  if (fit.validFraction < options.minValidFraction || fit.samples < 20) {
+  // Pixels one light leaves in attached shadow are evidence (bounds on the normal), so they
+  // count with the measured ones; only cast shadows, saturation and darkness are missing.
+  const double covered = fit.coveredFraction();
+  if (covered < options.minValidFraction || fit.samples < 20) {
     v.reasonCode = VerdictReason::TooFewValid;
-    v.reason = "only " + fixed(100.0 * fit.validFraction, 0) +
+    v.reason = "only " + fixed(100.0 * covered, 0) +
                " % of the item's pixels are valid: item in shadow, saturated or too dark";
     v.confidence = 0.0;
     return v;
@@ -46,7 +49,7 @@ Verdict decide(const ItemRegion& item, const ShapeFit& fit, const VerdictOptions
   }
   // Confidence: the template margin, scaled down by weak observability and missing pixels.
   const double obs = std::clamp((fit.observability - obsLimit) / (0.9 - obsLimit), 0.0, 1.0);
-  const double valid = std::clamp(fit.validFraction / 0.7, 0.0, 1.0);
+  const double valid = std::clamp(covered / 0.7, 0.0, 1.0);
   v.confidence = std::clamp(fit.margin * 2.0, 0.0, 1.0) * (0.5 + 0.5 * obs) * (0.5 + 0.5 * valid);
   const std::string shapeText = std::string(toString(fit.best)) + " fits best (d " +
                                 fixed(fit.distances.at(fit.best), 3) + ", curvature " +

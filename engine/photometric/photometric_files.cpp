@@ -30,16 +30,21 @@ LightSource parseLightSpec(const std::string& spec, const Eigen::Vector3d& aimPo
       throw InputError("light \"" + spec + "\" is not x,y,z or pos:x,y,z (three numbers)");
     }
   }
-  checkInput(v.size() == 3 && std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]),
+  checkInput((v.size() == 3 || v.size() == 4) && std::isfinite(v[0]) && std::isfinite(v[1]) &&
+                 std::isfinite(v[2]),
              "light \"" + spec + "\" is not x,y,z or pos:x,y,z (three finite numbers)");
+  // An optional fourth number: the light's relative intensity (a dataset's light table).
+  const double intensity = v.size() == 4 ? v[3] : 1.0;
+  checkInput(std::isfinite(intensity) && intensity > 0.0,
+             "light \"" + spec + "\" has a non-positive intensity (the fourth number)");
   const Eigen::Vector3d p(v[0], v[1], v[2]);
   if (nearLight) {
     checkInput((p - aimPoint).norm() > 1e-6,
                "near light \"" + spec + "\" sits on the target it should light");
-    return LightSource::near(p, aimPoint, 1.0);
+    return LightSource::near(p, aimPoint, intensity);
   }
   checkInput(p.norm() > 1e-12, "light \"" + spec + "\" is a zero vector: give its direction");
-  return LightSource::distant(p, 1.0);
+  return LightSource::distant(p, intensity);
 }
 
 namespace {

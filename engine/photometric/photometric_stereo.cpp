@@ -202,6 +202,8 @@ void PhotometricStereo::solve(const std::vector<cv::Mat>& frames, const cv::Mat&
     solveTwoDistant(frames, ambient, out, reused);
     if (options_.completeShadows) completeShadows(frames, ambient, out);
   } else {
+    // Two near lights complete their attached shadows inside the general solve.
+    if (!full3d() && options_.completeShadows) out.completed = cv::Mat::zeros(size, CV_8U);
     solveGeneral(frames, ambient, out);
   }
 }
@@ -317,10 +319,11 @@ void PhotometricStereo::solveTwoDistant(const std::vector<cv::Mat>& f, const cv:
 }
 
 // A pixel lit by one light and dark under the other lies in the dark light's attached shadow:
-// its normal is at least 90° from that light. The estimate is the terminator itself (the
-// normal perpendicular to the dark light, on the lit light's side), which is also where the
-// plain 2×2 solve lands with a zero intensity; it is exact at the shadow's edge, and its
-// error grows into the shadow. (An estimate from the lit light and the neighbours' albedo was
+// its normal is at least 90° from that light. The estimate is the plain 2×2 solve with the
+// dark light's value clamped at zero: in a true shadow (value ≤ 0) the terminator itself (the
+// normal perpendicular to the dark light, on the lit light's side), exact at the shadow's edge
+// with an error that grows into the shadow; on a pixel that is only dim (0 < value < dark)
+// the plain solve's own estimate, which lies between the terminator and the lit side. (An estimate from the lit light and the neighbours' albedo was
 // tried on DiLiGenT and is worse: near the lit light's direction the cosine is flat.)
 void PhotometricStereo::completeShadows(const std::vector<cv::Mat>& f, const cv::Mat& ambient,
                                         NormalMap& out) const {
@@ -357,6 +360,20 @@ void PhotometricStereo::completeShadows(const std::vector<cv::Mat>& f, const cv:
       const double tx = term[off][0], tz = term[off][1];
       const double shading = s2_[on][0] * tx + s2_[on][1] * tz;
       if (tz <= 0.0 || shading <= 0.0) continue;
+      if (i[off] > 0.0f) {
+        // Dim, not dark: the plain 2×2 solve with the dark light's own small value (the
+        // terminator lies off by asin(i / ρE), large on a dim surface).
+        const double mx = inv2_[0][0] * std::max(0.0f, i[0]) + inv2_[0][1] * std::max(0.0f, i[1]);
+        const double mz = inv2_[1][0] * std::max(0.0f, i[0]) + inv2_[1][1] * std::max(0.0f, i[1]);
+        const double len = std::hypot(mx, mz);
+        if (mz > 0.0 && len > options_.minAlbedo) {
+          nx[x] = static_cast<float>(mx / len);
+          nz[x] = static_cast<float>(mz / len);
+          alb[x] = static_cast<float>(len);
+          c[x] = 255;
+          continue;
+        }
+      }
       nx[x] = static_cast<float>(tx);
       nz[x] = static_cast<float>(tz);
       alb[x] = static_cast<float>(i[on] / shading);
@@ -418,6 +435,12 @@ void PhotometricStereo::solveGeneral(const std::vector<cv::Mat>& f, const cv::Ma
   };
 
   std::vector<std::uint8_t> ok(static_cast<size_t>(cols));
+  // Two near lights with completion: per pixel of the row, each light's scaled direction, the
+  // light that reached it last and whether any light saturated it (completeShadows' rule).
+  const bool complete = !d3 && !out.completed.empty();
+  std::vector<Eigen::Vector3d> sBoth(complete ? 2 * static_cast<size_t>(cols) : 0);
+  std::vector<int> litBy(static_cast<size_t>(cols));
+  std::vector<std::uint8_t> saturated(static_cast<size_t>(cols));
   auto solvePixel = [&](int x, double* r) {
     if (count[x] < minLights) return false;
     const double* Mx = &M[6 * x];
@@ -457,13 +480,17 @@ void PhotometricStereo::solveGeneral(const std::vector<cv::Mat>& f, const cv::Ma
       std::fill(M.begin(), M.end(), 0.0);
       std::fill(b.begin(), b.end(), 0.0);
       std::fill(count.begin(), count.end(), 0);
+      std::fill(saturated.begin(), saturated.end(), 0);
       for (int k = 0; k < n; ++k) {
         lightRow(k, y);
+        if (complete) std::copy(s.begin(), s.end(), sBoth.begin() + k * cols);
         const float* pk = f[k].ptr<float>(y);
         for (int x = 0; x < cols; ++x) {
           const double raw = pk[x];
           const double i = raw - (pa ? pa[x] : 0.0f);
           bool use = raw < sat && i > dark;
+          if (!(raw < sat)) saturated[x] = 1;
+          if (use) litBy[x] = k;
           const Eigen::Vector3d& sk = s[x];
           if (use && pass == 1) {
             const double* mx = &m[3 * x];
@@ -505,6 +532,43 @@ void PhotometricStereo::solveGeneral(const std::vector<cv::Mat>& f, const cv::Ma
       if (ny) ny[x] = valid ? static_cast<float>(mx[1] * inv) : 0.0f;
       alb[x] = valid ? static_cast<float>(len) : 0.0f;
       mask[x] = valid ? 255 : 0;
+    }
+    if (complete) {
+      // As completeShadows: one light lit, the other dark and not saturated, the normal the
+      // dark light's terminator on the lit light's side (per pixel, near lights' directions).
+      std::uint8_t* c = out.completed.ptr<std::uint8_t>(y);
+      for (int x = 0; x < cols; ++x) {
+        if (mask[x] || count[x] != 1 || saturated[x]) continue;
+        const int on = litBy[x], off = 1 - on;
+        const Eigen::Vector3d& so = sBoth[static_cast<size_t>(on) * cols + x];
+        const Eigen::Vector3d& sd = sBoth[static_cast<size_t>(off) * cols + x];
+        const double dn = std::hypot(sd.x(), sd.z());
+        if (!(dn > 0.0)) continue;
+        double tx = -sd.z() / dn, tz = sd.x() / dn;
+        if (tx * so.x() + tz * so.z() < 0.0) tx = -tx, tz = -tz;
+        const double shading = so.x() * tx + so.z() * tz;
+        const double i = f[on].ptr<float>(y)[x] - (pa ? pa[x] : 0.0f);
+        const double iOff = std::max(0.0, f[off].ptr<float>(y)[x] - (pa ? pa[x] : 0.0));
+        if (tz <= 0.0 || shading <= 0.0 || !(i / shading > minAlbedo)) continue;
+        if (iOff > 0.0) {
+          // Dim, not dark: the plain 2×2 solve with the dark light's small value.
+          const double a = so.x(), b = so.z(), cc = sd.x(), d = sd.z();
+          const double det = a * d - b * cc;
+          const double mx = (d * i - b * iOff) / det, mz = (a * iOff - cc * i) / det;
+          const double len = std::hypot(mx, mz);
+          if (std::abs(det) > 1e-12 && mz > 0.0 && len > minAlbedo) {
+            nx[x] = static_cast<float>(mx / len);
+            nz[x] = static_cast<float>(mz / len);
+            alb[x] = static_cast<float>(len);
+            c[x] = 255;
+            continue;
+          }
+        }
+        nx[x] = static_cast<float>(tx);
+        nz[x] = static_cast<float>(tz);
+        alb[x] = static_cast<float>(i / shading);
+        c[x] = 255;
+      }
     }
   }
 }

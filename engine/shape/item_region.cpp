@@ -94,8 +94,11 @@ std::vector<cv::Mat> featurePlanes(const cv::Mat& colour, const NormalMap& norma
   cv::minMaxLoc(albedo, nullptr, &hi);
   if (hi > 0.0) albedo /= hi;
   planes.push_back(albedo);
+  // Pixels in one light's attached shadow carry the item (a prism's facet turned away from a
+  // light, a cylinder's edges): they count as valid, as the solver completed them.
   cv::Mat valid;
-  normals.mask.convertTo(valid, CV_32F, 1.0 / 255.0);
+  const cv::Mat covered = normals.completed.empty() ? normals.mask : (normals.mask | normals.completed);
+  covered.convertTo(valid, CV_32F, 1.0 / 255.0);
   planes.push_back(valid);
   // Validity is binary: its "spread" is meaningless, it weighs as one unit of contrast.
   for (int k = 0; k < 3; ++k) planes[k] /= spreadOfByteChannel(colour, k, planes[k]);

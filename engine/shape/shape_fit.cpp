@@ -81,7 +81,8 @@ ShapeFit fitShapes(const NormalMap& normals, const ItemRegion& item) {
   const ShapeKind kinds[3] = {ShapeKind::HalfCylinder, ShapeKind::Prism, ShapeKind::Cuboid};
   double sum[3] = {0, 0, 0};
   double sqq = 0.0, sqt = 0.0, stt = 0.0;
-  int itemPixels = 0;
+  int itemPixels = 0, completedSamples = 0;
+  const bool completed = !d3 && !normals.completed.empty();
   std::vector<std::pair<double, double>> slopes;  // (template, measured) for the residual
   constexpr int bins = CrossProfile::kBins;
   std::vector<std::vector<float>> binNx(bins), binNz(bins);
@@ -89,22 +90,29 @@ ShapeFit fitShapes(const NormalMap& normals, const ItemRegion& item) {
     for (int x = 0; x < item.mask.cols; ++x) {
       if (!item.mask.at<std::uint8_t>(y, x)) continue;
       ++itemPixels;
-      if (!normals.mask.at<std::uint8_t>(y, x)) continue;
+      const bool isMeasured = normals.mask.at<std::uint8_t>(y, x) != 0;
+      const bool bound = !isMeasured && completed && normals.completed.at<std::uint8_t>(y, x);
+      if (!isMeasured && !bound) continue;
       const double s = (x - item.centre.x) * across.x + (y - item.centre.y) * across.y - item.crossOffset;
       const double t = s / half;
       if (std::abs(t) > 1.0) continue;
       const cv::Vec3d n(normals.nx.at<float>(y, x), d3 ? normals.ny.at<float>(y, x) : 0.0f,
                         normals.nz.at<float>(y, x));
+      // A completed normal is the dark light's terminator (x–z plane): the dark light is the
+      // perpendicular to it on the other side, pointing towards the camera.
+      const cv::Vec3d dark = n[0] < 0.0 ? cv::Vec3d(n[2], 0.0, -n[0]) : cv::Vec3d(-n[2], 0.0, n[0]);
       for (int k = 0; k < 3; ++k) {
         const cv::Vec3d g = templateNormalCS(kinds[k], t, cosTh, sinTh, d3);
+        if (bound && g.dot(dark) <= 0.0) continue;  // the template predicts this shadow
         sum[k] += cv::norm(n - g);
       }
       ++fit.samples;
+      if (bound) ++completedSamples;
       const int bin = std::min(bins - 1, static_cast<int>((t + 1.0) / 2.0 * bins));
       binNx[bin].push_back(static_cast<float>(n[0]));
       binNz[bin].push_back(static_cast<float>(n[2]));
       // Slope across the axis: measured (n·c)/n_z against the cylinder's t/√(1−t²).
-      if (std::abs(t) <= 0.9 && n[2] > 0.05) {
+      if (isMeasured && std::abs(t) <= 0.9 && n[2] > 0.05) {
         const double cx = std::cos(th), cy = std::sin(th);
         const double measured = (d3 ? n[0] * cx + n[1] * cy : n[0] * (cx >= 0 ? 1.0 : -1.0)) / n[2];
         const double model = (d3 ? 1.0 : std::abs(cx)) * t / std::sqrt(1.0 - t * t);
@@ -113,7 +121,8 @@ ShapeFit fitShapes(const NormalMap& normals, const ItemRegion& item) {
       }
     }
   }
-  fit.validFraction = itemPixels > 0 ? static_cast<double>(fit.samples) / itemPixels : 0.0;
+  fit.validFraction = itemPixels > 0 ? static_cast<double>(fit.samples - completedSamples) / itemPixels : 0.0;
+  fit.completedFraction = itemPixels > 0 ? static_cast<double>(completedSamples) / itemPixels : 0.0;
   if (fit.samples == 0) {
     for (ShapeKind k : kinds) fit.distances[k] = 2.0;
     return fit;

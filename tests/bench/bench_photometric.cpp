@@ -157,7 +157,19 @@ struct ClassifyFixture {
   }
 };
 
+// The product's path: the solve policy (attached-shadow completion on), as every command.
 void BM_Classify200(benchmark::State& state) {
+  const ClassifyFixture& f = ClassifyFixture::get();
+  const vigil::PhotometricStereo ps(f.set.sim.rig.lights, vigil::PhotometricOptions::policy());
+  for (auto _ : state) {
+    const vigil::Verdict v = vigil::classifyRoi(ps, f.set.lit, f.set.ambient, f.roi);
+    benchmark::DoNotOptimize(v.confidence);
+  }
+}
+BENCHMARK(BM_Classify200)->Unit(benchmark::kMillisecond);
+
+// The same without completion (the bare solver): what the policy costs.
+void BM_Classify200BareSolve(benchmark::State& state) {
   const ClassifyFixture& f = ClassifyFixture::get();
   const vigil::PhotometricStereo ps(f.set.sim.rig.lights);
   for (auto _ : state) {
@@ -165,7 +177,7 @@ void BM_Classify200(benchmark::State& state) {
     benchmark::DoNotOptimize(v.confidence);
   }
 }
-BENCHMARK(BM_Classify200)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Classify200BareSolve)->Unit(benchmark::kMillisecond);
 
 // Stage: normals of the 300×300 patch, smoothing inside the rectangle only (as classifyRoi).
 void BM_Classify200StageNormals(benchmark::State& state) {

@@ -14,7 +14,7 @@ struct NormalMap {
   cv::Mat albedo;
   // CV_8U: 255 valid, 0 invalid (shadow, saturation, dark, ill-conditioned, facing away).
   cv::Mat mask;
-  // CV_8U, set only when shadow completion was asked for (PhotometricOptions::completeShadows):
+  // CV_8U, set when shadow completion is on (PhotometricOptions::completeShadows, two lights):
   // 255 where the pixel is not measured (mask 0) but lies in one light's attached shadow
   // while the other light reaches it: nx/nz hold the shadow's terminator normal (a bound,
   // exact at the shadow's edge) and albedo the matching value. Empty otherwise.
@@ -27,9 +27,11 @@ struct NormalMap {
   double validFraction() const;
   // Share of valid pixels inside a region (clipped to the map).
   double validFraction(const cv::Rect& region) const;
+  // Share of pixels completed in an attached shadow (0 when completion was off).
+  double completedFraction() const;
 
   // An 8-bit BGR picture of the normals: R = (nx + 1)/2, G = (ny + 1)/2, B = (nz + 1)/2
-  // (G = 128 for two lights), black where invalid.
+  // (G = 128 for two lights), black where there is no normal (neither valid nor completed).
   cv::Mat toColour() const;
 };
 

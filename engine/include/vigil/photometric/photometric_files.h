@@ -11,7 +11,8 @@
 
 namespace vigil {
 
-// Parses a light spec. A near light is aimed at aimPoint. Throws InputError naming the spec
+// Parses a light spec: x,y,z (distant direction) or pos:x,y,z (near position), each with an
+// optional fourth number, the light's relative intensity (default 1). A near light is aimed at aimPoint. Throws InputError naming the spec
 // on a syntax error, a non-finite value or a zero direction.
 LightSource parseLightSpec(const std::string& spec,
                            const Eigen::Vector3d& aimPoint = Eigen::Vector3d(0.0, 0.0, -2.0));

@@ -37,9 +37,12 @@ struct PhotometricOptions {
   // Lambertian prediction by more than this fraction (specular highlights) and solve again,
   // if at least three lights remain. 0 disables it.
   double specularRejection = 0.0;
-  // Two distant lights: complete attached-shadow pixels (one light lit, the other dark, none
-  // saturated) with the dark light's terminator normal on the lit light's side. They are
-  // flagged in NormalMap::completed, never in mask.
+  // Two lights (distant or near): complete attached-shadow pixels (one light lit, the other
+  // dark, none saturated) by the plain 2×2 solve with the dark light's value clamped at zero:
+  // in a true shadow the dark light's terminator normal on the lit light's side (a bound,
+  // exact at the shadow's edge), on a pixel only dim the plain estimate. They are flagged in
+  // NormalMap::completed, never in mask. Off for the bare solver; on in policy(), which every
+  // command and the workstation use.
   bool completeShadows = false;
   // solveImages only: edge-preserving (bilateral) smoothing of every frame before the solve,
   // against sensor noise on dark surfaces: spatial standard deviation in pixels (0 = none) and
@@ -59,6 +62,16 @@ struct PhotometricOptions {
 
   // Throws InputError naming the offending value.
   void check() const;
+
+  // The one solve policy of vigil-cli (normals, classify, ps-eval, classify-eval) and the
+  // workstation: these defaults with attached-shadow completion on. A rounded or faceted
+  // item's flanks lie in one light's attached shadow once the lights stand 45° or more from
+  // the view axis; dropping them reads its curvature as flatness.
+  static PhotometricOptions policy() {
+    PhotometricOptions o;
+    o.completeShadows = true;
+    return o;
+  }
 };
 
 class PhotometricStereo {

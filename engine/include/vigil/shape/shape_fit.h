@@ -9,6 +9,10 @@
 // sin φ = t (half-cylinder), ±sin 45° (prism), 0 (cuboid). Two horizontal lights see the
 // normalised x–z projection (sin φ c_x, cos φ): when the axis lies along x (c_x → 0) every
 // template looks flat, which is why the verdict checks the orientation.
+//
+// Pixels in one light's attached shadow (completed by the solver) enter d as a bound: 0 for a
+// template whose normal there faces away from the dark light (it predicts the shadow), else
+// the template's distance to the shadow's terminator normal.
 
 #include <map>
 #include <string>
@@ -47,8 +51,14 @@ struct ShapeFit {
   // one (1: a round cylinder, 0: flat), and its residual.
   double curvature = 0.0;
   double curvatureResidual = 0.0;
-  int samples = 0;          // valid item pixels used
-  double validFraction = 0.0;  // of the item's pixels
+  int samples = 0;          // valid item pixels used (measured and completed)
+  double validFraction = 0.0;  // of the item's pixels: measured normals
+  // Of the item's pixels: attached-shadow completions (NormalMap::completed), lit by one light
+  // only. Their normal is a bound (at least 90° from the dark light), so a template pays
+  // there only as far as it would have the dark light reach the pixel: shadows then count as
+  // the curvature they are, not as missing pixels.
+  double completedFraction = 0.0;
+  double coveredFraction() const { return validFraction + completedFraction; }
   double observability = 0.0;  // |c_x| = |cos(axis angle)| for two lights, 1 with 3+ lights
   CrossProfile profile;
 };
