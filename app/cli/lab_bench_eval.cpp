@@ -93,7 +93,7 @@ int runLabBench(const LabBenchArgs& a) {
                           {"half_width", c.halfWidth}, {"found_width", v.item.width},
                           {"lights_deg", {c.lightLeftDeg, c.lightRightDeg}},
                           {"torso", c.torso}, {"albedo", {c.objectAlbedo, c.backgroundAlbedo}},
-                          {"valid", v.fit.validFraction}, {"completed", v.fit.completedFraction},
+                          {"valid", v.fit.validFraction}, {"completed", v.fit.completedFraction}, {"tilt_deg", v.fit.tiltDeg},
                           {"distances", {v.fit.distances.at(ShapeKind::HalfCylinder),
                                          v.fit.distances.at(ShapeKind::Prism),
                                          v.fit.distances.at(ShapeKind::Cuboid)}},

@@ -62,6 +62,19 @@ Verdict decide(const ItemRegion& item, const ShapeFit& fit, const VerdictOptions
     v.confidence = 0.0;
     return v;
   }
+  // A tilt can make a profile flat (an item found at the wrong angle, curvature across the
+  // baseline) but never curved: a blade must look flat without it.
+  if (fit.best == ShapeKind::Cuboid && fit.tiltDeg != 0.0 &&
+      fit.untiltedDistances.count(ShapeKind::Cuboid) &&
+      fit.untiltedDistances.at(ShapeKind::Cuboid) > options.maxBestDistance) {
+    v.reasonCode = VerdictReason::NoTemplateFits;
+    v.reason = "the item looks flat only once tilted by " + fixed(fit.tiltDeg, 0) +
+               " degrees (cuboid d " + fixed(fit.distances.at(fit.best), 3) + ", facing the camera " +
+               fixed(fit.untiltedDistances.at(ShapeKind::Cuboid), 3) +
+               "): a tilted blade cannot be told from a curve the lights do not see";
+    v.confidence = 0.0;
+    return v;
+  }
   if (fit.best == ShapeKind::Prism) {
     v.reasonCode = VerdictReason::Faceted;
     v.reason = shapeText + ": faceted, neither a flat blade nor a rounded canopy";

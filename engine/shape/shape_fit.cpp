@@ -63,6 +63,44 @@ CrossProfile crossProfile(std::vector<std::vector<float>>& nx, std::vector<std::
   return p;
 }
 
+struct Sample {
+  double t;      // across the axis, [-1, 1]
+  cv::Vec3d n;   // measured or completed normal
+  bool bound;    // completed in an attached shadow
+};
+
+// The tilt (degrees, towards +x) of a two-light item about its axis: every template is
+// symmetric, φ(−t) = −φ(t), so the mean of the measured angles at t and −t is the tilt alone.
+// From the bins measured on both sides (bounds would bias it), the median over those pairs;
+// 0 with fewer than three pairs or pairs that disagree, capped at 20°.
+double tiltAboutAxisDeg(const std::vector<Sample>& samples) {
+  constexpr int bins = CrossProfile::kBins;
+  std::vector<std::vector<float>> angle(bins);
+  std::vector<int> bounds(bins, 0);
+  for (const Sample& p : samples) {
+    const int b = std::min(bins - 1, static_cast<int>((p.t + 1.0) / 2.0 * bins));
+    if (p.bound) {
+      ++bounds[b];
+    } else {
+      angle[b].push_back(static_cast<float>(std::atan2(p.n[0], p.n[2]) * 180.0 / M_PI));
+    }
+  }
+  auto usable = [&](int b) {
+    return angle[b].size() >= 3 && angle[b].size() >= 4 * static_cast<size_t>(bounds[b]);
+  };
+  std::vector<float> pairs;
+  for (int b = 0; b < bins / 2; ++b)
+    if (usable(b) && usable(bins - 1 - b)) pairs.push_back(0.5f * (median(angle[b]) + median(angle[bins - 1 - b])));
+  if (pairs.size() < 3) return 0.0;
+  const float tilt = median(pairs);
+  // A tilted item gives one tilt at every pair; pairs that disagree mean the axis or the
+  // profile is not what the bins assume (an item found at the wrong angle): no tilt then.
+  std::vector<float> spread;
+  for (float p : pairs) spread.push_back(std::abs(p - tilt));
+  if (median(spread) > 3.0f) return 0.0;
+  return std::clamp(static_cast<double>(tilt), -20.0, 20.0);
+}
+
 }  // namespace
 
 cv::Vec3d templateNormal(ShapeKind kind, double t, double axisAngleDeg, bool full3d) {
@@ -79,11 +117,12 @@ ShapeFit fitShapes(const NormalMap& normals, const ItemRegion& item) {
   fit.observability = d3 ? 1.0 : std::abs(std::cos(th));
   const double cosTh = std::cos(th), sinTh = std::sin(th);
   const ShapeKind kinds[3] = {ShapeKind::HalfCylinder, ShapeKind::Prism, ShapeKind::Cuboid};
-  double sum[3] = {0, 0, 0};
+  double sum[3] = {0, 0, 0}, sumUntilted[3] = {0, 0, 0};
   double sqq = 0.0, sqt = 0.0, stt = 0.0;
   int itemPixels = 0, completedSamples = 0;
   const bool completed = !d3 && !normals.completed.empty();
   std::vector<std::pair<double, double>> slopes;  // (template, measured) for the residual
+  std::vector<Sample> samples;
   constexpr int bins = CrossProfile::kBins;
   std::vector<std::vector<float>> binNx(bins), binNz(bins);
   for (int y = 0; y < item.mask.rows; ++y) {
@@ -98,14 +137,7 @@ ShapeFit fitShapes(const NormalMap& normals, const ItemRegion& item) {
       if (std::abs(t) > 1.0) continue;
       const cv::Vec3d n(normals.nx.at<float>(y, x), d3 ? normals.ny.at<float>(y, x) : 0.0f,
                         normals.nz.at<float>(y, x));
-      // A completed normal is the dark light's terminator (x–z plane): the dark light is the
-      // perpendicular to it on the other side, pointing towards the camera.
-      const cv::Vec3d dark = n[0] < 0.0 ? cv::Vec3d(n[2], 0.0, -n[0]) : cv::Vec3d(-n[2], 0.0, n[0]);
-      for (int k = 0; k < 3; ++k) {
-        const cv::Vec3d g = templateNormalCS(kinds[k], t, cosTh, sinTh, d3);
-        if (bound && g.dot(dark) <= 0.0) continue;  // the template predicts this shadow
-        sum[k] += cv::norm(n - g);
-      }
+      samples.push_back({t, n, bound});
       ++fit.samples;
       if (bound) ++completedSamples;
       const int bin = std::min(bins - 1, static_cast<int>((t + 1.0) / 2.0 * bins));
@@ -121,14 +153,32 @@ ShapeFit fitShapes(const NormalMap& normals, const ItemRegion& item) {
       }
     }
   }
+  // Two lights: the item may lie tilted about its axis (held against a torso, on a slope).
+  // The templates are turned by that tilt, measured where the shape cancels out.
+  fit.tiltDeg = d3 ? 0.0 : tiltAboutAxisDeg(samples);
+  const double ct = std::cos(fit.tiltDeg * M_PI / 180.0), st = std::sin(fit.tiltDeg * M_PI / 180.0);
+  for (const Sample& p : samples) {
+    // A completed normal is the dark light's terminator (x–z plane): the dark light is the
+    // perpendicular to it on the other side, pointing towards the camera.
+    const cv::Vec3d& n = p.n;
+    const cv::Vec3d dark = n[0] < 0.0 ? cv::Vec3d(n[2], 0.0, -n[0]) : cv::Vec3d(-n[2], 0.0, n[0]);
+    for (int k = 0; k < 3; ++k) {
+      const cv::Vec3d g0 = templateNormalCS(kinds[k], p.t, cosTh, sinTh, d3);
+      const cv::Vec3d g = d3 ? g0 : cv::Vec3d(g0[0] * ct + g0[2] * st, 0.0, g0[2] * ct - g0[0] * st);
+      // A template that predicts this shadow pays nothing for it.
+      if (!(p.bound && g.dot(dark) <= 0.0)) sum[k] += cv::norm(n - g);
+      if (!(p.bound && g0.dot(dark) <= 0.0)) sumUntilted[k] += cv::norm(n - g0);
+    }
+  }
   fit.validFraction = itemPixels > 0 ? static_cast<double>(fit.samples - completedSamples) / itemPixels : 0.0;
   fit.completedFraction = itemPixels > 0 ? static_cast<double>(completedSamples) / itemPixels : 0.0;
   if (fit.samples == 0) {
-    for (ShapeKind k : kinds) fit.distances[k] = 2.0;
+    for (ShapeKind k : kinds) fit.distances[k] = fit.untiltedDistances[k] = 2.0;
     return fit;
   }
   int best = 0;
   for (int k = 0; k < 3; ++k) {
+    fit.untiltedDistances[kinds[k]] = sumUntilted[k] / fit.samples;
     fit.distances[kinds[k]] = sum[k] / fit.samples;
     if (sum[k] < sum[best]) best = k;
   }

@@ -12,7 +12,9 @@
 //
 // Pixels in one light's attached shadow (completed by the solver) enter d as a bound: 0 for a
 // template whose normal there faces away from the dark light (it predicts the shadow), else
-// the template's distance to the shadow's terminator normal.
+// the template's distance to the shadow's terminator normal. With two lights the templates
+// are turned by the item's tilt about its axis (ShapeFit::tiltDeg): an item held against a
+// torso or lying on a slope does not face the camera.
 
 #include <map>
 #include <string>
@@ -59,6 +61,11 @@ struct ShapeFit {
   // the curvature they are, not as missing pixels.
   double completedFraction = 0.0;
   double coveredFraction() const { return validFraction + completedFraction; }
+  // Two lights: the item's tilt about its axis (degrees, towards +x in the x–z plane), from
+  // the normals at mirrored positions across it; the templates are compared turned by it.
+  double tiltDeg = 0.0;
+  // The thesis d per template facing the camera (no tilt); equals distances when tiltDeg is 0.
+  std::map<ShapeKind, double> untiltedDistances;
   double observability = 0.0;  // |c_x| = |cos(axis angle)| for two lights, 1 with 3+ lights
   CrossProfile profile;
 };
