@@ -24,17 +24,16 @@ classes:
    - umbrella
 sized:
    leaf_shares: !!opencv-matrix
-      rows: 23
+      rows: 21
       cols: 5
       dt: f
-      data: [ 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 1.,
-          0., 0., 1., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0.,
-          0., 0., 1., 0., 0., 0., 1., 0., 0., 0., 0., 0., 0., 0., 0., 0.,
+      data: [ 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 5.00000000e-01, 0.,
+          5.00000000e-01, 0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 0., 0.,
+          0., 0., 0., 0., 0., 0., 0., 0., 1., 0., 1., 0., 0., 0., 0., 0.,
           0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0.,
-          0., 0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 0., 0., 0., 0., 1.,
-          0., 0., 1., 0., 0., 0., 2.50000000e-01, 0., 0., 0.,
-          7.50000000e-01, 0., 0., 0., 0., 0., 1., 0., 0., 0., 0., 0., 0.,
-          1., 0., 0., 1., 0., 0., 0., 0., 0., 1., 0., 0., 0. ]
+          0., 0., 0., 1., 0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 0., 0.,
+          0., 1., 0., 0., 0., 0., 0., 1., 0., 0., 0., 0., 0., 0., 0., 0.,
+          0., 1., 0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 1., 0., 0., 0. ]
    tree:
       format: 3
       is_classifier: 1
@@ -63,106 +62,99 @@ sized:
             value: 0.
             norm_class_idx: 0
             splits:
-               - { var:11, quality:8.3947746276855469e+01,
-                   le:3.2232356071472168e-01 }
+               - { var:11, quality:8.5042381286621094e+01,
+                   le:3.2093566656112671e-01 }
          -
             depth: 1
             value: 4.
             norm_class_idx: 4
             splits:
-               - { var:7, quality:43., le:9.3727266788482666e-01 }
+               - { var:6, quality:45., le:3.9146742820739746e+00 }
+         -
+            depth: 2
+            value: 0.
+            norm_class_idx: 0
          -
             depth: 2
             value: 4.
             norm_class_idx: 4
-         -
-            depth: 2
-            value: 2.
-            norm_class_idx: 2
          -
             depth: 1
             value: 0.
             norm_class_idx: 0
             splits:
-               - { var:7, quality:8.1443443298339844e+01,
-                   le:2.4993321299552917e-01 }
+               - { var:7, quality:8.2319969177246094e+01,
+                   le:3.2011002302169800e-01 }
          -
             depth: 2
             value: 3.
             norm_class_idx: 3
             splits:
-               - { var:4, quality:40., le:1.6359104216098785e-01 }
+               - { var:1, quality:41., le:7.7213501930236816e-01 }
          -
             depth: 3
             value: 3.
             norm_class_idx: 3
          -
             depth: 3
-            value: 2.
-            norm_class_idx: 2
+            value: 0.
+            norm_class_idx: 0
          -
             depth: 2
             value: 0.
             norm_class_idx: 0
             splits:
-               - { var:8, quality:7.4787231445312500e+01,
-                   le:1.2055277824401855e+00 }
+               - { var:7, quality:7.7795455932617188e+01,
+                   le:2.1157879829406738e+00 }
          -
             depth: 3
             value: 0.
             norm_class_idx: 0
             splits:
-               - { var:7, quality:7.2523811340332031e+01,
-                   le:1.1174257993698120e+00 }
+               - { var:8, quality:7.2913208007812500e+01,
+                   le:3.8471713662147522e-01 }
          -
             depth: 4
-            value: 2.
-            norm_class_idx: 2
+            value: 0.
+            norm_class_idx: 0
             splits:
-               - { var:7, quality:3.1915119171142578e+01,
-                   le:7.7648448944091797e-01 }
+               - { var:2, quality:5.1038459777832031e+01,
+                   le:4.5989677309989929e-01 }
          -
             depth: 5
             value: 0.
             norm_class_idx: 0
             splits:
-               - { var:7, quality:7.0555553436279297e+00,
-                   le:5.7536792755126953e-01 }
+               - { var:11, quality:52., le:5.4802423715591431e-01 }
          -
             depth: 6
             value: 0.
             norm_class_idx: 0
-            splits:
-               - { var:8, quality:7.2857141494750977e+00,
-                   le:2.7382773160934448e-01 }
-         -
-            depth: 7
-            value: 0.
-            norm_class_idx: 0
-            splits:
-               - { var:0, quality:7., le:5.0478553771972656e-01 }
-         -
-            depth: 8
-            value: 0.
-            norm_class_idx: 0
-         -
-            depth: 8
-            value: 3.
-            norm_class_idx: 3
-         -
-            depth: 7
-            value: 1.
-            norm_class_idx: 1
          -
             depth: 6
+            value: 2.
+            norm_class_idx: 2
+         -
+            depth: 5
             value: 4.
             norm_class_idx: 4
          -
+            depth: 4
+            value: 2.
+            norm_class_idx: 2
+            splits:
+               - { var:4, quality:3.3068965911865234e+01,
+                   le:-2.9777124524116516e-02 }
+         -
+            depth: 5
+            value: 0.
+            norm_class_idx: 0
+         -
             depth: 5
             value: 2.
             norm_class_idx: 2
             splits:
-               - { var:4, quality:29., le:-6.7686967551708221e-02 }
+               - { var:0, quality:29., le:6.3780099153518677e-02 }
          -
             depth: 6
             value: 0.
@@ -171,29 +163,25 @@ sized:
             depth: 6
             value: 2.
             norm_class_idx: 2
-         -
-            depth: 4
-            value: 0.
-            norm_class_idx: 0
          -
             depth: 3
             value: 1.
             norm_class_idx: 1
 unsized:
    leaf_shares: !!opencv-matrix
-      rows: 27
+      rows: 29
       cols: 5
       dt: f
-      data: [ 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 1., 0., 0.,
-          0., 0., 0., 0., 1., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0.,
-          0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 1., 0., 0.,
-          1., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0.,
-          0., 0., 0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 1., 0., 0., 0.,
-          0., 0., 0., 5.00000000e-01, 2.50000000e-01, 2.50000000e-01, 1.,
-          0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 0.,
-          0., 0., 0., 1., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 1., 0.,
-          0., 0., 3.33333343e-01, 0., 0., 3.33333343e-01, 3.33333343e-01,
-          0., 1., 0., 0., 0., 0., 0., 0., 1., 0. ]
+      data: [ 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 5.00000000e-01, 0.,
+          5.00000000e-01, 0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 0., 0.,
+          0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0.,
+          0., 0., 0., 0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 0., 0., 0.,
+          1., 0., 0., 0., 0., 1., 0., 0., 0., 0., 0., 0., 0., 0., 1., 0.,
+          0., 0., 0., 0., 0., 0., 0., 0., 0., 1., 0., 0., 1., 0., 0., 0.,
+          0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 0., 0., 0., 0., 0., 0.,
+          5.00000000e-01, 0., 0., 5.00000000e-01, 0., 0., 0., 0., 0., 0.,
+          0., 0., 0., 0., 1., 0., 0., 1., 0., 0., 0., 0., 0., 0., 0., 0.,
+          1., 0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1., 0. ]
    tree:
       format: 3
       is_classifier: 1
@@ -222,18 +210,18 @@ unsized:
             value: 0.
             norm_class_idx: 0
             splits:
-               - { var:11, quality:8.3947746276855469e+01,
-                   le:3.2232356071472168e-01 }
+               - { var:11, quality:8.5042381286621094e+01,
+                   le:3.2093566656112671e-01 }
          -
             depth: 1
             value: 4.
             norm_class_idx: 4
             splits:
-               - { var:12, quality:43., le:2.1829802542924881e-02 }
+               - { var:6, quality:45., le:3.9146742820739746e+00 }
          -
             depth: 2
-            value: 2.
-            norm_class_idx: 2
+            value: 0.
+            norm_class_idx: 0
          -
             depth: 2
             value: 4.
@@ -243,119 +231,129 @@ unsized:
             value: 0.
             norm_class_idx: 0
             splits:
-               - { var:12, quality:8.1177421569824219e+01,
-                   le:1.2769778072834015e-01 }
+               - { var:12, quality:8.1198348999023438e+01,
+                   le:1.2778693437576294e-01 }
          -
             depth: 2
             value: 0.
             norm_class_idx: 0
             splits:
-               - { var:10, quality:6.6294120788574219e+01,
-                   le:3.4195011854171753e-01 }
+               - { var:10, quality:6.7165809631347656e+01,
+                   le:3.4270516037940979e-01 }
          -
             depth: 3
             value: 0.
             norm_class_idx: 0
             splits:
-               - { var:12, quality:5.6779220581054688e+01,
-                   le:3.9886727929115295e-02 }
+               - { var:1, quality:6.1032691955566406e+01,
+                   le:4.7918218374252319e-01 }
+         -
+            depth: 4
+            value: 0.
+            norm_class_idx: 0
+            splits:
+               - { var:13, quality:5.4650943756103516e+01,
+                   le:1.5584270656108856e-01 }
+         -
+            depth: 5
+            value: 0.
+            norm_class_idx: 0
+            splits:
+               - { var:11, quality:5.1038459777832031e+01,
+                   le:5.4816496372222900e-01 }
+         -
+            depth: 6
+            value: 0.
+            norm_class_idx: 0
+            splits:
+               - { var:12, quality:52., le:1.0380317270755768e-01 }
+         -
+            depth: 7
+            value: 0.
+            norm_class_idx: 0
+         -
+            depth: 7
+            value: 2.
+            norm_class_idx: 2
+         -
+            depth: 6
+            value: 2.
+            norm_class_idx: 2
+         -
+            depth: 5
+            value: 1.
+            norm_class_idx: 1
+            splits:
+               - { var:1, quality:1.0399999618530273e+01,
+                   le:3.0930504202842712e-01 }
+         -
+            depth: 6
+            value: 1.
+            norm_class_idx: 1
+         -
+            depth: 6
+            value: 2.
+            norm_class_idx: 2
+            splits:
+               - { var:0, quality:5., le:2.8340798616409302e-01 }
+         -
+            depth: 7
+            value: 2.
+            norm_class_idx: 2
+         -
+            depth: 7
+            value: 0.
+            norm_class_idx: 0
          -
             depth: 4
             value: 2.
             norm_class_idx: 2
             splits:
-               - { var:0, quality:14., le:1.2373170256614685e-01 }
+               - { var:4, quality:2.6461538314819336e+01,
+                   le:-2.9777124524116516e-02 }
          -
             depth: 5
+            value: 0.
+            norm_class_idx: 0
+         -
+            depth: 5
+            value: 2.
+            norm_class_idx: 2
+            splits:
+               - { var:6, quality:2.3083333969116211e+01,
+                   le:1.6198377609252930e+00 }
+         -
+            depth: 6
+            value: 0.
+            norm_class_idx: 0
+         -
+            depth: 6
+            value: 2.
+            norm_class_idx: 2
+            splits:
+               - { var:3, quality:24., le:4.2086705565452576e-02 }
+         -
+            depth: 7
             value: 4.
             norm_class_idx: 4
          -
-            depth: 5
-            value: 2.
-            norm_class_idx: 2
-         -
-            depth: 4
-            value: 0.
-            norm_class_idx: 0
-            splits:
-               - { var:9, quality:5.9346691131591797e+01,
-                   le:4.2060905694961548e-01 }
-         -
-            depth: 5
-            value: 0.
-            norm_class_idx: 0
-            splits:
-               - { var:3, quality:5.3181819915771484e+01,
-                   le:2.0082700939383358e-04 }
-         -
-            depth: 6
-            value: 0.
-            norm_class_idx: 0
-            splits:
-               - { var:6, quality:5.6428570747375488e+00,
-                   le:1.6530303955078125e+00 }
-         -
-            depth: 7
-            value: 0.
-            norm_class_idx: 0
-            splits:
-               - { var:6, quality:7., le:1.3986821174621582e+00 }
-         -
-            depth: 8
-            value: 1.
-            norm_class_idx: 1
-         -
-            depth: 8
-            value: 0.
-            norm_class_idx: 0
-         -
             depth: 7
             value: 2.
             norm_class_idx: 2
-         -
-            depth: 6
-            value: 0.
-            norm_class_idx: 0
-         -
-            depth: 5
-            value: 2.
-            norm_class_idx: 2
-            splits:
-               - { var:11, quality:1.8846153259277344e+01,
-                   le:3.3582761883735657e-01 }
-         -
-            depth: 6
-            value: 2.
-            norm_class_idx: 2
-         -
-            depth: 6
-            value: 1.
-            norm_class_idx: 1
-            splits:
-               - { var:13, quality:8.3333330154418945e+00,
-                   le:1.2926268577575684e-01 }
-         -
-            depth: 7
-            value: 0.
-            norm_class_idx: 0
-         -
-            depth: 7
-            value: 1.
-            norm_class_idx: 1
-            splits:
-               - { var:0, quality:7., le:4.9860849976539612e-01 }
-         -
-            depth: 8
-            value: 1.
-            norm_class_idx: 1
-         -
-            depth: 8
-            value: 0.
-            norm_class_idx: 0
          -
             depth: 3
             value: 1.
             norm_class_idx: 1
+            splits:
+               - { var:10, quality:24., le:3.9392364025115967e-01 }
+         -
+            depth: 4
+            value: 1.
+            norm_class_idx: 1
+         -
+            depth: 4
+            value: 3.
+            norm_class_idx: 3
          -
             depth: 2
             value: 3.

@@ -91,6 +91,10 @@
         <translation>aucun modèle ne correspond à l&apos;objet (le plus proche : %1, d %2, courbure %3) : l&apos;objet n&apos;a pas été trouvé dans le rectangle, ou c&apos;est une autre forme</translation>
     </message>
     <message>
+        <source>the item looks flat only once tilted by %1 degrees (cuboid d %2, facing the camera %3): a tilted blade cannot be told from a curve the lights do not see</source>
+        <translation>l&apos;objet ne paraît plat qu&apos;incliné de %1 degrés (pavé d %2, face à la caméra %3) : une lame inclinée ne se distingue pas d&apos;une courbure que les éclairages ne voient pas</translation>
+    </message>
+    <message>
         <source>%1: faceted, neither a flat blade nor a rounded canopy</source>
         <translation>%1 : à facettes, ni une lame plate ni une toile arrondie</translation>
     </message>

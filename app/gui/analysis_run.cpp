@@ -58,7 +58,7 @@ QString reasonText(const Verdict& v) {
   switch (v.reasonCode) {
     case VerdictReason::TooFewValid:
       return AnalysisRun::tr("only %1 % of the item's pixels are valid: item in shadow, saturated or too dark")
-          .arg(locale.toString(100.0 * v.fit.validFraction, 'f', 0));
+          .arg(locale.toString(100.0 * v.fit.coveredFraction(), 'f', 0));
     case VerdictReason::AlongBaseline:
       return AnalysisRun::tr("item axis lies along the light baseline (%1 degrees from vertical): curvature not "
                              "observable with these two lights")
@@ -69,6 +69,13 @@ QString reasonText(const Verdict& v) {
           .arg(shape, distance, curvature);
     case VerdictReason::Faceted:
       return AnalysisRun::tr("%1: faceted, neither a flat blade nor a rounded canopy").arg(fits);
+    case VerdictReason::FlatOnlyTilted: {
+      const auto facing = v.fit.untiltedDistances.find(ShapeKind::Cuboid);
+      return AnalysisRun::tr("the item looks flat only once tilted by %1 degrees (cuboid d %2, facing the camera %3): "
+                             "a tilted blade cannot be told from a curve the lights do not see")
+          .arg(locale.toString(v.fit.tiltDeg, 'f', 0), distance,
+               locale.toString(facing == v.fit.untiltedDistances.end() ? 0.0 : facing->second, 'f', 3));
+    }
     case VerdictReason::TooClose:
       return AnalysisRun::tr("%1, but the templates are too close to tell (confidence %2)")
           .arg(fits, locale.toString(v.confidence, 'f', 2));

@@ -67,7 +67,7 @@ Verdict decide(const ItemRegion& item, const ShapeFit& fit, const VerdictOptions
   if (fit.best == ShapeKind::Cuboid && fit.tiltDeg != 0.0 &&
       fit.untiltedDistances.count(ShapeKind::Cuboid) &&
       fit.untiltedDistances.at(ShapeKind::Cuboid) > options.maxBestDistance) {
-    v.reasonCode = VerdictReason::NoTemplateFits;
+    v.reasonCode = VerdictReason::FlatOnlyTilted;
     v.reason = "the item looks flat only once tilted by " + fixed(fit.tiltDeg, 0) +
                " degrees (cuboid d " + fixed(fit.distances.at(fit.best), 3) + ", facing the camera " +
                fixed(fit.untiltedDistances.at(ShapeKind::Cuboid), 3) +

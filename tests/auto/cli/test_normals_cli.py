@@ -123,6 +123,24 @@ class NormalsCli(unittest.TestCase):
         w, h, bits, fmt = tiff_size(os.path.join(out, "nx.tiff"))
         self.assertEqual((w, h, bits, fmt), (48, 40, 32, 3))  # float32 samples
 
+    def test_two_lights_complete_attached_shadows_and_say_so(self):
+        # The sphere's rims beyond 60 degrees lie in one light's attached shadow.
+        paths, amb = make_set(self.dir)
+        summaries = {}
+        for flag in ([], ["--no-completion"]):
+            out = os.path.join(self.dir, "c" + str(len(flag)))
+            code, stdout, err = run("normals", *light_args(paths[:2], LIGHTS[:2]), "--ambient", amb,
+                                    "--out", out, "--json", *flag)
+            self.assertEqual(code, 0, err)
+            summaries[bool(flag)] = json.loads(stdout)
+        on, off = summaries[False], summaries[True]
+        self.assertTrue(on["shadow_completion"])
+        self.assertGreater(on["completed_fraction"], 0.0)
+        self.assertAlmostEqual(on["covered_fraction"], on["valid_fraction"] + on["completed_fraction"])
+        self.assertFalse(off["shadow_completion"])
+        self.assertEqual(off["completed_fraction"], 0.0)
+        self.assertEqual(on["valid_fraction"], off["valid_fraction"])
+
     def test_three_lights_add_ny(self):
         paths, amb = make_set(self.dir)
         out = os.path.join(self.dir, "n3")

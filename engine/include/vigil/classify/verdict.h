@@ -27,11 +27,12 @@ struct VerdictOptions {
 // What decided the verdict, so that an application can word `reason` in the operator's
 // language from the verdict's own numbers.
 enum class VerdictReason {
-  TooFewValid,     // validFraction below the minimum: shadow, saturation, darkness
+  TooFewValid,     // fit.coveredFraction() below the minimum: cast shadow, saturation, darkness
   AlongBaseline,   // item axis near the light baseline (item.axisAngleDeg): not observable
   NoTemplateFits,  // best distance above the limit
   Faceted,         // the prism fits best: neither blade nor canopy
   TooClose,        // the templates are too close to tell (confidence below the minimum)
+  FlatOnlyTilted,  // flat only with the templates turned by fit.tiltDeg: no blade verdict
   Decided          // knife (cuboid) or umbrella (half-cylinder)
 };
 
