@@ -116,7 +116,8 @@ std::vector<LabCase> makeLabCases(std::uint32_t seed, int count, LabRecipe recip
     c.facetDeg = varied ? uniform(rng, 35.0, 55.0) : 45.0;
     c.cuboidHeight = c.halfWidth * uniform(rng, 0.3, 0.8);
     c.centre = {320.0 + uniform(rng, -60.0, 60.0), 240.0 + uniform(rng, -30.0, 30.0)};
-    c.objectAlbedo = uniform(rng, 0.3, 0.9);
+    // Varied: dark items too (a black umbrella, a blackened blade), where little is measured.
+    c.objectAlbedo = uniform(rng, varied ? 0.12 : 0.3, 0.9);
     c.backgroundAlbedo = uniform(rng, 0.2, 0.8);
     if (varied) {
       // A third of the cases nearly the object's albedo, a third far from it.

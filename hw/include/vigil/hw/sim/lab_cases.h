@@ -12,7 +12,8 @@
 //    ±90°; each light 30–60° from the view axis; uniform object albedo from one range for
 //    every class; the operator's rectangle with a 10–25 % margin a side.
 //  - Varied: lights 20–60° a side, narrow items (10–20 px half-width), prisms with facets of
-//    35–55°, low and high albedo contrast with the background, rectangles with 5–35 % margin.
+//    35–55°, dark items (albedo from 0.12), low and high albedo contrast with the background,
+//    rectangles with 5–35 % margin.
 // Two halves (tune, held) draw from the same distributions with separate seed streams, so
 // one can be tuned on and the other held back.
 #include <cstdint>
