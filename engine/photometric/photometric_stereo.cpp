@@ -295,6 +295,27 @@ void solveTwoLightRow(const TwoLightRow& k, int cols, bool stream, const float* 
   solveTwoLightPixels(k, 0, cols, p1, p2, pa, nx, nz, alb, mask);
 }
 
+// One attached-shadow pixel: lit by the light with scaled x–z direction `on` (value iOn), dark
+// under `off`. The plain 2×2 solve with the dark value clamped at zero: the terminator of
+// `off` on the lit side when iOff <= 0 (or when the dim value gives no normal facing the
+// camera), the plain estimate when the pixel is only dim.
+bool completePixel(const double on[2], const double off[2], double iOn, double iOff,
+                   double minAlbedo, float& nx, float& nz, float& albedo) {
+  const double det = on[0] * off[1] - on[1] * off[0];
+  if (!(std::abs(det) > 1e-12)) return false;
+  for (double io : {std::max(0.0, iOff), 0.0}) {
+    const double mx = (off[1] * iOn - on[1] * io) / det, mz = (on[0] * io - off[0] * iOn) / det;
+    const double len = std::hypot(mx, mz);
+    if (mz > 0.0 && len > minAlbedo) {
+      nx = static_cast<float>(mx / len), nz = static_cast<float>(mz / len);
+      albedo = static_cast<float>(len);
+      return true;
+    }
+    if (io == 0.0) break;
+  }
+  return false;
+}
+
 }  // namespace
 
 // The hot path: two distant lights, row by row.
@@ -330,14 +351,6 @@ void PhotometricStereo::completeShadows(const std::vector<cv::Mat>& f, const cv:
   out.completed = cv::Mat::zeros(out.mask.size(), CV_8U);
   const float sat = static_cast<float>(options_.saturationLevel);
   const float dark = static_cast<float>(options_.darkThreshold);
-  double term[2][2];  // for dark light k: the terminator normal on the other light's side
-  for (int k = 0; k < 2; ++k) {
-    const int o = 1 - k;
-    const double dn = std::hypot(s2_[k][0], s2_[k][1]);
-    double tx = -s2_[k][1] / dn, tz = s2_[k][0] / dn;
-    if (tx * s2_[o][0] + tz * s2_[o][1] < 0.0) tx = -tx, tz = -tz;
-    term[k][0] = tx, term[k][1] = tz;
-  }
   for (int y = 0; y < out.mask.rows; ++y) {
     const float* raw[2] = {f[0].ptr<float>(y), f[1].ptr<float>(y)};
     const float* pa = ambient.empty() ? nullptr : ambient.ptr<float>(y);
@@ -357,27 +370,8 @@ void PhotometricStereo::completeShadows(const std::vector<cv::Mat>& f, const cv:
       if (lit[0] == lit[1]) continue;  // both dark (cast shadow, background) or both lit
       const int on = lit[0] ? 0 : 1, off = 1 - on;
       if (!(raw[off][x] < sat)) continue;
-      const double tx = term[off][0], tz = term[off][1];
-      const double shading = s2_[on][0] * tx + s2_[on][1] * tz;
-      if (tz <= 0.0 || shading <= 0.0) continue;
-      if (i[off] > 0.0f) {
-        // Dim, not dark: the plain 2×2 solve with the dark light's own small value (the
-        // terminator lies off by asin(i / ρE), large on a dim surface).
-        const double mx = inv2_[0][0] * std::max(0.0f, i[0]) + inv2_[0][1] * std::max(0.0f, i[1]);
-        const double mz = inv2_[1][0] * std::max(0.0f, i[0]) + inv2_[1][1] * std::max(0.0f, i[1]);
-        const double len = std::hypot(mx, mz);
-        if (mz > 0.0 && len > options_.minAlbedo) {
-          nx[x] = static_cast<float>(mx / len);
-          nz[x] = static_cast<float>(mz / len);
-          alb[x] = static_cast<float>(len);
-          c[x] = 255;
-          continue;
-        }
-      }
-      nx[x] = static_cast<float>(tx);
-      nz[x] = static_cast<float>(tz);
-      alb[x] = static_cast<float>(i[on] / shading);
-      c[x] = 255;
+      if (completePixel(s2_[on], s2_[off], i[on], i[off], options_.minAlbedo, nx[x], nz[x], alb[x]))
+        c[x] = 255;
     }
   }
 }
@@ -534,40 +528,18 @@ void PhotometricStereo::solveGeneral(const std::vector<cv::Mat>& f, const cv::Ma
       mask[x] = valid ? 255 : 0;
     }
     if (complete) {
-      // As completeShadows: one light lit, the other dark and not saturated, the normal the
-      // dark light's terminator on the lit light's side (per pixel, near lights' directions).
+      // As completeShadows: one light lit, the other dark and not saturated (completePixel with
+      // the near lights' directions at this pixel).
       std::uint8_t* c = out.completed.ptr<std::uint8_t>(y);
       for (int x = 0; x < cols; ++x) {
         if (mask[x] || count[x] != 1 || saturated[x]) continue;
         const int on = litBy[x], off = 1 - on;
         const Eigen::Vector3d& so = sBoth[static_cast<size_t>(on) * cols + x];
         const Eigen::Vector3d& sd = sBoth[static_cast<size_t>(off) * cols + x];
-        const double dn = std::hypot(sd.x(), sd.z());
-        if (!(dn > 0.0)) continue;
-        double tx = -sd.z() / dn, tz = sd.x() / dn;
-        if (tx * so.x() + tz * so.z() < 0.0) tx = -tx, tz = -tz;
-        const double shading = so.x() * tx + so.z() * tz;
+        const double son[2] = {so.x(), so.z()}, soff[2] = {sd.x(), sd.z()};
         const double i = f[on].ptr<float>(y)[x] - (pa ? pa[x] : 0.0f);
-        const double iOff = std::max(0.0, f[off].ptr<float>(y)[x] - (pa ? pa[x] : 0.0));
-        if (tz <= 0.0 || shading <= 0.0 || !(i / shading > minAlbedo)) continue;
-        if (iOff > 0.0) {
-          // Dim, not dark: the plain 2×2 solve with the dark light's small value.
-          const double a = so.x(), b = so.z(), cc = sd.x(), d = sd.z();
-          const double det = a * d - b * cc;
-          const double mx = (d * i - b * iOff) / det, mz = (a * iOff - cc * i) / det;
-          const double len = std::hypot(mx, mz);
-          if (std::abs(det) > 1e-12 && mz > 0.0 && len > minAlbedo) {
-            nx[x] = static_cast<float>(mx / len);
-            nz[x] = static_cast<float>(mz / len);
-            alb[x] = static_cast<float>(len);
-            c[x] = 255;
-            continue;
-          }
-        }
-        nx[x] = static_cast<float>(tx);
-        nz[x] = static_cast<float>(tz);
-        alb[x] = static_cast<float>(i / shading);
-        c[x] = 255;
+        const double iOff = f[off].ptr<float>(y)[x] - (pa ? pa[x] : 0.0f);
+        if (completePixel(son, soff, i, iOff, minAlbedo, nx[x], nz[x], alb[x])) c[x] = 255;
       }
     }
   }
