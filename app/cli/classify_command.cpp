@@ -59,6 +59,7 @@ class ClassifyCommand : public Command {
         {"shape", toString(v.shape)}, {"verdict", v.verdict}, {"confidence", v.confidence},
         {"distances", distances}, {"valid_fraction", v.validFraction}, {"reason", v.reason},
         {"axis_deg", v.item.axisAngleDeg}, {"curvature", v.fit.curvature},
+        {"shadow_completion", options.completeShadows}, {"completed_fraction", v.fit.completedFraction},
         {"ms", millisecondsSince(start)}};
     out["profile"] = profileJson(v.fit.profile);
     if (!model_.empty()) {

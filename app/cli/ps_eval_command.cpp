@@ -76,7 +76,9 @@ class PsEvalCommand : public Command {
                   << " % measured; " << e.meanErrorMaskDeg
                   << " deg over the whole mask with (0,0,1) where there is none" << std::endl;
     }
-    if (json_) printJson({{"objects", objects}, {"ms", millisecondsSince(start)}});
+    if (json_)
+      printJson({{"objects", objects}, {"shadow_completion", options_.completeShadows},
+                 {"ms", millisecondsSince(start)}});
     return 0;
   }
 

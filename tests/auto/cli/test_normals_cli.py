@@ -238,6 +238,9 @@ class ClassifyCli(unittest.TestCase):
         self.assertEqual(v["shape"], "cuboid")
         self.assertEqual(sorted(v["distances"]), ["cuboid", "half-cylinder", "prism"])
         self.assertTrue(0.0 <= v["confidence"] <= 1.0)
+        # The solve policy, as normals and ps-eval: attached shadows completed, and said so.
+        self.assertTrue(v["shadow_completion"])
+        self.assertTrue(0.0 <= v["completed_fraction"] <= 1.0)
 
     def test_profile_across_the_item(self):
         code, out, err = run("classify", *self.args, "--roi", self.roi, "--json")
