@@ -123,6 +123,7 @@ ShapeFit fitShapes(const NormalMap& normals, const ItemRegion& item) {
   const bool completed = !d3 && !normals.completed.empty();
   std::vector<std::pair<double, double>> slopes;  // (template, measured) for the residual
   std::vector<Sample> samples;
+  samples.reserve(static_cast<size_t>(cv::countNonZero(item.mask)));
   constexpr int bins = CrossProfile::kBins;
   std::vector<std::vector<float>> binNx(bins), binNz(bins);
   for (int y = 0; y < item.mask.rows; ++y) {
@@ -157,6 +158,7 @@ ShapeFit fitShapes(const NormalMap& normals, const ItemRegion& item) {
   // The templates are turned by that tilt, measured where the shape cancels out.
   fit.tiltDeg = d3 ? 0.0 : tiltAboutAxisDeg(samples);
   const double ct = std::cos(fit.tiltDeg * M_PI / 180.0), st = std::sin(fit.tiltDeg * M_PI / 180.0);
+  const bool tilted = fit.tiltDeg != 0.0;
   for (const Sample& p : samples) {
     // A completed normal is the dark light's terminator (x–z plane): the dark light is the
     // perpendicular to it on the other side, pointing towards the camera.
@@ -164,12 +166,14 @@ ShapeFit fitShapes(const NormalMap& normals, const ItemRegion& item) {
     const cv::Vec3d dark = n[0] < 0.0 ? cv::Vec3d(n[2], 0.0, -n[0]) : cv::Vec3d(-n[2], 0.0, n[0]);
     for (int k = 0; k < 3; ++k) {
       const cv::Vec3d g0 = templateNormalCS(kinds[k], p.t, cosTh, sinTh, d3);
-      const cv::Vec3d g = d3 ? g0 : cv::Vec3d(g0[0] * ct + g0[2] * st, 0.0, g0[2] * ct - g0[0] * st);
       // A template that predicts this shadow pays nothing for it.
-      if (!(p.bound && g.dot(dark) <= 0.0)) sum[k] += cv::norm(n - g);
       if (!(p.bound && g0.dot(dark) <= 0.0)) sumUntilted[k] += cv::norm(n - g0);
+      if (!tilted) continue;
+      const cv::Vec3d g(g0[0] * ct + g0[2] * st, 0.0, g0[2] * ct - g0[0] * st);
+      if (!(p.bound && g.dot(dark) <= 0.0)) sum[k] += cv::norm(n - g);
     }
   }
+  if (!tilted) std::copy(sumUntilted, sumUntilted + 3, sum);
   fit.validFraction = itemPixels > 0 ? static_cast<double>(fit.samples - completedSamples) / itemPixels : 0.0;
   fit.completedFraction = itemPixels > 0 ? static_cast<double>(completedSamples) / itemPixels : 0.0;
   if (fit.samples == 0) {
