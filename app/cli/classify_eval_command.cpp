@@ -7,6 +7,7 @@
 #include <map>
 
 #include "command.h"
+#include "eval_rate.h"
 #include "lab_bench_eval.h"
 #include "sim_cases.h"
 #include "vigil/classify/verdict.h"
@@ -14,13 +15,6 @@
 
 namespace vigil::cli {
 namespace {
-
-struct Rate {
-  int count = 0, hits = 0;
-  void add(bool hit) { ++count, hits += hit ? 1 : 0; }
-  double rate() const { return count ? static_cast<double>(hits) / count : 0.0; }
-  nlohmann::json json() const { return {{"count", count}, {"hits", hits}, {"rate", rate()}}; }
-};
 
 class ClassifyEvalCommand : public Command {
  public:

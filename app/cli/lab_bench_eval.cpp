@@ -6,19 +6,13 @@
 #include <map>
 
 #include "command.h"
+#include "eval_rate.h"
 #include "vigil/classify/verdict.h"
 #include "vigil/core/error.h"
 #include "vigil/hw/sim/lab_cases.h"
 
 namespace vigil::cli {
 namespace {
-
-struct Rate {
-  int count = 0, hits = 0;
-  void add(bool hit) { ++count, hits += hit ? 1 : 0; }
-  double rate() const { return count ? static_cast<double>(hits) / count : 0.0; }
-  nlohmann::json json() const { return {{"count", count}, {"hits", hits}, {"rate", rate()}}; }
-};
 
 // Mean angle (degrees) between the estimated normals (measured or completed) and the truth's
 // x–z projection over the object's pixels inside the patch; -1 when none.

@@ -193,7 +193,7 @@ TEST_F(LiveMapsTest, ACropKeepsTheNearLightsGeometryOfTheWholeFrame) {
   set.lights = rendered.sim.rig.lights;
   set.focalPx = rendered.sim.camera.intrinsics().fx;
   set.nearDistance = 6.0;
-  vigil::PhotometricOptions whole;
+  vigil::PhotometricOptions whole = vigil::PhotometricOptions::policy();  // the workstation's solve
   whole.focalPx = set.focalPx;
   whole.nearDistance = set.nearDistance;
   const vigil::NormalMap full =
