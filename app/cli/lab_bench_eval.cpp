@@ -14,9 +14,10 @@
 namespace vigil::cli {
 namespace {
 
-// Mean angle (degrees) between the estimated normals (measured or completed) and the truth's
-// x–z projection over the object's pixels inside the patch; -1 when none.
-double meanErrorDeg(const Verdict& v, const sim::LabRender& r) {
+// Mean angle (degrees) between the estimated normals and the truth's x–z projection over the
+// object's pixels inside the patch: measured ones only, or measured and completed (the
+// completions are bounds, so their error is larger); -1 when none.
+double meanErrorDeg(const Verdict& v, const sim::LabRender& r, bool withCompleted) {
   const NormalMap& m = v.normals;
   double sum = 0.0;
   int n = 0;
@@ -25,7 +26,7 @@ double meanErrorDeg(const Verdict& v, const sim::LabRender& r) {
       const int gx = x + v.patch.x, gy = y + v.patch.y;
       if (!r.objectMask.at<std::uint8_t>(gy, gx)) continue;
       const bool covered = m.mask.at<std::uint8_t>(y, x) ||
-                           (!m.completed.empty() && m.completed.at<std::uint8_t>(y, x));
+                           (withCompleted && !m.completed.empty() && m.completed.at<std::uint8_t>(y, x));
       if (!covered) continue;
       const cv::Vec3f t = r.normals.at<cv::Vec3f>(gy, gx);
       const double len = std::hypot(t[0], t[2]);
@@ -48,7 +49,7 @@ int runLabBench(const LabBenchArgs& a) {
 
   std::map<std::string, Rate> shapes, nearVertical, heldAll, steep, gentle;
   Rate wrong, uncertain;
-  std::vector<double> errors;
+  std::vector<double> errors, coveredErrors;
   nlohmann::json failures = nlohmann::json::array();
   double classifyMs = 0.0;
   for (const sim::LabCase& c : cases) {
@@ -61,8 +62,9 @@ int runLabBench(const LabBenchArgs& a) {
     classifyMs += millisecondsSince(t0);
     const std::string truth = c.label();
     if (truth == "half-cylinder" || truth == "umbrella") {
-      const double e = meanErrorDeg(v, r);
+      const double e = meanErrorDeg(v, r, false), ec = meanErrorDeg(v, r, true);
       if (e >= 0.0) errors.push_back(e);
+      if (ec >= 0.0) coveredErrors.push_back(ec);
     }
     const bool threat = c.shape == sim::LabShape::Knife || c.shape == sim::LabShape::Umbrella;
     const bool observable = std::abs(c.axisDeg) <= 45.0;
@@ -94,9 +96,12 @@ int runLabBench(const LabBenchArgs& a) {
                           {"profile_t", v.fit.profile.offset}, {"profile_nx", v.fit.profile.measuredNx},
                           {"reason", v.reason}});
   }
-  double meanError = 0.0;
-  for (double e : errors) meanError += e;
-  meanError = errors.empty() ? -1.0 : meanError / errors.size();
+  auto mean = [](const std::vector<double>& v) {
+    double m = 0.0;
+    for (double e : v) m += e;
+    return v.empty() ? -1.0 : m / v.size();
+  };
+  const double meanError = mean(errors), meanCoveredError = mean(coveredErrors);
 
   auto table = [](const std::map<std::string, Rate>& m) {
     nlohmann::json j = nlohmann::json::object();
@@ -113,7 +118,8 @@ int runLabBench(const LabBenchArgs& a) {
       {"knife_umbrella_all_angles", table(heldAll)}, {"wrong_class", wrong.json()},
       {"uncertain", uncertain.json()},
       {"lights_under_45deg", table(gentle)}, {"lights_45deg_or_more", table(steep)},
-      {"curved_normal_error_deg", {{"items", errors.size()}, {"mean", meanError}}},
+      {"curved_normal_error_deg", {{"items", errors.size()}, {"mean", meanError},
+                                   {"mean_with_completed", meanCoveredError}}},
       {"classify_ms_mean", cases.empty() ? 0.0 : classifyMs / cases.size()},
       {"targets", {{"shapes_ge_0.95", minShape >= 0.95}, {"knife_umbrella_ge_0.95", minThreat >= 0.95},
                    {"wrong_class_le_0.02", wrong.rate() <= 0.02}}},
@@ -133,7 +139,8 @@ int runLabBench(const LabBenchArgs& a) {
     for (const auto& [k, r] : *m) std::cout << " " << k << " " << r.hits << "/" << r.count;
     std::cout << std::endl;
   }
-  std::cout << "curved items, mean normal error: " << meanError << " deg (" << errors.size() << " items)" << std::endl;
+  std::cout << "curved items, mean normal error: " << meanError << " deg measured, " << meanCoveredError
+            << " deg with the completed bounds (" << errors.size() << " items)" << std::endl;
   for (const auto& f : failures)
     std::cout << "  case " << f["case"] << " " << f["truth"].get<std::string>() << " axis "
               << f["axis_deg"] << " lights " << f["lights_deg"] << " hw " << f["half_width"]
