@@ -2114,6 +2114,10 @@ précédent %3</translation>
         <source>Object: not classified (the item&apos;s shape was not measured)</source>
         <translation>Objet : non classé (la forme de l&apos;objet n&apos;a pas été mesurée)</translation>
     </message>
+    <message>
+        <source>the item looks flat only once tilted by %1 degrees (cuboid d %2, facing the camera %3): a tilted blade cannot be told from a curve the lights do not see</source>
+        <translation>l&apos;objet ne paraît plat qu&apos;incliné de %1 degrés (pavé d %2, face à la caméra %3) : une lame inclinée ne se distingue pas d&apos;une courbure que les éclairages ne voient pas</translation>
+    </message>
 </context>
 <context>
     <name>vigil::widgets::VpOverlay</name>

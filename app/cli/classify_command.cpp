@@ -71,6 +71,7 @@ class ClassifyCommand : public Command {
         {"distances", nlohmann::json::parse(distancesJson(a.fit))}, {"valid_fraction", a.fit.validFraction},
         {"reason", v.reason}, {"reason_code", toString(v.reasonCode)},
         {"axis_deg", a.item.axisAngleDeg}, {"curvature", a.fit.curvature},
+        {"shadow_completion", options.completeShadows}, {"completed_fraction", a.fit.completedFraction},
         {"ms", millisecondsSince(start)}};
     out["profile"] = profileJson(a.fit.profile);
     // The object class as the incident log records it (the same keys).

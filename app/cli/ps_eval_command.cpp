@@ -76,7 +76,9 @@ class PsEvalCommand : public Command {
                   << " % measured; " << e.meanErrorMaskDeg
                   << " deg over the whole mask with (0,0,1) where there is none" << std::endl;
     }
-    if (json_) printJson({{"objects", objects}, {"ms", millisecondsSince(start)}});
+    if (json_)
+      printJson({{"objects", objects}, {"shadow_completion", options_.completeShadows},
+                 {"ms", millisecondsSince(start)}});
     return 0;
   }
 
@@ -84,11 +86,10 @@ class PsEvalCommand : public Command {
   std::string dataset_, lights_ = "all";
   PhotometricOptions options_ = defaults();
   static PhotometricOptions defaults() {
-    PhotometricOptions o;
+    PhotometricOptions o = PhotometricOptions::policy();
     // DiLiGenT frames have no ambient and no noise floor beyond 8-bit quantisation: any
     // positive value is a measurement (frames are also dim once divided by the intensities).
     o.darkThreshold = 0.0;
-    o.completeShadows = true;
     return o;
   }
   bool json_ = false;

@@ -50,7 +50,9 @@ bool addObject(const sim::RenderedSet& set, const cv::Mat& pixels, ObjectClass c
   if (box.width < 8 || box.height < 8) return false;
   const cv::Rect roi = looseRectangle(box, rng, set.ambient.size());
   if (roi.width < 8 || roi.height < 8) return false;
-  const RegionAnalysis a = analyseRegion({set.lit, set.ambient, set.sim.rig.lights}, roi);
+  RegionAnalysisOptions options;
+  options.photometric = PhotometricOptions::policy();
+  const RegionAnalysis a = analyseRegion({set.lit, set.ambient, set.sim.rig.lights}, roi, options);
   // Calibrated, and the same features without the size (computed once).
   const double mpp = metresPerPixel(set, pixels);
   const ObjectFeatures sized = describeObject(a, set.lit, set.ambient, mpp);

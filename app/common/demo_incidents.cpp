@@ -26,7 +26,7 @@ incidents::NewIncident makeDemoIncident(int index, const DemoIncidentOptions& o)
   options.check();
   const sim::RenderedSet set = sim::renderSet(options);
   const nlohmann::json& truth = set.truth;
-  PhotometricOptions po;
+  PhotometricOptions po = PhotometricOptions::policy();
   po.nearDistance = set.sim.items.empty() ? 2.0 : -set.sim.items.front().centre.z();
   po.focalPx = set.sim.camera.intrinsics().fx;
   const LightCapture capture{set.lit, set.ambient, set.sim.rig.lights};

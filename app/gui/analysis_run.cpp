@@ -66,6 +66,7 @@ AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi, const Ob
       return result;
     }
     RegionAnalysisOptions options;
+    options.photometric = PhotometricOptions::policy();
     options.photometric.focalPx = set.focalPx;
     options.photometric.nearDistance = set.nearDistance;
     options.classifier = tree;

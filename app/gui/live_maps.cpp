@@ -65,6 +65,7 @@ void LiveMapsWorker::process() {
     if (r.width < 1 || r.height < 1) return;
     // The same solve as Illuminate & analyse (one region analysis), without the verdict.
     RegionAnalysisOptions options;
+    options.photometric = PhotometricOptions::policy();
     options.photometric.focalPx = set.focalPx;
     options.photometric.nearDistance = set.nearDistance;
     options.decide = false;

@@ -37,7 +37,8 @@ VerdictLabel verdictLabelFromString(const std::string& text) {
 namespace {
 constexpr VerdictReason kReasons[] = {VerdictReason::TooFewValid, VerdictReason::AlongBaseline,
                                       VerdictReason::NoTemplateFits, VerdictReason::Faceted,
-                                      VerdictReason::TooClose, VerdictReason::Decided};
+                                      VerdictReason::FlatOnlyTilted, VerdictReason::TooClose,
+                                      VerdictReason::Decided};
 }  // namespace
 
 const char* toString(VerdictReason reason) {
@@ -46,6 +47,7 @@ const char* toString(VerdictReason reason) {
     case VerdictReason::AlongBaseline: return "along-baseline";
     case VerdictReason::NoTemplateFits: return "no-template-fits";
     case VerdictReason::Faceted: return "faceted";
+    case VerdictReason::FlatOnlyTilted: return "flat-only-tilted";
     case VerdictReason::TooClose: return "too-close";
     case VerdictReason::Decided: return "decided";
   }
@@ -56,16 +58,19 @@ VerdictReason verdictReasonFromString(const std::string& text) {
   for (VerdictReason r : kReasons)
     if (text == toString(r)) return r;
   throw InputError("unknown verdict reason \"" + text +
-                   "\" (too-few-valid, along-baseline, no-template-fits, faceted, too-close, decided)");
+                   "\" (too-few-valid, along-baseline, no-template-fits, faceted, flat-only-tilted, too-close, decided)");
 }
 
 Verdict decide(const ItemRegion& item, const ShapeFit& fit, const VerdictOptions& options) {
   Verdict v;
   const double fromVertical = std::abs(item.axisAngleDeg);
   const double obsLimit = std::cos(options.maxAxisFromVerticalDeg * M_PI / 180.0);
-  if (fit.validFraction < options.minValidFraction || fit.samples < 20) {
+  // Pixels one light leaves in attached shadow are evidence (bounds on the normal), so they
+  // count with the measured ones; only cast shadows, saturation and darkness are missing.
+  const double covered = fit.coveredFraction();
+  if (covered < options.minValidFraction || fit.samples < 20) {
     v.reasonCode = VerdictReason::TooFewValid;
-    v.reason = "only " + fixed(100.0 * fit.validFraction, 0) +
+    v.reason = "only " + fixed(100.0 * covered, 0) +
                " % of the item's pixels are valid: item in shadow, saturated or too dark";
     v.confidence = 0.0;
     return v;
@@ -79,7 +84,7 @@ Verdict decide(const ItemRegion& item, const ShapeFit& fit, const VerdictOptions
   }
   // Confidence: the template margin, scaled down by weak observability and missing pixels.
   const double obs = std::clamp((fit.observability - obsLimit) / (0.9 - obsLimit), 0.0, 1.0);
-  const double valid = std::clamp(fit.validFraction / 0.7, 0.0, 1.0);
+  const double valid = std::clamp(covered / 0.7, 0.0, 1.0);
   v.confidence = std::clamp(fit.margin * 2.0, 0.0, 1.0) * (0.5 + 0.5 * obs) * (0.5 + 0.5 * valid);
   const std::string shapeText = std::string(toString(fit.best)) + " fits best (d " +
                                 fixed(fit.distances.at(fit.best), 3) + ", curvature " +
@@ -89,6 +94,19 @@ Verdict decide(const ItemRegion& item, const ShapeFit& fit, const VerdictOptions
     v.reason = "no template fits the item (nearest: " + std::string(toString(fit.best)) + ", d " +
                fixed(fit.distances.at(fit.best), 3) + ", curvature " + fixed(fit.curvature, 2) +
                "): the item was not found inside the rectangle, or it is another shape";
+    v.confidence = 0.0;
+    return v;
+  }
+  // A tilt can make a profile flat (an item found at the wrong angle, curvature across the
+  // baseline) but never curved: a blade must look flat without it.
+  if (fit.best == ShapeKind::Cuboid && fit.tiltDeg != 0.0 &&
+      fit.untiltedDistances.count(ShapeKind::Cuboid) &&
+      fit.untiltedDistances.at(ShapeKind::Cuboid) > options.maxBestDistance) {
+    v.reasonCode = VerdictReason::FlatOnlyTilted;
+    v.reason = "the item looks flat only once tilted by " + fixed(fit.tiltDeg, 0) +
+               " degrees (cuboid d " + fixed(fit.distances.at(fit.best), 3) + ", facing the camera " +
+               fixed(fit.untiltedDistances.at(ShapeKind::Cuboid), 3) +
+               "): a tilted blade cannot be told from a curve the lights do not see";
     v.confidence = 0.0;
     return v;
   }

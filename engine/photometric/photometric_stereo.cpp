@@ -203,6 +203,8 @@ void PhotometricStereo::solve(const std::vector<cv::Mat>& frames, const cv::Mat&
     solveTwoDistant(frames, ambient, out, reused);
     if (options_.completeShadows) completeShadows(frames, ambient, out);
   } else {
+    // Two near lights complete their attached shadows inside the general solve.
+    if (!full3d() && options_.completeShadows) out.completed = cv::Mat::zeros(size, CV_8U);
     solveGeneral(frames, ambient, out);
   }
 }
@@ -294,6 +296,27 @@ void solveTwoLightRow(const TwoLightRow& k, int cols, bool stream, const float* 
   solveTwoLightPixels(k, 0, cols, p1, p2, pa, nx, nz, alb, mask);
 }
 
+// One attached-shadow pixel: lit by the light with scaled x–z direction `on` (value iOn), dark
+// under `off`. The plain 2×2 solve with the dark value clamped at zero: the terminator of
+// `off` on the lit side when iOff <= 0 (or when the dim value gives no normal facing the
+// camera), the plain estimate when the pixel is only dim.
+bool completePixel(const double on[2], const double off[2], double iOn, double iOff,
+                   double minAlbedo, float& nx, float& nz, float& albedo) {
+  const double det = on[0] * off[1] - on[1] * off[0];
+  if (!(std::abs(det) > 1e-12)) return false;
+  for (double io : {std::max(0.0, iOff), 0.0}) {
+    const double mx = (off[1] * iOn - on[1] * io) / det, mz = (on[0] * io - off[0] * iOn) / det;
+    const double len = std::hypot(mx, mz);
+    if (mz > 0.0 && len > minAlbedo) {
+      nx = static_cast<float>(mx / len), nz = static_cast<float>(mz / len);
+      albedo = static_cast<float>(len);
+      return true;
+    }
+    if (io == 0.0) break;
+  }
+  return false;
+}
+
 }  // namespace
 
 // The hot path: two distant lights, row by row.
@@ -318,24 +341,17 @@ void PhotometricStereo::solveTwoDistant(const std::vector<cv::Mat>& f, const cv:
 }
 
 // A pixel lit by one light and dark under the other lies in the dark light's attached shadow:
-// its normal is at least 90° from that light. The estimate is the terminator itself (the
-// normal perpendicular to the dark light, on the lit light's side), which is also where the
-// plain 2×2 solve lands with a zero intensity; it is exact at the shadow's edge, and its
-// error grows into the shadow. (An estimate from the lit light and the neighbours' albedo was
+// its normal is at least 90° from that light. The estimate is the plain 2×2 solve with the
+// dark light's value clamped at zero: in a true shadow (value ≤ 0) the terminator itself (the
+// normal perpendicular to the dark light, on the lit light's side), exact at the shadow's edge
+// with an error that grows into the shadow; on a pixel that is only dim (0 < value < dark)
+// the plain solve's own estimate, which lies between the terminator and the lit side. (An estimate from the lit light and the neighbours' albedo was
 // tried on DiLiGenT and is worse: near the lit light's direction the cosine is flat.)
 void PhotometricStereo::completeShadows(const std::vector<cv::Mat>& f, const cv::Mat& ambient,
                                         NormalMap& out) const {
   out.completed = cv::Mat::zeros(out.mask.size(), CV_8U);
   const float sat = static_cast<float>(options_.saturationLevel);
   const float dark = static_cast<float>(options_.darkThreshold);
-  double term[2][2];  // for dark light k: the terminator normal on the other light's side
-  for (int k = 0; k < 2; ++k) {
-    const int o = 1 - k;
-    const double dn = std::hypot(s2_[k][0], s2_[k][1]);
-    double tx = -s2_[k][1] / dn, tz = s2_[k][0] / dn;
-    if (tx * s2_[o][0] + tz * s2_[o][1] < 0.0) tx = -tx, tz = -tz;
-    term[k][0] = tx, term[k][1] = tz;
-  }
   for (int y = 0; y < out.mask.rows; ++y) {
     const float* raw[2] = {f[0].ptr<float>(y), f[1].ptr<float>(y)};
     const float* pa = ambient.empty() ? nullptr : ambient.ptr<float>(y);
@@ -355,13 +371,8 @@ void PhotometricStereo::completeShadows(const std::vector<cv::Mat>& f, const cv:
       if (lit[0] == lit[1]) continue;  // both dark (cast shadow, background) or both lit
       const int on = lit[0] ? 0 : 1, off = 1 - on;
       if (!(raw[off][x] < sat)) continue;
-      const double tx = term[off][0], tz = term[off][1];
-      const double shading = s2_[on][0] * tx + s2_[on][1] * tz;
-      if (tz <= 0.0 || shading <= 0.0) continue;
-      nx[x] = static_cast<float>(tx);
-      nz[x] = static_cast<float>(tz);
-      alb[x] = static_cast<float>(i[on] / shading);
-      c[x] = 255;
+      if (completePixel(s2_[on], s2_[off], i[on], i[off], options_.minAlbedo, nx[x], nz[x], alb[x]))
+        c[x] = 255;
     }
   }
 }
@@ -419,6 +430,12 @@ void PhotometricStereo::solveGeneral(const std::vector<cv::Mat>& f, const cv::Ma
   };
 
   std::vector<std::uint8_t> ok(static_cast<size_t>(cols));
+  // Two near lights with completion: per pixel of the row, each light's scaled direction, the
+  // light that reached it last and whether any light saturated it (completeShadows' rule).
+  const bool complete = !d3 && !out.completed.empty();
+  std::vector<Eigen::Vector3d> sBoth(complete ? 2 * static_cast<size_t>(cols) : 0);
+  std::vector<int> litBy(static_cast<size_t>(cols));
+  std::vector<std::uint8_t> saturated(static_cast<size_t>(cols));
   auto solvePixel = [&](int x, double* r) {
     if (count[x] < minLights) return false;
     const double* Mx = &M[6 * x];
@@ -458,13 +475,17 @@ void PhotometricStereo::solveGeneral(const std::vector<cv::Mat>& f, const cv::Ma
       std::fill(M.begin(), M.end(), 0.0);
       std::fill(b.begin(), b.end(), 0.0);
       std::fill(count.begin(), count.end(), 0);
+      std::fill(saturated.begin(), saturated.end(), 0);
       for (int k = 0; k < n; ++k) {
         lightRow(k, y);
+        if (complete) std::copy(s.begin(), s.end(), sBoth.begin() + k * cols);
         const float* pk = f[k].ptr<float>(y);
         for (int x = 0; x < cols; ++x) {
           const double raw = pk[x];
           const double i = raw - (pa ? pa[x] : 0.0f);
           bool use = raw < sat && i > dark;
+          if (!(raw < sat)) saturated[x] = 1;
+          if (use) litBy[x] = k;
           const Eigen::Vector3d& sk = s[x];
           if (use && pass == 1) {
             const double* mx = &m[3 * x];
@@ -506,6 +527,21 @@ void PhotometricStereo::solveGeneral(const std::vector<cv::Mat>& f, const cv::Ma
       if (ny) ny[x] = valid ? static_cast<float>(mx[1] * inv) : 0.0f;
       alb[x] = valid ? static_cast<float>(len) : 0.0f;
       mask[x] = valid ? 255 : 0;
+    }
+    if (complete) {
+      // As completeShadows: one light lit, the other dark and not saturated (completePixel with
+      // the near lights' directions at this pixel).
+      std::uint8_t* c = out.completed.ptr<std::uint8_t>(y);
+      for (int x = 0; x < cols; ++x) {
+        if (mask[x] || count[x] != 1 || saturated[x]) continue;
+        const int on = litBy[x], off = 1 - on;
+        const Eigen::Vector3d& so = sBoth[static_cast<size_t>(on) * cols + x];
+        const Eigen::Vector3d& sd = sBoth[static_cast<size_t>(off) * cols + x];
+        const double son[2] = {so.x(), so.z()}, soff[2] = {sd.x(), sd.z()};
+        const double i = f[on].ptr<float>(y)[x] - (pa ? pa[x] : 0.0f);
+        const double iOff = f[off].ptr<float>(y)[x] - (pa ? pa[x] : 0.0f);
+        if (completePixel(son, soff, i, iOff, minAlbedo, nx[x], nz[x], alb[x])) c[x] = 255;
+      }
     }
   }
 }

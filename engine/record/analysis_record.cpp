@@ -24,6 +24,10 @@ VerdictAccount verdictAccountOf(const RegionAnalysis& a) {
   const auto best = a.fit.distances.find(a.fit.best);
   v.bestDistance = best == a.fit.distances.end() ? 0.0 : best->second;
   v.curvature = a.fit.curvature;
+  v.coveredFraction = a.fit.coveredFraction();
+  v.tiltDeg = a.fit.tiltDeg;
+  const auto untilted = a.fit.untiltedDistances.find(ShapeKind::Cuboid);
+  v.untiltedCuboidDistance = untilted == a.fit.untiltedDistances.end() ? 0.0 : untilted->second;
   if (a.object) {
     v.objectClass = a.object->objectClass;
     v.objectConfidence = a.object->confidence;
@@ -61,6 +65,9 @@ VerdictAccount parseAnalysisJson(const std::string& text) {
     v.axisDeg = n.at("axis_deg").get<double>();
     v.bestDistance = n.at("best_distance").get<double>();
     v.curvature = n.at("curvature").get<double>();
+    v.coveredFraction = n.value("covered_fraction", v.validFraction);
+    v.tiltDeg = n.value("tilt_deg", 0.0);
+    v.untiltedCuboidDistance = n.value("untilted_cuboid_distance", 0.0);
     if (j.contains("object")) {
       v.objectClass = objectClassFromString(j["object"].at("class").get<std::string>());
       v.objectConfidence = j["object"].at("confidence").get<double>();
@@ -75,7 +82,7 @@ VerdictAccount parseAnalysisJson(const std::string& text) {
 
 std::string analysisJson(const RegionAnalysis& a) {
   const ShapeFit& fit = a.fit;
-  const auto best = fit.distances.find(fit.best);
+  const VerdictAccount account = verdictAccountOf(a);
   nlohmann::json out = {
       {"label", toString(a.verdict.label)},
       {"confidence", a.verdict.confidence},
@@ -84,11 +91,14 @@ std::string analysisJson(const RegionAnalysis& a) {
       {"shape", toString(fit.best)},
       {"numbers",
        {{"valid_fraction", fit.validFraction},
+        {"covered_fraction", account.coveredFraction},
         {"axis_deg", a.item.axisAngleDeg},
-        {"best_distance", best == fit.distances.end() ? 0.0 : best->second},
+        {"best_distance", account.bestDistance},
         {"curvature", fit.curvature},
         {"margin", fit.margin},
-        {"samples", fit.samples}}},
+        {"samples", fit.samples},
+        {"tilt_deg", account.tiltDeg},
+        {"untilted_cuboid_distance", account.untiltedCuboidDistance}}},
       {"distances", nlohmann::json::parse(distancesJson(fit))},
       {"metres_per_pixel", a.metresPerPixel}};
   if (a.object) {

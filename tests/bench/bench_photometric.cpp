@@ -157,7 +157,21 @@ struct ClassifyFixture {
   }
 };
 
+// The product's path: the solve policy (attached-shadow completion on), as every command.
 void BM_Classify200(benchmark::State& state) {
+  const ClassifyFixture& f = ClassifyFixture::get();
+  const vigil::LightCapture capture{f.set.lit, f.set.ambient, f.set.sim.rig.lights};
+  vigil::RegionAnalysisOptions options;
+  options.photometric = vigil::PhotometricOptions::policy();
+  for (auto _ : state) {
+    const vigil::RegionAnalysis a = vigil::analyseRegion(capture, f.roi, options);
+    benchmark::DoNotOptimize(a.verdict.confidence);
+  }
+}
+BENCHMARK(BM_Classify200)->Unit(benchmark::kMillisecond);
+
+// The same without completion (the bare solver): what the policy costs.
+void BM_Classify200BareSolve(benchmark::State& state) {
   const ClassifyFixture& f = ClassifyFixture::get();
   const vigil::LightCapture capture{f.set.lit, f.set.ambient, f.set.sim.rig.lights};
   for (auto _ : state) {
@@ -165,7 +179,7 @@ void BM_Classify200(benchmark::State& state) {
     benchmark::DoNotOptimize(a.verdict.confidence);
   }
 }
-BENCHMARK(BM_Classify200)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Classify200BareSolve)->Unit(benchmark::kMillisecond);
 
 // Stage: normals of the 300×300 patch, smoothing inside the rectangle only (as analyseRegion).
 void BM_Classify200StageNormals(benchmark::State& state) {

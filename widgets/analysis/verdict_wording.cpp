@@ -61,7 +61,7 @@ QString verdictReasonText(const VerdictAccount& v) {
   switch (v.reasonCode) {
     case VerdictReason::TooFewValid:
       return QCoreApplication::translate("vigil::widgets::VerdictWording", "only %1 % of the item's pixels are valid: item in shadow, saturated or too dark")
-          .arg(locale.toString(100.0 * v.validFraction, 'f', 0));
+          .arg(locale.toString(100.0 * v.coveredFraction, 'f', 0));
     case VerdictReason::AlongBaseline:
       return QCoreApplication::translate("vigil::widgets::VerdictWording", "item axis lies along the light baseline (%1 degrees from vertical): curvature "
                                   "not observable with these two lights")
@@ -73,6 +73,11 @@ QString verdictReasonText(const VerdictAccount& v) {
     case VerdictReason::Faceted:
       return QCoreApplication::translate("vigil::widgets::VerdictWording", "%1: faceted, neither a flat blade nor a rounded canopy")
           .arg(fits);
+    case VerdictReason::FlatOnlyTilted:
+      return QCoreApplication::translate("vigil::widgets::VerdictWording",
+                                         "the item looks flat only once tilted by %1 degrees (cuboid d %2, facing the "
+                                         "camera %3): a tilted blade cannot be told from a curve the lights do not see")
+          .arg(locale.toString(v.tiltDeg, 'f', 0), distance, locale.toString(v.untiltedCuboidDistance, 'f', 3));
     case VerdictReason::TooClose:
       return QCoreApplication::translate("vigil::widgets::VerdictWording", "%1, but the templates are too close to tell (confidence %2)")
           .arg(fits, locale.toString(v.confidence, 'f', 2));

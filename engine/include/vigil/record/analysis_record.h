@@ -23,6 +23,9 @@ struct VerdictAccount {
   std::string reason;  // English
   ShapeKind shape = ShapeKind::Cuboid;
   double validFraction = 0.0, axisDeg = 0.0, bestDistance = 0.0, curvature = 0.0;
+  double coveredFraction = 0.0;  // measured or completed (attached shadow) share of the item
+  double tiltDeg = 0.0;          // the templates' tilt about the item's axis
+  double untiltedCuboidDistance = 0.0;
   std::optional<ObjectClass> objectClass;
   double objectConfidence = 0.0;
 };
@@ -33,7 +36,8 @@ VerdictAccount verdictAccountOf(const RegionAnalysis& analysis);
 VerdictAccount parseAnalysisJson(const std::string& json);
 
 // {"label","confidence","reason_code","reason","shape","numbers":{"valid_fraction",
-// "axis_deg","best_distance","curvature","margin","samples"},"distances":{template: d},
+// "covered_fraction","axis_deg","best_distance","curvature","margin","samples","tilt_deg",
+// "untilted_cuboid_distance"},"distances":{template: d},
 // "object":{"class","confidence","function","normal_behaviour","abnormal_behaviour",
 // "functionality_source"} (only with a tree),"metres_per_pixel"}.
 std::string analysisJson(const RegionAnalysis& analysis);
