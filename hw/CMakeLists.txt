@@ -12,6 +12,7 @@ vigil_add_library(vigil_hw_devices
   SOURCES sim/sim_station.cpp usb/relay_board.cpp usb/usb_relay_lights.cpp
           capture/capture_sequence.cpp capture/light_watchdog.cpp capture/emergency_off.cpp
           camera/frame_source.cpp camera/opencv_source.cpp camera/folder_source.cpp
+          camera/camera_probe.cpp
   PUBLIC_DEPS vigil_hw_sim Threads::Threads
   PRIVATE_DEPS opencv_videoio opencv_imgcodecs opencv_imgproc)
 

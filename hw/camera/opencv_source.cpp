@@ -27,6 +27,14 @@ class OpenCvSource : public FrameSource {
 
   std::optional<Frame> grab(std::chrono::milliseconds timeout) override {
     const auto deadline = Clock::now() + timeout;
+    const bool file = !isStream(options_.spec) && !isIndex(options_.spec);
+    if (file && options_.realTime && sequence_ > 0) {
+      if (nextDue_ > deadline) {
+        std::this_thread::sleep_until(deadline);
+        return std::nullopt;
+      }
+      std::this_thread::sleep_until(nextDue_);
+    }
     while (true) {
       if (!capture_.isOpened()) reconnect(deadline);
       cv::Mat image;
@@ -38,9 +46,12 @@ class OpenCvSource : public FrameSource {
         f.image = image;
         f.exposure = exposure;
         f.sequence = ++sequence_;
+        // On the file's own clock (no drift), unless decoding fell far behind it.
+        const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / fps_));
+        nextDue_ = (sequence_ == 1 || exposure - nextDue_ > 10 * period ? exposure : nextDue_) + period;
         return f;
       }
-      if (!isStream(options_.spec) && !isIndex(options_.spec))
+      if (file)
         throw DeviceError("video file " + options_.spec + " ended after " + std::to_string(sequence_) + " frames");
       capture_.release();
       if (Clock::now() >= deadline) return std::nullopt;
@@ -89,6 +100,7 @@ class OpenCvSource : public FrameSource {
   cv::VideoCapture capture_;
   double fps_ = 25.0;
   std::uint64_t sequence_ = 0;
+  Clock::time_point nextDue_{};  // realTime files: when the next frame is due
 };
 
 }  // namespace

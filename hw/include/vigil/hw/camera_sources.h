@@ -14,6 +14,9 @@ struct OpenCvSourceOptions {
   std::string spec;  // "0" (USB index), a video file, or rtsp://, http(s):// URL
   std::chrono::milliseconds openTimeout{5000};
   int maxReconnects = 5;  // streams only; a file that ends is an error, not a reconnect
+  // Video files: deliver one frame per 1/fps of the file, as a camera would, instead of as
+  // fast as they decode.
+  bool realTime = false;
 };
 
 // Opens the source; throws DeviceError naming it when it cannot be opened (no such camera
