@@ -65,7 +65,7 @@ CameraProbeResult CameraProbe::run(std::unique_ptr<FrameSource> source, const So
       noteGap(options_.now());
       continue;
     }
-    const auto left = duration_cast<milliseconds>(deadline - now) + milliseconds(1);
+    const auto left = std::chrono::ceil<milliseconds>(deadline - now);
     std::optional<Frame> frame;
     try {
       frame = source->grab(std::min(options_.poll, left));
