@@ -81,6 +81,7 @@ CameraProbeResult CameraProbe::run(std::unique_ptr<FrameSource> source, const So
       noteGap(now);
       continue;
     }
+    noteGap(now);  // a source whose read blocked through the whole gap (OpenCV streams)
     if (out) {
       result.outages.back().end = wall(now);
       out = false;

@@ -33,6 +33,8 @@ class FakeSource : public FrameSource {
   FakeSource(FakeClock& clock, double fps) : clock_(clock), fps_(fps) {}
   FakeSource& stall(double from, double to) { stalls_.push_back({from, to}); return *this; }
   FakeSource& failAt(double s) { failAt_ = s; return *this; }
+  // Reads that block until the next frame whatever the time-out (as OpenCV's stream reads do).
+  FakeSource& blocking() { blocking_ = true; return *this; }
   std::string name() const override { return "fake camera"; }
   double nominalFps() const override { return fps_; }
   std::optional<Frame> grab(milliseconds timeout) override {
@@ -40,7 +42,7 @@ class FakeSource : public FrameSource {
     Clock::time_point when = std::max(clock_.t, next_);
     for (const auto& [from, to] : stalls_)
       if (when >= clock_.at(from) && when < clock_.at(to)) when = clock_.at(to);
-    if (when >= clock_.t + timeout) {  // a frame due at the end of the wait is not yet here
+    if (!blocking_ && when >= clock_.t + timeout) {  // a frame due at the end of the wait is not yet here
       clock_.t += timeout;
       return std::nullopt;
     }
@@ -58,6 +60,7 @@ class FakeSource : public FrameSource {
   double fps_;
   std::vector<std::pair<double, double>> stalls_;
   std::optional<double> failAt_;
+  bool blocking_ = false;
   Clock::time_point next_{};
   std::uint64_t sequence_ = 0;
 };
@@ -109,6 +112,16 @@ TEST(CameraProbe, AStallLongerThanTheGapIsAnOutageFromTheLastFrameToTheNext) {
   ASSERT_TRUE(r.outages[0].end);
   EXPECT_NEAR(between(r.outages[0].start, *r.outages[0].end), 1.6, 1e-3);  // 1.9 s to 3.5 s
   EXPECT_EQ(r.frames, 20u + 15u);                                          // 0..1.9 and 3.5..4.9
+}
+
+TEST(CameraProbe, AReadThatBlocksThroughTheGapStillCountsAsAnOutage) {
+  FakeClock clock;
+  auto source = std::make_unique<FakeSource>(clock, 10.0);
+  source->blocking().stall(2.0, 3.5).stall(4.0, 4.8);
+  const auto r = CameraProbe(fakeOptions(clock, 6.0)).run(std::move(source));
+  ASSERT_EQ(r.outages.size(), 1u);  // the 0.9 s stall is none
+  ASSERT_TRUE(r.outages[0].end);
+  EXPECT_NEAR(between(r.outages[0].start, *r.outages[0].end), 1.6, 1e-3);
 }
 
 TEST(CameraProbe, AStallShorterThanTheGapIsNoOutage) {
