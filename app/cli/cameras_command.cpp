@@ -103,7 +103,14 @@ class CamerasCommand : public Command {
     o.openTimeout = std::chrono::milliseconds(openTimeoutMs_);
     o.realTime = true;
     if (isIndex(source_) || isStream(source_)) {
-      *reopen = [o] { return hw::openOpenCvSource(o); };
+      // The probe reconnects itself, so that a lost stream is an outage and no reconnect
+      // outlasts the probe.
+      o.maxReconnects = 0;
+      *reopen = [o](std::chrono::milliseconds left) {
+        hw::OpenCvSourceOptions again = o;
+        again.openTimeout = std::clamp(left, std::chrono::milliseconds(100), o.openTimeout);
+        return hw::openOpenCvSource(again);
+      };
       return hw::openOpenCvSource(o);
     }
     checkInput(source_.find("://") == std::string::npos,

@@ -43,7 +43,9 @@ CameraProbeResult CameraProbe::run(std::unique_ptr<FrameSource> source, const So
     return wallStart + duration_cast<std::chrono::system_clock::duration>(t - start);
   };
   const Clock::time_point deadline = start + options_.duration;
-  Clock::time_point first{}, last = start;  // before any frame, a gap counts from the start
+  Clock::time_point last = start;  // before any frame, a gap counts from the start
+  Clock::duration upTime{};        // between frames, outages left out
+  std::uint64_t upIntervals = 0;
   bool out = false;
   const auto noteGap = [&](Clock::time_point now) {
     const double fps = source ? source->nominalFps() : 0.0;
@@ -56,7 +58,7 @@ CameraProbeResult CameraProbe::run(std::unique_ptr<FrameSource> source, const So
   for (Clock::time_point now = start; now < deadline; now = options_.now()) {
     if (!source) {  // failed earlier: try to get it back, the outage goes on meanwhile
       try {
-        source = reopen();
+        source = reopen(std::chrono::ceil<milliseconds>(deadline - options_.now()));
         ++result.reopened;
       } catch (const DeviceError&) {
         const auto left = duration_cast<milliseconds>(deadline - options_.now());
@@ -85,8 +87,10 @@ CameraProbeResult CameraProbe::run(std::unique_ptr<FrameSource> source, const So
     if (out) {
       result.outages.back().end = wall(now);
       out = false;
+    } else if (result.frames > 0) {
+      upTime += now - last;
+      ++upIntervals;
     }
-    if (result.frames == 0) first = now;
     ++result.frames;
     last = now;
     result.width = frame->image.cols;
@@ -94,7 +98,8 @@ CameraProbeResult CameraProbe::run(std::unique_ptr<FrameSource> source, const So
   }
   if (!out && result.ended.empty()) noteGap(std::min(options_.now(), deadline));
   result.seconds = secondsBetween(start, std::min(options_.now(), deadline));
-  if (result.frames >= 2 && last > first) result.fps = (result.frames - 1) / secondsBetween(first, last);
+  if (upIntervals > 0 && upTime > Clock::duration::zero())
+    result.fps = upIntervals / std::chrono::duration<double>(upTime).count();
   return result;
 }
 

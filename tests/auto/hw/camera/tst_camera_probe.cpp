@@ -112,6 +112,7 @@ TEST(CameraProbe, AStallLongerThanTheGapIsAnOutageFromTheLastFrameToTheNext) {
   ASSERT_TRUE(r.outages[0].end);
   EXPECT_NEAR(between(r.outages[0].start, *r.outages[0].end), 1.6, 1e-3);  // 1.9 s to 3.5 s
   EXPECT_EQ(r.frames, 20u + 15u);                                          // 0..1.9 and 3.5..4.9
+  EXPECT_NEAR(r.fps, 10.0, 1e-6);  // the rate while it delivered: the outage is left out
 }
 
 TEST(CameraProbe, AReadThatBlocksThroughTheGapStillCountsAsAnOutage) {
@@ -180,8 +181,10 @@ TEST(CameraProbe, ALostSourceIsReopenedAndItsOutageEnds) {
   auto source = std::make_unique<FakeSource>(clock, 10.0);
   source->failAt(2.0);
   int attempts = 0;
-  const SourceReopener reopen = [&]() -> std::unique_ptr<FrameSource> {
+  const SourceReopener reopen = [&](milliseconds left) -> std::unique_ptr<FrameSource> {
     ++attempts;
+    EXPECT_GT(left.count(), 0);
+    EXPECT_LE(left, milliseconds(6000));
     clock.t += milliseconds(300);  // opening takes time
     if (clock.t < clock.at(4.0)) throw DeviceError("fake camera does not answer");
     return std::make_unique<FakeSource>(clock, 10.0);

@@ -36,7 +36,7 @@ struct CameraOutage {
 struct CameraProbeResult {
   std::string source;
   std::uint64_t frames = 0;
-  double fps = 0.0;  // (frames - 1) over the time from the first frame to the last
+  double fps = 0.0;  // frame intervals per second while the source delivered (outages left out)
   int width = 0, height = 0;  // of the last frame
   double seconds = 0.0;       // how long the probe ran
   std::vector<CameraOutage> outages;
@@ -44,9 +44,9 @@ struct CameraProbeResult {
   std::string ended;          // why the probe stopped before its duration; empty if it did not
 };
 
-// Opens the source again after it failed (a stream lost for good); throws DeviceError when
-// it cannot.
-using SourceReopener = std::function<std::unique_ptr<FrameSource>()>;
+// Opens the source again after it failed (a stream lost for good), taking at most
+// `timeLeft` (what is left of the probe); throws DeviceError when it cannot.
+using SourceReopener = std::function<std::unique_ptr<FrameSource>(std::chrono::milliseconds timeLeft)>;
 
 class CameraProbe {
  public:
