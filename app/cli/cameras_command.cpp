@@ -36,7 +36,7 @@ class CamerasCommand : public Command {
     probe_->add_option("--source", source_, "sim, a USB index, a video file, an image folder or an rtsp://, http(s):// URL")
         ->required();
     probe_->add_option("--seconds", seconds_, "How long to probe, 1..3600 (default 10)");
-    probe_->add_option("--open-timeout", openTimeoutMs_, "Longest wait for a camera or stream to open, ms (default 5000)");
+    probe_->add_option("--open-timeout", openTimeoutMs_, "Longest wait for a camera or stream to open or send a frame, ms (default 5000)");
     probe_->add_option("--min-gap", minGapMs_,
                        "Shortest gap counted as an outage, ms (default 1000; at least 3 frame intervals)");
     probe_->add_option("--fps", folderFps_, "Frame rate of an image folder (default 15)");

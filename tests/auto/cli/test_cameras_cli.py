@@ -213,6 +213,35 @@ class CamerasProbe(unittest.TestCase):
         self.assertGreater(gap, 1.0)
         self.assertLess(gap, 4.0)
 
+    def test_a_stream_that_goes_silent_ends_on_time(self):
+        data, first, step = avi_bytes(64, 48, 15, 40)
+        hang_up = threading.Event()
+
+        class Silent(QuietHandler):
+            def do_GET(self):
+                self.send_response(200)
+                self.end_headers()
+                self.wfile.write(data[:first + 20 * step])  # 20 frames, then not a word
+                self.wfile.flush()
+                hang_up.wait(30)
+
+        server = socketserver.TCPServer(("127.0.0.1", 0), Silent)
+        thread = threading.Thread(target=server.handle_request)
+        thread.start()
+        start = time.monotonic()
+        try:
+            d = self.probe("--source", f"http://127.0.0.1:{server.server_address[1]}/camera.avi",
+                           "--seconds", "3", "--open-timeout", "1000")
+        finally:
+            took = time.monotonic() - start
+            hang_up.set()
+            thread.join()
+            server.server_close()
+        self.assertLess(took, 3 + 1 + 3)  # the probe, one wait for a frame, start-up
+        self.assertEqual(d["frames"], 20)
+        self.assertEqual(len(d["outages"]), 1)
+        self.assertIsNone(d["outages"][0]["end"])
+
     def test_sources_that_never_answer(self):
         self.one_line_exit_2("--source", "rtsp://127.0.0.1:1/none", "--seconds", "1", "--open-timeout", "500",
                              mentions="rtsp://127.0.0.1:1/none", within=6)
