@@ -47,8 +47,9 @@ CameraProbeResult CameraProbe::run(std::unique_ptr<FrameSource> source, const So
   Clock::duration upTime{};        // between frames, outages left out
   std::uint64_t upIntervals = 0;
   bool out = false;
+  double fps = source->nominalFps();  // kept while the source is lost
   const auto noteGap = [&](Clock::time_point now) {
-    const double fps = source ? source->nominalFps() : 0.0;
+    if (source) fps = source->nominalFps();
     if (!out && now - last > outageGap(fps)) {
       result.outages.push_back({wall(last), std::nullopt});
       out = true;
@@ -79,11 +80,8 @@ CameraProbeResult CameraProbe::run(std::unique_ptr<FrameSource> source, const So
       source.reset();
     }
     now = options_.now();
-    if (!frame) {
-      noteGap(now);
-      continue;
-    }
-    noteGap(now);  // a source whose read blocked through the whole gap (OpenCV streams)
+    noteGap(now);  // also when a frame came after a read that blocked through the whole gap
+    if (!frame) continue;
     if (out) {
       result.outages.back().end = wall(now);
       out = false;
