@@ -124,6 +124,73 @@
     </message>
 </context>
 <context>
+    <name>vigil::gui::AnalysisController</name>
+    <message>
+        <source>&amp;Illuminate &amp;&amp; analyse</source>
+        <translation>É&amp;clairer et analyser</translation>
+    </message>
+    <message>
+        <source>Illuminate &amp;&amp; analyse (Ctrl+I, or Space on the camera picture): cycle the lights and compute the normals in the region</source>
+        <translation>Éclairer et analyser (Ctrl+I, ou Espace sur l&apos;image de la caméra)&#xa0;: allumer les éclairages tour à tour et calculer les normales dans la région</translation>
+    </message>
+    <message>
+        <source>Cycle the lights and compute the normals inside the region</source>
+        <translation>Allumer les éclairages tour à tour et calculer les normales dans la région</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel analysis</source>
+        <translation>A&amp;nnuler l&apos;analyse</translation>
+    </message>
+    <message>
+        <source>&amp;Raise incident</source>
+        <translation>Déclarer un &amp;incident</translation>
+    </message>
+    <message>
+        <source>Draw a region on the camera first</source>
+        <translation>Tracez d&apos;abord une région sur l&apos;image de la caméra</translation>
+    </message>
+    <message>
+        <source>Another camera is being made live: draw the region on its picture</source>
+        <translation>Une autre caméra passe en direct : tracez la région sur son image</translation>
+    </message>
+    <message>
+        <source>Region %1 × %2 at (%3, %4) · %5 % valid · capture %6 ms, normals %7 ms</source>
+        <translation>Région %1 × %2 en (%3, %4) · %5&#xa0;% valides · acquisition %6&#xa0;ms, normales %7&#xa0;ms</translation>
+    </message>
+    <message>
+        <source>No profile: too few measured pixels across the item.</source>
+        <translation>Pas de profil&#xa0;: trop peu de pixels mesurés en travers de l&apos;objet.</translation>
+    </message>
+    <message>
+        <source>Analysis done: %1 % of the region measured</source>
+        <translation>Analyse terminée&#xa0;: %1&#xa0;% de la région mesurée</translation>
+    </message>
+    <message>
+        <source>Incident #%1 raised</source>
+        <translation>Incident n°&#xa0;%1 déclaré</translation>
+    </message>
+    <message>
+        <source>Incident not raised: %1</source>
+        <translation>Incident non déclaré&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Raise incident (Ctrl+R): log in first</source>
+        <translation>Déclarer un incident (Ctrl+R)&#xa0;: connectez-vous d&apos;abord</translation>
+    </message>
+    <message>
+        <source>Raise incident (Ctrl+R): store this analysis in the incident log as %1</source>
+        <translation>Déclarer un incident (Ctrl+R)&#xa0;: enregistrer cette analyse dans le journal des incidents en tant que %1</translation>
+    </message>
+    <message>
+        <source>Storing the incident…</source>
+        <translation>Enregistrement de l&apos;incident…</translation>
+    </message>
+    <message>
+        <source>Not raised: %1</source>
+        <translation>Non déclaré&#xa0;: %1</translation>
+    </message>
+</context>
+<context>
     <name>vigil::gui::AnalysisRun</name>
     <message>
         <source>the region lies outside the camera picture</source>
@@ -168,6 +235,65 @@
     <message>
         <source>cancelled</source>
         <translation>annulée</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::gui::CameraSwitcher</name>
+    <message>
+        <source>waiting for a preview</source>
+        <translation>en attente d&apos;un aperçu</translation>
+    </message>
+    <message>
+        <source>preview</source>
+        <translation>aperçu</translation>
+    </message>
+    <message>
+        <source>An analysis is running: pick the camera again once it has finished</source>
+        <translation>Une analyse est en cours : choisissez la caméra à nouveau une fois terminée</translation>
+    </message>
+    <message>
+        <source>Switching to %1…</source>
+        <translation>Passage à %1…</translation>
+    </message>
+    <message>
+        <source>The camera stays: %1</source>
+        <translation>La caméra reste la même : %1</translation>
+    </message>
+    <message>
+        <source>no preview</source>
+        <translation>pas d&apos;aperçu</translation>
+    </message>
+    <message>
+        <source>Live c&amp;amera</source>
+        <translation>C&amp;améra en direct</translation>
+    </message>
+    <message>
+        <source>Cameras</source>
+        <translation>Caméras</translation>
+    </message>
+    <message>
+        <source>&amp;Cameras strip</source>
+        <translation>&amp;Bande des caméras</translation>
+    </message>
+    <message>
+        <source>Camera &amp;%1: %2</source>
+        <translation>Caméra &amp;%1 : %2</translation>
+    </message>
+    <message>
+        <source>failed: %1</source>
+        <translation>en panne&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>connecting…</source>
+        <translation>connexion…</translation>
+    </message>
+    <message>
+        <source>no picture yet</source>
+        <translation>pas encore d&apos;image</translation>
+    </message>
+    <message>
+        <source>OK · %1 fps</source>
+        <translation>OK · %1 i/s</translation>
     </message>
 </context>
 <context>
@@ -400,6 +526,57 @@
     </message>
 </context>
 <context>
+    <name>vigil::gui::LiveNormalsDock</name>
+    <message>
+        <source>%1 maps/s</source>
+        <translation>%1 cartes/s</translation>
+    </message>
+    <message>
+        <source>— maps/s</source>
+        <translation>— cartes/s</translation>
+    </message>
+    <message>
+        <source>Live · region %1 × %2 · %3 % valid · %4 · solve %5 ms</source>
+        <translation>Direct · région %1 × %2 · %3&#xa0;% valides · %4 · calcul %5&#xa0;ms</translation>
+    </message>
+    <message>
+        <source>Live normals: %1</source>
+        <translation>Normales en direct&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Live normals</source>
+        <translation>Normales en direct</translation>
+    </message>
+    <message>
+        <source>L&amp;ive normals panel</source>
+        <translation>Panneau Normales en d&amp;irect</translation>
+    </message>
+    <message>
+        <source>&amp;Live normals</source>
+        <translation>Normales en &amp;direct</translation>
+    </message>
+    <message>
+        <source>Live normals (Ctrl+L): cycle the lights while a region is set and show its normal maps live</source>
+        <translation>Normales en direct (Ctrl+L)&#xa0;: alterner les éclairages tant qu&apos;une région est tracée et afficher ses cartes de normales en direct</translation>
+    </message>
+    <message>
+        <source>Cycle the lights and show the region&apos;s normals live</source>
+        <translation>Alterner les éclairages et afficher les normales de la région en direct</translation>
+    </message>
+    <message>
+        <source>&amp;Needles of the live normals</source>
+        <translation>&amp;Aiguilles des normales en direct</translation>
+    </message>
+    <message>
+        <source>Live normals: draw a region on the camera (Live normals on, Ctrl+L).</source>
+        <translation>Normales en direct&#xa0;: tracez une région sur la caméra (Normales en direct activées, Ctrl+L).</translation>
+    </message>
+    <message>
+        <source>Live normals: cycling the lights…</source>
+        <translation>Normales en direct&#xa0;: alternance des éclairages…</translation>
+    </message>
+</context>
+<context>
     <name>vigil::gui::LoginWindow</name>
     <message>
         <source>operator</source>
@@ -545,34 +722,6 @@
         <translation>Panneau &amp;Station</translation>
     </message>
     <message>
-        <source>Camera: failed</source>
-        <translation>Caméra&#xa0;: en panne</translation>
-    </message>
-    <message>
-        <source>Camera: %1</source>
-        <translation>Caméra&#xa0;: %1</translation>
-    </message>
-    <message>
-        <source>Camera: connecting…</source>
-        <translation>Caméra&#xa0;: connexion…</translation>
-    </message>
-    <message>
-        <source>%1 fps</source>
-        <translation>%1 i/s</translation>
-    </message>
-    <message>
-        <source>— fps</source>
-        <translation>— i/s</translation>
-    </message>
-    <message>
-        <source>Frame %1</source>
-        <translation>Image %1</translation>
-    </message>
-    <message>
-        <source>Frame —</source>
-        <translation>Image —</translation>
-    </message>
-    <message>
         <source>Vigil — %1</source>
         <translation>Vigil — %1</translation>
     </message>
@@ -583,18 +732,6 @@
     <message>
         <source>Light &amp;%1</source>
         <translation>Éclairage &amp;%1</translation>
-    </message>
-    <message>
-        <source>Lights: —</source>
-        <translation>Éclairages&#xa0;: —</translation>
-    </message>
-    <message>
-        <source>%1 on</source>
-        <translation>%1 allumé</translation>
-    </message>
-    <message>
-        <source>%1 off</source>
-        <translation>%1 éteint</translation>
     </message>
     <message>
         <source>Lights: %1</source>
@@ -665,18 +802,6 @@
         <translation>Afficher toute l&apos;image de la caméra (zoom avec la molette ou + et -, déplacement avec le bouton du milieu)</translation>
     </message>
     <message>
-        <source>&amp;Illuminate &amp;&amp; analyse</source>
-        <translation>É&amp;clairer et analyser</translation>
-    </message>
-    <message>
-        <source>Cycle the lights and compute the normals inside the region</source>
-        <translation>Allumer les éclairages tour à tour et calculer les normales dans la région</translation>
-    </message>
-    <message>
-        <source>&amp;Cancel analysis</source>
-        <translation>A&amp;nnuler l&apos;analyse</translation>
-    </message>
-    <message>
         <source>Operator</source>
         <translation>Opérateur</translation>
     </message>
@@ -689,24 +814,8 @@
         <translation>Panneau &amp;Verdict</translation>
     </message>
     <message>
-        <source>Draw a region on the camera first</source>
-        <translation>Tracez d&apos;abord une région sur l&apos;image de la caméra</translation>
-    </message>
-    <message>
-        <source>Region %1 × %2 at (%3, %4) · %5 % valid · capture %6 ms, normals %7 ms</source>
-        <translation>Région %1 × %2 en (%3, %4) · %5&#xa0;% valides · acquisition %6&#xa0;ms, normales %7&#xa0;ms</translation>
-    </message>
-    <message>
-        <source>Analysis done: %1 % of the region measured</source>
-        <translation>Analyse terminée&#xa0;: %1&#xa0;% de la région mesurée</translation>
-    </message>
-    <message>
         <source>The simulated scene holds no item to analyse</source>
         <translation>La scène simulée ne contient aucun objet à analyser</translation>
-    </message>
-    <message>
-        <source>Illuminate &amp;&amp; analyse (Ctrl+I, or Space on the camera picture): cycle the lights and compute the normals in the region</source>
-        <translation>Éclairer et analyser (Ctrl+I, ou Espace sur l&apos;image de la caméra)&#xa0;: allumer les éclairages tour à tour et calculer les normales dans la région</translation>
     </message>
     <message>
         <source>Go to the camera &amp;picture</source>
@@ -717,36 +826,8 @@
         <translation>Aller aux a&amp;larmes de zone</translation>
     </message>
     <message>
-        <source>&amp;Raise incident</source>
-        <translation>Déclarer un &amp;incident</translation>
-    </message>
-    <message>
         <source>Analysis maps</source>
         <translation>Cartes d&apos;analyse</translation>
-    </message>
-    <message>
-        <source>Live normals</source>
-        <translation>Normales en direct</translation>
-    </message>
-    <message>
-        <source>L&amp;ive normals panel</source>
-        <translation>Panneau Normales en d&amp;irect</translation>
-    </message>
-    <message>
-        <source>&amp;Live normals</source>
-        <translation>Normales en &amp;direct</translation>
-    </message>
-    <message>
-        <source>Live normals (Ctrl+L): cycle the lights while a region is set and show its normal maps live</source>
-        <translation>Normales en direct (Ctrl+L)&#xa0;: alterner les éclairages tant qu&apos;une région est tracée et afficher ses cartes de normales en direct</translation>
-    </message>
-    <message>
-        <source>Cycle the lights and show the region&apos;s normals live</source>
-        <translation>Alterner les éclairages et afficher les normales de la région en direct</translation>
-    </message>
-    <message>
-        <source>&amp;Needles of the live normals</source>
-        <translation>&amp;Aiguilles des normales en direct</translation>
     </message>
     <message>
         <source>&amp;Overlays</source>
@@ -761,124 +842,12 @@
         <translation>Panneau Alarmes de &amp;zone</translation>
     </message>
     <message>
-        <source>Cameras</source>
-        <translation>Caméras</translation>
-    </message>
-    <message>
-        <source>&amp;Cameras strip</source>
-        <translation>&amp;Bande des caméras</translation>
-    </message>
-    <message>
-        <source>Live normals: draw a region on the camera (Live normals on, Ctrl+L).</source>
-        <translation>Normales en direct&#xa0;: tracez une région sur la caméra (Normales en direct activées, Ctrl+L).</translation>
-    </message>
-    <message>
-        <source>Live normals: cycling the lights…</source>
-        <translation>Normales en direct&#xa0;: alternance des éclairages…</translation>
-    </message>
-    <message>
         <source>A&amp;nalysis maps panel</source>
         <translation>Panneau Cartes d&apos;a&amp;nalyse</translation>
     </message>
     <message>
-        <source>%1 maps/s</source>
-        <translation>%1 cartes/s</translation>
-    </message>
-    <message>
-        <source>— maps/s</source>
-        <translation>— cartes/s</translation>
-    </message>
-    <message>
-        <source>failed: %1</source>
-        <translation>en panne&#xa0;: %1</translation>
-    </message>
-    <message>
-        <source>connecting…</source>
-        <translation>connexion…</translation>
-    </message>
-    <message>
-        <source>no picture yet</source>
-        <translation>pas encore d&apos;image</translation>
-    </message>
-    <message>
-        <source>OK · %1 fps</source>
-        <translation>OK · %1 i/s</translation>
-    </message>
-    <message>
-        <source>Raise incident (Ctrl+R): log in first</source>
-        <translation>Déclarer un incident (Ctrl+R)&#xa0;: connectez-vous d&apos;abord</translation>
-    </message>
-    <message>
-        <source>Raise incident (Ctrl+R): store this analysis in the incident log as %1</source>
-        <translation>Déclarer un incident (Ctrl+R)&#xa0;: enregistrer cette analyse dans le journal des incidents en tant que %1</translation>
-    </message>
-    <message>
-        <source>Storing the incident…</source>
-        <translation>Enregistrement de l&apos;incident…</translation>
-    </message>
-    <message>
-        <source>Incident #%1 raised</source>
-        <translation>Incident n°&#xa0;%1 déclaré</translation>
-    </message>
-    <message>
-        <source>Not raised: %1</source>
-        <translation>Non déclaré&#xa0;: %1</translation>
-    </message>
-    <message>
-        <source>Incident not raised: %1</source>
-        <translation>Incident non déclaré&#xa0;: %1</translation>
-    </message>
-    <message>
-        <source>Live · region %1 × %2 · %3 % valid · %4 · solve %5 ms</source>
-        <translation>Direct · région %1 × %2 · %3&#xa0;% valides · %4 · calcul %5&#xa0;ms</translation>
-    </message>
-    <message>
-        <source>Live normals: %1</source>
-        <translation>Normales en direct&#xa0;: %1</translation>
-    </message>
-    <message>
-        <source>No profile: too few measured pixels across the item.</source>
-        <translation>Pas de profil&#xa0;: trop peu de pixels mesurés en travers de l&apos;objet.</translation>
-    </message>
-    <message>
         <source>simulated station (platform %1)</source>
         <translation>station simulée (quai %1)</translation>
-    </message>
-    <message>
-        <source>An analysis is running: pick the camera again once it has finished</source>
-        <translation>Une analyse est en cours : choisissez la caméra à nouveau une fois terminée</translation>
-    </message>
-    <message>
-        <source>Switching to %1…</source>
-        <translation>Passage à %1…</translation>
-    </message>
-    <message>
-        <source>The camera stays: %1</source>
-        <translation>La caméra reste la même : %1</translation>
-    </message>
-    <message>
-        <source>no preview</source>
-        <translation>pas d&apos;aperçu</translation>
-    </message>
-    <message>
-        <source>preview</source>
-        <translation>aperçu</translation>
-    </message>
-    <message>
-        <source>waiting for a preview</source>
-        <translation>en attente d&apos;un aperçu</translation>
-    </message>
-    <message>
-        <source>Live c&amp;amera</source>
-        <translation>C&amp;améra en direct</translation>
-    </message>
-    <message>
-        <source>Camera &amp;%1: %2</source>
-        <translation>Caméra &amp;%1 : %2</translation>
-    </message>
-    <message>
-        <source>Another camera is being made live: draw the region on its picture</source>
-        <translation>Une autre caméra passe en direct : tracez la région sur son image</translation>
     </message>
 </context>
 <context>
@@ -1069,6 +1038,84 @@
     <message>
         <source>&amp;Commissioning…</source>
         <translation>&amp;Mise en service…</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::gui::StartupChecks</name>
+    <message>
+        <source>no data folder: neither XDG_DATA_HOME nor HOME gives one; set XDG_DATA_HOME to a writable folder</source>
+        <translation>aucun dossier de données&#xa0;: ni XDG_DATA_HOME ni HOME n&apos;en donnent un&#xa0;; indiquez dans XDG_DATA_HOME un dossier accessible en écriture</translation>
+    </message>
+    <message>
+        <source>no writable data folder: %1 cannot be created (the incident log, zones and commissioning logs live there); make it writable or set XDG_DATA_HOME</source>
+        <translation>aucun dossier de données accessible en écriture&#xa0;: impossible de créer %1 (le journal des incidents, les zones et les journaux de mise en service s&apos;y trouvent)&#xa0;; rendez-le accessible en écriture ou définissez XDG_DATA_HOME</translation>
+    </message>
+    <message>
+        <source>no writable data folder: %1 cannot be written (%2; the incident log, zones and commissioning logs live there); make it writable or set XDG_DATA_HOME</source>
+        <translation>aucun dossier de données accessible en écriture&#xa0;: impossible d&apos;écrire dans %1 (%2&#xa0;; le journal des incidents, les zones et les journaux de mise en service s&apos;y trouvent)&#xa0;; rendez-le accessible en écriture ou définissez XDG_DATA_HOME</translation>
+    </message>
+    <message>
+        <source>the settings file %1 is corrupt and cannot be set aside: move it away by hand</source>
+        <translation>le fichier de réglages %1 est corrompu et ne peut pas être mis de côté&#xa0;: déplacez-le à la main</translation>
+    </message>
+    <message>
+        <source>the settings file %1 was corrupt: set aside as %2; the default settings apply</source>
+        <translation>le fichier de réglages %1 était corrompu&#xa0;: mis de côté sous le nom %2&#xa0;; les réglages par défaut s&apos;appliquent</translation>
+    </message>
+    <message>
+        <source>Vigil cannot start</source>
+        <translation>Vigil ne peut pas démarrer</translation>
+    </message>
+    <message>
+        <source>Vigil settings</source>
+        <translation>Réglages de Vigil</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::gui::StatusFields</name>
+    <message>
+        <source>%1 fps</source>
+        <translation>%1 i/s</translation>
+    </message>
+    <message>
+        <source>— fps</source>
+        <translation>— i/s</translation>
+    </message>
+    <message>
+        <source>Frame %1</source>
+        <translation>Image %1</translation>
+    </message>
+    <message>
+        <source>Frame —</source>
+        <translation>Image —</translation>
+    </message>
+    <message>
+        <source>Camera: failed</source>
+        <translation>Caméra&#xa0;: en panne</translation>
+    </message>
+    <message>
+        <source>Camera: %1</source>
+        <translation>Caméra&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Camera: connecting…</source>
+        <translation>Caméra&#xa0;: connexion…</translation>
+    </message>
+    <message>
+        <source>Lights: —</source>
+        <translation>Éclairages&#xa0;: —</translation>
+    </message>
+    <message>
+        <source>%1 on</source>
+        <translation>%1 allumé</translation>
+    </message>
+    <message>
+        <source>%1 off</source>
+        <translation>%1 éteint</translation>
+    </message>
+    <message>
+        <source>Lights: %1</source>
+        <translation>Éclairages&#xa0;: %1</translation>
     </message>
 </context>
 <context>
@@ -2120,37 +2167,6 @@ précédent %3</translation>
     <message>
         <source>ALARM: someone in %1</source>
         <translation>ALARME&#xa0;: quelqu&apos;un dans %1</translation>
-    </message>
-</context>
-<context>
-    <name>vigil::gui::StartupChecks</name>
-    <message>
-        <source>no data folder: neither XDG_DATA_HOME nor HOME gives one; set XDG_DATA_HOME to a writable folder</source>
-        <translation>aucun dossier de données&#xa0;: ni XDG_DATA_HOME ni HOME n&apos;en donnent un&#xa0;; indiquez dans XDG_DATA_HOME un dossier accessible en écriture</translation>
-    </message>
-    <message>
-        <source>no writable data folder: %1 cannot be created (the incident log, zones and commissioning logs live there); make it writable or set XDG_DATA_HOME</source>
-        <translation>aucun dossier de données accessible en écriture&#xa0;: impossible de créer %1 (le journal des incidents, les zones et les journaux de mise en service s&apos;y trouvent)&#xa0;; rendez-le accessible en écriture ou définissez XDG_DATA_HOME</translation>
-    </message>
-    <message>
-        <source>no writable data folder: %1 cannot be written (%2; the incident log, zones and commissioning logs live there); make it writable or set XDG_DATA_HOME</source>
-        <translation>aucun dossier de données accessible en écriture&#xa0;: impossible d&apos;écrire dans %1 (%2&#xa0;; le journal des incidents, les zones et les journaux de mise en service s&apos;y trouvent)&#xa0;; rendez-le accessible en écriture ou définissez XDG_DATA_HOME</translation>
-    </message>
-    <message>
-        <source>the settings file %1 is corrupt and cannot be set aside: move it away by hand</source>
-        <translation>le fichier de réglages %1 est corrompu et ne peut pas être mis de côté&#xa0;: déplacez-le à la main</translation>
-    </message>
-    <message>
-        <source>the settings file %1 was corrupt: set aside as %2; the default settings apply</source>
-        <translation>le fichier de réglages %1 était corrompu&#xa0;: mis de côté sous le nom %2&#xa0;; les réglages par défaut s&apos;appliquent</translation>
-    </message>
-    <message>
-        <source>Vigil cannot start</source>
-        <translation>Vigil ne peut pas démarrer</translation>
-    </message>
-    <message>
-        <source>Vigil settings</source>
-        <translation>Réglages de Vigil</translation>
     </message>
 </context>
 </TS>

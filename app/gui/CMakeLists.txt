@@ -6,19 +6,24 @@ set(CMAKE_AUTOMOC ON)
 
 vigil_add_library(vigil_gui
   SOURCES
+    analysis_controller.h analysis_controller.cpp
     analysis_run.h analysis_run.cpp
     camera_previews.h camera_previews.cpp
+    camera_switcher.h camera_switcher.cpp
     capture_worker.h capture_worker.cpp
     command_line.h command_line.cpp
+    display_name.h display_name.cpp
     frame_studies.h frame_studies.cpp
     incident_recorder.h incident_recorder.cpp
     live_maps.h live_maps.cpp
+    live_normals_dock.h live_normals_dock.cpp
     live_station.h live_station.cpp
     main_window.h main_window.cpp
     quit_on_signal.h quit_on_signal.cpp
     scene_overlays.h scene_overlays.cpp
     screenshot_run.h screenshot_run.cpp
     startup_checks.h startup_checks.cpp
+    status_fields.h status_fields.cpp
     text_size.h text_size.cpp
     translations.h translations.cpp
     workstation.h workstation.cpp

@@ -1,30 +1,31 @@
 #pragma once
 // The workstation's main window: the live camera in the centre, the Lights and Station
 // docks, the menus and the status bar. It shows what the capture worker reports and turns
-// the operator's requests into signals; it owns no device and computes nothing.
+// the operator's requests into signals; it owns no device and computes nothing. Its rooms
+// are their own classes, made and wired here: the analysis and its verdict
+// (AnalysisController), the live normals (LiveNormalsDock), the cameras' strip
+// (CameraSwitcher) and the status bar's fields (StatusFields).
 
+#include "analysis_controller.h"
 #include "analysis_run.h"
+#include "camera_switcher.h"
 #include "incident_recorder.h"
 #include "live_maps.h"
-#include "text_size.h"
+#include "live_normals_dock.h"
 #include "scene_overlays.h"
-#include "vigil/widgets/frame_rate_meter.h"
+#include "status_fields.h"
+#include "text_size.h"
 #include "vigil/widgets/station_panel.h"
 
-#include <QElapsedTimer>
 #include <QImage>
-#include <QTimer>
 #include <QMainWindow>
 #include <QVector>
 
 class QAction;
 class QDockWidget;
-class QLabel;
 class QMenu;
-class QProgressBar;
 class QSettings;
 class QToolBar;
-class QToolButton;
 
 namespace vigil::widgets {
 class CameraStrip;
@@ -68,33 +69,34 @@ class MainWindow : public QMainWindow {
   widgets::VerdictPanel* verdictPanel() const { return verdictPanel_; }
   QDockWidget* mapsDock() const { return mapsDock_; }
   // Live normals: the maps of the light cycle inside the region, and their needles.
-  widgets::NormalMapView* liveMapView() const { return liveMapView_; }
-  QDockWidget* liveDock() const { return liveDock_; }
-  widgets::NeedleOverlay* needleOverlay() const { return needles_; }
-  QAction* liveAction() const { return liveAction_; }
-  QAction* needlesAction() const { return needlesAction_; }
+  widgets::NormalMapView* liveMapView() const { return liveNormals_->mapView(); }
+  QDockWidget* liveDock() const { return liveNormals_->dock(); }
+  widgets::NeedleOverlay* needleOverlay() const { return liveNormals_->needles(); }
+  QAction* liveAction() const { return liveNormals_->liveAction(); }
+  QAction* needlesAction() const { return liveNormals_->needlesAction(); }
   // VPs, clusters and danger zones over the picture, and the zone alarms.
   SceneOverlays* sceneOverlays() const { return sceneOverlays_; }
   QDockWidget* alarmsDock() const { return alarmsDock_; }
   QMenu* overlaysMenu() const { return overlaysMenu_; }
   // The station's cameras (the simulated station has one) with their health.
-  widgets::CameraStrip* cameraStrip() const { return cameraStrip_; }
-  QDockWidget* camerasDock() const { return camerasDock_; }
+  widgets::CameraStrip* cameraStrip() const { return cameras_->strip(); }
+  QDockWidget* camerasDock() const { return cameras_->dock(); }
   // Live maps shown per second (over the last two seconds).
-  double liveMapsPerSecond() const { return mapsMeter_.fps(); }
-  quint64 liveMapsShown() const { return liveMapsShown_; }
+  double liveMapsPerSecond() const { return liveNormals_->mapsPerSecond(); }
+  quint64 liveMapsShown() const { return liveNormals_->mapsShown(); }
   // The region the live normals are asked for (empty: none).
-  QRect liveRegion() const { return liveRegion_; }
+  QRect liveRegion() const { return liveNormals_->liveRegion(); }
   // Raise incident: enabled with a logged-in user and an analysis not raised yet.
-  QAction* raiseIncidentAction() const { return raiseIncidentAction_; }
+  QAction* raiseIncidentAction() const { return analysis_->raiseIncidentAction(); }
   // The last incident raised from this window (0: none).
-  qint64 lastIncidentId() const { return lastIncidentId_; }
+  qint64 lastIncidentId() const { return analysis_->lastIncidentId(); }
   QDockWidget* verdictDock() const { return verdictDock_; }
   // Illuminate & analyse: enabled with a region and no analysis running.
-  QAction* analyseAction() const { return analyseAction_; }
-  QAction* cancelAnalysisAction() const { return cancelAnalysisAction_; }
-  bool analysisRunning() const { return analysisRunning_; }
-  // The status bar's fields, for tests: "source", "fps", "frame", "lights".
+  QAction* analyseAction() const { return analysis_->analyseAction(); }
+  QAction* cancelAnalysisAction() const { return analysis_->cancelAction(); }
+  // AnalysisRun::busy() as its signals report it (see AnalysisController).
+  bool analysisRunning() const { return analysis_->running(); }
+  // The status bar's fields, for tests: "source", "fps", "frame", "lights", "maps".
   QString statusText(const QString& key) const;
 
   // The whole window as it is drawn now (QWidget::grab).
@@ -121,6 +123,8 @@ class MainWindow : public QMainWindow {
   void showAnalysisProgress(double fraction, const QString& text);
   void showAnalysisResult(const vigil::gui::AnalysisResult& result);
   void showAnalysisFailure(const QString& message, bool cancelled);
+  // Nothing could be analysed, and no analysis ran (the demo found no item).
+  void showNothingToAnalyse(const QString& message);
   // One live map from the maps worker.
   void showLiveMap(const vigil::gui::LiveMap& map);
   void showLiveMapError(const QString& message);
@@ -162,14 +166,9 @@ class MainWindow : public QMainWindow {
   void createStatusBar();
   void retranslate();
   void rebuildLightActions(int count);
-  void updateLightsStatus();
   void updateTitle();
-  void updateAnalysisActions();
   void updateLiveRegion();
-  void updateIncidentTexts();
-  // What an incident records beyond the analysis (camera, VPs, clusters).
-  IncidentContext incidentContext() const;
-  void updateAnalysisTexts();  // caption and verdict of lastResult_
+  void showMessage(const QString& text, int timeoutMs);
   void saveScreenshotInteractively();
   void about();
 
@@ -183,53 +182,23 @@ class MainWindow : public QMainWindow {
   widgets::VerdictPanel* verdictPanel_ = nullptr;
   QDockWidget* mapsDock_ = nullptr;
   QDockWidget* verdictDock_ = nullptr;
-  widgets::NormalMapView* liveMapView_ = nullptr;
-  QDockWidget* liveDock_ = nullptr;
-  widgets::NeedleOverlay* needles_ = nullptr;
-  QAction* liveAction_ = nullptr;
-  QAction* raiseIncidentAction_ = nullptr;
-  QString incidentUser_;
-  bool raising_ = false;
-  bool raisedThisAnalysis_ = false;
-  qint64 lastIncidentId_ = 0;
-  QAction* needlesAction_ = nullptr;
   QMenu* overlaysMenu_ = nullptr;
   SceneOverlays* sceneOverlays_ = nullptr;
   QDockWidget* alarmsDock_ = nullptr;
-  widgets::CameraStrip* cameraStrip_ = nullptr;
-  QDockWidget* camerasDock_ = nullptr;
-  int liveCamera_ = 0;  // the strip's tile of the live camera
-  bool switchPending_ = false;  // asked for another camera, not live yet
-  QMenu* camerasMenu_ = nullptr;  // View > Live camera
-  void showLiveCamera();          // the strip's tile and the menu's check
-  QVector<QAction*> cameraActions_;
-  QElapsedTimer thumbnailClock_;  // the strip's picture is renewed once a second
-  mutable QElapsedTimer statusClock_;  // the frame's texts, 4 times a second
-  mutable bool frameTextsDirty_ = false;
-  QTimer frameTextTimer_;
-  void flushFrameTexts() const;
-  QElapsedTimer mapTextClock_;    // the live maps' texts, 4 times a second
-  void updateCameraHealth() const;
-  QRect liveRegion_;
-  widgets::FrameRateMeter mapsMeter_;
-  quint64 liveMapsShown_ = 0;
-  double lastSolveMs_ = 0;
+  // The rooms.
+  StatusFields* status_ = nullptr;
+  LiveNormalsDock* liveNormals_ = nullptr;
+  AnalysisController* analysis_ = nullptr;
+  CameraSwitcher* cameras_ = nullptr;
+
   QToolBar* operatorToolBar_ = nullptr;
   QMenu* editMenu_ = nullptr;
   QMenu* analysisMenu_ = nullptr;
   QAction* undoAction_ = nullptr;
   QAction* redoAction_ = nullptr;
   QAction* clearRoiAction_ = nullptr;
-  QAction* analyseAction_ = nullptr;
-  QAction* cancelAnalysisAction_ = nullptr;
   QAction* resetZoomAction_ = nullptr;
   TextSize* textSize_ = nullptr;
-  QProgressBar* analysisProgress_ = nullptr;
-  QToolButton* cancelButton_ = nullptr;
-  bool analysisRunning_ = false;
-  bool hasAnalysis_ = false;
-  QString lastAnalysisError_;
-  AnalysisResult lastResult_;
 
   QMenu* fileMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
@@ -246,19 +215,8 @@ class MainWindow : public QMainWindow {
   QAction* aboutAction_ = nullptr;
   QAction* aboutQtAction_ = nullptr;
 
-  QLabel* sourceStatus_ = nullptr;
-  QLabel* fpsStatus_ = nullptr;
-  QLabel* frameStatus_ = nullptr;
-  QLabel* lightsStatus_ = nullptr;
-  QLabel* mapsStatus_ = nullptr;
-
   widgets::StationInfo info_;
-  bool connected_ = false;
-  QString sourceError_;
   QVector<bool> lightStates_;
-  widgets::FrameRateMeter meter_;
-  quint64 lastSequence_ = 0;
-  bool hasFrame_ = false;
   bool savesSettingsOnClose_ = true;
 };
 

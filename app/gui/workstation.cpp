@@ -79,8 +79,7 @@ void startDemo(MainWindow& window, LiveStation& station) {
         QObject::disconnect(*connection);
         delete connection;
         if (box.isEmpty()) {
-          window.showAnalysisFailure(
-              MainWindow::tr("The simulated scene holds no item to analyse"), false);
+          window.showNothingToAnalyse(MainWindow::tr("The simulated scene holds no item to analyse"));
           return;
         }
         const QSize frame = window.cameraView()->image().size();

@@ -1,0 +1,109 @@
+#include "status_fields.h"
+
+#include "display_name.h"
+
+#include <QLabel>
+#include <QLocale>
+#include <QStringList>
+#include <QWidget>
+
+#include <chrono>
+
+namespace vigil::gui {
+
+StatusFields::StatusFields(QWidget* parent) : QObject(parent) {
+  source_ = new QLabel(parent);
+  fps_ = new QLabel(parent);
+  frame_ = new QLabel(parent);
+  lights_ = new QLabel(parent);
+  timer_.setSingleShot(true);
+  connect(&timer_, &QTimer::timeout, this, [this] {
+    if (hasFrame_) flushFrameTexts();
+  });
+}
+
+void StatusFields::showConnected(const QString& sourceName) {
+  connected_ = true;
+  sourceName_ = sourceName;
+  sourceError_.clear();
+  showSourceText();
+}
+
+void StatusFields::showSourceFailed(const QString& message) {
+  sourceError_ = message;
+  forgetFrames();
+  showSourceText();
+}
+
+void StatusFields::addFrame(quint64 sequence, qint64 exposureNs) {
+  meter_.addFrame(widgets::FrameRateMeter::Clock::time_point(
+      std::chrono::duration_cast<widgets::FrameRateMeter::Clock::duration>(
+          std::chrono::nanoseconds(exposureNs))));
+  lastSequence_ = sequence;
+  hasFrame_ = true;
+  dirty_ = true;
+  if (!clock_.isValid() || clock_.elapsed() >= 250)
+    flushFrameTexts();
+  else if (!timer_.isActive())
+    timer_.start(250 - static_cast<int>(clock_.elapsed()));
+}
+
+void StatusFields::forgetFrames() {
+  meter_.reset();
+  hasFrame_ = false;
+  dirty_ = true;  // the dashes are written now
+  flushFrameTexts();
+}
+
+void StatusFields::showLightStates(const QVector<bool>& states) {
+  lightStates_ = states;
+  showLightsText();
+}
+
+void StatusFields::flushFrameTexts() const {
+  if (!dirty_) return;
+  dirty_ = false;
+  clock_.start();
+  const QLocale locale;
+  fps_->setText(hasFrame_ ? tr("%1 fps").arg(locale.toString(meter_.fps(), 'f', 1)) : tr("— fps"));
+  frame_->setText(hasFrame_ ? tr("Frame %1").arg(lastSequence_) : tr("Frame —"));
+  emit frameTextsShown();
+}
+
+QString StatusFields::text(const QString& key) const {
+  if (hasFrame_) flushFrameTexts();
+  if (key == QLatin1String("source")) return source_->text();
+  if (key == QLatin1String("fps")) return fps_->text();
+  if (key == QLatin1String("frame")) return frame_->text();
+  if (key == QLatin1String("lights")) return lights_->text();
+  return {};
+}
+
+void StatusFields::retranslate() {
+  showSourceText();
+  showLightsText();
+  dirty_ = true;
+  flushFrameTexts();
+}
+
+void StatusFields::showSourceText() {
+  if (!sourceError_.isEmpty())
+    source_->setText(tr("Camera: failed"));
+  else if (connected_)
+    source_->setText(tr("Camera: %1").arg(displayName(sourceName_)));
+  else
+    source_->setText(tr("Camera: connecting…"));
+}
+
+void StatusFields::showLightsText() {
+  if (lightStates_.isEmpty()) {
+    lights_->setText(tr("Lights: —"));
+    return;
+  }
+  QStringList parts;
+  for (int k = 0; k < lightStates_.size(); ++k)
+    parts << (lightStates_[k] ? tr("%1 on").arg(k + 1) : tr("%1 off").arg(k + 1));
+  lights_->setText(tr("Lights: %1").arg(parts.join(QStringLiteral(" · "))));
+}
+
+}  // namespace vigil::gui
