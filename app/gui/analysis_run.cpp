@@ -141,16 +141,14 @@ void AnalysisRun::cancel() {
   // A running analysis stops at its next stage; its result is dropped.
   if (watcher_.isRunning()) {
     if (solveProgress_) solveProgress_->cancel();
-    end();
-    emit failed(tr("Analysis cancelled"), true);
+    fail(tr("Analysis cancelled"), true);
   }
 }
 
 void AnalysisRun::captured(quint64 id, const CapturedSet& set) {
   if (id != id_ || !busy_) return;
   if (cancelRequested_) {
-    end();
-    emit failed(tr("Analysis cancelled"), true);
+    fail(tr("Analysis cancelled"), true);
     return;
   }
   emit progress(0.8, tr("Computing the normals…"));
@@ -169,28 +167,29 @@ void AnalysisRun::captured(quint64 id, const CapturedSet& set) {
 
 void AnalysisRun::captureFailed(quint64 id, const QString& message, bool cancelled) {
   if (id != id_ || !busy_) return;
-  end();
   if (cancelled || cancelRequested_)
-    emit failed(tr("Analysis cancelled"), true);
+    fail(tr("Analysis cancelled"), true);
   else
-    emit failed(tr("Capture failed: %1").arg(message), false);
+    fail(tr("Capture failed: %1").arg(message), false);
 }
 
 void AnalysisRun::solved() {
   const AnalysisResult result = watcher_.result();
   if (!busy_ || solveId_ != id_) return;  // cancelled meanwhile
-  end();
   if (!result.error.isEmpty()) {
-    emit failed(tr("Analysis failed: %1").arg(result.error), false);
+    fail(tr("Analysis failed: %1").arg(result.error), false);
     return;
   }
-  emit progress(1.0, tr("Done"));
+  emit progress(1.0, tr("Done"));  // still busy: the window shows a running analysis
+  busy_ = false;
+  cancelRequested_ = false;
   emit finished(result);
 }
 
-void AnalysisRun::end() {
+void AnalysisRun::fail(const QString& message, bool cancelled) {
   busy_ = false;
   cancelRequested_ = false;
+  emit failed(message, cancelled);
 }
 
 }  // namespace vigil::gui

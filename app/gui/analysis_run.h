@@ -58,6 +58,8 @@ class AnalysisRun : public QObject {
   explicit AnalysisRun(CaptureWorker* worker, QObject* parent = nullptr);
   ~AnalysisRun() override;
 
+  // Between started() and finished() / failed(): busy() changes only with those signals,
+  // which the window's running flag follows (AnalysisController::running()).
   bool busy() const { return busy_; }
   // Why analyses have no object class (empty when the tree loaded).
   QString objectTreeProblem() const { return treeProblem_; }
@@ -81,7 +83,8 @@ class AnalysisRun : public QObject {
   void captured(quint64 id, const vigil::gui::CapturedSet& set);
   void captureFailed(quint64 id, const QString& message, bool cancelled);
   void solved();
-  void end();
+  // Not busy any more, and says so with failed() (solved() does the same with finished()).
+  void fail(const QString& message, bool cancelled);
 
   CaptureWorker* worker_;
   QFutureWatcher<AnalysisResult> watcher_;

@@ -132,6 +132,60 @@ TEST_F(AnalysisRunTest, CancelEndsWithTheLightsOff) {
   station.stop();
 }
 
+// The window's running flag is the run's busy(): it follows started / finished / failed,
+// through a cancelled analysis and a finished one, and starts no analysis of its own.
+TEST_F(AnalysisRunTest, TheWindowRunsWhenTheRunIsBusy) {
+  QTemporaryDir settingsDir;
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir.path());
+  QSettings::setDefaultFormat(QSettings::IniFormat);
+  vigil::gui::MainWindow window;
+  window.setSavesSettingsOnClose(false);
+  LiveStation station(knifeScene());
+  AnalysisRun analysis(station.worker());
+  vigil::gui::connectWorkstation(window, station, analysis);
+  int checks = 0;
+  QStringList mismatches;
+  auto check = [&](const char* when) {
+    ++checks;
+    if (window.analysisRunning() != analysis.busy())
+      mismatches << QStringLiteral("%1: window %2, run %3")
+                        .arg(QLatin1String(when))
+                        .arg(window.analysisRunning())
+                        .arg(analysis.busy());
+  };
+  // Connected after the window's slots: checked once the window has taken each signal.
+  QObject::connect(&analysis, &AnalysisRun::started, [&] { check("started"); });
+  QObject::connect(&analysis, &AnalysisRun::progress, [&] { check("progress"); });
+  QObject::connect(&analysis, &AnalysisRun::finished, [&] { check("finished"); });
+  QObject::connect(&analysis, &AnalysisRun::failed, [&] { check("failed"); });
+  QSignalSpy shown(&window, &vigil::gui::MainWindow::analysisShown);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  station.start();
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return window.cameraView()->framesShown() >= 2; }, 60000));
+  window.roiTool()->setRoi(QRect(300, 200, 40, 80));
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return window.analyseAction()->isEnabled(); }, 10000));
+
+  analysis.setSettleMs(400);  // long enough to cancel in the middle
+  window.analyse();
+  ASSERT_TRUE(window.analysisRunning());
+  window.cancelAnalysisAction()->trigger();
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return shown.count() >= 1; }, 10000));
+  EXPECT_FALSE(shown.at(0).at(0).toBool()) << "cancelled";
+  EXPECT_FALSE(window.analysisRunning());
+  EXPECT_FALSE(analysis.busy());
+
+  analysis.setSettleMs(100);
+  window.analyse();
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return shown.count() >= 2; }, 20000));
+  EXPECT_TRUE(shown.at(1).at(0).toBool()) << "finished";
+  EXPECT_FALSE(window.analysisRunning());
+  EXPECT_FALSE(analysis.busy());
+  EXPECT_GE(checks, 6);
+  EXPECT_TRUE(mismatches.isEmpty()) << mismatches.join(QLatin1Char('\n')).toStdString();
+  station.stop();
+}
+
 // The operator's flow through the real window: drag a region on the live picture, press
 // Space on the picture, and the maps (and the verdict, or its absence) appear.
 TEST_F(AnalysisRunTest, DragThenSpaceShowsTheMaps) {
