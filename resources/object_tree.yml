@@ -24,16 +24,16 @@ classes:
    - umbrella
 sized:
    leaf_shares: !!opencv-matrix
-      rows: 21
+      rows: 19
       cols: 5
       dt: f
       data: [ 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 5.00000000e-01, 0.,
           5.00000000e-01, 0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 0., 0.,
-          0., 0., 0., 0., 0., 0., 0., 0., 1., 0., 1., 0., 0., 0., 0., 0.,
-          0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0.,
-          0., 0., 0., 1., 0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 0., 0.,
-          0., 1., 0., 0., 0., 0., 0., 1., 0., 0., 0., 0., 0., 0., 0., 0.,
-          0., 1., 0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 1., 0., 0., 0. ]
+          0., 0., 0., 1., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0.,
+          0., 0., 0., 0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 0.,
+          6.66666687e-01, 0., 0., 0., 3.33333343e-01, 0., 0., 0., 1., 0.,
+          0., 0., 0., 0., 0., 1., 0., 0., 0., 0., 0., 0., 0., 0., 0., 1.,
+          0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 1., 0., 0., 0. ]
    tree:
       format: 3
       is_classifier: 1
@@ -69,7 +69,7 @@ sized:
             value: 4.
             norm_class_idx: 4
             splits:
-               - { var:6, quality:45., le:3.9146742820739746e+00 }
+               - { var:6, quality:45., le:3.9431612491607666e+00 }
          -
             depth: 2
             value: 0.
@@ -83,68 +83,59 @@ sized:
             value: 0.
             norm_class_idx: 0
             splits:
-               - { var:7, quality:8.2319969177246094e+01,
-                   le:3.2011002302169800e-01 }
+               - { var:8, quality:8.1198348999023438e+01,
+                   le:4.9406398087739944e-02 }
          -
             depth: 2
             value: 3.
             norm_class_idx: 3
-            splits:
-               - { var:1, quality:41., le:7.7213501930236816e-01 }
-         -
-            depth: 3
-            value: 3.
-            norm_class_idx: 3
-         -
-            depth: 3
-            value: 0.
-            norm_class_idx: 0
          -
             depth: 2
             value: 0.
             norm_class_idx: 0
             splits:
-               - { var:7, quality:7.7795455932617188e+01,
+               - { var:7, quality:7.7549453735351562e+01,
                    le:2.1157879829406738e+00 }
          -
             depth: 3
             value: 0.
             norm_class_idx: 0
             splits:
-               - { var:8, quality:7.2913208007812500e+01,
-                   le:3.8471713662147522e-01 }
+               - { var:8, quality:7.1527305603027344e+01,
+                   le:3.7451648712158203e-01 }
          -
             depth: 4
             value: 0.
             norm_class_idx: 0
             splits:
-               - { var:2, quality:5.1038459777832031e+01,
-                   le:4.5989677309989929e-01 }
+               - { var:13, quality:5.1039215087890625e+01,
+                   le:5.1787441968917847e-01 }
          -
             depth: 5
             value: 0.
             norm_class_idx: 0
             splits:
-               - { var:11, quality:52., le:5.4802423715591431e-01 }
+               - { var:1, quality:4.9666667938232422e+01,
+                   le:5.1591277122497559e-01 }
          -
             depth: 6
             value: 0.
             norm_class_idx: 0
          -
             depth: 6
-            value: 2.
-            norm_class_idx: 2
+            value: 0.
+            norm_class_idx: 0
          -
             depth: 5
-            value: 4.
-            norm_class_idx: 4
+            value: 3.
+            norm_class_idx: 3
          -
             depth: 4
             value: 2.
             norm_class_idx: 2
             splits:
-               - { var:4, quality:3.3068965911865234e+01,
-                   le:-2.9777124524116516e-02 }
+               - { var:4, quality:3.6066665649414062e+01,
+                   le:-4.2403236031532288e-02 }
          -
             depth: 5
             value: 0.
@@ -154,7 +145,7 @@ sized:
             value: 2.
             norm_class_idx: 2
             splits:
-               - { var:0, quality:29., le:6.3780099153518677e-02 }
+               - { var:0, quality:30., le:6.3780099153518677e-02 }
          -
             depth: 6
             value: 0.
@@ -169,19 +160,20 @@ sized:
             norm_class_idx: 1
 unsized:
    leaf_shares: !!opencv-matrix
-      rows: 29
+      rows: 31
       cols: 5
       dt: f
       data: [ 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 5.00000000e-01, 0.,
           5.00000000e-01, 0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 0., 0.,
           0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0.,
-          0., 0., 0., 0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 0., 0., 0.,
-          1., 0., 0., 0., 0., 1., 0., 0., 0., 0., 0., 0., 0., 0., 1., 0.,
+          0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 0., 0., 0., 0., 1., 0.,
+          0., 0., 0., 0., 0., 1., 0., 0., 0., 0., 0., 0., 0., 0., 1., 0.,
           0., 0., 0., 0., 0., 0., 0., 0., 0., 1., 0., 0., 1., 0., 0., 0.,
-          0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 0., 0., 0., 0., 0., 0.,
-          5.00000000e-01, 0., 0., 5.00000000e-01, 0., 0., 0., 0., 0., 0.,
-          0., 0., 0., 0., 1., 0., 0., 1., 0., 0., 0., 0., 0., 0., 0., 0.,
-          1., 0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1., 0. ]
+          0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0.,
+          0., 0., 0., 1., 0., 0., 0., 1., 0., 0., 0., 0., 0., 0., 1., 0.,
+          0., 0., 0., 0., 1., 0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 0.,
+          0., 0., 0., 0., 1., 0., 0., 0., 0., 0., 0., 1., 0., 0., 0., 0.,
+          1., 0. ]
    tree:
       format: 3
       is_classifier: 1
@@ -217,7 +209,7 @@ unsized:
             value: 4.
             norm_class_idx: 4
             splits:
-               - { var:6, quality:45., le:3.9146742820739746e+00 }
+               - { var:6, quality:45., le:3.9431612491607666e+00 }
          -
             depth: 2
             value: 0.
@@ -246,7 +238,7 @@ unsized:
             norm_class_idx: 0
             splits:
                - { var:1, quality:6.1032691955566406e+01,
-                   le:4.7918218374252319e-01 }
+                   le:4.9586310982704163e-01 }
          -
             depth: 4
             value: 0.
@@ -259,24 +251,24 @@ unsized:
             value: 0.
             norm_class_idx: 0
             splits:
-               - { var:11, quality:5.1038459777832031e+01,
-                   le:5.4816496372222900e-01 }
+               - { var:6, quality:5.1038459777832031e+01,
+                   le:1.1331303119659424e+00 }
+         -
+            depth: 6
+            value: 2.
+            norm_class_idx: 2
          -
             depth: 6
             value: 0.
             norm_class_idx: 0
             splits:
-               - { var:12, quality:52., le:1.0380317270755768e-01 }
+               - { var:11, quality:52., le:5.4816496372222900e-01 }
          -
             depth: 7
             value: 0.
             norm_class_idx: 0
          -
             depth: 7
-            value: 2.
-            norm_class_idx: 2
-         -
-            depth: 6
             value: 2.
             norm_class_idx: 2
          -
@@ -295,7 +287,7 @@ unsized:
             value: 2.
             norm_class_idx: 2
             splits:
-               - { var:0, quality:5., le:2.8340798616409302e-01 }
+               - { var:0, quality:5., le:2.9805070161819458e-01 }
          -
             depth: 7
             value: 2.
@@ -309,35 +301,45 @@ unsized:
             value: 2.
             norm_class_idx: 2
             splits:
-               - { var:4, quality:2.6461538314819336e+01,
-                   le:-2.9777124524116516e-02 }
-         -
-            depth: 5
-            value: 0.
-            norm_class_idx: 0
+               - { var:0, quality:2.6500000000000000e+01,
+                   le:5.3089225292205811e-01 }
          -
             depth: 5
             value: 2.
             norm_class_idx: 2
             splits:
-               - { var:6, quality:2.3083333969116211e+01,
-                   le:1.6198377609252930e+00 }
-         -
-            depth: 6
-            value: 0.
-            norm_class_idx: 0
+               - { var:2, quality:2.2086956024169922e+01,
+                   le:4.6942067146301270e-01 }
          -
             depth: 6
             value: 2.
             norm_class_idx: 2
             splits:
-               - { var:3, quality:24., le:4.2086705565452576e-02 }
+               - { var:6, quality:23., le:1.6198377609252930e+00 }
          -
             depth: 7
+            value: 3.
+            norm_class_idx: 3
+         -
+            depth: 7
+            value: 2.
+            norm_class_idx: 2
+         -
+            depth: 6
             value: 4.
             norm_class_idx: 4
          -
-            depth: 7
+            depth: 5
+            value: 0.
+            norm_class_idx: 0
+            splits:
+               - { var:4, quality:8., le:1.4199021458625793e-01 }
+         -
+            depth: 6
+            value: 0.
+            norm_class_idx: 0
+         -
+            depth: 6
             value: 2.
             norm_class_idx: 2
          -
