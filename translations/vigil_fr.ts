@@ -1068,6 +1068,53 @@
     </message>
 </context>
 <context>
+    <name>vigil::gui::StatusFields</name>
+    <message>
+        <source>%1 fps</source>
+        <translation>%1 i/s</translation>
+    </message>
+    <message>
+        <source>— fps</source>
+        <translation>— i/s</translation>
+    </message>
+    <message>
+        <source>Frame %1</source>
+        <translation>Image %1</translation>
+    </message>
+    <message>
+        <source>Frame —</source>
+        <translation>Image —</translation>
+    </message>
+    <message>
+        <source>Camera: failed</source>
+        <translation>Caméra&#xa0;: en panne</translation>
+    </message>
+    <message>
+        <source>Camera: %1</source>
+        <translation>Caméra&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Camera: connecting…</source>
+        <translation>Caméra&#xa0;: connexion…</translation>
+    </message>
+    <message>
+        <source>Lights: —</source>
+        <translation>Éclairages&#xa0;: —</translation>
+    </message>
+    <message>
+        <source>%1 on</source>
+        <translation>%1 allumé</translation>
+    </message>
+    <message>
+        <source>%1 off</source>
+        <translation>%1 éteint</translation>
+    </message>
+    <message>
+        <source>Lights: %1</source>
+        <translation>Éclairages&#xa0;: %1</translation>
+    </message>
+</context>
+<context>
     <name>vigil::gui::TextSize</name>
     <message>
         <source>&amp;Larger text</source>
