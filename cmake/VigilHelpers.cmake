@@ -2,7 +2,7 @@
 
 # vigil_warnings(TARGET): the project's warning set on one target.
 function(vigil_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow=local
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local>
                                            -Wnon-virtual-dtor -Wcast-align)
   if(VIGIL_WARNINGS_AS_ERRORS)
     target_compile_options(${target} PRIVATE -Werror)

@@ -8,11 +8,17 @@ vigil_add_library(vigil_hw_sim
   PUBLIC_DEPS vigil_engine nlohmann_json::nlohmann_json opencv_core
   PRIVATE_DEPS opencv_imgproc)
 
+# The relay boards' protocol on the injectable transport: the core and nothing else (the fuzz
+# build links it without the simulator).
+vigil_add_library(vigil_hw_usb
+  SOURCES usb/relay_board.cpp usb/usb_relay_lights.cpp
+  PUBLIC_DEPS vigil_engine_core Threads::Threads)
+
 vigil_add_library(vigil_hw_devices
-  SOURCES sim/sim_station.cpp usb/relay_board.cpp usb/usb_relay_lights.cpp
+  SOURCES sim/sim_station.cpp
           capture/capture_sequence.cpp capture/light_watchdog.cpp capture/emergency_off.cpp
           camera/frame_source.cpp camera/opencv_source.cpp camera/folder_source.cpp
-  PUBLIC_DEPS vigil_hw_sim Threads::Threads
+  PUBLIC_DEPS vigil_hw_sim vigil_hw_usb Threads::Threads
   PRIVATE_DEPS opencv_videoio opencv_imgcodecs opencv_imgproc)
 
 # libusb stays in this one library.

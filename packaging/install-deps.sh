@@ -21,8 +21,8 @@ packages=(
   libusb-1.0-0-dev libsqlite3-dev sqlite3 libsodium-dev
   # parsing and serialisation
   libcli11-dev nlohmann-json3-dev
-  # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev
+  # tests and benchmarks; clang and its runtimes (libFuzzer, sanitizers) for the fuzz preset
+  libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
   umockdev libumockdev-dev python3-skimage python3-numpy
   # GUI under a virtual display, screenshots
   xvfb xauth fonts-dejavu-core

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "command.h"
-#include "number_list.h"
+#include "option_parsers.h"
 #include "quiet_stderr.h"
 #include "vigil/calib/radial_from_lines.h"
 #include "vigil/calib/vp_calibration.h"
@@ -13,22 +13,6 @@
 
 namespace vigil::cli {
 namespace {
-
-// "x,y" or "x,y,w" (w = 0: at infinity).
-VanishingPoint parseVp(const std::string& text) {
-  const std::vector<double> v = parseNumberList<double>(text, "--vp \"" + text + "\" is not x,y or x,y,w");
-  checkInput((v.size() == 2 || v.size() == 3) && std::isfinite(v[0]) && std::isfinite(v[1]),
-             "--vp \"" + text + "\" is not x,y or x,y,w");
-  VanishingPoint vp;
-  const double w = v.size() == 3 ? v[2] : 1.0;
-  checkInput(std::isfinite(w), "--vp \"" + text + "\": w is not a number");
-  if (w == 0.0) {
-    vp = VanishingPoint{v[0], v[1], 0.0, VpLabel::Other, 0.0};
-  } else {
-    vp = VanishingPoint{v[0] / w, v[1] / w, 1.0, VpLabel::Other, 0.0};
-  }
-  return vp;
-}
 
 class CalibrateCommand : public Command {
  public:

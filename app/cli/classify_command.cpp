@@ -2,7 +2,7 @@
 
 
 #include "command.h"
-#include "number_list.h"
+#include "option_parsers.h"
 #include "photometric_inputs.h"
 #include "vigil/classify/object_classifier.h"
 #include "vigil/classify/verdict.h"
@@ -11,13 +11,6 @@
 
 namespace vigil::cli {
 namespace {
-
-cv::Rect parseRoi(const std::string& text) {
-  const std::string problem = "--roi \"" + text + "\" is not x,y,w,h (four integers, pixels)";
-  const std::vector<int> v = parseNumberList<int>(text, problem);
-  checkInput(v.size() == 4, problem);
-  return {v[0], v[1], v[2], v[3]};
-}
 
 // The normals' profile across the item and the templates at the same samples (additive key).
 nlohmann::json profileJson(const CrossProfile& p) {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "command.h"
-#include "number_list.h"
+#include "option_parsers.h"
 #include "quiet_stderr.h"
 #include "vigil/core/error.h"
 #include "vigil/planes/cloud_io.h"
@@ -12,13 +12,6 @@
 
 namespace vigil::cli {
 namespace {
-
-planes::DepthIntrinsics parseIntrinsics(const std::string& text) {
-  const std::string problem = "--intrinsics \"" + text + "\" is not fx,fy,cx,cy";
-  const std::vector<double> v = parseNumberList<double>(text, problem);
-  checkInput(v.size() == 4, problem);
-  return {v[0], v[1], v[2], v[3]};
-}
 
 class PlanesCommand : public Command {
  public:

@@ -4,21 +4,12 @@
 #include <filesystem>
 
 #include "command.h"
-#include "number_list.h"
+#include "option_parsers.h"
 #include "vigil/core/error.h"
 #include "vigil/photometric/diligent_dataset.h"
 
 namespace vigil::cli {
 namespace {
-
-std::vector<int> parseLights(const std::string& text, int count) {
-  std::vector<int> out;
-  if (text == "all") {
-    for (int k = 1; k <= count; ++k) out.push_back(k);
-    return out;
-  }
-  return parseNumberList<int>(text, "--lights \"" + text + "\" is not a list of light numbers like 44,92 or all");
-}
 
 class PsEvalCommand : public Command {
  public:
@@ -58,7 +49,7 @@ class PsEvalCommand : public Command {
     for (const std::string& folder : folders) {
       const DiligentObject object = loadDiligentObject(folder);
       const std::vector<int> lights =
-          parseLights(lights_, static_cast<int>(object.directions.size()));
+          parseLightNumbers(lights_, static_cast<int>(object.directions.size()));
       const PsEvaluation e = evaluateDiligent(object, lights, options_);
       objects.push_back({{"name", e.name}, {"lights", e.lights.size()},
                          {"plane", e.full3d ? "3d" : "x-z"},

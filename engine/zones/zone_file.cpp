@@ -90,7 +90,9 @@ CameraZones parseZones(const std::string& text, const std::string& what) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error, and out_of_range for a number too large for a double (fuzzing found it
+    // escaping as an internal error).
     throw InputError(what + " is not valid JSON (" + std::string(e.what()).substr(0, 120) + ")");
   }
   try {
@@ -130,8 +132,18 @@ void saveZones(const CameraZones& zones, const std::string& path) {
   const std::string text = zonesToJson(zones);
   const std::string temp = path + ".partial";
   {
-    std::ofstream out(temp, std::ios::binary);
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     if (!out) throw OutputError("cannot write \"" + path + "\" (check the folder exists and is writable)");
+    // Owner-only before anything is written (a station's layout is not for other accounts);
+    // the rename keeps the mode.
+    std::error_code mode;
+    std::filesystem::permissions(temp, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write,
+                                 std::filesystem::perm_options::replace, mode);
+    if (mode) {
+      out.close();
+      std::filesystem::remove(temp);
+      throw OutputError("cannot make \"" + path + "\" owner-only: " + mode.message());
+    }
     out << text;
     out.flush();
     if (!out) {

@@ -55,18 +55,25 @@ int UsbRelayLights::lightCount() const {
 
 RelayBoard& UsbRelayLights::boardFor(Slot& slot) {
   if (slot.board) return *slot.board;
-  // Unplugged before: look for the same serial again (it may be in another socket).
+  // Unplugged before: look for the same serial again (it may be in another socket). A board
+  // with that serial but another relay count is another board: the lights are numbered for
+  // the one that went away (fuzzing found states() and set() following the newcomer).
+  std::string other;
   for (const UsbDeviceInfo& info : transport_->list(kRelayVendorId, kRelayProductId)) {
     try {
       auto board = std::make_unique<RelayBoard>(transport_->open(info), info);
-      if (board->serial() == slot.serial) {
-        slot.board = std::move(board);
-        return *slot.board;
+      if (board->serial() != slot.serial) continue;
+      if (board->relayCount() != slot.relays) {
+        other = "a board with serial " + slot.serial + " came back with " + std::to_string(board->relayCount()) +
+                " relays instead of " + std::to_string(slot.relays) + ": restart to use it";
+        continue;
       }
+      slot.board = std::move(board);
+      return *slot.board;
     } catch (const DeviceError&) {
     }
   }
-  throw DeviceUnplugged("relay board " + slot.serial + " is unplugged");
+  throw DeviceUnplugged("relay board " + slot.serial + " is unplugged" + (other.empty() ? "" : " (" + other + ")"));
 }
 
 std::pair<UsbRelayLights::Slot*, int> UsbRelayLights::locate(int light) {

@@ -43,6 +43,12 @@ TEST(LightSource, DirectionsAreUnitAndZeroIsRejected) {
   EXPECT_TRUE(n.isNear());
   EXPECT_NEAR(n.direction.dot(Eigen::Vector3d(1, 0, 2).normalized()), 1.0, 1e-12);
   EXPECT_THROW(LightSource::near({0, 0, -2.0}, {0.0, 0.0, -2.0}), InputError);
+  // Huge but finite (a fuzzed --light pos:.55E253,550,0): still a unit direction, not zero.
+  const auto far = LightSource::near({0.55e253, 550.0, 0.0}, {0.0, 0.0, -2.0});
+  EXPECT_NEAR(far.direction.norm(), 1.0, 1e-12);
+  EXPECT_NEAR(far.direction.x(), 1.0, 1e-12);
+  EXPECT_NEAR(LightSource::distant({1e300, 1e300, 0.0}).direction.x(), std::sqrt(0.5), 1e-12);
+  EXPECT_THROW(LightSource::distant({1.0, std::nan(""), 0.0}), InputError);
 }
 
 TEST(OutputFolder, CommitMovesFilesInAndRemovesTheStaging) {

@@ -53,6 +53,13 @@ TEST(ZoneFile, RoundTripKeepsEveryField) {
   saveZones(z, path);
   EXPECT_EQ(loadZones(path).zones[0].name, "yellow band");
   EXPECT_FALSE(std::filesystem::exists(path + ".partial"));
+  // Owner-only, whatever the umask, also when saved again over a file of another mode.
+  namespace fs = std::filesystem;
+  const fs::perms ownerOnly = fs::perms::owner_read | fs::perms::owner_write;
+  EXPECT_EQ(fs::status(path).permissions(), ownerOnly);
+  fs::permissions(path, fs::perms::all);
+  saveZones(z, path);
+  EXPECT_EQ(fs::status(path).permissions(), ownerOnly);
 }
 
 TEST(ZoneFile, SelfIntersectingPolygonIsRejected) {
@@ -109,6 +116,10 @@ TEST(ZoneFile, MalformedFilesGiveOneClearError) {
                               "zones": [{"name": "a", "kind": "circle"}]})"), InputError);
   EXPECT_THROW(parseZones(R"({"format": "vigil-zones", "version": 1, "image_size": [64, 48],
                               "zones": [{"name": "a", "polygon": [[1, "x"], [2, 2], [3, 1]]}]})"), InputError);
+  // A number beyond a double (found by fuzzing: it escaped as nlohmann's out_of_range).
+  EXPECT_THROW(parseZones(R"({"format": "vigil-zones", "version": 1, "image_size": [64, 1)" + std::string(400, '4') +
+                          "]}"),
+               InputError);
   try {
     loadZones("no-such-zones.json");
     FAIL();

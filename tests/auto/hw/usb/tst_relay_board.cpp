@@ -75,6 +75,26 @@ TEST(UsbRelayLights, UnplugMidSequenceIsReportedAndReplugFindsTheBoard) {
   EXPECT_EQ(board->state, 0b10);
 }
 
+// Found by fuzzing: another board model with the same serial was taken for the one that
+// went away, and states() then listed its 8 relays for the 2 lights.
+TEST(UsbRelayLights, AReplugWithAnotherRelayCountIsNotTheSameBoard) {
+  auto t = std::make_shared<FakeRelayTransport>();
+  auto board = t->add("ABCDE", 2, "1-2");
+  UsbRelayLights lights(t);
+  board->unplugAfter = 0;
+  EXPECT_THROW(lights.set(1, true), DeviceUnplugged);
+  board->plugged = false;
+  t->add("ABCDE", 8, "1-3");
+  try {
+    lights.set(1, true);
+    FAIL() << "a different board was used";
+  } catch (const DeviceUnplugged& e) {
+    EXPECT_NE(std::string(e.what()).find("8 relays instead of 2"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(lights.states().size(), 2u);
+  EXPECT_EQ(lights.lightCount(), 2);
+}
+
 TEST(UsbRelayLights, SeveralBoardsBySerial) {
   auto t = std::make_shared<FakeRelayTransport>();
   auto b = t->add("BBBBB", 2, "1-3");
