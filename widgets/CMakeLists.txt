@@ -21,6 +21,7 @@ vigil_add_library(vigil_widgets
     include/vigil/widgets/settings_entry.h
     include/vigil/widgets/dark_theme.h common/dark_theme.cpp
     include/vigil/widgets/headline_label.h common/headline_label.cpp
+    include/vigil/widgets/shown_text.h common/shown_text.cpp
     include/vigil/widgets/false_colour.h common/false_colour.cpp
     include/vigil/widgets/normal_map_view.h analysis/normal_map_view.cpp
     include/vigil/widgets/verdict_panel.h analysis/verdict_panel.cpp

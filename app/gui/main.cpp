@@ -26,6 +26,8 @@
 #include <QSettings>
 #include <QStringList>
 
+#include <sys/stat.h>
+
 #include <cstdio>
 #include <memory>
 
@@ -56,6 +58,9 @@ QString languageOf(const vigil::gui::LaunchOptions& options) {
 
 int main(int argc, char** argv) {
   using vigil::gui::CommandLine;
+  // Everything the station writes (settings, logs, data folders, screenshots) is for the
+  // station's account alone; the incident log, evidence and reports also set 600 themselves.
+  ::umask(0077);
 
   QStringList arguments;
   for (int i = 0; i < argc; ++i) arguments << QString::fromLocal8Bit(argv[i]);

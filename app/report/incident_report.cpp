@@ -13,6 +13,7 @@
 #include <algorithm>
 
 #include "evidence_images.h"
+#include "vigil/core/display_text.h"
 #include "vigil/core/error.h"
 
 namespace vigil::report {
@@ -20,6 +21,18 @@ namespace vigil::report {
 namespace {
 
 QString q(const std::string& text) { return QString::fromStdString(text); }
+// Stored text as the report prints it: plain text (QPainter never reads markup), with the
+// display rules of vigil/core/display_text.h (controls visible, no bidi overrides, bounded).
+QString line(const std::string& text, std::size_t maxChars = 500) { return q(displayLine(text, maxChars)); }
+
+// A word too long for a line (a pasted hash, a hostile name) is broken anywhere rather
+// than cut off at the margin.
+bool hasLongWord(const QString& text) {
+  return std::any_of(text.begin(), text.end(), [run = 0](QChar c) mutable {
+    run = c.isSpace() ? 0 : run + 1;
+    return run > 60;
+  });
+}
 
 // Lays text and images down the page, starting a new page when one is full.
 class PageFlow {
@@ -54,13 +67,13 @@ class PageFlow {
     const QFont bold = font(9.5, true), plain = font(9.5, false);
     const int labelWidth = width_ / 4;
     p_.setFont(plain);
-    const QRect need =
-        p_.fontMetrics().boundingRect(QRect(0, 0, width_ - labelWidth, 100000), Qt::TextWordWrap, value);
+    const int flags = hasLongWord(value) ? Qt::TextWrapAnywhere : Qt::TextWordWrap;
+    const QRect need = p_.fontMetrics().boundingRect(QRect(0, 0, width_ - labelWidth, 100000), flags, value);
     ensure(need.height());
     p_.setFont(bold);
     p_.drawText(QRect(0, y_, labelWidth, need.height()), Qt::TextWordWrap, label);
     p_.setFont(plain);
-    p_.drawText(QRect(labelWidth, y_, width_ - labelWidth, need.height()), Qt::TextWordWrap, value);
+    p_.drawText(QRect(labelWidth, y_, width_ - labelWidth, need.height()), flags, value);
     y_ += need.height() + lineHeight(plain) / 6;
   }
   // Images side by side with captions under them, scaled to share the width.
@@ -151,6 +164,10 @@ int IncidentReportWriter::write(const ReportInput& r, const QString& path,
   QSaveFile file(path);
   if (!file.open(QIODevice::WriteOnly))
     throw OutputError("cannot write " + path.toStdString() + ": " + file.errorString().toStdString());
+  // Mode 600 like the evidence file, set on the temporary file before any byte of the
+  // report is written (the commit renames it with its mode).
+  if (!file.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner))
+    throw OutputError("cannot make " + path.toStdString() + " owner-only: " + file.errorString().toStdString());
   const incidents::Incident& inc = r.incident;
   const incidents::IncidentSummary& s = inc.summary;
   int pages = 0;
@@ -162,26 +179,26 @@ int IncidentReportWriter::write(const ReportInput& r, const QString& path,
     writer.setTitle(tr("Vigil incident %1").arg(s.id));
     writer.setCreator(QStringLiteral("Vigil"));
     QPainter painter(&writer);
-    PageFlow flow(writer, painter, tr("Vigil incident %1 · record %2").arg(s.id).arg(q(inc.recordSha256)));
+    PageFlow flow(writer, painter, tr("Vigil incident %1 · record %2").arg(s.id).arg(line(inc.recordSha256, 64)));
 
     flow.paragraph(tr("Incident report %1").arg(s.id), PageFlow::font(18, true));
-    flow.field(tr("Time (UTC)"), q(s.time));
-    flow.field(tr("Camera"), q(s.camera));
-    flow.field(tr("Raised by"), q(s.operatorName));
+    flow.field(tr("Time (UTC)"), line(s.time));
+    flow.field(tr("Camera"), line(s.camera));
+    flow.field(tr("Raised by"), line(s.operatorName));
     flow.field(tr("Region"), tr("%1 × %2 pixels at (%3, %4)").arg(inc.roi.width).arg(inc.roi.height).arg(inc.roi.x).arg(inc.roi.y));
     flow.field(tr("Review state"), q(incidents::toString(s.review)) + (s.hold ? tr(", on evidence hold") : QString()));
-    flow.field(tr("Tags"), inc.tags.empty() ? tr("none") : q(inc.tags));
+    flow.field(tr("Tags"), inc.tags.empty() ? tr("none") : line(inc.tags));
     flow.field(tr("Report prepared"), tr("%1 UTC by %2 from %3").arg(r.preparedAt, r.preparedBy, r.database));
 
     flow.heading(tr("Verdict"));
-    flow.field(tr("Verdict"), q(s.verdict) + (inc.shape.empty() ? QString() : tr(" (shape: %1)").arg(q(inc.shape))));
+    flow.field(tr("Verdict"), line(s.verdict, 40) + (inc.shape.empty() ? QString() : tr(" (shape: %1)").arg(line(inc.shape, 40))));
     flow.field(tr("Confidence"), QLocale().toString(s.confidence * 100.0, 'f', 1) + QStringLiteral(" %"));
     QStringList distances;
     const QMap<QString, double> stored = distancesOf(inc);
     for (auto it = stored.begin(); it != stored.end(); ++it)
       distances << tr("%1: %2").arg(it.key(), QLocale().toString(it.value(), 'f', 4));
     flow.field(tr("Template distances"), distances.isEmpty() ? tr("none stored") : distances.join(QStringLiteral(" · ")));
-    flow.field(tr("Reason"), inc.reason.empty() ? tr("none stored") : q(inc.reason));
+    flow.field(tr("Reason"), inc.reason.empty() ? tr("none stored") : line(inc.reason, 2000));
     report(0.2);
 
     flow.heading(tr("Frames (operator's region outlined)"));
@@ -211,19 +228,14 @@ int IncidentReportWriter::write(const ReportInput& r, const QString& path,
     report(0.6);
 
     flow.heading(tr("Notes"));
-    // Notes are stored verbatim; a word too long for a line (a pasted hash, a hostile note)
-    // is broken anywhere rather than cut off at the margin.
-    const QString notes = q(inc.notes);
-    const bool longWord = std::any_of(notes.begin(), notes.end(), [run = 0](QChar c) mutable {
-      run = c.isSpace() ? 0 : run + 1;
-      return run > 60;
-    });
-    flow.paragraph(notes.isEmpty() ? tr("none") : notes, PageFlow::font(9.5, false), longWord);
+    // Notes are stored verbatim and printed with their line breaks (controls made visible).
+    const QString notes = q(displayText(inc.notes));
+    flow.paragraph(notes.isEmpty() ? tr("none") : notes, PageFlow::font(9.5, false), hasLongWord(notes));
 
     flow.heading(tr("Hashes (SHA-256)"));
-    flow.field(tr("record"), q(inc.recordSha256));
+    flow.field(tr("record"), line(inc.recordSha256, 64));
     for (const incidents::EvidenceBlob& b : inc.evidence)
-      flow.field(q(b.name), tr("%1 · %2 × %3 · %4").arg(q(b.format)).arg(b.width).arg(b.height).arg(q(b.sha256)));
+      flow.field(line(b.name, 64), tr("%1 · %2 × %3 · %4").arg(line(b.format, 16)).arg(b.width).arg(b.height).arg(line(b.sha256, 64)));
     if (!r.evidenceFile.isEmpty()) {
       flow.field(tr("Evidence file"), r.evidenceFile);
       flow.field(tr("Manifest"), r.manifestSha256);
@@ -240,7 +252,9 @@ int IncidentReportWriter::write(const ReportInput& r, const QString& path,
     flow.heading(tr("Audit trail of this incident"));
     if (r.audit.empty()) flow.paragraph(tr("none available"));
     for (const incidents::AuditRow& a : r.audit)
-      flow.paragraph(tr("#%1 %2 %3 %4: %5\nsha256 %6").arg(a.seq).arg(q(a.time), q(a.actor), q(a.action), q(a.detail), q(a.sha256)),
+      flow.paragraph(tr("#%1 %2 %3 %4: %5\nsha256 %6")
+                         .arg(a.seq)
+                         .arg(line(a.time), line(a.actor), line(a.action), line(a.detail, 2000), line(a.sha256, 64)),
                      PageFlow::font(8, false), true);
     pages = flow.pages();
     if (!painter.end()) throw OutputError("the PDF painter failed on " + path.toStdString());

@@ -3,6 +3,8 @@
 
 #include <QEvent>
 #include <QLabel>
+
+#include "vigil/widgets/shown_text.h"
 #include <QListWidget>
 #include <QLocale>
 #include <QVBoxLayout>
@@ -12,6 +14,7 @@ namespace vigil::widgets {
 ZoneAlarmList::ZoneAlarmList(QWidget* parent) : QWidget(parent) {
   status_ = new HeadlineLabel(1.35, this);
   status_->setObjectName(QStringLiteral("zoneStatus"));
+  status_->setTextFormat(Qt::PlainText);  // zone names come from the zones file
   status_->setAlignment(Qt::AlignCenter);
   status_->setWordWrap(true);
   status_->setMargin(6);
@@ -58,8 +61,9 @@ void ZoneAlarmList::clearEntries() {
 
 QString ZoneAlarmList::textOf(const Entry& entry) const {
   const QString time = QLocale().toString(entry.when.time(), QStringLiteral("HH:mm:ss"));
-  return entry.entered ? tr("%1  %2: person %3 entered").arg(time, entry.zone).arg(entry.person)
-                       : tr("%1  %2: person %3 left").arg(time, entry.zone).arg(entry.person);
+  const QString zone = shownLine(entry.zone, 80);
+  return entry.entered ? tr("%1  %2: person %3 entered").arg(time, zone).arg(entry.person)
+                       : tr("%1  %2: person %3 left").arg(time, zone).arg(entry.person);
 }
 
 void ZoneAlarmList::refresh() {
@@ -79,7 +83,7 @@ void ZoneAlarmList::refresh() {
       colours = QStringLiteral("background:#1b5e20; color:#ffffff;");
       break;
     case State::Alarm:
-      text = tr("ALARM: someone in %1").arg(occupied_.join(QStringLiteral(", ")));
+      text = tr("ALARM: someone in %1").arg(shownLine(occupied_.join(QStringLiteral(", ")), 200));
       colours = QStringLiteral("background:#c62828; color:#ffffff;");
       break;
   }

@@ -15,13 +15,16 @@ namespace vigil::widgets {
 VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(8, 6, 8, 6);
+  // The verdict and its reason may come from a stored incident: plain text, never markup.
   title_ = new HeadlineLabel(2.2, this);
+  title_->setTextFormat(Qt::PlainText);
   title_->setAlignment(Qt::AlignCenter);
   title_->setWordWrap(true);
   title_->setAutoFillBackground(true);
   title_->setMargin(6);
   layout->addWidget(title_);
   detail_ = new QLabel(this);
+  detail_->setTextFormat(Qt::PlainText);
   detail_->setAlignment(Qt::AlignHCenter | Qt::AlignTop);
   detail_->setWordWrap(true);
   layout->addWidget(detail_);
@@ -36,6 +39,7 @@ VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent) {
   raiseButton_->hide();
   row->addWidget(raiseButton_, 1);
   incident_ = new QLabel(this);
+  incident_->setTextFormat(Qt::PlainText);
   incident_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   incident_->hide();
   row->addWidget(incident_, 1);

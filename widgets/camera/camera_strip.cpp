@@ -4,6 +4,8 @@
 #include <QPixmap>
 #include <QToolButton>
 
+#include "vigil/widgets/shown_text.h"
+
 namespace vigil::widgets {
 
 CameraStrip::CameraStrip(QWidget* parent) : QWidget(parent) {
@@ -83,11 +85,12 @@ bool CameraStrip::hasThumbnail(int index) const {
 
 void CameraStrip::refresh(int index) {
   Tile& tile = tiles_[index];
-  tile.button->setText(tile.health.isEmpty() ? tile.name
-                                             : tile.name + QLatin1Char('\n') + tile.health);
+  // The camera's name comes from its source (a device, a folder, a configuration).
+  const QString name = shownLine(tile.name, 60);
+  tile.button->setText(tile.health.isEmpty() ? name : name + QLatin1Char('\n') + tile.health);
   tile.button->setStyleSheet(tile.healthy ? QString()
                                           : QStringLiteral("QToolButton { color: #ff5252; }"));
-  tile.button->setToolTip(tile.button->text());
+  tile.button->setToolTip(plainToolTip(tile.button->text()));
 }
 
 }  // namespace vigil::widgets

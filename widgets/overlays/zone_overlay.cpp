@@ -1,6 +1,7 @@
 #include "vigil/widgets/zone_overlay.h"
 
 #include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/shown_text.h"
 
 #include <QPainter>
 #include <QPainterPath>
@@ -75,7 +76,7 @@ void ZoneOverlay::paint(QPainter& painter, const CameraView& view) const {
     QPointF at = onScreen.front();
     for (const QPointF& p : onScreen)
       if (p.y() < at.y()) at = p;
-    const QString& text = drawing_.names[i];
+    const QString text = shownLine(drawing_.names[i], 60);  // a zones file's name, bounded
     QRectF box(at + QPointF(4, -fm.height() - 4), QSizeF(fm.horizontalAdvance(text) + 8, fm.height() + 2));
     box.moveLeft(qBound(0.0, box.left(), view.width() - box.width()));
     box.moveTop(qBound(0.0, box.top(), view.height() - box.height()));
@@ -88,7 +89,7 @@ void ZoneOverlay::paint(QPainter& painter, const CameraView& view) const {
     painter.setBrush(QColor(0, 0, 0, 170));
     painter.drawRect(boxes[k]);
     painter.setPen(shownZones[named[k]].second);
-    painter.drawText(boxes[k], Qt::AlignCenter, drawing_.names[named[k]]);
+    painter.drawText(boxes[k], Qt::AlignCenter, shownLine(drawing_.names[named[k]], 60));
   }
   painter.setBrush(Qt::NoBrush);
   painter.setPen(QPen(QColor(0xb3, 0xe5, 0xfc), 1.5));

@@ -7,6 +7,8 @@
 #include <QDateEdit>
 #include <QHBoxLayout>
 #include <QLabel>
+
+#include "vigil/widgets/shown_text.h"
 #include <QLineEdit>
 #include <QToolButton>
 
@@ -96,7 +98,7 @@ void IncidentFilterBar::setCameras(const QStringList& cameras) {
   const QString current = camera_->currentData().toString();
   const QSignalBlocker block(camera_);
   while (camera_->count() > 1) camera_->removeItem(1);
-  for (const QString& name : cameras) camera_->addItem(name, name);
+  for (const QString& name : cameras) camera_->addItem(shownLine(name, 80), name);  // stored names, shown safely
   const int index = camera_->findData(current);
   camera_->setCurrentIndex(index < 0 ? 0 : index);
   if (index < 0 && !current.isEmpty()) emit filterChanged();

@@ -19,6 +19,7 @@
 #include <QVBoxLayout>
 
 #include "vigil/widgets/normal_map_view.h"
+#include "vigil/widgets/shown_text.h"
 #include "vigil/widgets/verdict_panel.h"
 
 namespace vigil::widgets {
@@ -73,10 +74,12 @@ QTreeWidget* makeTree(QWidget* parent, int columns) {
 IncidentView::IncidentView(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
+  // Every label here shows stored text: plain text, never markup (issue 19).
   title_ = new HeadlineLabel(1.3, this);
+  plainLabel(title_);
   title_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   layout->addWidget(title_);
-  facts_ = new QLabel(this);
+  facts_ = plainLabel(new QLabel(this));
   facts_->setWordWrap(true);
   facts_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   layout->addWidget(facts_);
@@ -92,7 +95,7 @@ IncidentView::IncidentView(QWidget* parent) : QWidget(parent) {
   exportBar_->setMaximumWidth(200);
   exportBar_->hide();
   actions->addWidget(exportBar_);
-  exportText_ = new QLabel(this);
+  exportText_ = plainLabel(new QLabel(this));
   exportText_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   actions->addWidget(exportText_, 1);
   layout->addLayout(actions);
@@ -119,7 +122,8 @@ IncidentView::IncidentView(QWidget* parent) : QWidget(parent) {
 
   auto* notesPage = new QWidget(tabs_);
   auto* notesLayout = new QVBoxLayout(notesPage);
-  tags_ = new QLabel(notesPage);
+  tags_ = plainLabel(new QLabel(notesPage));
+  tags_->setWordWrap(true);
   tags_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   notesLayout->addWidget(tags_);
   notes_ = new QPlainTextEdit(notesPage);
@@ -229,10 +233,10 @@ void IncidentView::setIncident(const IncidentDetails& d) {
   hasIncident_ = true;
   held_ = s.hold;
   review_ = s.review;
-  title_->setText(tr("Incident %1 · %2").arg(s.id).arg(q(s.camera)));
+  title_->setText(tr("Incident %1 · %2").arg(s.id).arg(shownLine(s.camera)));
   // One arg() call: stored text is shown verbatim, even when it holds "%3".
   QString facts = tr("%1 UTC · raised by %2 · region %3×%4 at (%5, %6) · review: %7")
-                      .arg(q(s.time), q(s.operatorName), QString::number(inc.roi.width),
+                      .arg(shownLine(s.time), shownLine(s.operatorName), QString::number(inc.roi.width),
                            QString::number(inc.roi.height), QString::number(inc.roi.x),
                            QString::number(inc.roi.y), reviewText(s.review));
   if (s.hold) facts += tr(" · ON EVIDENCE HOLD");
@@ -240,10 +244,10 @@ void IncidentView::setIncident(const IncidentDetails& d) {
 
   auto* grid = static_cast<QGridLayout*>(framesBox_->layout());
   for (int i = 0; i < d.frames.size(); ++i) {
-    auto* caption = new QLabel(frameTitle(d.frames[i].first), framesBox_);
+    auto* caption = plainLabel(new QLabel(frameTitle(shownLine(d.frames[i].first, 64)), framesBox_));
     auto* picture = new QLabel(framesBox_);
     picture->setPixmap(frameWithRoi(d.frames[i].second, inc.roi, 300));
-    picture->setToolTip(frameTitle(d.frames[i].first));
+    picture->setToolTip(plainToolTip(frameTitle(d.frames[i].first)));
     grid->addWidget(caption, 0, i);
     grid->addWidget(picture, 1, i);
     frameLabels_ << caption << picture;
@@ -257,17 +261,19 @@ void IncidentView::setIncident(const IncidentDetails& d) {
                           .arg(d.maps.height())
                           .arg(QLocale().toString(100.0 * d.maps.validFraction(), 'f', 0)));
   }
-  verdict_->showVerdict(q(s.verdict), s.confidence, q(inc.reason), d.distances);
+  verdict_->showVerdict(shownLine(s.verdict, 40), s.confidence, shownLine(inc.reason, 400), d.distances);
 
-  tags_->setText(tr("Tags: %1").arg(inc.tags.empty() ? tr("none") : q(inc.tags)));
+  tags_->setText(tr("Tags: %1").arg(inc.tags.empty() ? tr("none") : shownLine(inc.tags, 500)));
   notes_->setPlainText(q(inc.notes));
 
-  auto* record = new QTreeWidgetItem(hashes_, {tr("record"), tr("canonical row"), QString(), q(inc.recordSha256)});
-  record->setToolTip(3, q(inc.recordSha256));
+  auto* record =
+      new QTreeWidgetItem(hashes_, {tr("record"), tr("canonical row"), QString(), shownLine(inc.recordSha256, 64)});
+  record->setToolTip(3, plainToolTip(shownLine(inc.recordSha256, 64)));
   for (const incidents::EvidenceBlob& b : inc.evidence) {
     auto* item = new QTreeWidgetItem(
-        hashes_, {q(b.name), q(b.format), tr("%1 × %2").arg(b.width).arg(b.height), q(b.sha256)});
-    item->setToolTip(3, q(b.sha256));
+        hashes_, {shownLine(b.name, 64), shownLine(b.format, 16), tr("%1 × %2").arg(b.width).arg(b.height),
+                  shownLine(b.sha256, 64)});
+    item->setToolTip(3, plainToolTip(shownLine(b.sha256, 64)));
   }
   // The hashes in full (the last column takes the rest of the width), in a fixed-pitch font.
   const QFont fixed = QFontDatabase::systemFont(QFontDatabase::FixedFont);
@@ -275,8 +281,8 @@ void IncidentView::setIncident(const IncidentDetails& d) {
   for (int c = 0; c < 3; ++c) hashes_->resizeColumnToContents(c);
   for (const incidents::AuditRow& r : d.audit) {
     auto* item = new QTreeWidgetItem(
-        audit_, {QString::number(r.seq), q(r.time), q(r.actor), q(r.action), q(r.detail)});
-    item->setToolTip(4, tr("%1\nsha256 %2\nprevious %3").arg(q(r.detail), q(r.sha256), q(r.prevSha256)));
+        audit_, {QString::number(r.seq), shownLine(r.time), shownLine(r.actor), shownLine(r.action), shownLine(r.detail)});
+    item->setToolTip(4, plainToolTip(tr("%1\nsha256 %2\nprevious %3").arg(q(r.detail), q(r.sha256), q(r.prevSha256))));
   }
   for (int c = 0; c < 4; ++c) audit_->resizeColumnToContents(c);
   updateActions();

@@ -3,6 +3,8 @@
 #include <QEvent>
 #include <QFormLayout>
 #include <QLabel>
+
+#include "vigil/widgets/shown_text.h"
 #include <QLocale>
 
 namespace vigil::widgets {
@@ -13,6 +15,7 @@ StationPanel::StationPanel(QWidget* parent) : QWidget(parent) {
   auto addRow = [this](QLabel*& label, QLabel*& value) {
     label = new QLabel(this);
     value = new QLabel(this);
+    value->setTextFormat(Qt::PlainText);  // the source's name comes from outside
     value->setTextInteractionFlags(Qt::TextSelectableByMouse);
     form_->addRow(label, value);
   };
@@ -61,7 +64,7 @@ void StationPanel::refresh() {
     return;
   }
   const QLocale locale;
-  source_->setText(info_.sourceName.isEmpty() ? dash : info_.sourceName);
+  source_->setText(info_.sourceName.isEmpty() ? dash : shownLine(info_.sourceName, 120));
   scene_->setText(info_.scene.isEmpty() ? dash : info_.scene);
   seed_->setText(info_.scene.isEmpty() ? dash : QString::number(info_.seed));
   size_->setText(info_.frameSize.isEmpty()

@@ -230,7 +230,10 @@ bool VpCheck::recordCheck() {
   QDir().mkpath(QFileInfo(logFile_).absolutePath());
   QFile f(logFile_);
   const QByteArray line = QJsonDocument(entry).toJson(QJsonDocument::Compact) + '\n';
-  if (!f.open(QIODevice::Append | QIODevice::WriteOnly) || f.write(line) != line.size() || !f.flush()) {
+  // The log is owner-only (mode 600), like every file the station writes.
+  if (!f.open(QIODevice::Append | QIODevice::WriteOnly) ||
+      !f.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner) || f.write(line) != line.size() ||
+      !f.flush()) {
     showText(tr("The check was not recorded: %1").arg(f.errorString()), true);
     return false;
   }

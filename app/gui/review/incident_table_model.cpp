@@ -7,6 +7,8 @@
 
 #include <exception>
 
+#include "vigil/widgets/shown_text.h"
+
 namespace vigil::gui {
 
 namespace {
@@ -44,7 +46,7 @@ QString verdictText(const std::string& verdict) {
   if (verdict == "knife") return IncidentTableModel::tr("knife");
   if (verdict == "umbrella") return IncidentTableModel::tr("umbrella");
   if (verdict == "uncertain") return IncidentTableModel::tr("uncertain");
-  return QString::fromStdString(verdict);
+  return widgets::shownLine(verdict, 40);  // another analysis label, as stored
 }
 
 }  // namespace
@@ -203,13 +205,14 @@ QVariant IncidentTableModel::data(const QModelIndex& index, int role) const {
   if (role == Qt::DisplayRole) {
     switch (index.column()) {
       case Id: return QString::number(s->id);
-      case Time: return QString::fromStdString(s->time).replace(QLatin1Char('T'), QLatin1Char(' '));
-      case Camera: return QString::fromStdString(s->camera);
+      // Stored text: controls, bidi overrides and length made harmless (cells are plain text).
+      case Time: return widgets::shownLine(s->time).replace(QLatin1Char('T'), QLatin1Char(' '));
+      case Camera: return widgets::shownLine(s->camera);
       case Verdict: return verdictText(s->verdict);
       case Confidence: return QLocale().toString(s->confidence * 100.0, 'f', 0) + QStringLiteral(" %");
       case Review: return reviewText(s->review);
       case Hold: return s->hold ? tr("hold") : QString();
-      case Operator: return QString::fromStdString(s->operatorName);
+      case Operator: return widgets::shownLine(s->operatorName);
       default: return {};
     }
   }

@@ -201,6 +201,7 @@ class Incidents(unittest.TestCase):
             data = f.read()
         self.assertTrue(data.startswith(b"%PDF"), data[:16])
         self.assertGreater(len(data), 20000)  # frames and maps are drawn, not only text
+        self.assertEqual(stat.S_IMODE(os.stat(pdf).st_mode), 0o600)  # like the evidence file
         self.assertGreaterEqual(res["pdf_pages"], 1)
         import hashlib
         self.assertEqual(res["pdf_sha256"], hashlib.sha256(data).hexdigest())

@@ -21,6 +21,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <filesystem>
 
 namespace {
 
@@ -81,6 +82,8 @@ TEST_F(VpCheckTest, HandDrawnRailsMeetTheDetectedTracksVpAndTheCheckIsLogged) {
   ASSERT_TRUE(f.open(QIODevice::ReadOnly));
   const QList<QByteArray> lines = f.readAll().split('\n');
   ASSERT_EQ(lines.size(), 3);  // two entries and the final newline
+  EXPECT_EQ(std::filesystem::status(log.toStdString()).permissions(),
+            std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);  // mode 600
   const QJsonObject e = QJsonDocument::fromJson(lines[0]).object();
   EXPECT_EQ(e.value(QStringLiteral("camera")).toString(), QStringLiteral("platform 1"));
   EXPECT_EQ(e.value(QStringLiteral("technician")).toString(), QStringLiteral("tech"));

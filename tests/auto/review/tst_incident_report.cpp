@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <filesystem>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -99,6 +100,8 @@ TEST_F(IncidentReportTest, TheReportIsWrittenOnceAndAudited) {
   ASSERT_TRUE(f.open(QIODevice::ReadOnly));
   EXPECT_EQ(f.read(5), QByteArray("%PDF-"));
   EXPECT_GT(f.size(), 20000);
+  EXPECT_EQ(std::filesystem::status(pdf.toStdString()).permissions(),
+            std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);  // 600, like the evidence file
   ASSERT_FALSE(progress.empty());
   EXPECT_DOUBLE_EQ(progress.back(), 1.0);
   EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
@@ -107,6 +110,27 @@ TEST_F(IncidentReportTest, TheReportIsWrittenOnceAndAudited) {
     audited = audited || (a.action == "report" && a.detail.find(r.sha256.toStdString()) != std::string::npos);
   EXPECT_TRUE(audited);
   EXPECT_THROW(report::writeReportFromStore(*store, *sup, id, pdf, std::nullopt), vigil::InputError);
+  EXPECT_TRUE(store->verify().ok());
+}
+
+// Issue 19: HTML, a right-to-left override, control characters and 10,000 characters in
+// the camera, tags and notes. QPainter never reads markup; the report shows each field
+// bounded and breaks long words, so it stays a few pages and is written owner-only.
+TEST_F(IncidentReportTest, HostileStoredTextKeepsTheReportShort) {
+  vigil::app::DemoIncidentOptions demo;
+  demo.width = 64;
+  demo.height = 48;
+  NewIncident hostile = vigil::app::makeDemoIncident(1, demo);
+  hostile.camera = "<b>cam</b> \u202Egpj.exe " + std::string(10000, 'C');
+  hostile.tags = "<i>tag</i>,\x1b[31mred," + std::string(10000, 'T');
+  hostile.notes = "<script>alert(1)</script> \u202Eevil\n" + std::string(10000, 'N');
+  const std::int64_t hostileId = store->insert(*op, hostile);
+  const QString pdf = file("hostile.pdf");
+  const report::ReportResult r = report::writeReportFromStore(*store, *sup, hostileId, pdf, std::nullopt);
+  EXPECT_GE(r.pages, 1);
+  EXPECT_LE(r.pages, 6);  // the 10,000-character notes take about two pages; the fields one line each
+  EXPECT_EQ(std::filesystem::status(pdf.toStdString()).permissions(),
+            std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
   EXPECT_TRUE(store->verify().ok());
 }
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QLabel>
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
@@ -162,3 +163,48 @@ TEST_F(IncidentViewTest, ErrorsAndLoadingReplaceTheIncident) {
 }
 
 }  // namespace
+
+// Issue 19: a supervisor's adversary stores HTML, a right-to-left override, control
+// characters and 10,000 characters in every text field. Nothing is read as markup, nothing
+// reorders or breaks the layout.
+TEST_F(IncidentViewTest, HostileStoredTextIsShownAsHarmlessPlainText) {
+  const std::string html = "<b>bold</b><img src=x><a href='http://x'>link</a>";
+  const std::string rtl = "invoice \u202Egpj.exe";
+  const std::string controls = "bell\a esc\x1b[31m new\nline";
+  IncidentDetails d = details();
+  d.incident.summary.camera = html + std::string(10000, 'W');
+  d.incident.summary.operatorName = rtl;
+  d.incident.tags = controls;
+  d.incident.reason = html;
+  d.audit[0].detail = html + " " + rtl + " " + controls;
+  IncidentView view;
+  view.resize(1200, 800);
+  view.setIncident(d);
+  view.show();
+  QApplication::processEvents();
+
+  bool sawCamera = false, sawOperator = false, sawTags = false;
+  for (const QLabel* label : view.findChildren<QLabel*>()) {
+    const QString t = label->text();
+    if (!t.contains(QLatin1String("<b>")) && !t.contains(QLatin1String("gpj.exe")) && !t.contains(QLatin1String("bell")))
+      continue;
+    EXPECT_EQ(label->textFormat(), Qt::PlainText) << t.left(80).toStdString();
+    EXPECT_FALSE(t.contains(QChar(0x202E))) << "an RTL override reached a label";
+    EXPECT_FALSE(t.contains(QLatin1Char('\x1b')) || t.contains(QLatin1Char('\a'))) << t.left(80).toStdString();
+    if (t.contains(QLatin1String("bell"))) EXPECT_FALSE(t.contains(QLatin1Char('\n')));  // the tags: one line
+    EXPECT_LE(t.size(), 700) << "a stored text was shown at full length";
+    sawCamera = sawCamera || t.contains(QLatin1String("<b>bold</b>"));
+    sawOperator = sawOperator || t.contains(QStringLiteral("invoice \uFFFDgpj.exe"));
+    sawTags = sawTags || t.contains(QStringLiteral("esc\u241b[31m new\u2424line"));
+  }
+  EXPECT_TRUE(sawCamera && sawOperator && sawTags);
+  EXPECT_TRUE(view.titleText().endsWith(QStringLiteral("\u2026")));
+  // The window keeps a sane width: a 10,000-character name is elided, not laid out.
+  EXPECT_LT(view.minimumSizeHint().width(), 4000);
+  // The audit row and its tooltip: plain text, with the markup escaped in the tooltip.
+  const QTreeWidgetItem* audit = view.auditTree()->topLevelItem(0);
+  EXPECT_TRUE(audit->text(4).startsWith(QString::fromStdString(html)));
+  EXPECT_FALSE(audit->text(4).contains(QChar(0x202E)));
+  EXPECT_TRUE(audit->toolTip(4).contains(QLatin1String("&lt;b&gt;bold&lt;/b&gt;")));
+  EXPECT_FALSE(audit->toolTip(4).contains(QLatin1String("<img")));
+}
