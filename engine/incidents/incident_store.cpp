@@ -2,6 +2,7 @@
 
 #include <sodium.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -83,8 +84,14 @@ EvidenceBlob encodeImage(const EvidenceImage& image) {
   return blob;
 }
 
-std::string hashPassword(const std::string& password) {
+// The password policy: 8 to 4096 characters, and not the user's own name (in any case).
+std::string hashPassword(const std::string& name, const std::string& password) {
   checkInput(password.size() >= 8, "a password needs at least 8 characters");
+  const auto lower = [](std::string t) {
+    for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return t;
+  };
+  checkInput(lower(password) != lower(name), "a password may not be the user's name");
   checkInput(password.size() <= 4096, "a password may have at most 4096 characters");
   char out[crypto_pwhash_STRBYTES];
   if (crypto_pwhash_str(out, password.data(), password.size(), crypto_pwhash_OPSLIMIT_INTERACTIVE,
@@ -135,6 +142,13 @@ IncidentStore::~IncidentStore() {
 int IncidentStore::schemaVersion() const { return detail::schemaVersion(db_); }
 
 std::string IncidentStore::now() const { return options_.clock ? options_.clock() : detail::utcNow(); }
+
+std::string IncidentStore::workstationName() const {
+  if (!options_.workstation.empty()) return options_.workstation;
+  char host[256] = {};
+  if (::gethostname(host, sizeof host - 1) != 0 || host[0] == 0) return "unknown";
+  return host;
+}
 
 void IncidentStore::setMaxPageCount(std::int64_t pages) {
   exec(db_, "PRAGMA max_page_count = " + std::to_string(pages), "setting the page limit");
@@ -217,7 +231,7 @@ bool IncidentStore::hasUsers() const {
 
 Actor IncidentStore::bootstrapUser(const std::string& name, Role role, const std::string& password) {
   checkName(name);
-  const std::string hash = hashPassword(password);
+  const std::string hash = hashPassword(name, password);
   Transaction t(db_);
   if (hasUsers()) throw PermissionError("the database already has users; log in as an admin to add one");
   Statement insert(db_, "INSERT INTO users (name, role, password_hash, created) VALUES (?, ?, ?, ?)");
@@ -246,14 +260,16 @@ Actor IncidentStore::login(const std::string& name, const std::string& password)
   // The slow Argon2id check runs outside the write transaction.
   const bool good = role && !locked &&
                     crypto_pwhash_str_verify(hash.c_str(), password.data(), password.size()) == 0;
+  // Every login and failed login names the workstation it came from.
+  const std::string at = " at workstation " + workstationName();
   Transaction t(db_);
   if (!role) {
-    appendAudit(name, "failed login", std::nullopt, "unknown user");
+    appendAudit(name, "failed login", std::nullopt, "unknown user" + at);
     t.commit();
     throw AuthError("unknown user \"" + name + "\"");
   }
   if (locked) {
-    appendAudit(name, "failed login", std::nullopt, "account locked");
+    appendAudit(name, "failed login", std::nullopt, "account locked" + at);
     t.commit();
     throw AuthError("user \"" + name + "\" is locked after " + std::to_string(kMaxFailedLogins) +
                     " failed logins; an admin must set a new password (incidents users passwd)");
@@ -268,7 +284,7 @@ Actor IncidentStore::login(const std::string& name, const std::string& password)
     const bool nowLocked = u.integer(1) != 0;
     u.run();
     appendAudit(name, "failed login", std::nullopt,
-                "wrong password (" + std::to_string(failed) + " in a row)" + (nowLocked ? "; account locked" : ""));
+                "wrong password (" + std::to_string(failed) + " in a row)" + (nowLocked ? "; account locked" : "") + at);
     t.commit();
     throw AuthError(nowLocked ? "wrong password for \"" + name + "\"; the account is now locked"
                               : "wrong password for \"" + name + "\"");
@@ -276,7 +292,7 @@ Actor IncidentStore::login(const std::string& name, const std::string& password)
   Statement u(db_, "UPDATE users SET failed_attempts = 0 WHERE name = ?");
   u.bind(1, name);
   u.run();
-  appendAudit(name, "login", std::nullopt, std::string("role ") + toString(*role));
+  appendAudit(name, "login", std::nullopt, std::string("role ") + toString(*role) + at);
   t.commit();
   return Actor(this, name, *role, cameras);
 }
@@ -285,7 +301,7 @@ void IncidentStore::addUser(const Actor& actor, const std::string& name, Role ro
                             const std::string& password, const std::string& cameras) {
   requireRole(actor, Role::Admin, "add users");
   checkName(name);
-  const std::string hash = hashPassword(password);
+  const std::string hash = hashPassword(name, password);
   Transaction t(db_);
   Statement exists(db_, "SELECT 1 FROM users WHERE name = ?");
   exists.bind(1, name);
@@ -318,7 +334,7 @@ void IncidentStore::setPassword(const Actor& actor, const std::string& name, con
     requireRole(actor, Role::Admin, "set another user's password");
   else
     requireActor(actor);
-  const std::string hash = hashPassword(password);
+  const std::string hash = hashPassword(name, password);
   Transaction t(db_);
   Statement u(db_, "UPDATE users SET password_hash = ?, failed_attempts = 0, locked = 0 WHERE name = ?");
   u.bind(1, hash).bind(2, name);

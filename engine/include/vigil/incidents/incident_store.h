@@ -16,8 +16,9 @@
 //     operator/technician: create, list, view, add notes (restricted users: their cameras)
 //     supervisor:          + review, escalate, hold, export, purge, audit trail
 //     admin:               + users (add, roles, passwords, unlock)
-// - Passwords: Argon2id (crypto_pwhash_str, interactive limits); an account locks after
-//   kMaxFailedLogins consecutive failures until an admin sets a new password.
+// - Passwords: Argon2id (crypto_pwhash_str, interactive limits), 8 to 4096 characters and
+//   not the user's name; an account locks after kMaxFailedLogins consecutive failures until
+//   an admin sets a new password. Logins and failed logins are audited with the workstation.
 
 #include <cstdint>
 #include <functional>
@@ -60,6 +61,8 @@ struct StoreOptions {
   int migrateUpTo = -1;
   // UTC time source, ISO 8601 with milliseconds and 'Z'. Unset: the system clock.
   std::function<std::string()> clock;
+  // The workstation named in the audit of every login and failed login. Empty: the host name.
+  std::string workstation;
 };
 
 struct VerifyReport {
@@ -99,6 +102,8 @@ class IncidentStore {
   int schemaVersion() const;
   // UTC now from the store's clock.
   std::string now() const;
+  // StoreOptions::workstation, or the host name.
+  std::string workstationName() const;
 
   // ---- users
   bool hasUsers() const;

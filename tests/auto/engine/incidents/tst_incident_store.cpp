@@ -206,6 +206,40 @@ TEST(IncidentStore, LocksOutAfterFiveFailuresUntilAdminResets) {
   EXPECT_NO_THROW(s.as("sup"));
 }
 
+TEST(IncidentStore, PasswordPolicyAndLoginsAuditedWithTheWorkstation) {
+  TempDir dir;
+  StoreOptions o;
+  o.workstation = "control-room-3";
+  Station s(dir.file("log.db"), o);
+  Actor root = s.as("root");
+  // Too short, or the user's own name in any case: refused, nothing stored.
+  EXPECT_THROW(s.store.addUser(root, "newcomer", Role::Operator, "short"), vigil::InputError);
+  EXPECT_THROW(s.store.addUser(root, "Controller", Role::Operator, "controller"), vigil::InputError);
+  EXPECT_THROW(s.store.setPassword(root, "op", "OP"), vigil::InputError);
+  EXPECT_THROW(s.store.login("Controller", "controller"), AuthError);  // was never added
+  s.store.addUser(root, "operator1", Role::Operator, "operator1 on duty");  // containing it is fine
+  EXPECT_THROW(s.store.setPassword(root, "operator1", "Operator1"), vigil::InputError);
+  EXPECT_NO_THROW(s.store.login("operator1", "operator1 on duty"));
+  EXPECT_THROW(s.store.login("op", "wrong password"), AuthError);
+  int named = 0, logins = 0;
+  for (const AuditRow& r : s.store.audit(root)) {
+    if (r.action != "login" && r.action != "failed login") continue;
+    ++logins;
+    named += r.detail.find("at workstation control-room-3") != std::string::npos;
+  }
+  EXPECT_GE(logins, 4);
+  EXPECT_EQ(named, logins);
+  // Without a name given, the host's name.
+  TempDir other;
+  Station t(other.file("log.db"));
+  EXPECT_THROW(t.store.login("nobody", kPassword), AuthError);
+  const std::string expected = "unknown user at workstation " + t.store.workstationName();
+  EXPECT_NE(t.store.workstationName(), "");
+  bool found = false;
+  for (const AuditRow& r : t.store.audit(t.as("root"))) found = found || (r.action == "failed login" && r.detail == expected);
+  EXPECT_TRUE(found) << expected;
+}
+
 TEST(IncidentStore, HostileStringsAreStoredVerbatim) {
   TempDir dir;
   Station s(dir.file("log.db"));
