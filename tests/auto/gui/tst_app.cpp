@@ -8,6 +8,7 @@
 
 #include <QCoreApplication>
 #include <cstdlib>
+#include <filesystem>
 #include <QDir>
 #include <QFileInfo>
 #include <QImage>
@@ -142,6 +143,9 @@ TEST_F(AppTest, ScreenshotOfTheLiveStation) {
   EXPECT_EQ(run.exitCode, 0) << run.err.toStdString();
   ASSERT_TRUE(QFileInfo::exists(file));
   expectStationScreenshot(file);
+  // The workstation creates its files owner-only (umask 077), whatever the caller's umask.
+  EXPECT_EQ(std::filesystem::status(file.toStdString()).permissions(),
+            std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
   // A screenshot run leaves the operator's window layout alone.
   EXPECT_FALSE(QFileInfo::exists(configHome() + QStringLiteral("/Vigil/vigil.conf")));
 }
