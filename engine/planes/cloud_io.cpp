@@ -204,8 +204,11 @@ std::vector<Eigen::Vector3f> loadDepthPng(const std::string& path, const std::op
       const std::uint16_t mm = depth.at<std::uint16_t>(v, u);
       if (mm == 0) continue;  // no reading
       const double z = mm / 1000.0;
-      out.emplace_back(static_cast<float>((u - k->cx) * z / k->fx), static_cast<float>(-(v - k->cy) * z / k->fy),
-                       static_cast<float>(-z));
+      const Eigen::Vector3f p(static_cast<float>((u - k->cx) * z / k->fx), static_cast<float>(-(v - k->cy) * z / k->fy),
+                              static_cast<float>(-z));
+      // Dropped like the other formats' non-finite points: a principal point like 3e300
+      // (found by fuzzing) gives coordinates beyond a float.
+      if (p.allFinite()) out.push_back(p);
     }
   return out;
 }

@@ -164,6 +164,9 @@ TEST(CloudIo, DepthPngIsBackProjectedIntoTheCameraFrame) {
   EXPECT_NEAR(p[0].z(), -2.0, 1e-6);               // in front of the camera: z = -depth
   EXPECT_THROW(loadCloud(png), InputError) << "a depth image needs intrinsics";
   EXPECT_THROW(loadCloud(png, DepthIntrinsics{0, 500, 2, 1.5}), InputError);
+  // Found by fuzzing: a principal point of 3e300 gave infinite points; they are dropped, and
+  // with none left the file is refused.
+  EXPECT_THROW(loadCloud(png, DepthIntrinsics{12, 12, 5.5, 3.3e300}), InputError);
   cv::Mat eight(4, 6, CV_8UC1, cv::Scalar(7));
   ASSERT_TRUE(cv::imwrite(png, eight));
   EXPECT_THROW(loadCloud(png, DepthIntrinsics{500, 500, 2, 1.5}), InputError) << "8-bit is not depth";
