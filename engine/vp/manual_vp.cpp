@@ -32,7 +32,8 @@ ManualVp vpFromSegments(const std::vector<cv::Vec4d>& segments, int width, int h
     lengths.push_back(len);
   }
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeFullV);
-  const Eigen::Vector3d sv = svd.singularValues();
+  // min(lines, 3) singular values: two lines give two (ASan: a Vector3d read past them).
+  const Eigen::VectorXd sv = svd.singularValues();
   // All lines through one pair of points: the two smallest singular values vanish together.
   checkInput(sv(1) > 1e-9 * std::max(1.0, sv(0)), "the lines lie on one line; draw lines along different edges");
   Eigen::Vector3d h = svd.matrixV().col(2);
