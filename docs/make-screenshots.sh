@@ -31,4 +31,5 @@ shoot operator-verdict --scene knife --demo          # click to verdict on the h
 shoot operator-umbrella --scene umbrella --demo
 shoot technician-commissioning --view commissioning --demo
 shoot supervisor-review --view review --demo
+shoot admin-users --view users --demo
 ls -l "$out"

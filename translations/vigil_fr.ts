@@ -39,6 +39,18 @@
         <source>--view commissioning with --screenshot needs --demo (a scripted run has nobody to log in)</source>
         <translation>--view commissioning avec --screenshot demande --demo (une exécution scriptée n&apos;a personne pour se connecter)</translation>
     </message>
+    <message>
+        <source>the demo users have no admin</source>
+        <translation>les utilisateurs de démonstration n&apos;ont pas d&apos;administrateur</translation>
+    </message>
+    <message>
+        <source>the users window listed no user within %1 s</source>
+        <translation>la fenêtre des utilisateurs n&apos;a listé aucun utilisateur en %1 s</translation>
+    </message>
+    <message>
+        <source>--view users with --screenshot needs --demo (a scripted run has nobody to log in)</source>
+        <translation>--view users avec --screenshot demande --demo (une exécution scriptée n&apos;a personne pour se connecter)</translation>
+    </message>
 </context>
 <context>
     <name>vigil::Functionality</name>
@@ -386,12 +398,12 @@
         <translation>écran</translation>
     </message>
     <message>
-        <source>The screen to show: operator (default), review (the supervisor&apos;s incident review; with --demo as the demo supervisor on demo incidents) or commissioning (the technician&apos;s zones and VP check; with --demo on a rendered station picture).</source>
-        <translation>L&apos;écran à afficher&#xa0;: operator (par défaut), review (la revue des incidents du superviseur&#xa0;; avec --demo, en superviseur de démonstration sur des incidents de démonstration) ou commissioning (les zones et la vérification des points de fuite du technicien&#xa0;; avec --demo, sur une image rendue de la station).</translation>
+        <source>The screen to show: operator (default), review (the supervisor&apos;s incident review; with --demo as the demo supervisor on demo incidents), commissioning (the technician&apos;s zones and VP check; with --demo on a rendered station picture) or users (the admin&apos;s users window; with --demo on the demo users).</source>
+        <translation>L&apos;écran à afficher&#xa0;: operator (par défaut), review (la revue des incidents du superviseur&#xa0;; avec --demo, en superviseur de démonstration sur des incidents de démonstration), commissioning (les zones et la vérification des points de fuite du technicien&#xa0;; avec --demo, sur une image rendue de la station) ou users (la fenêtre des utilisateurs de l&apos;administrateur&#xa0;; avec --demo, sur les utilisateurs de démonstration).</translation>
     </message>
     <message>
-        <source>unknown view &apos;%1&apos; (operator, review or commissioning)</source>
-        <translation>vue «&#xa0;%1&#xa0;» inconnue (operator, review ou commissioning)</translation>
+        <source>unknown view &apos;%1&apos; (operator, review, commissioning or users)</source>
+        <translation>vue «&#xa0;%1&#xa0;» inconnue (operator, review, commissioning ou users)</translation>
     </message>
 </context>
 <context>

@@ -34,8 +34,9 @@ CommandLine::CommandLine()
                "& analyse; with --screenshot, save the window once the result is shown.")),
       view_(QStringLiteral("view"),
             tr("The screen to show: operator (default), review (the supervisor's incident "
-               "review; with --demo as the demo supervisor on demo incidents) or commissioning "
-               "(the technician's zones and VP check; with --demo on a rendered station picture)."),
+               "review; with --demo as the demo supervisor on demo incidents), commissioning "
+               "(the technician's zones and VP check; with --demo on a rendered station picture) "
+               "or users (the admin's users window; with --demo on the demo users)."),
             tr("screen"), QStringLiteral("operator")) {
   parser_.setApplicationDescription(
       tr("Vigil, the CCTV control room workstation: the live camera, its lights and the "
@@ -152,8 +153,8 @@ CommandLine::Action CommandLine::parse(const QStringList& arguments) {
   options_.demo = parser_.isSet(demo_);
   options_.view = parser_.value(view_);
   if (options_.view != QLatin1String("operator") && options_.view != QLatin1String("review") &&
-      options_.view != QLatin1String("commissioning")) {
-    error_ = tr("unknown view '%1' (operator, review or commissioning)").arg(options_.view);
+      options_.view != QLatin1String("commissioning") && options_.view != QLatin1String("users")) {
+    error_ = tr("unknown view '%1' (operator, review, commissioning or users)").arg(options_.view);
     return Action::Error;
   }
   return Action::Run;

@@ -139,6 +139,12 @@ int main(int argc, char** argv) {
     return vigil::gui::runCommissioningDemo(options.screenshotPath, options.timeoutSeconds);
   if (options.view == QLatin1String("review") && options.demo)
     return vigil::gui::runReviewDemo(options.screenshotPath, options.timeoutSeconds);
+  // The admin's users window on the demo users.
+  if (options.view == QLatin1String("users") && screenshotRun && !options.demo)
+    return badUsage(QCoreApplication::translate("main", "--view users with --screenshot needs --demo "
+                                                        "(a scripted run has nobody to log in)"));
+  if (options.view == QLatin1String("users") && options.demo)
+    return vigil::gui::runUsersDemo(options.screenshotPath, options.timeoutSeconds);
 
   // The incident log, zones and commissioning logs live in the data folder: without a
   // writable one nothing could be kept, so the workstation says so and does not start.
@@ -183,6 +189,9 @@ int main(int argc, char** argv) {
     if (options.view == QLatin1String("review"))
       QObject::connect(&session, &vigil::gui::SessionController::sessionStarted, &session,
                        &vigil::gui::SessionController::openReview);
+    if (options.view == QLatin1String("users"))
+      QObject::connect(&session, &vigil::gui::SessionController::sessionStarted, &session,
+                       &vigil::gui::SessionController::openUsers);
   }
   QObject::connect(&app, &QCoreApplication::aboutToQuit, station.get(),
                    &vigil::gui::LiveStation::stop);

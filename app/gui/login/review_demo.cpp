@@ -10,6 +10,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <cstdio>
+#include <functional>
 #include <exception>
 #include <memory>
 #include <optional>
@@ -17,6 +18,7 @@
 #include "demo_incidents.h"
 #include "demo_users.h"
 #include "review_window.h"
+#include "user_admin_window.h"
 #include "vigil/incidents/incident_store.h"
 
 namespace vigil::gui {
@@ -31,7 +33,7 @@ void printError(const QString& text) {
 
 struct Prepared {
   std::shared_ptr<incidents::IncidentStore> store;
-  std::optional<incidents::Actor> supervisor;
+  std::optional<incidents::Actor> actor;  // who the window opens as
   QString error;
 };
 
@@ -50,21 +52,23 @@ Prepared prepare(const QString& path) {
     const auto tree = loadObjectTree(nullptr);
     options.classifier = tree.get();
     for (int i = 0; i < kDemoIncidents; ++i) p.store->insert(op, app::makeDemoIncident(i, options));
-    p.supervisor.emplace(p.store->login(demoSupervisorName().toStdString(), supervisorPassword.toStdString()));
+    p.actor.emplace(p.store->login(demoSupervisorName().toStdString(), supervisorPassword.toStdString()));
     // A reviewed and an escalated incident, one on hold, a note: the screen shows each state.
-    p.store->setReview(*p.supervisor, 2, incidents::ReviewState::Reviewed);
-    p.store->setReview(*p.supervisor, 4, incidents::ReviewState::Escalated);
-    p.store->setHold(*p.supervisor, 4, true);
-    p.store->addNote(*p.supervisor, kDemoIncidents, "demo: checked against camera 2");
+    p.store->setReview(*p.actor, 2, incidents::ReviewState::Reviewed);
+    p.store->setReview(*p.actor, 4, incidents::ReviewState::Escalated);
+    p.store->setHold(*p.actor, 4, true);
+    p.store->addNote(*p.actor, kDemoIncidents, "demo: checked against camera 2");
   } catch (const std::exception& e) {
     p.error = QString::fromUtf8(e.what());
   }
   return p;
 }
 
-}  // namespace
-
-int runReviewDemo(const QString& screenshotPath, int timeoutSeconds) {
+// A window on a temporary incident log that `prepare` fills on the store's thread; with a
+// screenshot file, saved once `ready` (a signal of the window) has fired, then exit.
+template <class Window, class Ready>
+int runDemoWindow(const QString& screenshotPath, int timeoutSeconds, const QString& lateMessage,
+                  std::function<Prepared(const QString&)> prepare, Ready ready, QSize size) {
   QTemporaryDir dir;
   if (!dir.isValid()) {
     printError(QApplication::translate("main", "cannot create a temporary folder: %1").arg(dir.errorString()));
@@ -72,12 +76,12 @@ int runReviewDemo(const QString& screenshotPath, int timeoutSeconds) {
   }
   QThreadPool storeThread;
   storeThread.setMaxThreadCount(1);
-  std::unique_ptr<ReviewWindow> window;
+  std::unique_ptr<Window> window;
   int code = 0;
   QTimer timeout;
   timeout.setSingleShot(true);
-  QObject::connect(&timeout, &QTimer::timeout, [&code, timeoutSeconds] {
-    printError(QApplication::translate("main", "the review screen showed no incident within %1 s").arg(timeoutSeconds));
+  QObject::connect(&timeout, &QTimer::timeout, [&code, lateMessage] {
+    printError(lateMessage);
     code = 1;
     QApplication::exit(1);
   });
@@ -90,9 +94,9 @@ int runReviewDemo(const QString& screenshotPath, int timeoutSeconds) {
       QApplication::exit(1);
       return;
     }
-    window = std::make_unique<ReviewWindow>(p.store, *p.supervisor, &storeThread);
+    window = std::make_unique<Window>(p.store, *p.actor, &storeThread);
     if (!screenshotPath.isEmpty()) {
-      QObject::connect(window.get(), &ReviewWindow::incidentShown, window.get(), [&] {
+      QObject::connect(window.get(), ready, window.get(), [&] {
         // Let the pictures and charts lay out before the grab.
         QTimer::singleShot(500, window.get(), [&] {
           if (!window->grab().save(screenshotPath, "PNG")) {
@@ -102,17 +106,47 @@ int runReviewDemo(const QString& screenshotPath, int timeoutSeconds) {
           QApplication::exit(code);
         });
       }, Qt::SingleShotConnection);
-      window->resize(1900, 1040);
+      window->resize(size);
     }
     window->show();
   });
   if (!screenshotPath.isEmpty()) timeout.start(timeoutSeconds * 1000);
   const QString path = dir.filePath(QStringLiteral("incidents.sqlite"));
-  watcher.setFuture(QtConcurrent::run(&storeThread, [path] { return prepare(path); }));
+  watcher.setFuture(QtConcurrent::run(&storeThread, [path, prepare] { return prepare(path); }));
   const int result = QApplication::exec();
   window.reset();
   storeThread.waitForDone();
   return code != 0 ? code : result;
+}
+
+// The demo users and the admin's login (the users window needs no incidents).
+Prepared prepareUsers(const QString& path) {
+  Prepared p;
+  try {
+    p.store = std::make_shared<incidents::IncidentStore>(path.toStdString());
+    for (const CreatedUser& u : createDemoUsers(*p.store))
+      if (u.role == incidents::Role::Admin) p.actor.emplace(p.store->login(u.name.toStdString(), u.password.toStdString()));
+    if (!p.actor) p.error = QApplication::translate("main", "the demo users have no admin");
+  } catch (const std::exception& e) {
+    p.error = QString::fromUtf8(e.what());
+  }
+  return p;
+}
+
+}  // namespace
+
+int runReviewDemo(const QString& screenshotPath, int timeoutSeconds) {
+  return runDemoWindow<ReviewWindow>(
+      screenshotPath, timeoutSeconds,
+      QApplication::translate("main", "the review screen showed no incident within %1 s").arg(timeoutSeconds),
+      prepare, &ReviewWindow::incidentShown, QSize(1900, 1040));
+}
+
+int runUsersDemo(const QString& screenshotPath, int timeoutSeconds) {
+  return runDemoWindow<UserAdminWindow>(
+      screenshotPath, timeoutSeconds,
+      QApplication::translate("main", "the users window listed no user within %1 s").arg(timeoutSeconds),
+      prepareUsers, &UserAdminWindow::changed, QSize(1100, 700));
 }
 
 }  // namespace vigil::gui

@@ -11,4 +11,9 @@ namespace vigil::gui {
 
 int runReviewDemo(const QString& screenshotPath, int timeoutSeconds);
 
+// `vigil --view users --demo [--screenshot FILE]`: the admin's users window on the simulated
+// station's demo users (random passwords, never shown), in a temporary incident log; the
+// screenshot is saved once the list is loaded.
+int runUsersDemo(const QString& screenshotPath, int timeoutSeconds);
+
 }  // namespace vigil::gui

@@ -221,6 +221,12 @@ TEST_F(AppTest, CommissioningDemoScreenshotShowsTheZones) {
   expectDemoViewAndRefusalWithoutDemo(QStringLiteral("commissioning"), qRgb(0xff, 0xc1, 0x07));
 }
 
+// --view users --demo: the admin's users window on the demo users in a temporary log (the
+// list's dark base is drawn once the users are loaded).
+TEST_F(AppTest, UsersDemoScreenshotShowsTheUsers) {
+  expectDemoViewAndRefusalWithoutDemo(QStringLiteral("users"), qRgb(0x1e, 0x1f, 0x22));
+}
+
 TEST_F(AppTest, UnwritableScreenshotExits2) {
   const QString file = path(QStringLiteral("no/such/folder/shot.png"));
   const ProcessResult run = runApp({QStringLiteral("--screenshot"), file});
