@@ -122,9 +122,11 @@ bool CaptureWorker::openCurrent() {
   info.lightCount = lights_->lightCount();
   for (const hw::SimStationOptions& c : cameras_) info.cameras.push_back(QString::fromStdString(c.cameraName));
   info.cameraIndex = current_;
+  // The lights (all off) before the camera: whoever hears that another camera is live already
+  // knows that the lights of the one before went off.
+  reportLights();
   emit opened(info);
   emit zonesFound(stationZones());
-  reportLights();
   return true;
 }
 
