@@ -65,13 +65,10 @@ AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi, const Ob
       result.error = AnalysisRun::tr("the region lies outside the camera picture");
       return result;
     }
-    RegionAnalysisOptions options;
-    options.photometric = PhotometricOptions::policy();
-    options.photometric.focalPx = set.focalPx;
-    options.photometric.nearDistance = set.nearDistance;
+    RegionAnalysisOptions options = set.analysisOptions();
     options.classifier = tree;
     auto analysis = std::make_shared<RegionAnalysis>(
-        analyseRegion({set.lit, set.ambient, set.lights}, r, options, progress));
+        analyseRegion(set.lightCapture(), r, options, progress));
     result.map = analysis->regionNormals();
     result.validFraction = result.map.validFraction();
     result.analysis = std::move(analysis);

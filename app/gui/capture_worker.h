@@ -6,6 +6,7 @@
 // at a time (frames, lights, analyses) and switchCamera() makes another one live; the others
 // are previewed by CameraPreviews.
 
+#include "vigil/classify/region_analysis.h"
 #include "vigil/core/light.h"
 #include "vigil/hw/frame_source.h"
 #include "vigil/hw/light_controller.h"
@@ -36,6 +37,17 @@ struct CapturedSet {
   double focalPx = 0;          // the camera's focal length, pixels
   double nearDistance = 2.0;   // near lights: the target plane's distance (m)
   double totalMs = 0;
+
+  vigil::LightCapture lightCapture() const { return {lit, ambient, lights}; }
+  // The one set of options the analysis and the live maps solve this set with (the solve
+  // policy and this rig's geometry), so that both show the same normals.
+  vigil::RegionAnalysisOptions analysisOptions() const {
+    vigil::RegionAnalysisOptions o;
+    o.photometric = vigil::PhotometricOptions::policy();
+    o.photometric.focalPx = focalPx;
+    o.photometric.nearDistance = nearDistance;
+    return o;
+  }
 };
 
 class CaptureWorker : public QObject {

@@ -64,12 +64,9 @@ void LiveMapsWorker::process() {
     const cv::Rect r = cv::Rect(roi.x(), roi.y(), roi.width(), roi.height()) & frame;
     if (r.width < 1 || r.height < 1) return;
     // The same solve as Illuminate & analyse (one region analysis), without the verdict.
-    RegionAnalysisOptions options;
-    options.photometric = PhotometricOptions::policy();
-    options.photometric.focalPx = set.focalPx;
-    options.photometric.nearDistance = set.nearDistance;
+    RegionAnalysisOptions options = set.analysisOptions();
     options.decide = false;
-    live.map = analyseRegion({set.lit, set.ambient, set.lights}, r, options).regionNormals();
+    live.map = analyseRegion(set.lightCapture(), r, options).regionNormals();
     live.roi = QRect(r.x, r.y, r.width, r.height);
     live.solveMs = timer.nsecsElapsed() / 1e6;
   } catch (const std::exception& e) {

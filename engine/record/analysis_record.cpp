@@ -6,11 +6,17 @@
 
 namespace vigil {
 
-std::string distancesJson(const ShapeFit& fit) {
+namespace {
+
+nlohmann::json distancesObject(const ShapeFit& fit) {
   nlohmann::json d = nlohmann::json::object();
   for (const auto& [kind, distance] : fit.distances) d[toString(kind)] = distance;
-  return d.dump();
+  return d;
 }
+
+}  // namespace
+
+std::string distancesJson(const ShapeFit& fit) { return distancesObject(fit).dump(); }
 
 VerdictAccount verdictAccountOf(const RegionAnalysis& a) {
   VerdictAccount v;
@@ -99,7 +105,7 @@ std::string analysisJson(const RegionAnalysis& a) {
         {"samples", fit.samples},
         {"tilt_deg", account.tiltDeg},
         {"untilted_cuboid_distance", account.untiltedCuboidDistance}}},
-      {"distances", nlohmann::json::parse(distancesJson(fit))},
+      {"distances", distancesObject(fit)},
       {"metres_per_pixel", a.metresPerPixel}};
   if (a.object) {
     const Functionality& f = *a.object->functionality;
