@@ -539,6 +539,27 @@ Incident IncidentStore::get(const Actor& actor, std::int64_t id, bool withBlobDa
   return inc;
 }
 
+void IncidentStore::recordStationChange(const Actor& actor, const std::string& what,
+                                        const std::string& before, const std::string& after) {
+  requireRole(actor, Role::Technician, "change the station configuration");
+  checkInput(!what.empty(), "a station change needs to say what changed");
+  Transaction t(db_);
+  appendAudit(actor.name(), "station change", std::nullopt, what + ": " + before + " -> " + after);
+  t.commit();
+}
+
+void IncidentStore::recordCameraEvent(const Actor& actor, const std::string& camera, const std::string& event,
+                                      const std::string& atUtc, const std::string& detail) {
+  requireRole(actor, Role::Operator, "record camera events");
+  checkInput(!camera.empty() && !event.empty(), "a camera event needs a camera and an event");
+  checkInput(event.size() <= 32, "a camera event is a short word (offline, online, ...)");
+  if (!maySee(actor, camera)) throw PermissionError("user \"" + actor.name() + "\" may not record events of camera " + camera);
+  Transaction t(db_);
+  appendAudit(actor.name(), "camera " + event, std::nullopt,
+              "camera " + camera + " at " + atUtc + (detail.empty() ? "" : "; " + detail));
+  t.commit();
+}
+
 void IncidentStore::addNote(const Actor& actor, std::int64_t id, const std::string& note) {
   requireRole(actor, Role::Operator, "add notes");
   checkInput(!note.empty(), "the note is empty");

@@ -139,6 +139,17 @@ class IncidentStore {
   // admin, like an export.
   void recordReport(const Actor& actor, std::int64_t id, const std::string& file, const std::string& sha256);
 
+  // ---- station events, not tied to an incident (the supervisor sees them in the audit trail)
+  // A technician's change to the station configuration: audited as "station change" with
+  // "<what>: <before> -> <after>". Technician, supervisor or admin.
+  void recordStationChange(const Actor& actor, const std::string& what, const std::string& before,
+                           const std::string& after);
+  // Something a camera did that the workstation saw (e.g. "offline", "online"), with the UTC
+  // time it happened (ISO 8601, may be earlier than now) and a detail: audited as
+  // "camera <event>". Any logged-in user; a camera-restricted user only for their cameras.
+  void recordCameraEvent(const Actor& actor, const std::string& camera, const std::string& event,
+                         const std::string& atUtc, const std::string& detail);
+
   // Writes one incident as a standalone SQLite evidence file (mode 600) with a signed
   // manifest. Supervisor or admin. Throws InputError for an unknown id or an existing file.
   ExportResult exportIncident(const Actor& actor, std::int64_t id, const std::string& outFile,

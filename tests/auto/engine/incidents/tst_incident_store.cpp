@@ -501,3 +501,27 @@ TEST(IncidentStore, CamerasAndReportsFollowTheRoles) {
   EXPECT_NE(rows.back().detail.find("r.pdf"), std::string::npos);
   EXPECT_TRUE(s.store.verify().ok());
 }
+
+TEST(IncidentStore, StationChangesAndCameraEventsJoinTheAuditChain) {
+  TempDir dir;
+  Station s(dir.file("log.db"));
+  Actor admin = s.as("root");
+  s.store.addUser(admin, "tech", Role::Technician, kPassword);
+  s.store.addUser(admin, "cam1op", Role::Operator, kPassword, "cam1");
+  EXPECT_THROW(s.store.recordStationChange(s.as("op"), "cam1 settle", "80 ms", "120 ms"), PermissionError);
+  s.store.recordStationChange(s.as("tech"), "cam1 settle", "80 ms", "120 ms");
+  s.store.recordCameraEvent(s.as("op"), "cam2", "offline", "2026-12-20T12:03:10.000Z", "no frame for 2 s");
+  EXPECT_THROW(s.store.recordCameraEvent(s.as("cam1op"), "cam2", "online", "2026-12-20T12:03:20.000Z", ""),
+               PermissionError);
+  EXPECT_THROW(s.store.recordCameraEvent(s.as("op"), "", "online", "", ""), vigil::InputError);
+  const auto trail = s.store.audit(admin);
+  std::vector<AuditRow> events;
+  for (const auto& row : trail)
+    if (row.action == "station change" || row.action.rfind("camera ", 0) == 0) events.push_back(row);
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].actor, "tech");
+  EXPECT_EQ(events[0].detail, "cam1 settle: 80 ms -> 120 ms");
+  EXPECT_EQ(events[1].action, "camera offline");
+  EXPECT_EQ(events[1].detail, "camera cam2 at 2026-12-20T12:03:10.000Z; no frame for 2 s");
+  EXPECT_TRUE(s.store.verify().ok());
+}
