@@ -22,6 +22,12 @@ vigil_add_library(vigil_hw_devices
   PUBLIC_DEPS vigil_hw_sim vigil_hw_usb Threads::Threads
   PRIVATE_DEPS opencv_videoio opencv_imgcodecs opencv_imgproc)
 
+# The station configuration and the rigs it builds (every kind of camera and lights).
+vigil_add_library(vigil_hw_station
+  SOURCES station/station_config.cpp station/rig.cpp station/simulated_station.cpp
+  PUBLIC_DEPS vigil_hw_devices
+  PRIVATE_DEPS vigil_hw_libusb nlohmann_json::nlohmann_json)
+
 # libusb stays in this one library.
 vigil_add_library(vigil_hw_libusb
   SOURCES usb/libusb_transport.cpp
@@ -29,4 +35,4 @@ vigil_add_library(vigil_hw_libusb
   PRIVATE_DEPS PkgConfig::LIBUSB)
 
 add_library(vigil_hw INTERFACE)
-target_link_libraries(vigil_hw INTERFACE vigil_hw_sim vigil_hw_devices vigil_hw_libusb)
+target_link_libraries(vigil_hw INTERFACE vigil_hw_sim vigil_hw_devices vigil_hw_libusb vigil_hw_station)

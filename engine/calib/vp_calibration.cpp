@@ -1,6 +1,7 @@
 #include "vigil/calib/vp_calibration.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -127,6 +128,43 @@ double floorDistance(const VpCalibration& k, const Eigen::Vector3d& up, double h
   checkInput(along < -1e-9, "pixel (" + std::to_string(x) + ", " + std::to_string(y) +
                                ") looks at or above the horizon: it sees no floor");
   return (ray * (height / -along)).norm();
+}
+
+}  // namespace vigil
+
+namespace vigil {
+
+StationPose stationPose(const VpCalibration& k, const std::vector<VanishingPoint>& used) {
+  std::vector<std::pair<Eigen::Vector3d, VpLabel>> dirs;
+  for (const auto& vp : used) {
+    if (vp.atInfinity()) continue;
+    dirs.emplace_back(Eigen::Vector3d((vp.x - k.cx) / k.focal, (vp.y - k.cy) / k.focal, 1.0).normalized(), vp.label);
+  }
+  checkInput(dirs.size() >= 2, "a station pose needs two finite VPs");
+  Eigen::Vector3d up = Eigen::Vector3d::Zero(), ground = Eigen::Vector3d::Zero();
+  for (const auto& [d, label] : dirs) {
+    if (label == VpLabel::Vertical && up.isZero()) up = d;
+    else if (label != VpLabel::Vertical && ground.isZero()) ground = d;
+  }
+  if (up.isZero()) up = dirs[0].first.cross(dirs[1].first).normalized();
+  if (ground.isZero()) ground = up.cross(Eigen::Vector3d::UnitX()).normalized();
+  if (up.y() > 0) up = -up;  // up is against the image's down
+  // The ground direction made exactly orthogonal to up, pointing away from the camera.
+  ground = (ground - ground.dot(up) * up).normalized();
+  if (ground.z() < 0) ground = -ground;
+  StationPose pose;
+  const Eigen::Vector3d x = ground.cross(up);
+  pose.cvFromWorld.col(0) = x;
+  pose.cvFromWorld.col(1) = ground;
+  pose.cvFromWorld.col(2) = up;
+  if (dirs.size() >= 3) {
+    double worst = 0;
+    for (std::size_t i = 0; i < dirs.size(); ++i)
+      for (std::size_t j = i + 1; j < dirs.size(); ++j)
+        worst = std::max(worst, std::abs(90.0 - std::acos(std::clamp(std::abs(dirs[i].first.dot(dirs[j].first)), 0.0, 1.0)) * 180.0 / M_PI));
+    pose.orthogonalityErrorDeg = worst;
+  }
+  return pose;
 }
 
 }  // namespace vigil

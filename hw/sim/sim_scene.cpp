@@ -67,6 +67,7 @@ LightRig cameraLightRig(const SceneOptions& o, double halfBaseline, const Eigen:
                         bool nearLights, double intensity) {
   LightRig rig;
   rig.ambient = o.ambient;
+  rig.aim = aimVigil;
   for (const Eigen::Vector3d& offset : lightOffsets(o.lightCount, halfBaseline)) {
     if (nearLights) {
       rig.lights.push_back(LightSource::near(offset, aimVigil, intensity));
@@ -605,6 +606,11 @@ SimScene buildScene(const SceneOptions& options) {
     case SceneKind::Furniture: return buildFurniture(options);
   }
   return buildStation(options);
+}
+
+std::optional<double> floorLevel(SceneKind kind) {
+  if (kind == SceneKind::Station) return kPlatformHeight;
+  return std::nullopt;
 }
 
 }  // namespace vigil::sim

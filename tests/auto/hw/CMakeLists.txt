@@ -14,3 +14,4 @@ add_test(NAME hw/libusb_umockdev COMMAND ${UMOCKDEV_WRAPPER} $<TARGET_FILE:tst_h
 set_tests_properties(hw/libusb_umockdev PROPERTIES TIMEOUT 120)
 vigil_add_test(hw camera_sources SOURCES camera/tst_camera_sources.cpp DEPS vigil_hw opencv_imgcodecs opencv_videoio)
 vigil_add_test(hw camera_probe SOURCES camera/tst_camera_probe.cpp DEPS vigil_hw opencv_imgcodecs opencv_videoio)
+vigil_add_test(hw station_config SOURCES station/tst_station_config.cpp DEPS vigil_hw opencv_imgcodecs)

@@ -52,3 +52,24 @@ double floorDistance(const VpCalibration& calibration, const Eigen::Vector3d& up
                      double x, double y);
 
 }  // namespace vigil
+
+namespace vigil {
+
+// A calibration turned into the station's world frame: z up (against the image's down), y
+// along the ground direction of the first non-vertical VP used (pointing away from the
+// camera), x = y × z. Columns of `cvFromWorld`: the world axes in OpenCV's camera frame.
+struct StationPose {
+  Eigen::Matrix3d cvFromWorld = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d upCv() const { return cvFromWorld.col(2); }
+  // Degrees by which the two VPs used miss being orthogonal for the calibrated focal
+  // length (0 for two VPs: the focal length is chosen to make them so; the third VP of
+  // three shows the disagreement).
+  double orthogonalityErrorDeg = 0;
+};
+
+// `used` are the VPs the calibration came from (as calibrateFromDetectedVps gives them).
+// The vertical one, if any, gives up; otherwise up is the normal of the two ground
+// directions. Throws InputError when fewer than two are finite.
+StationPose stationPose(const VpCalibration& calibration, const std::vector<VanishingPoint>& used);
+
+}  // namespace vigil

@@ -27,6 +27,8 @@ struct LightRig {
   // Near lights only: a spotlight's beam, a Gaussian in the angle off the aim axis with this
   // standard deviation (degrees); 0 = no beam shaping.
   double beamSigmaDeg = 0.0;
+  // The point the rig's lights are aimed at (Vigil camera frame, m), as mounted.
+  Eigen::Vector3d aim = Eigen::Vector3d(0, 0, -3);
 };
 
 struct SensorModel {

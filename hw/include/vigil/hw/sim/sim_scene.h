@@ -97,6 +97,10 @@ struct SimScene {
   std::vector<Eigen::Vector3d> bandOutline;
 };
 
+// The height (world z, m) of the floor people stand on: the station's platform top; none
+// for scenes without a floor of their own (board, knife, umbrella, furniture).
+std::optional<double> floorLevel(SceneKind kind);
+
 // Builds a scene. Throws InputError on invalid options.
 SimScene buildScene(const SceneOptions& options);
 

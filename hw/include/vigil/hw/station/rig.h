@@ -1,0 +1,77 @@
+#pragma once
+// A camera's rig, built from its entry in the station configuration: the frame source, the
+// lights (switched through a watchdog, relays mapped to light numbers) and the geometry the
+// photometric solve needs, all from what the technician commissioned. The simulated station
+// is one kind of source among the others; its ground truth is reachable only through
+// simulation(), for the demo script and the tests.
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vigil/core/light.h"
+#include "vigil/hw/frame_source.h"
+#include "vigil/hw/light_controller.h"
+#include "vigil/hw/station/station_config.h"
+
+namespace vigil::hw {
+
+class SimStation;
+class UsbTransport;
+
+// Where the rig's devices come from; tests inject a fake USB transport here.
+struct RigDevices {
+  std::function<std::shared_ptr<UsbTransport>()> usb;  // empty: libusb
+  // Simulated cameras at a fraction of their size (previews): 1 = full size.
+  int simDownscale = 1;
+};
+
+// Light k (1-based) of the rig is relay relays[k-1] of the board.
+class RelayMappedLights : public LightController {
+ public:
+  RelayMappedLights(std::unique_ptr<LightController> board, std::vector<int> relays);
+  std::string name() const override;
+  int lightCount() const override { return static_cast<int>(relays_.size()); }
+  void set(int light, bool on) override;
+  void allOff() noexcept override;
+  std::vector<bool> states() const override;
+
+ private:
+  std::unique_ptr<LightController> board_;
+  std::vector<int> relays_;
+};
+
+class Rig {
+ public:
+  ~Rig();  // every light off
+  const CameraConfig& config() const { return config_; }
+  FrameSource& camera() { return *camera_; }
+  // Null when the camera has no lights.
+  LightController* lights() { return lights_.get(); }
+  // The lights as the photometric solve needs them: near lights at the commissioned
+  // positions, aimed at the commissioned points.
+  std::vector<LightSource> lightSources() const;
+  // The simulated station behind a sim source (null otherwise): the demo finds its held
+  // item with it, the tests score against its truth. The analysis never reads it.
+  const SimStation* simulation() const { return simulation_.get(); }
+  std::shared_ptr<SimStation> sharedSimulation() const { return simulation_; }
+
+ private:
+  friend std::unique_ptr<Rig> openRig(const CameraConfig&, const RigDevices&);
+  Rig() = default;
+  CameraConfig config_;
+  std::shared_ptr<SimStation> simulation_;
+  std::unique_ptr<FrameSource> camera_;
+  std::unique_ptr<LightController> board_;   // the device
+  std::unique_ptr<LightController> lights_;  // the watchdog over it
+};
+
+// Opens the camera and its lights. Throws InputError for a configuration problem of this
+// camera (StationConfig::cameraProblems) and DeviceError naming the camera when a device
+// cannot be opened (no such camera index, a URL that never answers, the relay board's serial
+// not plugged in).
+std::unique_ptr<Rig> openRig(const CameraConfig& camera, const RigDevices& devices = {});
+
+}  // namespace vigil::hw

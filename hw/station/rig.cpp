@@ -1,0 +1,126 @@
+#include "vigil/hw/station/rig.h"
+
+#include <filesystem>
+
+#include "vigil/core/error.h"
+#include "vigil/hw/camera_sources.h"
+#include "vigil/hw/capture/light_watchdog.h"
+#include "vigil/hw/device_error.h"
+#include "vigil/hw/sim/sim_station.h"
+#include "vigil/hw/usb/usb_relay_lights.h"
+#include "vigil/hw/usb/usb_transport.h"
+
+namespace vigil::hw {
+namespace {
+
+SimStationOptions simOptions(const CameraConfig& c, int downscale) {
+  SimStationOptions o;
+  o.scene.kind = sim::sceneKindFromString(c.source.sim.scene);
+  o.scene.seed = c.source.sim.seed;
+  o.scene.width = std::max(64, c.source.sim.width / std::max(1, downscale));
+  o.scene.height = std::max(48, c.source.sim.height / std::max(1, downscale));
+  o.scene.lightCount = std::max(2, c.lightCount());
+  o.fps = c.source.fps;
+  o.cameraName = c.name;
+  return o;
+}
+
+std::unique_ptr<FrameSource> openSource(const CameraConfig& c) {
+  switch (c.source.kind) {
+    case SourceKind::Folder: return openFolderSource(c.source.location, c.source.fps, true);
+    case SourceKind::Usb: {
+      OpenCvSourceOptions o;
+      o.spec = std::to_string(c.source.usbIndex);
+      return openOpenCvSource(o);
+    }
+    case SourceKind::Url:
+    case SourceKind::VideoFile: {
+      OpenCvSourceOptions o;
+      o.spec = c.source.location;
+      o.realTime = c.source.kind == SourceKind::VideoFile;
+      return openOpenCvSource(o);
+    }
+    case SourceKind::Sim: break;
+  }
+  throw InputError("camera \"" + c.name + "\": no source");
+}
+
+}  // namespace
+
+RelayMappedLights::RelayMappedLights(std::unique_ptr<LightController> board, std::vector<int> relays)
+    : board_(std::move(board)), relays_(std::move(relays)) {
+  for (int r : relays_)
+    if (r < 1 || r > board_->lightCount())
+      throw DeviceError(board_->name() + " has " + std::to_string(board_->lightCount()) + " relays; relay " +
+                        std::to_string(r) + " is not one of them");
+}
+
+std::string RelayMappedLights::name() const { return board_->name(); }
+
+void RelayMappedLights::set(int light, bool on) {
+  checkInput(light >= 1 && light <= lightCount(),
+             "light " + std::to_string(light) + " is not one of this rig's lights (1.." + std::to_string(lightCount()) + ")");
+  board_->set(relays_[static_cast<std::size_t>(light - 1)], on);
+}
+
+void RelayMappedLights::allOff() noexcept { board_->allOff(); }
+
+std::vector<bool> RelayMappedLights::states() const {
+  const std::vector<bool> board = board_->states();
+  std::vector<bool> out;
+  for (int r : relays_)
+    out.push_back(static_cast<std::size_t>(r - 1) < board.size() && board[static_cast<std::size_t>(r - 1)]);
+  return out;
+}
+
+Rig::~Rig() {
+  if (lights_) lights_->allOff();
+  lights_.reset();
+  if (board_) board_->allOff();
+}
+
+std::vector<LightSource> Rig::lightSources() const {
+  std::vector<LightSource> out;
+  for (const auto& p : config_.placements) out.push_back(LightSource::near(p.position, p.aim, p.intensity));
+  return out;
+}
+
+std::unique_ptr<Rig> openRig(const CameraConfig& camera, const RigDevices& devices) {
+  StationConfig alone;
+  alone.cameras.push_back(camera);
+  const std::vector<std::string> problems = alone.cameraProblems(0);
+  if (!problems.empty()) throw InputError(problems.front());
+  const bool simSource = camera.source.kind == SourceKind::Sim;
+  if (simSource != (camera.lights.kind == LightsKind::Sim) && camera.lights.kind != LightsKind::None)
+    throw InputError("camera \"" + camera.name + "\": simulated lights go with a simulated camera only");
+  if (camera.source.sim.deliveryDelayFrames > 0)
+    throw InputError("camera \"" + camera.name + "\": a simulated delivery delay is not supported by this build yet");
+
+  std::unique_ptr<Rig> rig(new Rig());
+  rig->config_ = camera;
+  try {
+    if (simSource) {
+      rig->simulation_ = std::make_shared<SimStation>(simOptions(camera, devices.simDownscale));
+      rig->camera_ = std::make_unique<SimCamera>(rig->simulation_);
+      if (camera.lights.kind == LightsKind::Sim) rig->board_ = std::make_unique<SimLights>(rig->simulation_);
+    } else {
+      rig->camera_ = openSource(camera);
+      if (camera.lights.kind == LightsKind::Dcttech) {
+        std::shared_ptr<UsbTransport> usb = devices.usb ? devices.usb() : std::shared_ptr<UsbTransport>(makeLibusbTransport());
+        std::optional<std::string> serial;
+        if (!camera.lights.serial.empty()) serial = camera.lights.serial;
+        rig->board_ = std::make_unique<RelayMappedLights>(std::make_unique<UsbRelayLights>(usb, serial),
+                                                          camera.lights.relays);
+      }
+    }
+  } catch (const DeviceError& e) {
+    throw DeviceError("camera \"" + camera.name + "\": " + e.what());
+  }
+  if (rig->board_) {
+    rig->board_->allOff();
+    rig->lights_ = std::make_unique<LightWatchdog>(*rig->board_, std::chrono::milliseconds(camera.watchdogMs));
+  }
+  return rig;
+}
+
+}  // namespace vigil::hw
