@@ -314,6 +314,14 @@
         <source>the lights are cycling for the live normals: switch Live normals off to control them by hand</source>
         <translation>les éclairages alternent pour les normales en direct&#xa0;: désactivez Normales en direct pour les commander à la main</translation>
     </message>
+    <message>
+        <source>camera &quot;%1&quot; sent no picture within 5 s</source>
+        <translation>la caméra « %1 » n’a envoyé aucune image en 5 s</translation>
+    </message>
+    <message>
+        <source>this camera has no lights</source>
+        <translation>cette caméra n’a pas de projecteurs</translation>
+    </message>
 </context>
 <context>
     <name>vigil::gui::CommandLine</name>
@@ -404,6 +412,14 @@
     <message>
         <source>unknown view &apos;%1&apos; (operator, review, commissioning or users)</source>
         <translation>vue «&#xa0;%1&#xa0;» inconnue (operator, review, commissioning ou users)</translation>
+    </message>
+    <message>
+        <source>Open the station configuration FILE (its cameras, lights and calibration). Without it: the last station opened, else the built-in simulated station (--scene, --seed).</source>
+        <translation>Ouvrir la configuration de station FICHIER (ses caméras, projecteurs et calibrage). Sans elle : la dernière station ouverte, sinon la station simulée intégrée (--scene, --seed).</translation>
+    </message>
+    <message>
+        <source>--station needs a file</source>
+        <translation>--station demande un fichier</translation>
     </message>
 </context>
 <context>
@@ -1077,6 +1093,17 @@
     <message>
         <source>Vigil settings</source>
         <translation>Réglages de Vigil</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::gui::StationChoice</name>
+    <message>
+        <source>the last station opened cannot be used (%1): the built-in simulated station is open instead</source>
+        <translation>la dernière station ouverte est inutilisable (%1) : la station simulée intégrée est ouverte à la place</translation>
+    </message>
+    <message>
+        <source>the built-in station&apos;s file cannot be kept (%1): it is commissioned again at every start</source>
+        <translation>le fichier de la station intégrée ne peut être conservé (%1) : elle est remise en service à chaque démarrage</translation>
     </message>
 </context>
 <context>

@@ -68,7 +68,7 @@ AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi, const Ob
     RegionAnalysisOptions options = set.analysisOptions();
     options.classifier = tree;
     auto analysis = std::make_shared<RegionAnalysis>(
-        analyseRegion(set.lightCapture(), r, options, progress));
+        analyseRegion(set.lightCapture(options.geometry), r, options, progress));
     result.map = analysis->regionNormals();
     result.validFraction = result.map.validFraction();
     result.analysis = std::move(analysis);

@@ -1,5 +1,6 @@
 #include "camera_previews.h"
 
+#include "vigil/hw/sim/sim_station.h"
 #include "vigil/widgets/image_conversion.h"
 
 #include <algorithm>
@@ -7,8 +8,8 @@
 
 namespace vigil::gui {
 
-CameraPreviews::CameraPreviews(const QVector<hw::SimStationOptions>& cameras, QObject* parent)
-    : QObject(parent), cameras_(cameras), stations_(static_cast<std::size_t>(cameras.size())) {}
+CameraPreviews::CameraPreviews(const hw::StationConfig& station, QObject* parent)
+    : QObject(parent), cameras_(station.cameras), rigs_(station.cameras.size()) {}
 
 void CameraPreviews::start() {
   if (cameras_.size() < 2 || timer_) return;
@@ -29,22 +30,32 @@ void CameraPreviews::renderNext() {
   if (next_ == live) next_ = (next_ + 1) % count;
   if (next_ == live) return;
   const int index = next_;
-  std::shared_ptr<hw::SimStation>& station = stations_[static_cast<std::size_t>(index)];
+  // A USB camera has one reader: the live rig opens it when it becomes live, so it gets no
+  // preview (its tile shows that it has none).
+  if (cameras_[static_cast<std::size_t>(index)].source.kind == hw::SourceKind::Usb) {
+    emit previewReady(index, QImage());
+    return;
+  }
+  std::unique_ptr<hw::Rig>& rig = rigs_[static_cast<std::size_t>(index)];
   try {
-    if (!station) {
-      // A quarter of the pixels: a preview tile is 160 pixels wide.
-      hw::SimStationOptions small = cameras_[index];
-      small.scene.width = std::max(64, small.scene.width / 2);
-      small.scene.height = std::max(48, small.scene.height / 2);
-      station = std::make_shared<hw::SimStation>(small);
+    if (!rig) {
+      hw::RigDevices devices;
+      devices.simDownscale = 2;  // a preview tile is 160 pixels wide
+      devices.lights = false;
+      rig = hw::openRig(cameras_[static_cast<std::size_t>(index)], devices);
     }
-    const hw::Clock::time_point now = hw::Clock::now();
-    const auto slot = static_cast<std::uint64_t>(
-        std::max(0.0, std::chrono::duration<double>(now - station->start()).count() * station->options().fps));
-    const cv::Mat frame = station->render(now, station->frameSeed(slot));
-    emit previewReady(index, widgets::toQImage(frame));
+    cv::Mat frame;
+    if (const hw::SimStation* sim = rig->simulation()) {
+      const hw::Clock::time_point now = hw::Clock::now();
+      const auto slot = static_cast<std::uint64_t>(
+          std::max(0.0, std::chrono::duration<double>(now - sim->start()).count() * sim->options().fps));
+      frame = sim->render(now, sim->frameSeed(slot));
+    } else if (std::optional<hw::Frame> latest = rig->camera().grab(std::chrono::milliseconds(200))) {
+      frame = latest->image;
+    }
+    emit previewReady(index, frame.empty() ? QImage() : widgets::toQImage(frame));
   } catch (const std::exception&) {
-    station.reset();  // tried again at its next turn
+    rig.reset();  // tried again at its next turn
     emit previewReady(index, QImage());
   }
 }

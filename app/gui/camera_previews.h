@@ -1,10 +1,12 @@
 #pragma once
 // Previews of the station's cameras that are not live: in its own thread, at idle priority,
 // one small picture every kPeriod, round robin, so that neither the live picture nor the GUI
-// waits for them. A camera's simulated station (half size) is built the first time its
-// preview is needed.
+// waits for them. A camera's rig is opened, camera only (its lights belong to the live rig),
+// the first time its preview is needed: a simulated camera at half size renders the moment of
+// the preview, a real one gives its latest frame.
 
-#include "vigil/hw/sim/sim_station.h"
+#include "vigil/hw/station/rig.h"
+#include "vigil/hw/station/station_config.h"
 
 #include <QImage>
 #include <QObject>
@@ -24,7 +26,7 @@ class CameraPreviews : public QObject {
  public:
   static constexpr std::chrono::milliseconds kPeriod{500};
 
-  explicit CameraPreviews(const QVector<hw::SimStationOptions>& cameras, QObject* parent = nullptr);
+  explicit CameraPreviews(const hw::StationConfig& station, QObject* parent = nullptr);
 
   // The live camera gets no preview (thread-safe).
   void setLiveCamera(int index) { live_.store(index); }
@@ -41,8 +43,8 @@ class CameraPreviews : public QObject {
  private:
   void renderNext();
 
-  QVector<hw::SimStationOptions> cameras_;
-  std::vector<std::shared_ptr<hw::SimStation>> stations_;  // per camera, made when first needed
+  std::vector<hw::CameraConfig> cameras_;
+  std::vector<std::unique_ptr<hw::Rig>> rigs_;  // per camera, opened when first needed
   std::atomic<int> live_{0};
   int next_ = 0;
   QTimer* timer_ = nullptr;

@@ -4,6 +4,8 @@
 #include "vigil/hw/capture/capture_sequence.h"
 #include "vigil/hw/sim/render_set.h"
 #include "vigil/hw/sim/sim_scene.h"
+#include "vigil/hw/sim/sim_station.h"
+#include "vigil/hw/station/simulated_station.h"
 #include "vigil/widgets/image_conversion.h"
 
 #include <QMetaObject>
@@ -59,24 +61,36 @@ class ShownCamera : public hw::FrameSource {
 
 }  // namespace
 
-CaptureWorker::CaptureWorker(const hw::SimStationOptions& options, QObject* parent)
-    : CaptureWorker(QVector<hw::SimStationOptions>{options}, parent) {}
-
-CaptureWorker::CaptureWorker(const QVector<hw::SimStationOptions>& cameras, QObject* parent)
-    : QObject(parent), cameras_(cameras) {
-  if (cameras_.isEmpty()) cameras_.push_back(hw::SimStationOptions());
+RegionAnalysisOptions CapturedSet::analysisOptions(std::optional<cv::Point2d> holderFoot) const {
+  RegionAnalysisOptions o;
+  o.photometric = PhotometricOptions::policy();
+  o.photometric.focalPx = focalPx;
+  o.photometric.principalPoint = principalPoint;
+  o.photometric.nearDistance = nearDistance;
+  o.geometry = geometry;
+  if (floor && holderFoot) {
+    if (const std::optional<double> depth = floorDepth(*floor, holderFoot->x, holderFoot->y)) {
+      o.photometric.nearDistance = *depth;
+      o.geometry = GeometrySource::Floor;
+    }
+  }
+  // The item's size in metres for the tree, when the distance is measured.
+  if ((o.geometry == GeometrySource::Floor || o.geometry == GeometrySource::LightsAim ||
+       o.geometry == GeometrySource::Depth) && focalPx > 0)
+    o.metresPerPixel = o.photometric.nearDistance / focalPx;
+  return o;
 }
 
-QVector<hw::SimStationOptions> CaptureWorker::simulatedCameras(const hw::SimStationOptions& first,
-                                                               int count) {
-  QVector<hw::SimStationOptions> cameras{first};
-  for (int k = 2; k <= std::clamp(count, 1, 9); ++k) {
-    hw::SimStationOptions other = first;
-    other.scene.seed = first.scene.seed + static_cast<std::uint32_t>(k - 1);  // wraps: still a seed
-    other.cameraName = "simulated station (platform " + std::to_string(k) + ")";
-    cameras.push_back(other);
-  }
-  return cameras;
+LightCapture CapturedSet::lightCapture(GeometrySource used) const {
+  LightCapture capture{lit, ambient, lights};
+  if (used == GeometrySource::Uncalibrated)
+    for (LightSource& l : capture.lights) l = LightSource::distant(l.direction, l.intensity);
+  return capture;
+}
+
+CaptureWorker::CaptureWorker(hw::StationConfig station, QObject* parent)
+    : QObject(parent), station_(std::move(station)) {
+  if (station_.cameras.empty()) station_ = hw::simulatedStation({});
 }
 
 CaptureWorker::~CaptureWorker() { switchAllOff(); }
@@ -104,23 +118,45 @@ void CaptureWorker::open() {
 
 bool CaptureWorker::openCurrent() {
   try {
-    station_ = std::make_shared<hw::SimStation>(liveOptions());
-    camera_ = std::make_unique<hw::SimCamera>(station_);
-    lights_ = std::make_unique<hw::SimLights>(station_);
-    lights_->allOff();
+    rig_ = hw::openRig(liveConfig());
+    camera_ = &rig_->camera();
+    lights_ = rig_->lights();
+    if (lights_) lights_->allOff();
   } catch (const std::exception& e) {
     closeCurrent();
     emit failed(QString::fromStdString(e.what()));
     return false;
   }
+  const hw::CameraConfig& c = liveConfig();
   widgets::StationInfo info;
-  info.sourceName = QString::fromStdString(camera_->name());
-  info.scene = QString::fromLatin1(sim::toString(liveOptions().scene.kind));
-  info.seed = liveOptions().scene.seed;
-  info.frameSize = QSize(liveOptions().scene.width, liveOptions().scene.height);
+  info.sourceName = QString::fromStdString(c.name);
+  if (c.source.kind == hw::SourceKind::Sim) {
+    info.scene = QString::fromStdString(c.source.sim.scene);
+    info.seed = c.source.sim.seed;
+    frameSize_ = cv::Size(c.source.sim.width, c.source.sim.height);
+    streamStart_ = rig_->simulation()->start();
+  } else {
+    // A real camera tells its size with its first frame.
+    std::optional<hw::Frame> first;
+    try {
+      first = camera_->grab(std::chrono::milliseconds(5000));
+    } catch (const std::exception& e) {
+      closeCurrent();
+      emit failed(QString::fromStdString(e.what()));
+      return false;
+    }
+    if (!first) {
+      closeCurrent();
+      emit failed(tr("camera \"%1\" sent no picture within 5 s").arg(QString::fromStdString(c.name)));
+      return false;
+    }
+    frameSize_ = first->image.size();
+    streamStart_ = first->exposure;
+  }
+  info.frameSize = QSize(frameSize_.width, frameSize_.height);
   info.nominalFps = camera_->nominalFps();
-  info.lightCount = lights_->lightCount();
-  for (const hw::SimStationOptions& c : cameras_) info.cameras.push_back(QString::fromStdString(c.cameraName));
+  info.lightCount = lights_ ? lights_->lightCount() : 0;
+  for (const hw::CameraConfig& camera : station_.cameras) info.cameras.push_back(QString::fromStdString(camera.name));
   info.cameraIndex = current_;
   // The lights (all off) before the camera: whoever hears that another camera is live already
   // knows that the lights of the one before went off.
@@ -131,17 +167,17 @@ bool CaptureWorker::openCurrent() {
 }
 
 void CaptureWorker::closeCurrent() {
-  camera_.reset();
-  lights_.reset();
-  station_.reset();
+  camera_ = nullptr;
+  lights_ = nullptr;
+  rig_.reset();
 }
 
 void CaptureWorker::announceZones() {
-  if (station_) emit zonesFound(stationZones());
+  if (rig_) emit zonesFound(stationZones());
 }
 
 void CaptureWorker::switchCamera(int index) {
-  if (index < 0 || index >= cameras_.size() || (index == current_ && camera_)) return;
+  if (index < 0 || index >= static_cast<int>(station_.cameras.size()) || (index == current_ && camera_)) return;
   const bool looping = camera_ != nullptr;
   if (cycling_) stopCycling();
   switchAllOff();
@@ -163,7 +199,7 @@ void CaptureWorker::step() {
   try {
     if (std::optional<hw::Frame> frame = camera_->grab(grabTimeout_)) deliver(*frame, true);
   } catch (const std::exception& e) {
-    camera_.reset();
+    closeCurrent();
     emit failed(QString::fromStdString(e.what()));
     return;
   }
@@ -171,8 +207,8 @@ void CaptureWorker::step() {
 }
 
 void CaptureWorker::deliver(const hw::Frame& frame, bool ambient) {
-  if (ambient && station_)
-    emit sceneFrame(frame.image, std::chrono::duration<double>(frame.exposure - station_->start()).count());
+  if (ambient && rig_)
+    emit sceneFrame(frame.image, std::chrono::duration<double>(frame.exposure - streamStart_).count());
   if (framesInFlight_.load() >= kMaxFramesInFlight) return;
   QImage image = widgets::toQImage(frame.image);
   ++framesInFlight_;
@@ -229,7 +265,7 @@ void CaptureWorker::stepCycling() {
     frame = camera_->grabExposedAfter(notBefore, grabTimeout_ + cycleSettle_, &discarded);
   } catch (const std::exception& e) {
     stopCycling();
-    camera_.reset();
+    closeCurrent();
     emit failed(QString::fromStdString(e.what()));
     return;
   }
@@ -248,9 +284,11 @@ void CaptureWorker::stepCycling() {
 
 zones::CameraZones CaptureWorker::stationZones() const {
   zones::CameraZones z;
-  z.camera = camera_ ? camera_->name() : std::string();
-  z.imageSize = cv::Size(liveOptions().scene.width, liveOptions().scene.height);
-  const std::vector<Eigen::Vector2d> band = sim::bandInImage(station_->world(), 0.0);
+  z.camera = liveConfig().name;
+  z.imageSize = frameSize_;
+  const hw::SimStation* sim = rig_ ? rig_->simulation() : nullptr;
+  if (!sim) return z;
+  const std::vector<Eigen::Vector2d> band = sim::bandInImage(sim->world(), 0.0);
   if (band.empty()) return z;
   std::vector<cv::Point2d> quad;
   for (const Eigen::Vector2d& p : band) quad.emplace_back(p.x(), p.y());
@@ -262,11 +300,23 @@ zones::CameraZones CaptureWorker::stationZones() const {
 }
 
 void CaptureWorker::describeRig(CapturedSet& set) const {
-  const sim::SimScene& world = station_->world();
-  set.lights = world.rig.lights;
-  set.focalPx = world.camera.intrinsics().fx;
-  if (!world.items.empty() && world.items.front().centre.z() < 0)
-    set.nearDistance = -world.items.front().centre.z();
+  const hw::CameraConfig& c = liveConfig();
+  set.lights = rig_->lightSources();
+  const bool calibrated = c.calibration.has_value();
+  if (calibrated) {
+    const hw::CameraCalibration k = c.calibration->scaledTo(set.ambient.cols, set.ambient.rows);
+    set.focalPx = k.focalPx;
+    set.principalPoint = cv::Point2d(k.cx, k.cy);
+    if (k.heightM) set.floor = FloorCamera{k.focalPx, k.cx, k.cy, k.upCv(), *k.heightM};
+  }
+  if (calibrated && c.aimDistanceM > 0) {
+    set.nearDistance = c.aimDistanceM;
+    set.geometry = GeometrySource::LightsAim;
+  } else {
+    // No calibration, or no aim distance: distant lights, unless the floor under the holder's
+    // feet gives the distance (analysisOptions).
+    set.geometry = GeometrySource::Uncalibrated;
+  }
 }
 
 void CaptureWorker::setLight(int light, bool on) {
@@ -293,8 +343,12 @@ void CaptureWorker::allOff() {
 
 void CaptureWorker::runSequence(quint64 id, int settleMs) {
   cancel_.store(false);
-  if (!camera_ || !lights_ || !station_) {
+  if (!camera_) {
     emit sequenceFailed(id, tr("the camera is not running"), false);
+    return;
+  }
+  if (!lights_) {
+    emit sequenceFailed(id, tr("this camera has no lights"), false);
     return;
   }
   // The sequence switches the lights itself: the live cycle starts again after it.
@@ -330,10 +384,10 @@ void CaptureWorker::runSequence(quint64 id, int settleMs) {
 
 void CaptureWorker::findHeldItem() {
   QRect box;
-  if (station_ && !station_->world().items.empty()) {
-    const sim::GeometryBuffers buffers = station_->buffersAt(hw::Clock::now());
-    const cv::Rect r =
-        sim::visibleBox(buffers.objectId, station_->world().items.front().objectId);
+  const hw::SimStation* sim = rig_ ? rig_->simulation() : nullptr;
+  if (sim && !sim->world().items.empty()) {
+    const sim::GeometryBuffers buffers = sim->buffersAt(hw::Clock::now());
+    const cv::Rect r = sim::visibleBox(buffers.objectId, sim->world().items.front().objectId);
     if (!r.empty()) box = QRect(r.x, r.y, r.width, r.height);
   }
   emit heldItemFound(box);

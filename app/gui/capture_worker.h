@@ -1,5 +1,6 @@
 #pragma once
-// The capture worker: lives in its own QThread, opens the simulated station, loops on
+// The capture worker: lives in its own QThread, opens the station's rigs (hw::openRig, from
+// the station configuration: simulated, USB, stream, file or folder cameras), loops on
 // FrameSource::grab() and sends each frame to the GUI as a QImage by a queued signal. Light
 // commands arrive as queued slot calls between two grabs, so the GUI thread never waits on
 // a device. The station has several cameras (platforms), each with its own rig: one is live
@@ -10,7 +11,9 @@
 #include "vigil/core/light.h"
 #include "vigil/hw/frame_source.h"
 #include "vigil/hw/light_controller.h"
-#include "vigil/hw/sim/sim_station.h"
+#include "vigil/calib/item_distance.h"
+#include "vigil/hw/station/rig.h"
+#include "vigil/hw/station/station_config.h"
 #include "vigil/widgets/station_panel.h"
 #include "vigil/zones/zone.h"
 
@@ -30,39 +33,40 @@ namespace vigil::gui {
 
 // What one capture sequence brought back: the ambient frame, one frame per light, and the
 // rig's lights and camera as the photometric solve needs them.
+// The geometry comes from the camera's commissioning (the station configuration), never from
+// a simulator's truth: the calibration gives the focal length and principal point, the floor
+// under the holder's feet or the lights' aim distance gives the item's distance; without a
+// calibration the lights are taken as distant and the verdict says "uncalibrated".
 struct CapturedSet {
   cv::Mat ambient;
   std::vector<cv::Mat> lit;
-  std::vector<LightSource> lights;
-  double focalPx = 0;          // the camera's focal length, pixels
+  std::vector<LightSource> lights;  // as commissioned (near lights at their positions)
+  double focalPx = 0;          // the camera's focal length, pixels (0: the image width)
+  std::optional<cv::Point2d> principalPoint;  // empty: the frame's centre
   double nearDistance = 2.0;   // near lights: the target plane's distance (m)
+  vigil::GeometrySource geometry = vigil::GeometrySource::Given;
+  std::optional<vigil::FloorCamera> floor;    // calibrated with a camera height
   double totalMs = 0;
 
-  vigil::LightCapture lightCapture() const { return {lit, ambient, lights}; }
+  // The capture with the lights the solve uses under `geometry`: distant ones (the
+  // directions at the aim) when it is Uncalibrated, the commissioned ones otherwise.
+  vigil::LightCapture lightCapture(vigil::GeometrySource used) const;
+  vigil::LightCapture lightCapture() const { return lightCapture(geometry); }
   // The one set of options the analysis and the live maps solve this set with (the solve
-  // policy and this rig's geometry), so that both show the same normals.
-  vigil::RegionAnalysisOptions analysisOptions() const {
-    vigil::RegionAnalysisOptions o;
-    o.photometric = vigil::PhotometricOptions::policy();
-    o.photometric.focalPx = focalPx;
-    o.photometric.nearDistance = nearDistance;
-    return o;
-  }
+  // policy and this rig's geometry), so that both show the same normals. `holderFoot`: the
+  // foot point (image pixels) of the person holding the item, when the station sees one;
+  // with a floor it gives the item's distance.
+  vigil::RegionAnalysisOptions analysisOptions(std::optional<cv::Point2d> holderFoot = std::nullopt) const;
 };
 
 class CaptureWorker : public QObject {
   Q_OBJECT
 
  public:
-  // One camera.
-  explicit CaptureWorker(const hw::SimStationOptions& options, QObject* parent = nullptr);
-  // Several; the first is live at start. `cameras` must not be empty.
-  explicit CaptureWorker(const QVector<hw::SimStationOptions>& cameras, QObject* parent = nullptr);
-
-  // The simulated station's cameras: `first`, then `count` - 1 other platforms (the next
-  // seeds), named "simulated station (platform k)". Count 1..9.
-  static QVector<hw::SimStationOptions> simulatedCameras(const hw::SimStationOptions& first, int count);
-  const QVector<hw::SimStationOptions>& cameras() const { return cameras_; }
+  // The station's cameras; the first is live at start. A station with no camera gets the
+  // built-in simulated one.
+  explicit CaptureWorker(hw::StationConfig station, QObject* parent = nullptr);
+  const hw::StationConfig& station() const { return station_; }
 
   ~CaptureWorker() override;
 
@@ -94,7 +98,8 @@ class CaptureWorker : public QObject {
   // this thread: the live grab loop waits meanwhile, so only one thread ever grabs. The
   // lights' states are reported at every step. `id` comes back with the result.
   void runSequence(quint64 id, int settleMs);
-  // The simulated station's held item, as seen now (its visible box), or an empty rect.
+  // The demo script's help: a simulated camera's held item, as seen now (its visible box), or
+  // an empty rect (other cameras: always empty).
   void findHeldItem();
   // Live normals: while on, the grab loop cycles the lights (all off, light 1 alone, light
   // 2 alone, ...), one frame per state, each exposed at least `settleMs` after its switch.
@@ -128,15 +133,16 @@ class CaptureWorker : public QObject {
   // GUI takes it: for the zone watch and the overlays' detections. Connect it directly (it
   // is emitted in the capture thread; the frame is shared, never written afterwards).
   void sceneFrame(const cv::Mat& frame, double seconds);
-  // After opened(): the camera's danger zones (the simulated station: its yellow band, as
-  // `vigil-cli zones init` paints it). No zone for another scene. Connect it directly.
+  // After opened(): the camera's danger zones (a simulated station: its yellow band, as
+  // `vigil-cli zones init` paints it). No zone for another camera (its zones come from its
+  // zones file). Connect it directly.
   void zonesFound(const vigil::zones::CameraZones& zones);
 
  private:
   // Opens cameras_[current_]; false (after failed()) when it cannot be opened.
   bool openCurrent();
   void closeCurrent();  // the live camera's station, camera and lights let go
-  const hw::SimStationOptions& liveOptions() const { return cameras_[current_]; }
+  const hw::CameraConfig& liveConfig() const { return station_.cameras[static_cast<std::size_t>(current_)]; }
   void step();
   void stepCycling();
   void stopCycling();
@@ -148,11 +154,13 @@ class CaptureWorker : public QObject {
   void describeRig(CapturedSet& set) const;
   void reportLights();
 
-  QVector<hw::SimStationOptions> cameras_;
+  hw::StationConfig station_;
   int current_ = 0;
-  std::shared_ptr<hw::SimStation> station_;
-  std::unique_ptr<hw::FrameSource> camera_;
-  std::unique_ptr<hw::LightController> lights_;
+  std::unique_ptr<hw::Rig> rig_;
+  hw::FrameSource* camera_ = nullptr;      // the rig's
+  hw::LightController* lights_ = nullptr;  // the rig's (null: the camera has no lights)
+  hw::Clock::time_point streamStart_;      // the live camera's first frame
+  cv::Size frameSize_;
   std::atomic<int> framesInFlight_{0};
   std::atomic<bool> cancel_{false};
   std::chrono::milliseconds grabTimeout_{200};

@@ -37,7 +37,12 @@ CommandLine::CommandLine()
                "review; with --demo as the demo supervisor on demo incidents), commissioning "
                "(the technician's zones and VP check; with --demo on a rendered station picture) "
                "or users (the admin's users window; with --demo on the demo users)."),
-            tr("screen"), QStringLiteral("operator")) {
+            tr("screen"), QStringLiteral("operator")),
+      station_(QStringLiteral("station"),
+               tr("Open the station configuration FILE (its cameras, lights and calibration). "
+                  "Without it: the last station opened, else the built-in simulated station "
+                  "(--scene, --seed)."),
+               tr("FILE")) {
   parser_.setApplicationDescription(
       tr("Vigil, the CCTV control room workstation: the live camera, its lights and the "
          "analyses."));
@@ -51,6 +56,7 @@ CommandLine::CommandLine()
   parser_.addOption(timeout_);
   parser_.addOption(demo_);
   parser_.addOption(view_);
+  parser_.addOption(station_);
 }
 
 bool CommandLine::unknownOptionsAreQtOptions() const {
@@ -117,6 +123,15 @@ CommandLine::Action CommandLine::parse(const QStringList& arguments) {
   if (parser_.isSet(language_) && !languageOk) {
     error_ = tr("unknown language '%1': use fr or en").arg(parser_.value(language_));
     return Action::Error;
+  }
+
+  if (parser_.isSet(station_)) {
+    options_.stationFile = parser_.value(station_);
+    options_.stationGiven = true;
+    if (options_.stationFile.isEmpty()) {
+      error_ = tr("--station needs a file");
+      return Action::Error;
+    }
   }
 
   options_.scene = parser_.value(scene_);

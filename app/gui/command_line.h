@@ -22,6 +22,10 @@ struct LaunchOptions {
   bool demo = false;
   // "operator" or "review" (the supervisor's incident review).
   QString view = QStringLiteral("operator");
+  // A station configuration file (vigil-cli station init, or saved at commissioning); empty:
+  // the last station opened (File > Open station), else the built-in simulated station.
+  QString stationFile;
+  bool stationGiven = false;  // --station on the command line (beats the remembered one)
 };
 
 class CommandLine {
@@ -62,6 +66,7 @@ class CommandLine {
   QCommandLineOption timeout_;
   QCommandLineOption demo_;
   QCommandLineOption view_;
+  QCommandLineOption station_;
   LaunchOptions options_;
   QString error_;
 };

@@ -40,7 +40,7 @@ incidents::NewIncident makeIncident(const AnalysisResult& result, const Incident
   c.camera = context.camera.toStdString();
   const cv::Mat& frame = set.ambient.empty() ? set.lit.front() : set.ambient;
   c.scene = studyScene(frame);
-  return incidentFromAnalysis(*result.analysis, set.lightCapture(), c);
+  return incidentFromAnalysis(*result.analysis, set.lightCapture(result.analysis->geometry), c);
 }
 
 IncidentRecorder::IncidentRecorder(QObject* parent) : QObject(parent) {

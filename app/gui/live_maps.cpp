@@ -66,7 +66,7 @@ void LiveMapsWorker::process() {
     // The same solve as Illuminate & analyse (one region analysis), without the verdict.
     RegionAnalysisOptions options = set.analysisOptions();
     options.decide = false;
-    live.map = analyseRegion(set.lightCapture(), r, options).regionNormals();
+    live.map = analyseRegion(set.lightCapture(options.geometry), r, options).regionNormals();
     live.roi = QRect(r.x, r.y, r.width, r.height);
     live.solveMs = timer.nsecsElapsed() / 1e6;
   } catch (const std::exception& e) {

@@ -6,13 +6,13 @@
 
 namespace vigil::gui {
 
-LiveStation::LiveStation(const hw::SimStationOptions& options, int cameras, QObject* parent)
+LiveStation::LiveStation(const hw::StationConfig& station, QObject* parent)
     : QObject(parent),
-      worker_(std::make_unique<CaptureWorker>(CaptureWorker::simulatedCameras(options, cameras))),
+      worker_(std::make_unique<CaptureWorker>(station)),
       maps_(std::make_unique<LiveMapsWorker>()),
       zones_(std::make_unique<ZoneWatch>()),
       studies_(std::make_unique<FrameStudies>()),
-      previews_(std::make_unique<CameraPreviews>(worker_->cameras())) {
+      previews_(std::make_unique<CameraPreviews>(worker_->station())) {
   qRegisterMetaType<vigil::widgets::StationInfo>();
   qRegisterMetaType<vigil::gui::CapturedSet>();
   thread_.setObjectName(QStringLiteral("vigil-capture"));

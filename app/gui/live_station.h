@@ -23,10 +23,9 @@ class LiveStation : public QObject {
   Q_OBJECT
 
  public:
-  // The simulated station with `cameras` cameras (platforms); `options` is the first, live at
-  // start.
-  explicit LiveStation(const hw::SimStationOptions& options, int cameras = kCameras,
-                       QObject* parent = nullptr);
+  // The station's cameras, from its configuration; the first is live at start.
+  explicit LiveStation(const hw::StationConfig& station, QObject* parent = nullptr);
+  // The built-in simulated station's camera count.
   static constexpr int kCameras = 3;
   ~LiveStation() override;  // stop()
 

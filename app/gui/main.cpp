@@ -16,10 +16,10 @@
 #include "text_size.h"
 #include "session_controller.h"
 #include "startup_checks.h"
+#include "station_choice.h"
 #include "translations.h"
 #include "workstation.h"
 #include "vigil/core/version.h"
-#include "vigil/hw/sim/sim_scene.h"
 #include "vigil/widgets/camera_view.h"
 #include "vigil/widgets/dark_theme.h"
 
@@ -154,9 +154,24 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  vigil::hw::SimStationOptions stationOptions;
-  stationOptions.scene.kind = vigil::sim::sceneKindFromString(options.scene.toStdString());
-  stationOptions.scene.seed = options.seed;
+  // The station: --station FILE, else the last one opened, else the built-in simulated one.
+  vigil::gui::StationChoice stationChoice;
+  try {
+    vigil::gui::StationRequest request;
+    request.file = options.stationFile;
+    request.scene = options.scene;
+    request.seed = options.seed;
+    request.cameras = vigil::gui::LiveStation::kCameras;
+    stationChoice = vigil::gui::chooseStation(request);
+  } catch (const std::exception& e) {
+    // A station file that cannot be used is named and refused; it is never overwritten.
+    printLine(stderr, QStringLiteral("vigil: ") + QString::fromStdString(e.what()));
+    return 2;
+  }
+  if (options.stationGiven) vigil::gui::rememberStation(options.stationFile);
+  for (const QString& note : stationChoice.notes) printLine(stderr, QStringLiteral("vigil: ") + note);
+  for (const std::string& problem : stationChoice.config.problems())
+    printLine(stderr, QStringLiteral("vigil: ") + QString::fromStdString(problem));
 
   vigil::gui::MainWindow window;
   {
@@ -166,7 +181,7 @@ int main(int argc, char** argv) {
   window.setSavesSettingsOnClose(!screenshotRun);
 
   // Owned here, destroyed before the window: stop() joins the thread and turns lights off.
-  auto station = std::make_unique<vigil::gui::LiveStation>(stationOptions);
+  auto station = std::make_unique<vigil::gui::LiveStation>(stationChoice.config);
   vigil::gui::CaptureWorker* worker = station->worker();
   vigil::gui::AnalysisRun analysis(worker);
   vigil::gui::connectWorkstation(window, *station, analysis);

@@ -48,6 +48,24 @@ NormalMap RegionAnalysis::regionNormals() const {
   return out;
 }
 
+const char* toString(GeometrySource source) {
+  switch (source) {
+    case GeometrySource::Given: return "given";
+    case GeometrySource::Floor: return "floor";
+    case GeometrySource::LightsAim: return "lights-aim";
+    case GeometrySource::Depth: return "depth";
+    case GeometrySource::Uncalibrated: return "uncalibrated";
+  }
+  return "given";
+}
+
+GeometrySource geometrySourceFromString(const std::string& name) {
+  for (GeometrySource s : {GeometrySource::Given, GeometrySource::Floor, GeometrySource::LightsAim,
+                           GeometrySource::Depth, GeometrySource::Uncalibrated})
+    if (name == toString(s)) return s;
+  throw InputError("unknown geometry source \"" + name + "\" (given, floor, lights-aim, depth, uncalibrated)");
+}
+
 RegionAnalysis analyseRegion(const LightCapture& capture, const cv::Rect& region,
                              const RegionAnalysisOptions& options, Progress& progress) {
   checkInput(!capture.lit.empty() && !capture.lit[0].empty(), "no images to analyse");
@@ -74,6 +92,7 @@ RegionAnalysis analyseRegion(const LightCapture& capture, const cv::Rect& region
   RegionAnalysis a;
   a.region = region;
   a.metresPerPixel = options.metresPerPixel;
+  a.geometry = options.geometry;
   // Context around the rectangle for the item search: a quarter of its size on each side.
   const int px = std::max(4, region.width / 4), py = std::max(4, region.height / 4);
   a.patch = cv::Rect(region.x - px, region.y - py, region.width + 2 * px, region.height + 2 * py) & whole;

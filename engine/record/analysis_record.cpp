@@ -38,6 +38,7 @@ VerdictAccount verdictAccountOf(const RegionAnalysis& a) {
     v.objectClass = a.object->objectClass;
     v.objectConfidence = a.object->confidence;
   }
+  v.geometry = a.geometry;
   return v;
 }
 
@@ -78,6 +79,7 @@ VerdictAccount parseAnalysisJson(const std::string& text) {
       v.objectClass = objectClassFromString(j["object"].at("class").get<std::string>());
       v.objectConfidence = j["object"].at("confidence").get<double>();
     }
+    if (j.contains("geometry")) v.geometry = geometrySourceFromString(j.at("geometry").get<std::string>());
     return v;
   } catch (const nlohmann::json::exception& e) {
     throw InputError(std::string("the analysis lacks a field or has one of the wrong type: ") + e.what());
@@ -106,7 +108,8 @@ std::string analysisJson(const RegionAnalysis& a) {
         {"tilt_deg", account.tiltDeg},
         {"untilted_cuboid_distance", account.untiltedCuboidDistance}}},
       {"distances", distancesObject(fit)},
-      {"metres_per_pixel", a.metresPerPixel}};
+      {"metres_per_pixel", a.metresPerPixel},
+      {"geometry", toString(a.geometry)}};
   if (a.object) {
     const Functionality& f = *a.object->functionality;
     out["object"] = {{"class", toString(a.object->objectClass)},

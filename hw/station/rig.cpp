@@ -81,7 +81,9 @@ Rig::~Rig() {
 
 std::vector<LightSource> Rig::lightSources() const {
   std::vector<LightSource> out;
-  for (const auto& p : config_.placements) out.push_back(LightSource::near(p.position, p.aim, p.intensity));
+  for (const auto& p : config_.placements)
+    out.push_back(p.distant ? LightSource::distant(p.position - p.aim, p.intensity)
+                            : LightSource::near(p.position, p.aim, p.intensity));
   return out;
 }
 
@@ -102,10 +104,10 @@ std::unique_ptr<Rig> openRig(const CameraConfig& camera, const RigDevices& devic
     if (simSource) {
       rig->simulation_ = std::make_shared<SimStation>(simOptions(camera, devices.simDownscale));
       rig->camera_ = std::make_unique<SimCamera>(rig->simulation_);
-      if (camera.lights.kind == LightsKind::Sim) rig->board_ = std::make_unique<SimLights>(rig->simulation_);
+      if (camera.lights.kind == LightsKind::Sim && devices.lights) rig->board_ = std::make_unique<SimLights>(rig->simulation_);
     } else {
       rig->camera_ = openSource(camera);
-      if (camera.lights.kind == LightsKind::Dcttech) {
+      if (camera.lights.kind == LightsKind::Dcttech && devices.lights) {
         std::shared_ptr<UsbTransport> usb = devices.usb ? devices.usb() : std::shared_ptr<UsbTransport>(makeLibusbTransport());
         std::optional<std::string> serial;
         if (!camera.lights.serial.empty()) serial = camera.lights.serial;

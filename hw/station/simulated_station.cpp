@@ -39,8 +39,9 @@ void commissionSimulatedCamera(CameraConfig& camera, bool calibrate) {
   camera.placements.clear();
   for (const LightSource& light : world.rig.lights) {
     LightPlacement p;
-    p.position = light.position.value_or(light.direction * 10.0);
     p.aim = world.rig.aim;
+    p.distant = !light.isNear();
+    p.position = light.position.value_or(p.aim + light.direction * 10.0);
     p.intensity = light.intensity;
     camera.placements.push_back(p);
   }

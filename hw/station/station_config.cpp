@@ -45,6 +45,8 @@ class Node {
       out.emplace_back(value_[k], origin_, path_ + "[" + std::to_string(k) + "]");
     return out;
   }
+  bool isBool() const { return value_.is_boolean(); }
+  bool boolean() const { return value_.get<bool>(); }
   std::string text() const {
     if (!value_.is_string()) fail("must be a string");
     return value_.get<std::string>();
@@ -185,11 +187,15 @@ CameraConfig parseCamera(const Node& n) {
   c.lights = parseLights(n["lights"]);
   if (n.has("placements"))
     for (const Node& p : n["placements"].array()) {
-      p.requireObject({"position_m", "aim_m", "intensity"});
+      p.requireObject({"position_m", "aim_m", "intensity", "distant"});
       LightPlacement l;
       l.position = p["position_m"].vector3(50);
       l.aim = p["aim_m"].vector3(500);
       if (p.has("intensity")) l.intensity = p["intensity"].number(0.01, 100);
+      if (p.has("distant")) {
+        if (!p["distant"].isBool()) p["distant"].fail("must be true or false");
+        l.distant = p["distant"].boolean();
+      }
       if ((l.aim - l.position).norm() < 0.05) p["aim_m"].fail("is where the light is: aim it at a point at least 5 cm away");
       c.placements.push_back(l);
     }
@@ -229,7 +235,11 @@ json cameraJson(const CameraConfig& c) {
               {"watchdog_ms", c.watchdogMs}};
   json placements = json::array();
   for (const auto& p : c.placements)
-    placements.push_back({{"position_m", vectorJson(p.position)}, {"aim_m", vectorJson(p.aim)}, {"intensity", p.intensity}});
+  {
+    json one = {{"position_m", vectorJson(p.position)}, {"aim_m", vectorJson(p.aim)}, {"intensity", p.intensity}};
+    if (p.distant) one["distant"] = true;
+    placements.push_back(one);
+  }
   out["placements"] = placements;
   if (c.aimDistanceM > 0) out["aim_distance_m"] = c.aimDistanceM;
   if (c.calibration) {

@@ -13,6 +13,7 @@
 #include "scene_overlays.h"
 #include "workstation.h"
 #include "qt_test_application.h"
+#include "vigil/hw/station/simulated_station.h"
 #include "vigil/widgets/camera_view.h"
 #include "vigil/widgets/roi_tool.h"
 
@@ -119,7 +120,7 @@ TEST(LatencyProbe, GuiThreadStallsWithLiveVideoMapsAndTwoAnalyses) {
   MainWindow window;
   window.setSavesSettingsOnClose(false);
   window.resize(1600, 1000);
-  vigil::gui::LiveStation station{vigil::hw::SimStationOptions()};
+  vigil::gui::LiveStation station{vigil::hw::simulatedStation({"station", 1, 3, 640, 480, 15.0, false})};
   vigil::gui::AnalysisRun analysis(station.worker());
   vigil::gui::connectWorkstation(window, station, analysis);
   QRect item;

@@ -2,6 +2,6 @@
 # commissioning writes (danger zones, VP check logs): below both, so that the operator's
 # library never builds on the technician's.
 vigil_add_library(vigil_gui_station_files
-  SOURCES zones_file.h zones_file.cpp
-  PUBLIC_DEPS vigil_engine Qt6::Core)
+  SOURCES zones_file.h zones_file.cpp station_choice.h station_choice.cpp
+  PUBLIC_DEPS vigil_engine vigil_hw_station Qt6::Core)
 target_include_directories(vigil_gui_station_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

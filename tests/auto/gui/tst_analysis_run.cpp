@@ -10,6 +10,7 @@
 #include "vigil/widgets/roi_tool.h"
 #include "vigil/widgets/verdict_panel.h"
 #include "qt_test_application.h"
+#include "sim_station_config.h"
 #include "vigil/hw/sim/sim_scene.h"
 
 #include <gtest/gtest.h>
@@ -27,12 +28,7 @@ using vigil::gui::AnalysisResult;
 using vigil::gui::AnalysisRun;
 using vigil::gui::LiveStation;
 
-vigil::hw::SimStationOptions knifeScene() {
-  vigil::hw::SimStationOptions options;
-  options.scene.kind = vigil::sim::SceneKind::Knife;
-  options.scene.seed = 3;
-  return options;
-}
+vigil::hw::StationConfig knifeScene() { return vigil::test::simStation("knife", 3); }
 
 class AnalysisRunTest : public ::testing::Test {
  protected:

@@ -7,6 +7,7 @@
 #include "main_window.h"
 #include "workstation.h"
 #include "qt_test_application.h"
+#include "sim_station_config.h"
 #include "vigil/widgets/camera_strip.h"
 #include "vigil/widgets/camera_view.h"
 #include "vigil/widgets/roi_tool.h"
@@ -28,7 +29,7 @@ TEST(CameraSwitch, AClickOnATileMakesThatCameraLiveAndItsRigAnalyses) {
   MainWindow window;
   window.setSavesSettingsOnClose(false);
   window.resize(1400, 900);
-  vigil::gui::LiveStation station{vigil::hw::SimStationOptions()};
+  vigil::gui::LiveStation station{vigil::test::simStation("station", 1, 640, 480, 15.0, 3)};
   vigil::gui::AnalysisRun analysis(station.worker());
   vigil::gui::connectWorkstation(window, station, analysis);
   window.show();

@@ -9,6 +9,7 @@
 #include "analysis_run.h"
 #include "workstation.h"
 #include "qt_test_application.h"
+#include "sim_station_config.h"
 #include "vigil/hw/sim/render_set.h"
 #include "vigil/photometric/photometric_stereo.h"
 #include "vigil/hw/sim/sim_scene.h"
@@ -36,12 +37,7 @@ class LiveMapsTest : public ::testing::Test {
   static void SetUpTestSuite() { vigil::test::ensureApplication(); }
 };
 
-vigil::hw::SimStationOptions knifeScene() {
-  vigil::hw::SimStationOptions options;
-  options.scene.kind = vigil::sim::SceneKind::Knife;
-  options.scene.seed = 3;
-  return options;
-}
+vigil::hw::StationConfig knifeScene() { return vigil::test::simStation("knife", 3); }
 
 TEST_F(LiveMapsTest, TheRegionGetsLiveMapsWhileTheLightsCycle) {
   vigil::gui::MainWindow window;

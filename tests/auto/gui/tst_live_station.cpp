@@ -5,6 +5,7 @@
 #include "zones_file.h"
 #include "vigil/zones/zone.h"
 #include "qt_test_application.h"
+#include "sim_station_config.h"
 
 #include <gtest/gtest.h>
 
@@ -20,14 +21,8 @@ namespace {
 using vigil::gui::CaptureWorker;
 using vigil::gui::LiveStation;
 
-vigil::hw::SimStationOptions smallBoard() {
-  vigil::hw::SimStationOptions options;
-  options.scene.kind = vigil::sim::SceneKind::Board;
-  options.scene.seed = 5;
-  options.scene.width = 160;
-  options.scene.height = 120;
-  options.fps = 30.0;
-  return options;
+vigil::hw::StationConfig smallBoard(int cameras = 1) {
+  return vigil::test::simStation("board", 5, 160, 120, 30.0, cameras);
 }
 
 TEST(LiveStation, FramesLightsAndCleanShutdown) {
@@ -105,8 +100,8 @@ TEST(LiveStation, ABadLightNumberIsReportedNotFatal) {
 
 TEST(LiveStation, AnInvalidSceneFails) {
   vigil::test::ensureApplication();
-  vigil::hw::SimStationOptions options = smallBoard();
-  options.scene.width = -5;
+  vigil::hw::StationConfig options = smallBoard();
+  options.cameras[0].source.sim.scene = "no such scene";
   LiveStation station(options);
   QString error;
   QObject context;
@@ -125,7 +120,7 @@ namespace {
 // another one live with its own scene and rig (the lights of the one before end off).
 TEST(LiveStation, OtherCamerasSendPreviewsAndOneCanBeMadeLive) {
   vigil::test::ensureApplication();
-  LiveStation station(smallBoard(), 3);
+  LiveStation station(smallBoard(3));
   CaptureWorker* worker = station.worker();
   QVector<vigil::widgets::StationInfo> opened;
   QMap<int, QSize> previews;
@@ -202,10 +197,8 @@ namespace {
 // them (read off the GUI thread, through preferSavedZones like at start).
 TEST(LiveStation, SavedZonesReachTheWatchOnReload) {
   vigil::test::ensureApplication();
-  vigil::hw::SimStationOptions options;  // the station: its yellow band
-  options.scene.width = 320;
-  options.scene.height = 240;
-  LiveStation station(options, 1);
+  // The station: its yellow band.
+  LiveStation station(vigil::test::simStation("station", 1, 320, 240));
   QStringList names;
   QObject context;
   QObject::connect(station.zoneWatch(), &vigil::gui::ZoneWatch::statusChanged, &context,

@@ -9,6 +9,7 @@
 #include "scene_overlays.h"
 #include "workstation.h"
 #include "qt_test_application.h"
+#include "sim_station_config.h"
 #include "vigil/widgets/camera_view.h"
 #include "vigil/widgets/cluster_overlay.h"
 #include "vigil/widgets/needle_overlay.h"
@@ -119,7 +120,7 @@ TEST_F(SceneOverlaysTest, OverlayStatesSurviveARestart) {
 TEST_F(SceneOverlaysTest, AZoneAlarmReachesTheWindowInASimulatedRun) {
   MainWindow window;
   window.setSavesSettingsOnClose(false);
-  vigil::gui::LiveStation station{vigil::hw::SimStationOptions()};  // the station scene
+  vigil::gui::LiveStation station{vigil::test::simStation("station", 1, 640, 480, 15.0, 3)};  // the station scene
   vigil::gui::AnalysisRun analysis(station.worker());
   vigil::gui::connectWorkstation(window, station, analysis);
   SceneOverlays* o = window.sceneOverlays();

@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "vigil/classify/object_classifier.h"
@@ -30,6 +31,20 @@ struct LightCapture {
   std::vector<LightSource> lights;
 };
 
+// Where the light geometry at the item (its distance, the camera's focal length) came from;
+// the verdict says it.
+enum class GeometrySource {
+  Given,         // the caller gave it (files with their lights, evaluations)
+  Floor,         // calibrated camera; the floor under the holder's feet gave the distance
+  LightsAim,     // calibrated camera; the lights' aim distance set at commissioning
+  Depth,         // a depth camera measured it
+  Uncalibrated,  // no calibration: distant lights assumed
+};
+// "given", "floor", "lights-aim", "depth", "uncalibrated".
+const char* toString(GeometrySource source);
+// Throws InputError for an unknown name.
+GeometrySource geometrySourceFromString(const std::string& name);
+
 struct RegionAnalysisOptions {
   // The solve: thresholds, smoothing, shadow completion and, for near lights, the whole
   // frame's pinhole (focal length, principal point; empty = the frame's centre) and the
@@ -43,6 +58,8 @@ struct RegionAnalysisOptions {
   double metresPerPixel = 0.0;
   // False: the normals only, no item, fit or verdict (live maps at the camera's rate).
   bool decide = true;
+  // Where photometric's geometry came from (kept with the result, said with the verdict).
+  GeometrySource geometry = GeometrySource::Given;
 };
 
 struct RegionAnalysis {
@@ -56,6 +73,7 @@ struct RegionAnalysis {
   // template near it: the tree's features are the fit's).
   std::optional<ObjectPrediction> object;
   double metresPerPixel = 0.0;             // as given
+  GeometrySource geometry = GeometrySource::Given;  // as given
 
   // The normals inside the rectangle (a deep copy, region-sized): what the operator sees.
   NormalMap regionNormals() const;

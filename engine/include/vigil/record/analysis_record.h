@@ -28,6 +28,9 @@ struct VerdictAccount {
   double untiltedCuboidDistance = 0.0;
   std::optional<ObjectClass> objectClass;
   double objectConfidence = 0.0;
+  // Where the light geometry at the item came from; Given for records written before it was
+  // kept.
+  GeometrySource geometry = GeometrySource::Given;
 };
 
 VerdictAccount verdictAccountOf(const RegionAnalysis& analysis);
@@ -39,7 +42,7 @@ VerdictAccount parseAnalysisJson(const std::string& json);
 // "covered_fraction","axis_deg","best_distance","curvature","margin","samples","tilt_deg",
 // "untilted_cuboid_distance"},"distances":{template: d},
 // "object":{"class","confidence","function","normal_behaviour","abnormal_behaviour",
-// "functionality_source"} (only with a tree),"metres_per_pixel"}.
+// "functionality_source"} (only with a tree),"metres_per_pixel","geometry"}.
 std::string analysisJson(const RegionAnalysis& analysis);
 
 // {"half-cylinder": d, "prism": d, "cuboid": d}.

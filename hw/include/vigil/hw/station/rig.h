@@ -26,6 +26,8 @@ struct RigDevices {
   std::function<std::shared_ptr<UsbTransport>()> usb;  // empty: libusb
   // Simulated cameras at a fraction of their size (previews): 1 = full size.
   int simDownscale = 1;
+  // False: the camera only (previews): the lights are left to the live rig.
+  bool lights = true;
 };
 
 // Light k (1-based) of the rig is relay relays[k-1] of the board.

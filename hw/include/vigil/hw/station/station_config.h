@@ -60,6 +60,9 @@ struct LightPlacement {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m, camera frame
   Eigen::Vector3d aim = Eigen::Vector3d(0, 0, -3);     // the point it is aimed at
   double intensity = 0.75;  // at the aim point, full scale for albedo 1
+  // A light far enough away to be distant (a lab rig): only its direction, position − aim,
+  // counts.
+  bool distant = false;
 };
 
 struct CameraCalibration {
