@@ -1152,6 +1152,10 @@
         <source>Lights: %1</source>
         <translation>Éclairages&#xa0;: %1</translation>
     </message>
+    <message>
+        <source>Camera: %1 (uncalibrated)</source>
+        <translation>Caméra : %1 (non calibrée)</translation>
+    </message>
 </context>
 <context>
     <name>vigil::gui::TextSize</name>
@@ -2059,6 +2063,26 @@ précédent %3</translation>
         <source>%1 fps (nominal)</source>
         <translation>%1 i/s (nominale)</translation>
     </message>
+    <message>
+        <source>Source:</source>
+        <translation>Source :</translation>
+    </message>
+    <message>
+        <source>Calibration:</source>
+        <translation>Calibrage :</translation>
+    </message>
+    <message>
+        <source>none: distant lights assumed</source>
+        <translation>aucun : projecteurs supposés lointains</translation>
+    </message>
+    <message>
+        <source>focal %1 px, camera %2 m above the floor</source>
+        <translation>focale %1 px, caméra à %2 m du sol</translation>
+    </message>
+    <message>
+        <source>focal %1 px, no metric scale</source>
+        <translation>focale %1 px, sans échelle métrique</translation>
+    </message>
 </context>
 <context>
     <name>vigil::widgets::VerdictPanel</name>
@@ -2172,6 +2196,22 @@ précédent %3</translation>
     <message>
         <source>the item looks flat only once tilted by %1 degrees (cuboid d %2, facing the camera %3): a tilted blade cannot be told from a curve the lights do not see</source>
         <translation>l&apos;objet ne paraît plat qu&apos;incliné de %1 degrés (pavé d %2, face à la caméra %3) : une lame inclinée ne se distingue pas d&apos;une courbure que les éclairages ne voient pas</translation>
+    </message>
+    <message>
+        <source>Distance from the floor under the holder&apos;s feet (calibrated camera)</source>
+        <translation>Distance donnée par le sol sous les pieds du porteur (caméra calibrée)</translation>
+    </message>
+    <message>
+        <source>Distance from the lights&apos; aim set at commissioning (calibrated camera)</source>
+        <translation>Distance donnée par la visée des projecteurs réglée à la mise en service (caméra calibrée)</translation>
+    </message>
+    <message>
+        <source>Distance from depth</source>
+        <translation>Distance donnée par la profondeur</translation>
+    </message>
+    <message>
+        <source>Uncalibrated: distant lights assumed (commission this camera)</source>
+        <translation>Non calibrée : projecteurs supposés lointains (mettez cette caméra en service)</translation>
     </message>
 </context>
 <context>

@@ -1,5 +1,7 @@
 #include "analysis_run.h"
 
+#include "vigil/calib/item_distance.h"
+
 #include "resource_dir.h"
 #include "vigil/classify/object_classifier.h"
 
@@ -51,7 +53,7 @@ std::shared_ptr<const ObjectClassifier> loadObjectTree(QString* problem) {
 }
 
 AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi, const ObjectClassifier* tree,
-                              Progress& progress) {
+                              Progress& progress, std::optional<cv::Point2d> holderFoot) {
   AnalysisResult result;
   result.roi = roi;
   result.captureMs = set.totalMs;
@@ -65,7 +67,7 @@ AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi, const Ob
       result.error = AnalysisRun::tr("the region lies outside the camera picture");
       return result;
     }
-    RegionAnalysisOptions options = set.analysisOptions();
+    RegionAnalysisOptions options = set.analysisOptions(holderFoot);
     options.classifier = tree;
     auto analysis = std::make_shared<RegionAnalysis>(
         analyseRegion(set.lightCapture(options.geometry), r, options, progress));
@@ -140,11 +142,29 @@ void AnalysisRun::captured(quint64 id, const CapturedSet& set) {
   const auto tree = tree_;
   const QString treeProblem = treeProblem_;
   const QRect roi = roi_;
-  watcher_.setFuture(QtConcurrent::run([set, roi, tree, treeProblem, progress] {
-    AnalysisResult r = analyseCapture(set, roi, tree.get(), *progress);
+  // The holder's foot among the people seen now, in the capture's pixels.
+  std::vector<cv::Rect> boxes;
+  std::vector<cv::Point2d> feet;
+  const double sx = peopleFrame_.width() > 0 ? double(set.ambient.cols) / peopleFrame_.width() : 1.0;
+  const double sy = peopleFrame_.height() > 0 ? double(set.ambient.rows) / peopleFrame_.height() : 1.0;
+  for (int k = 0; k < people_.size() && k < feet_.size(); ++k) {
+    const QRect& b = people_[k];
+    boxes.emplace_back(qRound(b.x() * sx), qRound(b.y() * sy), qRound(b.width() * sx), qRound(b.height() * sy));
+    feet.emplace_back(feet_[k].x() * sx, feet_[k].y() * sy);
+  }
+  const std::optional<cv::Point2d> foot =
+      holderFoot(boxes, feet, cv::Rect(roi.x(), roi.y(), roi.width(), roi.height()));
+  watcher_.setFuture(QtConcurrent::run([set, roi, tree, treeProblem, progress, foot] {
+    AnalysisResult r = analyseCapture(set, roi, tree.get(), *progress, foot);
     r.objectTreeProblem = treeProblem;
     return r;
   }));
+}
+
+void AnalysisRun::setPeople(const QVector<QRect>& people, const QVector<QPointF>& feet, const QSize& frameSize) {
+  people_ = people;
+  feet_ = feet;
+  peopleFrame_ = frameSize;
 }
 
 void AnalysisRun::captureFailed(quint64 id, const QString& message, bool cancelled) {

@@ -14,6 +14,7 @@
 #include <QMap>
 #include <QObject>
 #include <QRect>
+#include <optional>
 #include <QString>
 #include <QVector>
 
@@ -48,8 +49,10 @@ std::shared_ptr<const vigil::ObjectClassifier> loadObjectTree(QString* problem);
 
 // The analysis of one captured set inside roi (any thread). Never throws: failures come
 // back in AnalysisResult::error ("cancelled" when progress was cancelled).
+// `holderFoot`: the foot point of the person holding the item, when the station saw one (it
+// gives the distance through the calibrated floor).
 AnalysisResult analyseCapture(const CapturedSet& set, const QRect& roi, const vigil::ObjectClassifier* tree,
-                              vigil::Progress& progress);
+                              vigil::Progress& progress, std::optional<cv::Point2d> holderFoot = std::nullopt);
 
 class AnalysisRun : public QObject {
   Q_OBJECT
@@ -69,6 +72,9 @@ class AnalysisRun : public QObject {
  public slots:
   // Ignored while busy or for an empty roi.
   void start(const QRect& roi);
+  // The people the zone watch sees now (boxes and foot points in a frame of `frameSize`):
+  // the analysis takes the holder's foot from them.
+  void setPeople(const QVector<QRect>& people, const QVector<QPointF>& feet, const QSize& frameSize);
   void cancel();
 
  signals:
@@ -97,6 +103,9 @@ class AnalysisRun : public QObject {
   QString treeProblem_;
   int settleMs_ = 100;
   QRect roi_;
+  QVector<QRect> people_;
+  QVector<QPointF> feet_;
+  QSize peopleFrame_;
 };
 
 }  // namespace vigil::gui

@@ -156,6 +156,17 @@ bool CaptureWorker::openCurrent() {
   info.frameSize = QSize(frameSize_.width, frameSize_.height);
   info.nominalFps = camera_->nominalFps();
   info.lightCount = lights_ ? lights_->lightCount() : 0;
+  info.source = QString::fromStdString(c.source.describe());
+  if (c.calibration) {
+    try {
+      const hw::CameraCalibration k = c.calibration->scaledTo(frameSize_.width, frameSize_.height);
+      info.calibrated = true;
+      info.focalPx = k.focalPx;
+      info.cameraHeightM = k.heightM.value_or(0.0);
+    } catch (const std::exception&) {
+      info.calibrated = false;  // for pictures of another shape: not this camera's any more
+    }
+  }
   for (const hw::CameraConfig& camera : station_.cameras) info.cameras.push_back(QString::fromStdString(camera.name));
   info.cameraIndex = current_;
   // The lights (all off) before the camera: whoever hears that another camera is live already

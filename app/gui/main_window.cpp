@@ -16,6 +16,7 @@
 #include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
+#include <QScrollArea>
 #include <QFileDialog>
 #include <QImageWriter>
 #include <QKeySequence>
@@ -81,7 +82,12 @@ void MainWindow::createDocks() {
   stationPanel_ = new widgets::StationPanel;
   stationDock_ = new QDockWidget(this);
   stationDock_->setObjectName(QStringLiteral("stationDock"));
-  stationDock_->setWidget(stationPanel_);
+  // Scrolled: its rows (source, calibration...) never make the window's minimum taller.
+  auto* stationScroll = new QScrollArea;
+  stationScroll->setWidgetResizable(true);
+  stationScroll->setFrameShape(QFrame::NoFrame);
+  stationScroll->setWidget(stationPanel_);
+  stationDock_->setWidget(stationScroll);
   splitDockWidget(lightsDock_, stationDock_, Qt::Vertical);
   // The zone alarms share the station's place, in front: a night shift watches them.
   alarmsDock_ = new QDockWidget(this);
@@ -370,7 +376,7 @@ QString MainWindow::statusText(const QString& key) const {
 void MainWindow::showStation(const widgets::StationInfo& info) {
   const bool otherCamera = status_->connected() && info.sourceName != info_.sourceName;
   info_ = info;
-  status_->showConnected(info.sourceName);
+  status_->showConnected(info.sourceName, info.calibrated);
   if (otherCamera) {
     // The region, the live maps and the overlays belong to the camera before.
     roiTool_->clearRoi();

@@ -22,9 +22,10 @@ StatusFields::StatusFields(QWidget* parent) : QObject(parent) {
   });
 }
 
-void StatusFields::showConnected(const QString& sourceName) {
+void StatusFields::showConnected(const QString& sourceName, bool calibrated) {
   connected_ = true;
   sourceName_ = sourceName;
+  calibrated_ = calibrated;
   sourceError_.clear();
   showSourceText();
 }
@@ -90,7 +91,8 @@ void StatusFields::showSourceText() {
   if (!sourceError_.isEmpty())
     source_->setText(tr("Camera: failed"));
   else if (connected_)
-    source_->setText(tr("Camera: %1").arg(displayName(sourceName_)));
+    source_->setText(calibrated_ ? tr("Camera: %1").arg(displayName(sourceName_))
+                                 : tr("Camera: %1 (uncalibrated)").arg(displayName(sourceName_)));
   else
     source_->setText(tr("Camera: connecting…"));
 }

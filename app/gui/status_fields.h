@@ -30,7 +30,8 @@ class StatusFields : public QObject {
   QLabel* lightsLabel() const { return lights_; }
 
   // The live source: connected to `sourceName` (the device's name), or failed.
-  void showConnected(const QString& sourceName);
+  // `calibrated` false: the camera has no calibration, and the status bar says so.
+  void showConnected(const QString& sourceName, bool calibrated = true);
   void showSourceFailed(const QString& message);
   bool connected() const { return connected_; }
   QString sourceName() const { return sourceName_; }
@@ -65,6 +66,7 @@ class StatusFields : public QObject {
   QLabel* lights_ = nullptr;
   bool connected_ = false;
   QString sourceName_;
+  bool calibrated_ = true;
   QString sourceError_;
   QVector<bool> lightStates_;
   widgets::FrameRateMeter meter_;

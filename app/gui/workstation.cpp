@@ -37,6 +37,10 @@ void connectWorkstation(MainWindow& window, LiveStation& station, AnalysisRun& a
   SceneOverlays* overlays = window.sceneOverlays();
   ZoneWatch* zones = station.zoneWatch();
   QObject::connect(zones, &ZoneWatch::statusChanged, overlays, &SceneOverlays::showZoneStatus);
+  // The people seen give the holder's foot, hence the item's distance on a calibrated floor.
+  QObject::connect(zones, &ZoneWatch::statusChanged, &analysis, [&analysis](const ZoneStatus& status) {
+    analysis.setPeople(status.people, status.feet, status.frameSize);
+  });
   QObject::connect(zones, &ZoneWatch::alarm, overlays, &SceneOverlays::showZoneAlarm);
   QObject::connect(zones, &ZoneWatch::failed, overlays, &SceneOverlays::showStudyError);
   QObject::connect(overlays, &SceneOverlays::zoneStatusAccepted, zones,

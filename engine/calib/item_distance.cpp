@@ -15,4 +15,23 @@ std::optional<double> floorDepth(const FloorCamera& c, double x, double y) {
   return depth;
 }
 
+std::optional<cv::Point2d> holderFoot(const std::vector<cv::Rect>& people, const std::vector<cv::Point2d>& feet,
+                                      const cv::Rect& region) {
+  const cv::Point2d centre(region.x + 0.5 * region.width, region.y + 0.5 * region.height);
+  std::optional<cv::Point2d> best;
+  int bestOverlap = 0;
+  for (std::size_t k = 0; k < people.size() && k < feet.size(); ++k) {
+    const cv::Rect& box = people[k];
+    if (!(centre.x >= box.x && centre.x < box.x + box.width && centre.y >= box.y && centre.y < box.y + box.height))
+      continue;
+    if (feet[k].y < region.y + region.height) continue;  // the feet are below what is held
+    const int overlap = (box & region).area();
+    if (overlap > bestOverlap) {
+      bestOverlap = overlap;
+      best = feet[k];
+    }
+  }
+  return best;
+}
+
 }  // namespace vigil

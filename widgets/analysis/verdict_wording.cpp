@@ -127,4 +127,22 @@ QString objectLine(const VerdictAccount& v) {
   return line;
 }
 
+QString geometryLine(GeometrySource source) {
+  switch (source) {
+    case GeometrySource::Given: return QString();
+    case GeometrySource::Floor:
+      return QCoreApplication::translate("vigil::widgets::VerdictWording",
+                                         "Distance from the floor under the holder's feet (calibrated camera)");
+    case GeometrySource::LightsAim:
+      return QCoreApplication::translate("vigil::widgets::VerdictWording",
+                                         "Distance from the lights' aim set at commissioning (calibrated camera)");
+    case GeometrySource::Depth:
+      return QCoreApplication::translate("vigil::widgets::VerdictWording", "Distance from depth");
+    case GeometrySource::Uncalibrated:
+      return QCoreApplication::translate("vigil::widgets::VerdictWording",
+                                         "Uncalibrated: distant lights assumed (commission this camera)");
+  }
+  return QString();
+}
+
 }  // namespace vigil::widgets

@@ -25,6 +25,8 @@ StationPanel::StationPanel(QWidget* parent) : QWidget(parent) {
   addRow(sizeLabel_, size_);
   addRow(fpsLabel_, fps_);
   addRow(lightsLabel_, lights_);
+  addRow(originLabel_, origin_);
+  addRow(calibrationLabel_, calibration_);
   refresh();
 }
 
@@ -47,6 +49,8 @@ QString StationPanel::fieldText(const QString& key) const {
   if (key == QLatin1String("size")) return size_->text();
   if (key == QLatin1String("fps")) return fps_->text();
   if (key == QLatin1String("lights")) return lights_->text();
+  if (key == QLatin1String("origin")) return origin_->text();
+  if (key == QLatin1String("calibration")) return calibration_->text();
   return {};
 }
 
@@ -57,10 +61,12 @@ void StationPanel::refresh() {
   sizeLabel_->setText(tr("Picture:"));
   fpsLabel_->setText(tr("Frame rate:"));
   lightsLabel_->setText(tr("Lights:"));
+  originLabel_->setText(tr("Source:"));
+  calibrationLabel_->setText(tr("Calibration:"));
 
   const QString dash = QStringLiteral("—");
   if (!connected_) {
-    for (QLabel* value : {source_, scene_, seed_, size_, fps_, lights_}) value->setText(dash);
+    for (QLabel* value : {source_, scene_, seed_, size_, fps_, lights_, origin_, calibration_}) value->setText(dash);
     return;
   }
   const QLocale locale;
@@ -74,6 +80,14 @@ void StationPanel::refresh() {
                     ? tr("%1 fps (nominal)").arg(locale.toString(info_.nominalFps, 'f', 1))
                     : dash);
   lights_->setText(locale.toString(info_.lightCount));
+  origin_->setText(info_.source.isEmpty() ? dash : shownLine(info_.source, 120));
+  if (!info_.calibrated)
+    calibration_->setText(tr("none: distant lights assumed"));
+  else if (info_.cameraHeightM > 0)
+    calibration_->setText(tr("focal %1 px, camera %2 m above the floor")
+                              .arg(locale.toString(info_.focalPx, 'f', 0), locale.toString(info_.cameraHeightM, 'f', 2)));
+  else
+    calibration_->setText(tr("focal %1 px, no metric scale").arg(locale.toString(info_.focalPx, 'f', 0)));
 }
 
 void StationPanel::changeEvent(QEvent* event) {

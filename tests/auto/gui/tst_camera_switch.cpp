@@ -29,7 +29,7 @@ TEST(CameraSwitch, AClickOnATileMakesThatCameraLiveAndItsRigAnalyses) {
   MainWindow window;
   window.setSavesSettingsOnClose(false);
   window.resize(1400, 900);
-  vigil::gui::LiveStation station{vigil::test::simStation("station", 1, 640, 480, 15.0, 3)};
+  vigil::gui::LiveStation station{vigil::test::simStation("station", 1, 640, 480, 15.0, 3, true)};
   vigil::gui::AnalysisRun analysis(station.worker());
   vigil::gui::connectWorkstation(window, station, analysis);
   window.show();

@@ -60,7 +60,22 @@ vigil::widgets::StationInfo stationInfo() {
   info.frameSize = QSize(64, 48);
   info.nominalFps = 15.0;
   info.lightCount = 2;
+  info.calibrated = true;  // commissioned
+  info.focalPx = 500.0;
+  info.cameraHeightM = 3.0;
   return info;
+}
+
+// A camera without a calibration says so in the status bar and the station panel.
+TEST_F(MainWindowTest, AnUncalibratedCameraSaysSo) {
+  MainWindow window;
+  vigil::widgets::StationInfo info = stationInfo();
+  info.calibrated = false;
+  window.showStation(info);
+  EXPECT_EQ(window.statusText(QStringLiteral("source")), QStringLiteral("Camera: simulated station (uncalibrated)"));
+  info.calibrated = true;
+  window.showStation(info);
+  EXPECT_EQ(window.statusText(QStringLiteral("source")), QStringLiteral("Camera: simulated station"));
 }
 
 TEST_F(MainWindowTest, DefaultSizeWithoutSettings) {
@@ -287,6 +302,7 @@ TEST_F(MainWindowTest, AnalyseNeedsARegionAndShowsResultsAndFailures) {
   info.sourceName = QStringLiteral("simulated station");
   info.frameSize = QSize(640, 480);
   info.lightCount = 2;
+  info.calibrated = true;
   window.showStation(info);
   QImage frame(640, 480, QImage::Format_RGB32);
   frame.fill(Qt::gray);

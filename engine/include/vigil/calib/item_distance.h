@@ -5,7 +5,9 @@
 // needs this distance for the light directions at the item.
 
 #include <Eigen/Core>
+#include <opencv2/core.hpp>
 #include <optional>
+#include <vector>
 
 namespace vigil {
 
@@ -19,5 +21,12 @@ struct FloorCamera {
 // Depth (m, along the optical axis) of the floor point seen at pixel (x, y); empty when the
 // pixel looks at or above the horizon or the camera has no height.
 std::optional<double> floorDepth(const FloorCamera& camera, double x, double y);
+
+// The foot point of the person holding the item in `region`: among the people seen (their
+// boxes and foot points, image pixels), the one whose box holds the region's centre and whose
+// foot lies below the region; with several, the one whose box overlaps the region most.
+// Empty when nobody qualifies (a person standing still is part of the background).
+std::optional<cv::Point2d> holderFoot(const std::vector<cv::Rect>& people, const std::vector<cv::Point2d>& feet,
+                                      const cv::Rect& region);
 
 }  // namespace vigil

@@ -22,6 +22,12 @@ struct StationInfo {
   int lightCount = 0;
   QStringList cameras;  // every camera of the station, by name (sourceName among them)
   int cameraIndex = 0;  // the live one's place in `cameras`
+  QString source;       // where the frames come from: "sim station seed 1", "rtsp://…", "usb 0"
+  // From commissioning: focal length (px, at frameSize) and camera height (m, 0: unknown);
+  // not calibrated: the verdict assumes distant lights, and the screen says so.
+  bool calibrated = false;
+  double focalPx = 0.0;
+  double cameraHeightM = 0.0;
 };
 
 class StationPanel : public QWidget {
@@ -33,7 +39,7 @@ class StationPanel : public QWidget {
   StationInfo info() const { return info_; }
   bool isConnected() const { return connected_; }
   // The text shown for one of the fields, for tests: "source", "scene", "seed", "size",
-  // "fps", "lights".
+  // "fps", "lights", "origin", "calibration".
   QString fieldText(const QString& key) const;
 
  public slots:
@@ -62,6 +68,10 @@ class StationPanel : public QWidget {
   QLabel* size_ = nullptr;
   QLabel* fps_ = nullptr;
   QLabel* lights_ = nullptr;
+  QLabel* originLabel_ = nullptr;
+  QLabel* origin_ = nullptr;
+  QLabel* calibrationLabel_ = nullptr;
+  QLabel* calibration_ = nullptr;
 };
 
 }  // namespace vigil::widgets

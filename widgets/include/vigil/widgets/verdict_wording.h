@@ -25,5 +25,9 @@ QStringList abnormalBehaviourTexts(ObjectClass c);
 // One line for a panel: "Object: bench (92 %) · a seat" and what should alert the operator;
 // without a class, why when the item was not measured, else empty.
 QString objectLine(const VerdictAccount& account);
+// Where the light geometry at the item came from, for the verdict: "Distance from the floor
+// under the holder's feet", "Uncalibrated camera: distant lights assumed"...; empty when
+// the caller gave it (files, evaluations, older records).
+QString geometryLine(GeometrySource source);
 
 }  // namespace vigil::widgets
