@@ -16,7 +16,8 @@ vigil_add_library(vigil_hw_usb
 
 vigil_add_library(vigil_hw_devices
   SOURCES sim/sim_station.cpp
-          capture/capture_sequence.cpp capture/light_watchdog.cpp capture/emergency_off.cpp
+          capture/capture_sequence.cpp capture/frame_check.cpp capture/timing_calibration.cpp
+          capture/light_watchdog.cpp capture/emergency_off.cpp
           camera/frame_source.cpp camera/opencv_source.cpp camera/folder_source.cpp
           camera/camera_probe.cpp
   PUBLIC_DEPS vigil_hw_sim vigil_hw_usb Threads::Threads

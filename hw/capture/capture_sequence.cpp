@@ -1,6 +1,9 @@
 #include "vigil/hw/capture/capture_sequence.h"
 
+#include <cstdio>
+
 #include "vigil/core/error.h"
+#include "vigil/hw/capture/frame_check.h"
 
 namespace vigil::hw {
 namespace {
@@ -16,7 +19,8 @@ class Sequence {
       : camera_(camera), lights_(lights), options_(options), progress_(progress) {}
 
   CaptureResult run() {
-    const int steps = 2 + 3 * options_.lights;
+    const bool check = options_.minRise > 0.0;
+    const int steps = 2 + 3 * options_.lights + (check ? options_.lights - 1 : 0);
     int done = 0;
     auto advance = [&](const std::string& what) {
       if (progress_.cancelled()) throw CaptureError(CaptureFailure::Cancelled, "capture cancelled");
@@ -30,6 +34,20 @@ class Sequence {
     advance("grabbing the ambient frame");
     step("grab ambient", [&] { result_.ambient = freshFrame("the ambient frame"); });
     for (int k = 1; k <= options_.lights; ++k) {
+      if (check && k > 1) {
+        const std::string last = "light " + std::to_string(k - 1);
+        advance("checking that " + last + " went off");
+        step("grab dark after " + last, [&] {
+          const cv::Mat dark = freshFrame("the dark frame after " + last);
+          const double fall = rise(result_.lit.back(), dark);
+          if (fall < options_.minRise)
+            throw CaptureError(CaptureFailure::NotSeen,
+                               last + " still seen after it was switched off (settle time too short?): its frame is " +
+                                   number(fall) + " grey levels brighter than the next one in the region, " +
+                                   number(options_.minRise) + " needed");
+          detail_ += ", " + number(fall) + " darker";
+        });
+      }
       std::vector<bool> want(static_cast<size_t>(lights_.lightCount()), false);
       want[k - 1] = true;
       advance("light " + std::to_string(k) + " on");
@@ -38,8 +56,17 @@ class Sequence {
         expectStates(want);
       });
       advance("grabbing under light " + std::to_string(k));
-      step("grab light " + std::to_string(k),
-           [&] { result_.lit.push_back(freshFrame("light " + std::to_string(k))); });
+      step("grab light " + std::to_string(k), [&] {
+        result_.lit.push_back(freshFrame("light " + std::to_string(k)));
+        const double r = rise(result_.lit.back(), result_.ambient);
+        result_.rises.push_back(r);
+        if (check && r < options_.minRise)
+          throw CaptureError(CaptureFailure::NotSeen,
+                             "light " + std::to_string(k) + " not seen in its frame (settle time too short?): it is " +
+                                 number(r) + " grey levels brighter than ambient in the region, " +
+                                 number(options_.minRise) + " needed");
+        detail_ += ", rise " + number(r);
+      });
       advance("light " + std::to_string(k) + " off");
       step("light " + std::to_string(k) + " off", [&] {
         lights_.set(k, false);
@@ -62,6 +89,18 @@ class Sequence {
     s.endMs = msSince(start_);
     s.detail = detail_;
     result_.steps.push_back(s);
+  }
+
+  double rise(const cv::Mat& frame, const cv::Mat& base) const {
+    if (frame.size() != base.size())
+      throw CaptureError(CaptureFailure::Device, "the camera changed its frame size during the sequence");
+    return brightnessRise(frame, base, options_.region);
+  }
+
+  static std::string number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f", v);
+    return buf;
   }
 
   void expectStates(const std::vector<bool>& want) {
@@ -118,6 +157,7 @@ const char* toString(CaptureFailure failure) {
     case CaptureFailure::WrongState: return "wrong state";
     case CaptureFailure::Device: return "device";
     case CaptureFailure::Cancelled: return "cancelled";
+    case CaptureFailure::NotSeen: return "light not seen";
   }
   return "device";
 }
@@ -130,6 +170,8 @@ void CaptureOptions::check(const LightController& controller) const {
   checkInput(frameTimeout.count() > 0 && frameTimeout.count() <= 60000,
              "frame time-out must lie in 1..60000 ms");
   checkInput(maxStaleFrames >= 0, "maxStaleFrames must be >= 0");
+  checkInput(minRise >= 0.0 && minRise <= 255.0, "the least brightness rise must lie in 0..255 grey levels");
+  checkInput(region.width >= 0 && region.height >= 0, "the check region needs a positive size");
 }
 
 CaptureResult runCaptureSequence(FrameSource& camera, LightController& lights,

@@ -17,6 +17,10 @@ SimStation::SimStation(const SimStationOptions& options)
     : options_(options), world_(sim::buildScene(options.scene)) {
   checkInput(options.fps > 0.0 && options.fps <= 120.0, "frame rate must lie in (0, 120] fps");
   checkInput(!options.cameraName.empty(), "the simulated camera needs a name");
+  checkInput(options.deliveryDelayFrames >= 0 && options.deliveryDelayFrames <= 60,
+             "the simulated delivery delay must lie in 0..60 frames");
+  checkInput(options.streamBuffer >= 0 && options.streamBuffer <= 600,
+             "the simulated stream buffer must lie in 0..600 frames");
   staticBuffers_ = sim::renderGeometry(world_.scene, world_.camera, world_.rig);
   history_.push_back({Clock::now() - std::chrono::hours(1),
                       std::vector<bool>(world_.rig.lights.size(), false)});
@@ -82,32 +86,62 @@ std::string SimCamera::name() const { return station_->options().cameraName; }
 
 double SimCamera::nominalFps() const { return station_->options().fps; }
 
-std::optional<Frame> SimCamera::grab(std::chrono::milliseconds timeout) {
-  // The newest slot whose exposure has begun; a late reader skips the slots it missed (as a
-  // driver's ring buffer drops them).
+bool SimCamera::ideal() const {
+  return station_->options().deliveryDelayFrames == 0 && station_->options().streamBuffer == 0;
+}
+
+Clock::time_point SimCamera::exposureOf(std::uint64_t slot) const {
   const double period = 1.0 / station_->options().fps;
-  const double elapsed = seconds(Clock::now() - station_->start());
-  const auto current = static_cast<std::uint64_t>(std::max(0.0, std::floor(elapsed / period)));
-  return deliver(std::max(lastIndex_ + 1, current), timeout);
+  return station_->start() +
+         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(slot * period));
+}
+
+std::uint64_t SimCamera::firstReadable(Clock::time_point t) const {
+  // The newest slot that has arrived by t (its exposure began delay slots earlier).
+  const double period = 1.0 / station_->options().fps;
+  const double elapsed = seconds(t - station_->start());
+  const double newest = std::floor(elapsed / period) - station_->options().deliveryDelayFrames;
+  const auto buffer = static_cast<double>(station_->options().streamBuffer);
+  // No queue: the newest frame (a driver's ring buffer drops the ones a late reader missed);
+  // a queue: the oldest it still holds.
+  const double oldest = buffer > 0 ? newest - buffer + 1 : newest;
+  return static_cast<std::uint64_t>(std::max(0.0, oldest));
+}
+
+std::optional<Frame> SimCamera::grab(std::chrono::milliseconds timeout) {
+  return deliver(std::max(lastIndex_ + 1, firstReadable(Clock::now())), timeout);
 }
 
 std::optional<Frame> SimCamera::grabExposedAfter(Clock::time_point notBefore,
                                                  std::chrono::milliseconds timeout,
                                                  int* discarded) {
   const double period = 1.0 / station_->options().fps;
-  const double from = seconds(notBefore - station_->start());
-  const auto first = static_cast<std::uint64_t>(std::max(0.0, std::ceil(from / period - 1e-9)));
-  const std::uint64_t slot = std::max(lastIndex_ + 1, first);
+  std::uint64_t slot;
+  if (ideal()) {
+    const double from = seconds(notBefore - station_->start());
+    const auto first = static_cast<std::uint64_t>(std::max(0.0, std::ceil(from / period - 1e-9)));
+    slot = std::max(lastIndex_ + 1, first);
+  } else {
+    // Stamped when handed over: queued frames read before notBefore are stale, and so is
+    // every frame arriving before it. Skipped without rendering them (they would be
+    // discarded anyway).
+    const Clock::time_point now = Clock::now();
+    slot = std::max(lastIndex_ + 1, firstReadable(now));
+    if (now < notBefore) {
+      const double from = seconds(notBefore - station_->start());
+      const double arrival = std::ceil(from / period - 1e-9) - station_->options().deliveryDelayFrames;
+      slot = std::max<std::uint64_t>(slot, static_cast<std::uint64_t>(std::max(0.0, arrival)));
+    }
+  }
   if (discarded && slot > lastIndex_ + 1 && lastIndex_ > 0)
     *discarded += static_cast<int>(std::min<std::uint64_t>(slot - lastIndex_ - 1, 1000));
   return deliver(slot, timeout);
 }
 
 std::optional<Frame> SimCamera::deliver(std::uint64_t slot, std::chrono::milliseconds timeout) {
-  const double period = 1.0 / station_->options().fps;
-  const auto exposure = station_->start() + std::chrono::duration_cast<Clock::duration>(
-                                                std::chrono::duration<double>(slot * period));
-  if (exposure > Clock::now() + timeout) {
+  const auto exposure = exposureOf(slot);
+  const auto arrival = exposureOf(slot + static_cast<std::uint64_t>(station_->options().deliveryDelayFrames));
+  if (arrival > Clock::now() + timeout) {
     std::this_thread::sleep_for(timeout);
     return std::nullopt;
   }
@@ -116,10 +150,10 @@ std::optional<Frame> SimCamera::deliver(std::uint64_t slot, std::chrono::millise
   const std::uint64_t seed = station_->frameSeed(slot);
   std::vector<bool> used;
   cv::Mat image = station_->render(exposure, seed, &used);
-  std::this_thread::sleep_until(exposure);
+  std::this_thread::sleep_until(arrival);
   if (station_->lightsAt(exposure) != used) image = station_->render(exposure, seed);
   Frame frame;
-  frame.exposure = exposure;
+  frame.exposure = ideal() ? exposure : std::max(arrival, Clock::now());
   frame.image = image;
   frame.sequence = ++sequence_;
   lastIndex_ = slot;

@@ -3,6 +3,7 @@
 // faults each end with all lights off and either every frame or a typed error.
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
+#include <algorithm>
 #include <random>
 #include <thread>
 
@@ -85,6 +86,8 @@ class ScriptedCamera : public FrameSource {
   int staleFirst = 0;        // the next n frames carry an exposure before the request
   bool dead = false;
   std::uint64_t seq = 0;
+  // The lights it sees (each one on adds 40 grey levels), so that light frames show them.
+  const std::vector<bool>* lit = nullptr;
   std::string name() const override { return "scripted camera"; }
   double nominalFps() const override { return 1000; }
   std::optional<Frame> grab(std::chrono::milliseconds timeout) override {
@@ -93,7 +96,8 @@ class ScriptedCamera : public FrameSource {
       return std::nullopt;
     }
     Frame f;
-    f.image = cv::Mat(8, 8, CV_8UC3, cv::Scalar(10, 20, 30));
+    const int on = lit ? static_cast<int>(std::count(lit->begin(), lit->end(), true)) : 0;
+    f.image = cv::Mat(8, 8, CV_8UC3, cv::Scalar(10, 20, 30) + cv::Scalar::all(40.0 * on));
     f.sequence = ++seq;
     f.exposure = staleFirst-- > 0 ? Clock::now() - std::chrono::seconds(1) : Clock::now();
     return f;
@@ -122,6 +126,7 @@ TEST(CaptureSequence, StaleFramesAreDiscarded) {
   ScriptedCamera camera;
   camera.staleFirst = 3;
   FaultyLights lights;
+  camera.lit = &lights.state;
   CaptureOptions o;
   o.settle = std::chrono::milliseconds(0);
   const CaptureResult r = runCaptureSequence(camera, lights, o);
@@ -135,6 +140,7 @@ TEST(CaptureSequence, EveryFailureEndsWithLightsOffAndATypedError) {
   {
     ScriptedCamera camera;
     FaultyLights lights;
+    camera.lit = &lights.state;
     lights.stuck = 2;
     try {
       runCaptureSequence(camera, lights, o);
@@ -148,6 +154,7 @@ TEST(CaptureSequence, EveryFailureEndsWithLightsOffAndATypedError) {
   {
     ScriptedCamera camera;
     FaultyLights lights;
+    camera.lit = &lights.state;
     lights.unplugAtCall = 2;  // the third switch: light 2 on
     try {
       runCaptureSequence(camera, lights, o);
@@ -161,6 +168,7 @@ TEST(CaptureSequence, EveryFailureEndsWithLightsOffAndATypedError) {
     ScriptedCamera camera;
     camera.dead = true;
     FaultyLights lights;
+    camera.lit = &lights.state;
     try {
       runCaptureSequence(camera, lights, o);
       FAIL();
@@ -172,6 +180,7 @@ TEST(CaptureSequence, EveryFailureEndsWithLightsOffAndATypedError) {
   {
     ScriptedCamera camera;
     FaultyLights lights;
+    camera.lit = &lights.state;
     CaptureOptions three = o;
     three.lights = 3;
     EXPECT_THROW(runCaptureSequence(camera, lights, three), InputError);
@@ -181,6 +190,7 @@ TEST(CaptureSequence, EveryFailureEndsWithLightsOffAndATypedError) {
 TEST(CaptureSequence, CancelEndsWithLightsOff) {
   ScriptedCamera camera;
   FaultyLights lights;
+  camera.lit = &lights.state;
   CancellableProgress progress;
   progress.cancel();
   try {
@@ -198,6 +208,7 @@ TEST(CaptureSequence, ThousandSequencesWithRandomFaults) {
   for (int i = 0; i < 1000; ++i) {
     ScriptedCamera camera;
     FaultyLights lights;
+    camera.lit = &lights.state;
     const int fault = static_cast<int>(rng() % 5);
     if (fault == 1) lights.stuck = 1 + static_cast<int>(rng() % 2);
     if (fault == 2) lights.unplugAtCall = static_cast<int>(rng() % 4);

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
+#include <thread>
 
 #include "vigil/core/error.h"
 #include "vigil/hw/sim/sim_station.h"
@@ -88,6 +89,70 @@ TEST(SimStation, TimesOutInsteadOfHanging) {
   o.fps = 0.5;  // one frame every two seconds
   SimCamera camera(std::make_shared<SimStation>(o));
   EXPECT_FALSE(camera.grab(std::chrono::milliseconds(50)).has_value());
+}
+
+// A camera that delivers late (as streams do): frames stamped after a switch still show the
+// old state for exactly the delay, then the new one.
+TEST(SimStation, DeliveryDelayShowsTheOldStateForThatManyFrames) {
+  for (const int delay : {1, 3}) {
+    SimStationOptions o;
+    o.scene.kind = sim::SceneKind::Board;
+    o.scene.width = 80;
+    o.scene.height = 60;
+    o.fps = 30.0;
+    o.deliveryDelayFrames = delay;
+    auto s = std::make_shared<SimStation>(o);
+    SimCamera camera(s);
+    SimLights lights(s);
+    std::optional<Frame> dark;
+    for (int i = 0; i < delay + 2; ++i) dark = camera.grab(std::chrono::milliseconds(1000));
+    ASSERT_TRUE(dark);
+    lights.set(1, true);
+    const auto switched = Clock::now();
+    int stale = 0;
+    for (int i = 0; i < delay + 3; ++i) {
+      const auto f = camera.grab(std::chrono::milliseconds(1000));
+      ASSERT_TRUE(f);
+      if (f->exposure < switched) continue;  // handed over before the switch
+      if (cv::mean(f->image)[1] - cv::mean(dark->image)[1] > 10.0) break;
+      ++stale;
+    }
+    EXPECT_EQ(stale, delay) << "delay " << delay;
+  }
+}
+
+// A stream-like buffer: a reader that paused gets the queued (old) frames first, stamped
+// when it reads them; grabExposedAfter skips them.
+TEST(SimStation, StreamBufferQueuesFramesForASlowReader) {
+  SimStationOptions o;
+  o.scene.kind = sim::SceneKind::Board;
+  o.scene.width = 80;
+  o.scene.height = 60;
+  o.fps = 30.0;
+  o.streamBuffer = 10;
+  auto s = std::make_shared<SimStation>(o);
+  SimCamera camera(s);
+  SimLights lights(s);
+  const auto dark = camera.grab(std::chrono::milliseconds(1000));
+  ASSERT_TRUE(dark);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // six frames queue up
+  lights.set(1, true);
+  const auto switched = Clock::now();
+  const auto queued = camera.grab(std::chrono::milliseconds(1000));
+  ASSERT_TRUE(queued);
+  EXPECT_GE(queued->exposure, switched) << "stamped when read";
+  EXPECT_LT(std::abs(cv::mean(queued->image)[1] - cv::mean(dark->image)[1]), 1.0)
+      << "but exposed before the switch";
+  EXPECT_EQ(queued->sequence, dark->sequence + 1);
+  int discarded = 0;
+  const auto fresh = camera.grabExposedAfter(Clock::now() + std::chrono::milliseconds(50),
+                                             std::chrono::milliseconds(1000), &discarded);
+  ASSERT_TRUE(fresh);
+  EXPECT_GT(discarded, 3) << "the queued frames are skipped";
+  EXPECT_GT(cv::mean(fresh->image)[1] - cv::mean(dark->image)[1], 10.0);
+  SimStationOptions bad = o;
+  bad.deliveryDelayFrames = -1;
+  EXPECT_THROW(SimStation{bad}, InputError);
 }
 
 }  // namespace

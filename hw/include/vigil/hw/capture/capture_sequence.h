@@ -4,8 +4,11 @@
 //   grab, off (→ more lights).
 // Every switch is checked against the state read back; a frame is used only if its
 // exposure started at least `settle` after the last switch (stale frames are discarded).
-// On any failure every light ends off and a CaptureError says what went wrong: a bad
-// sequence never yields frames.
+// Each light frame must show its light: its brightness rise over ambient in the region must
+// reach minRise, and before light k (k > 1) a dark frame must show light k − 1 gone (a frame
+// delivered late shows the old state; without the dark frame a late frame of light 2 could
+// pass on light 1's rise). On any failure every light ends off and a CaptureError says what
+// went wrong: a bad sequence never yields frames.
 
 #include <opencv2/core.hpp>
 #include <chrono>
@@ -24,10 +27,16 @@ struct CaptureOptions {
   std::chrono::milliseconds settle{100};           // after a switch, before a usable exposure
   std::chrono::milliseconds frameTimeout{2000};    // longest wait for a fresh frame
   int maxStaleFrames = 30;                         // discarded frames before giving up
+  // The frame check: where to look (empty: the whole frame; clipped to it) and the least
+  // rise, in grey levels, that counts as the light seen (0: no check, no dark frames). The
+  // test sequence (timing_calibration.h) measures each light's rise to set it.
+  cv::Rect region;
+  double minRise = 3.0;
   void check(const LightController& controller) const;  // throws InputError
 };
 
-enum class CaptureFailure { Timeout, Unplugged, WrongState, Device, Cancelled };
+// NotSeen: a light frame did not show its light (or a dark frame still showed the last one).
+enum class CaptureFailure { Timeout, Unplugged, WrongState, Device, Cancelled, NotSeen };
 const char* toString(CaptureFailure failure);
 
 class CaptureError : public DeviceError {
@@ -50,6 +59,7 @@ struct CaptureStep {
 struct CaptureResult {
   cv::Mat ambient;             // BGR 8-bit
   std::vector<cv::Mat> lit;    // one per light
+  std::vector<double> rises;   // per light: its frame's rise over ambient in the region
   std::vector<CaptureStep> steps;
   double totalMs = 0;
 };

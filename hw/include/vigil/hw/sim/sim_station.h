@@ -22,6 +22,13 @@ struct SimStationOptions {
   double fps = 15.0;
   // The camera's name (FrameSource::name): the workstation keeps per-camera settings under it.
   std::string cameraName = "simulated station";
+  // Delivery as real cameras and streams do it (0 and 0: an ideal camera, as before):
+  // a frame exposed at slot k reaches the reader only at slot k + deliveryDelayFrames, and
+  // with streamBuffer > 0 undelivered frames queue (up to that many, the oldest dropped) and
+  // are read oldest first instead of the newest. Such a camera cannot know when a frame was
+  // exposed: Frame::exposure is when it was handed over (as the OpenCV source stamps it).
+  int deliveryDelayFrames = 0;  // 0..60
+  int streamBuffer = 0;         // 0..600 frames
   SimStationOptions() {
     scene.width = 640;
     scene.height = 480;
@@ -66,7 +73,8 @@ class SimStation {
 };
 
 // The station's camera: a global-shutter camera on a fixed frame clock (slot k is exposed
-// at start + k/fps and delivered as soon as it is rendered).
+// at start + k/fps and delivered as soon as it is rendered, or later: deliveryDelayFrames,
+// streamBuffer).
 class SimCamera : public FrameSource {
  public:
   explicit SimCamera(std::shared_ptr<SimStation> station);
@@ -80,6 +88,11 @@ class SimCamera : public FrameSource {
 
  private:
   std::optional<Frame> deliver(std::uint64_t slot, std::chrono::milliseconds timeout);
+  bool ideal() const;
+  // The oldest slot a reader can get at `t` (queued or newest, delay included); may be
+  // below lastIndex_ + 1 before the first frame arrived.
+  std::uint64_t firstReadable(Clock::time_point t) const;
+  Clock::time_point exposureOf(std::uint64_t slot) const;
 
   std::shared_ptr<SimStation> station_;
   std::uint64_t lastIndex_ = 0;  // frame slot of the last frame delivered
