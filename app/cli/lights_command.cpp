@@ -1,5 +1,7 @@
-// vigil-cli lights list|on N|off N|all-off [--serial S]: the USB relay boards.
+// vigil-cli lights list|on N|off N|all-off [--serial S]: the USB relay boards; lights
+// timing|test --source SPEC: commissioning a camera with its lights (lights_timing.cpp).
 #include "command.h"
+#include "lights_timing.h"
 #include "vigil/core/error.h"
 #include "vigil/hw/device_error.h"
 #include "vigil/hw/usb/usb_relay_lights.h"
@@ -11,7 +13,7 @@ class LightsCommand : public Command {
  public:
   const char* name() const override { return "lights"; }
   const char* description() const override {
-    return "USB relay boards of the lights: list, on N, off N, all-off";
+    return "The lights: relay boards (list, on N, off N, all-off), capture timing and the test sequence";
   }
   void define(CLI::App& app) override {
     app.require_subcommand(1);
@@ -20,6 +22,12 @@ class LightsCommand : public Command {
     on_ = app.add_subcommand("on", "Switch relay N on");
     off_ = app.add_subcommand("off", "Switch relay N off");
     allOff_ = app.add_subcommand("all-off", "Switch every relay off");
+    timing_ = app.add_subcommand("timing", "Calibrate timing: switch each light several times, find the "
+                                           "first frame showing it, set the settle time");
+    test_ = app.add_subcommand("test", "Test sequence: ambient and one frame per light, each light's rise in the "
+                                       "region and the margin for the frame check");
+    defineTiming(*timing_, timingArgs_);
+    defineTest(*test_, testArgs_);
     for (CLI::App* sub : {on_, off_}) {
       sub->add_option("N", relay_, "Relay number (1-based)")->required();
     }
@@ -29,6 +37,8 @@ class LightsCommand : public Command {
     }
   }
   int run() override {
+    if (timing_->parsed()) return runTiming(timingArgs_);
+    if (test_->parsed()) return runTest(testArgs_);
     std::shared_ptr<hw::UsbTransport> transport;
     try {
       transport = hw::makeLibusbTransport();
@@ -88,6 +98,10 @@ class LightsCommand : public Command {
   CLI::App* on_ = nullptr;
   CLI::App* off_ = nullptr;
   CLI::App* allOff_ = nullptr;
+  CLI::App* timing_ = nullptr;
+  CLI::App* test_ = nullptr;
+  TimingArgs timingArgs_;
+  TestArgs testArgs_;
   int relay_ = 0;
   std::string serial_;
   bool json_ = false;
