@@ -24,6 +24,10 @@ packages=(
   # tests and benchmarks; clang and its runtimes (libFuzzer, sanitizers) for the fuzz preset
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
   umockdev libumockdev-dev python3-skimage python3-numpy
+  # a real RTSP server for the IP camera tests (tests/support/rtsp_server.py): GStreamer's
+  # RTSP server through Python, PNG decoding, MJPEG encoding and its RTP payloader
+  gir1.2-gst-rtsp-server-1.0 gir1.2-gstreamer-1.0 python3-gi gstreamer1.0-plugins-base
+  gstreamer1.0-plugins-good
   # GUI under a virtual display, screenshots
   xvfb xauth fonts-dejavu-core
   # the Debian package (cpack -G DEB, dpkg-shlibdeps), its icons and its checks (smoke-test.sh)
