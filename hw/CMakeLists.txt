@@ -19,7 +19,7 @@ vigil_add_library(vigil_hw_devices
           capture/capture_sequence.cpp capture/frame_check.cpp capture/timing_calibration.cpp
           capture/light_watchdog.cpp capture/emergency_off.cpp
           camera/frame_source.cpp camera/opencv_source.cpp camera/folder_source.cpp
-          camera/camera_probe.cpp
+          camera/camera_probe.cpp camera/camera_health.cpp
   PUBLIC_DEPS vigil_hw_sim vigil_hw_usb Threads::Threads
   PRIVATE_DEPS opencv_videoio opencv_imgcodecs opencv_imgproc)
 

@@ -16,3 +16,4 @@ vigil_add_test(hw camera_sources SOURCES camera/tst_camera_sources.cpp DEPS vigi
 vigil_add_test(hw camera_probe SOURCES camera/tst_camera_probe.cpp DEPS vigil_hw opencv_imgcodecs opencv_videoio)
 vigil_add_test(hw frame_check SOURCES capture/tst_frame_check.cpp DEPS vigil_hw)
 vigil_add_test(hw timing_calibration SOURCES capture/tst_timing_calibration.cpp DEPS vigil_hw)
+vigil_add_test(hw camera_health SOURCES camera/tst_camera_health.cpp DEPS vigil_hw)
