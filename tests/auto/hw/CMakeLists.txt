@@ -17,3 +17,9 @@ vigil_add_test(hw camera_probe SOURCES camera/tst_camera_probe.cpp DEPS vigil_hw
 vigil_add_test(hw frame_check SOURCES capture/tst_frame_check.cpp DEPS vigil_hw)
 vigil_add_test(hw timing_calibration SOURCES capture/tst_timing_calibration.cpp DEPS vigil_hw)
 vigil_add_test(hw camera_health SOURCES camera/tst_camera_health.cpp DEPS vigil_hw)
+# The OpenCV source against GStreamer's RTSP server (tests/support/rtsp_server.py).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+vigil_add_test(hw rtsp_camera SOURCES camera/tst_rtsp_camera.cpp DEPS vigil_hw opencv_imgcodecs TIMEOUT 120)
+target_compile_definitions(tst_hw_rtsp_camera PRIVATE
+  VIGIL_PYTHON="${Python3_EXECUTABLE}"
+  VIGIL_RTSP_SERVER="${PROJECT_SOURCE_DIR}/tests/support/rtsp_server.py")
