@@ -35,3 +35,5 @@ vigil_add_test(widgets zone_views SOURCES tst_zone_views.cpp
                DEPS vigil_widgets vigil_qt_test_support QT)
 vigil_add_test(widgets camera_strip SOURCES tst_camera_strip.cpp
                DEPS vigil_widgets vigil_qt_test_support Qt6::Test QT)
+vigil_add_test(widgets camera_health_table SOURCES tst_camera_health_table.cpp
+               DEPS vigil_widgets_health vigil_qt_test_support QT)
