@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """A real RTSP server for the IP camera tests and benches: GStreamer's RTSP server serving
-the PNG frames of a folder (rendered by `vigil-cli render`), looped, as MJPEG over RTP at a
-given rate, on 127.0.0.1.
+the PNG frames of a folder (rendered by `vigil-cli render`), in name order and looped, as
+MJPEG over RTP at a given rate, on 127.0.0.1.
 
     rtsp_server.py --frames DIR [--port 0] [--fps 15] [--path /cam]
     python3 tests/support/rtsp_server.py --frames /tmp/frames   # e.g. by hand
@@ -14,7 +14,6 @@ import os
 import signal
 import subprocess
 import sys
-import tempfile
 import time
 
 
@@ -27,17 +26,43 @@ def serve(args):
     gi.require_version("GstRtspServer", "1.0")
     from gi.repository import GLib, Gst, GstRtspServer
 
-    links = args.frames if args.numbered else numbered_links(args.frames)
     Gst.init(None)
-    launch = (f"( multifilesrc location={links}/frame%05d.png index=0 loop=true "
-              f"caps=image/png,framerate={args.fps}/1 ! pngdec ! videoconvert ! "
-              f"video/x-raw,format=I420 ! jpegenc quality=85 ! rtpjpegpay name=pay0 pt=96 )")
+    frames = [jpeg(Gst, os.path.join(args.frames, f))
+              for f in sorted(os.listdir(args.frames)) if f.lower().endswith(".png")]
+    if not frames:
+        sys.exit(f"rtsp_server: no PNG frame in {args.frames}")
+    sizes = {(w, h) for _, w, h in frames}
+    if len(sizes) != 1:
+        sys.exit(f"rtsp_server: the frames in {args.frames} differ in size: {sorted(sizes)}")
+    (width, height), = sizes
+    # Encoded once: serving costs no decoding, so the rate holds on a busy machine. appsrc
+    # stamps frame i at i/fps; the server's sinks pace on those stamps.
+    launch = (f"( appsrc name=src format=time "
+              f"caps=image/jpeg,width={width},height={height},framerate={args.fps}/1 "
+              f"! rtpjpegpay name=pay0 pt=96 )")
+    period = Gst.SECOND // args.fps
+
+    def configure(_factory, media):
+        src = media.get_element().get_child_by_name("src")
+        state = {"i": 0}
+
+        def need_data(appsrc, _length):
+            data = frames[state["i"] % len(frames)][0]
+            buf = Gst.Buffer.new_wrapped(data)
+            buf.pts = state["i"] * period
+            buf.duration = period
+            state["i"] += 1
+            appsrc.emit("push-buffer", buf)
+
+        src.connect("need-data", need_data)
+
     server = GstRtspServer.RTSPServer()
     server.set_address("127.0.0.1")
     server.set_service(str(args.port))
     factory = GstRtspServer.RTSPMediaFactory()
     factory.set_launch(launch)
     factory.set_shared(True)
+    factory.connect("media-configure", configure)
     server.get_mount_points().add_factory(args.path, factory)
     if server.attach(None) == 0:
         sys.exit(f"rtsp_server: cannot listen on 127.0.0.1:{args.port}")
@@ -45,29 +70,24 @@ def serve(args):
     for sig in (signal.SIGTERM, signal.SIGINT):
         GLib.unix_signal_add(GLib.PRIORITY_DEFAULT, sig, loop.quit)
     print(f"READY rtsp://127.0.0.1:{server.get_bound_port()}{args.path}", flush=True)
-    try:
-        loop.run()
-    finally:
-        if not args.numbered:
-            remove_links(links)
+    loop.run()
 
 
-def numbered_links(folder):
-    """multifilesrc wants numbered names: the folder's PNG frames, in name order, linked
-    into a new temporary folder."""
-    frames = sorted(f for f in os.listdir(folder) if f.lower().endswith(".png"))
-    if not frames:
-        sys.exit(f"rtsp_server: no PNG frame in {folder}")
-    links = tempfile.mkdtemp(prefix="vigil-rtsp-")
-    for i, f in enumerate(frames):
-        os.symlink(os.path.abspath(os.path.join(folder, f)), os.path.join(links, f"frame{i:05d}.png"))
-    return links
-
-
-def remove_links(links):
-    for f in os.listdir(links):
-        os.unlink(os.path.join(links, f))
-    os.rmdir(links)
+def jpeg(Gst, png):
+    """The PNG file as JPEG bytes, with its width and height (GStreamer's decoder and
+    encoder)."""
+    pipeline = Gst.parse_launch(f'filesrc location="{png}" ! pngdec ! videoconvert ! video/x-raw,format=I420 ! '
+                                "jpegenc quality=85 ! appsink name=out sync=false")
+    pipeline.set_state(Gst.State.PLAYING)
+    sample = pipeline.get_by_name("out").emit("pull-sample")
+    pipeline.set_state(Gst.State.NULL)
+    if sample is None:
+        sys.exit(f"rtsp_server: cannot read {png}")
+    structure = sample.get_caps().get_structure(0)
+    ok, info = sample.get_buffer().map(Gst.MapFlags.READ)
+    data = bytes(info.data)
+    sample.get_buffer().unmap(info)
+    return data, structure.get_value("width"), structure.get_value("height")
 
 
 def python_with_gi():
@@ -87,12 +107,10 @@ class RtspServer:
 
     def __init__(self, frames, port=0, fps=15, path="/cam"):
         self.frames, self.port, self.fps, self.path = frames, port, fps, path
-        self.proc, self.url, self.links = None, None, None
+        self.proc, self.url = None, None
 
     def start(self, timeout=15):
-        if self.links is None:
-            self.links = numbered_links(self.frames)
-        self.proc = subprocess.Popen([python_with_gi(), os.path.abspath(__file__), "--numbered", "--frames", self.links,
+        self.proc = subprocess.Popen([python_with_gi(), os.path.abspath(__file__), "--frames", self.frames,
                                       "--port", str(self.port), "--fps", str(self.fps), "--path", self.path],
                                      stdout=subprocess.PIPE, text=True)
         deadline = time.time() + timeout
@@ -117,9 +135,6 @@ class RtspServer:
 
     def __exit__(self, *exc):
         self.kill()
-        if self.links:
-            remove_links(self.links)
-            self.links = None
         return False
 
 
@@ -129,5 +144,4 @@ if __name__ == "__main__":
     p.add_argument("--port", type=int, default=0)
     p.add_argument("--fps", type=int, default=15)
     p.add_argument("--path", default="/cam")
-    p.add_argument("--numbered", action="store_true", help="--frames already holds frame00000.png ...")
     serve(p.parse_args())

@@ -16,7 +16,7 @@ namespace vigil::test {
 
 class RtspFixture {
  public:
-  // `frames`: a folder of frame00000.png, frame00001.png ...
+  // `frames`: a folder of PNG frames, served in name order
   RtspFixture(std::string frames, int fps) : frames_(std::move(frames)), fps_(fps) {}
   ~RtspFixture() { kill(); }
   RtspFixture(const RtspFixture&) = delete;
@@ -34,7 +34,7 @@ class RtspFixture {
       dup2(out[1], 1);
       close(out[0]);
       close(out[1]);
-      execl(VIGIL_PYTHON, VIGIL_PYTHON, VIGIL_RTSP_SERVER, "--numbered", "--frames", frames_.c_str(),
+      execl(VIGIL_PYTHON, VIGIL_PYTHON, VIGIL_RTSP_SERVER, "--frames", frames_.c_str(),
             "--port", port.c_str(), "--fps", fps.c_str(), "--path", "/cam", static_cast<char*>(nullptr));
       _exit(127);
     }
