@@ -64,8 +64,11 @@ class OpenCvSource : public FrameSource {
     const std::vector<int> params = {cv::CAP_PROP_OPEN_TIMEOUT_MSEC, ms, cv::CAP_PROP_READ_TIMEOUT_MSEC, ms};
     bool ok = false;
     try {
+      // Files and streams through FFmpeg, the backend that honours the open and read
+      // time-outs (GStreamer's, when its plugins are installed, would wait far longer for a
+      // stream that never answers).
       ok = isIndex(options_.spec) ? capture_.open(std::stoi(options_.spec), cv::CAP_ANY, params)
-                                  : capture_.open(options_.spec, cv::CAP_ANY, params);
+                                  : capture_.open(options_.spec, cv::CAP_FFMPEG, params);
     } catch (const cv::Exception&) {
       ok = false;
     }

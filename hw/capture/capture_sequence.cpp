@@ -20,7 +20,7 @@ class Sequence {
 
   CaptureResult run() {
     const bool check = options_.minRise > 0.0;
-    const int steps = 2 + 3 * options_.lights + (check ? options_.lights - 1 : 0);
+    const int steps = 2 + 3 * options_.lights;
     int done = 0;
     auto advance = [&](const std::string& what) {
       if (progress_.cancelled()) throw CaptureError(CaptureFailure::Cancelled, "capture cancelled");
@@ -34,20 +34,6 @@ class Sequence {
     advance("grabbing the ambient frame");
     step("grab ambient", [&] { result_.ambient = freshFrame("the ambient frame"); });
     for (int k = 1; k <= options_.lights; ++k) {
-      if (check && k > 1) {
-        const std::string last = "light " + std::to_string(k - 1);
-        advance("checking that " + last + " went off");
-        step("grab dark after " + last, [&] {
-          const cv::Mat dark = freshFrame("the dark frame after " + last);
-          const double fall = rise(result_.lit.back(), dark);
-          if (fall < options_.minRise)
-            throw CaptureError(CaptureFailure::NotSeen,
-                               last + " still seen after it was switched off (settle time too short?): its frame is " +
-                                   number(fall) + " grey levels brighter than the next one in the region, " +
-                                   number(options_.minRise) + " needed");
-          detail_ += ", " + number(fall) + " darker";
-        });
-      }
       std::vector<bool> want(static_cast<size_t>(lights_.lightCount()), false);
       want[k - 1] = true;
       advance("light " + std::to_string(k) + " on");
@@ -71,6 +57,7 @@ class Sequence {
       step("light " + std::to_string(k) + " off", [&] {
         lights_.set(k, false);
         expectStates(std::vector<bool>(want.size(), false));
+        if (check && k < options_.lights) expectDark(k);
       });
     }
     result_.totalMs = msSince(start_);
@@ -89,6 +76,20 @@ class Sequence {
     s.endMs = msSince(start_);
     s.detail = detail_;
     result_.steps.push_back(s);
+  }
+
+  // Before the next light: a frame that shows light k gone (a late frame could otherwise
+  // let light k's picture pass as the next light's).
+  void expectDark(int k) {
+    const std::string name = "light " + std::to_string(k);
+    const cv::Mat dark = freshFrame("the dark frame after " + name);
+    const double fall = rise(result_.lit.back(), dark);
+    if (fall < options_.minRise)
+      throw CaptureError(CaptureFailure::NotSeen,
+                         name + " still seen after it was switched off (settle time too short?): its frame is " +
+                             number(fall) + " grey levels brighter than the next one in the region, " +
+                             number(options_.minRise) + " needed");
+    detail_ = "dark " + detail_ + ", " + number(fall) + " darker";
   }
 
   double rise(const cv::Mat& frame, const cv::Mat& base) const {

@@ -63,8 +63,10 @@ TEST(FrameCheck, ASettleTimePastTheDelayPasses) {
   ASSERT_EQ(r.rises.size(), 2u);
   EXPECT_GT(r.rises[0], 10.0);
   EXPECT_GT(r.rises[1], 10.0);
-  ASSERT_EQ(r.steps.size(), 9u) << "a dark frame between the lights";
-  EXPECT_EQ(r.steps[5].name, "grab dark after light 1");
+  ASSERT_EQ(r.steps.size(), 8u);
+  EXPECT_EQ(r.steps[4].name, "light 1 off");
+  EXPECT_EQ(r.steps[4].detail.rfind("dark frame ", 0), 0u) << "switching light 1 off waits for a dark frame: "
+                                                           << r.steps[4].detail;
   EXPECT_EQ(station->lightsNow(), (std::vector<bool>{false, false}));
 }
 

@@ -5,7 +5,7 @@
 // Every switch is checked against the state read back; a frame is used only if its
 // exposure started at least `settle` after the last switch (stale frames are discarded).
 // Each light frame must show its light: its brightness rise over ambient in the region must
-// reach minRise, and before light k (k > 1) a dark frame must show light k − 1 gone (a frame
+// reach minRise, and switching light k − 1 off waits for a dark frame that shows it gone (a frame
 // delivered late shows the old state; without the dark frame a late frame of light 2 could
 // pass on light 1's rise). On any failure every light ends off and a CaptureError says what
 // went wrong: a bad sequence never yields frames.
