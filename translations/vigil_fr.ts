@@ -1570,6 +1570,73 @@
     </message>
 </context>
 <context>
+    <name>vigil::widgets::CameraHealthTable</name>
+    <message>
+        <source>offline since %1</source>
+        <translation>hors ligne depuis %1</translation>
+    </message>
+    <message>
+        <source>connecting…</source>
+        <translation>connexion…</translation>
+    </message>
+    <message>
+        <source>OK · %1 fps</source>
+        <translation>OK · %1 i/s</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>Caméra</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>État</translation>
+    </message>
+    <message>
+        <source>Frames/s</source>
+        <translation>Images/s</translation>
+    </message>
+    <message>
+        <source>Dropped</source>
+        <translation>Perdues</translation>
+    </message>
+    <message>
+        <source>Last frame</source>
+        <translation>Dernière image</translation>
+    </message>
+    <message>
+        <source>Reconnections</source>
+        <translation>Reconnexions</translation>
+    </message>
+    <message>
+        <source>Outages</source>
+        <translation>Coupures</translation>
+    </message>
+    <message>
+        <source>Camera health</source>
+        <translation>État des caméras</translation>
+    </message>
+    <message>
+        <source>online</source>
+        <translation>en ligne</translation>
+    </message>
+    <message>
+        <source>none yet</source>
+        <translation>aucune pour l’instant</translation>
+    </message>
+    <message>
+        <source>%1 s ago</source>
+        <translation>il y a %1 s</translation>
+    </message>
+    <message>
+        <source>%1 – %2</source>
+        <translation>%1 – %2</translation>
+    </message>
+    <message>
+        <source>%1 – still out</source>
+        <translation>%1 – toujours coupée</translation>
+    </message>
+</context>
+<context>
     <name>vigil::widgets::CameraView</name>
     <message>
         <source>No signal</source>
