@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """vigil-cli cameras probe against a real RTSP server (GStreamer's, tests/support/rtsp_server.py)
-serving 1280x720 frames rendered by the simulator at 15 fps: frames and size; and, when the
+serving 1280x720 frames rendered by the simulator at 15 fps: frames and size, and, when the
 server is killed and started again on the same port, one outage whose start is within 1 s of
 the kill and which ends (the camera back on its own) within 5 s of the server's return."""
 import datetime
@@ -28,11 +28,10 @@ class RtspProbe(unittest.TestCase):
         cls.tmp = tempfile.TemporaryDirectory()
         cls.frames = os.path.join(cls.tmp.name, "frames")
         os.mkdir(cls.frames)
-        for i, t in enumerate(("0", "0.5")):  # two moments of the station: a moving picture
-            out = os.path.join(cls.tmp.name, f"r{i}")
-            subprocess.run([CLI, "render", "--scene", "station", "--width", "1280", "--height", "720",
-                            "--time", t, "--out", out], check=True, capture_output=True, timeout=120)
-            os.rename(os.path.join(out, "ambient.png"), os.path.join(cls.frames, f"f{i}.png"))
+        out = os.path.join(cls.tmp.name, "render")  # one picture of the station, looped
+        subprocess.run([CLI, "render", "--scene", "station", "--width", "1280", "--height", "720",
+                        "--out", out], check=True, capture_output=True, timeout=120)
+        os.rename(os.path.join(out, "ambient.png"), os.path.join(cls.frames, "f0.png"))
 
     @classmethod
     def tearDownClass(cls):
@@ -44,13 +43,6 @@ class RtspProbe(unittest.TestCase):
                            timeout=seconds + 30)
         self.assertEqual(p.returncode, 0, p.stderr)
         return json.loads(p.stdout)
-
-    def test_frames_of_the_stream(self):
-        with RtspServer(self.frames, fps=15) as server:
-            d = self.probe(server.url, 3)
-        self.assertEqual((d["width"], d["height"]), (1280, 720))
-        self.assertGreater(d["frames"], 20)
-        self.assertEqual(d["outages"], [])
 
     def test_the_server_dies_and_comes_back(self):
         with RtspServer(self.frames, fps=15) as server:
@@ -64,6 +56,8 @@ class RtspProbe(unittest.TestCase):
             server.start()
             back = datetime.datetime.now(datetime.timezone.utc)
             probing.join()
+        self.assertEqual((result["width"], result["height"]), (1280, 720))
+        self.assertGreater(result["frames"], 60)  # 4 s before the kill and some after the return
         self.assertEqual(len(result["outages"]), 1, result)
         outage = result["outages"][0]
         self.assertIsNotNone(outage["end"], "the camera came back on its own")

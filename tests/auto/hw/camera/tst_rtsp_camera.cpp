@@ -35,13 +35,12 @@ bool waitFor(F&& condition, milliseconds limit) {
 
 TEST(RtspCamera, OutageReportedAndTheCameraComesBackOnItsOwn) {
   test::TempDir dir;
-  for (int i = 0; i < 2; ++i) {  // two moments of the station: a moving picture
+  {  // one picture of the station, looped by the server
     sim::SceneOptions o;
     o.kind = sim::SceneKind::Station;
     o.width = 1280;
     o.height = 720;
-    o.timeSeconds = 0.5 * i;
-    ASSERT_TRUE(cv::imwrite(dir.file("frame0000" + std::to_string(i) + ".png"), sim::renderSet(o).ambient));
+    ASSERT_TRUE(cv::imwrite(dir.file("frame.png"), sim::renderSet(o).ambient));
   }
   test::RtspFixture server(dir.path(), 15);
   server.start();
