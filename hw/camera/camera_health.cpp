@@ -81,6 +81,18 @@ void MonitoredCamera::noteGap(Clock::time_point now, std::vector<CameraEvent>& e
 }
 
 std::optional<Frame> MonitoredCamera::grab(milliseconds timeout) {
+  return guarded([&](FrameSource& source) { return source.grab(timeout); }, timeout);
+}
+
+std::optional<Frame> MonitoredCamera::grabExposedAfter(Clock::time_point notBefore, milliseconds timeout,
+                                                       int* discarded) {
+  // The source's own way of skipping stale frames (the simulated camera renders none).
+  return guarded([&](FrameSource& source) { return source.grabExposedAfter(notBefore, timeout, discarded); },
+                 timeout);
+}
+
+std::optional<Frame> MonitoredCamera::guarded(const std::function<std::optional<Frame>(FrameSource&)>& read,
+                                              milliseconds timeout) {
   std::vector<CameraEvent> events;
   std::optional<Frame> frame;
   if (!source_) {
@@ -110,7 +122,7 @@ std::optional<Frame> MonitoredCamera::grab(milliseconds timeout) {
     }
   }
   try {
-    frame = source_->grab(timeout);
+    frame = read(*source_);
   } catch (const DeviceError& e) {
     source_.reset();
     std::lock_guard<std::mutex> lock(mutex_);

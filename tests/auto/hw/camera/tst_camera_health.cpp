@@ -125,5 +125,18 @@ TEST(CameraHealth, ACameraAbsentAtStartIsOfflineUntilItAnswers) {
   EXPECT_THROW(MonitoredCamera("", std::make_unique<ScriptedSource>(), {}), InputError);
 }
 
+// The capture sequence's grabExposedAfter goes through to the source (which may skip stale
+// frames without delivering them), counted like any frame.
+TEST(CameraHealth, GrabExposedAfterReachesTheSource) {
+  MonitoredCamera camera("platform 3", std::make_unique<ScriptedSource>(), {}, quick());
+  int discarded = 0;
+  const auto notBefore = Clock::now() + milliseconds(35);
+  const auto f = camera.grabExposedAfter(notBefore, milliseconds(500), &discarded);
+  ASSERT_TRUE(f);
+  EXPECT_GE(f->exposure, notBefore);
+  EXPECT_GE(discarded, 2);
+  EXPECT_EQ(camera.health().frames, 1u);
+}
+
 }  // namespace
 }  // namespace vigil::hw

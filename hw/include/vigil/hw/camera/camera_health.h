@@ -35,7 +35,10 @@ struct CameraHealth {
   std::optional<WallClock::time_point> offlineSince;
   double fps = 0.0;                          // frames over the last fpsWindow
   std::uint64_t frames = 0;
-  std::uint64_t dropped = 0;                 // frames the source skipped (gaps in its sequence)
+  // Frames the source reports skipping (gaps in its sequence numbers). Sources that number
+  // every frame they deliver (OpenCV, the simulator) report none; frames lost on the way
+  // show as a lower fps.
+  std::uint64_t dropped = 0;
   double lastFrameAgeMs = -1.0;              // -1: no frame yet
   int reconnects = 0;                        // times the source was reopened and delivered
   std::vector<HealthOutage> outages;         // the latest maxOutages, oldest first
@@ -73,12 +76,16 @@ class MonitoredCamera : public FrameSource {
   // Never throws for a lost source: it returns nothing while the camera is out and tries to
   // reopen it; frames flow again once it is back.
   std::optional<Frame> grab(std::chrono::milliseconds timeout) override;
+  std::optional<Frame> grabExposedAfter(Clock::time_point notBefore, std::chrono::milliseconds timeout,
+                                        int* discarded) override;
 
   CameraHealth health() const;
   // Called on the grabbing thread (or the polling one, for an outage noticed by health()).
   void setEventListener(std::function<void(const CameraEvent&)> listener);
 
  private:
+  std::optional<Frame> guarded(const std::function<std::optional<Frame>(FrameSource&)>& read,
+                               std::chrono::milliseconds timeout);
   void noteGap(Clock::time_point now, std::vector<CameraEvent>& events) const;  // mutex held
   void emitAll(const std::vector<CameraEvent>& events) const;
   WallClock::time_point wall(Clock::time_point t) const;
