@@ -3,6 +3,7 @@
 # Every test runs offscreen and with its own settings folder, never the user's.
 
 vigil_add_test(gui command_line SOURCES tst_command_line.cpp DEPS vigil_gui QT)
+vigil_add_test(gui station_document SOURCES tst_station_document.cpp DEPS vigil_gui_station_files Qt6::Test QT)
 vigil_add_test(gui main_window SOURCES tst_main_window.cpp
                DEPS vigil_gui vigil_qt_test_support Qt6::Test QT)
 vigil_add_test(gui screenshot_run SOURCES tst_screenshot_run.cpp
