@@ -167,4 +167,13 @@ std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> horizonInImage(double
   return std::make_pair(hits[0], hits[1]);
 }
 
+CameraAngles cameraAngles(const Eigen::Matrix3d& cvFromWorld) {
+  const Eigen::Vector3d up = cvFromWorld.col(2);  // the floor's normal in the cv frame
+  CameraAngles a;
+  a.tiltDownDeg = degrees(std::asin(std::clamp(-up.z(), -1.0, 1.0)));
+  // Up seen in the image is −y for an upright camera.
+  a.rollDeg = degrees(std::atan2(up.x(), -up.y()));
+  return a;
+}
+
 }  // namespace vigil

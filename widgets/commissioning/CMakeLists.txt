@@ -5,5 +5,6 @@ vigil_add_library(vigil_widgets_commissioning
   SOURCES
     ../include/vigil/widgets/polygon_tool.h polygon_tool.cpp
     ../include/vigil/widgets/line_tool.h line_tool.cpp
+    ../include/vigil/widgets/ruler_tool.h ruler_tool.cpp
   PUBLIC_DEPS vigil_widgets)
 set_target_properties(vigil_widgets_commissioning PROPERTIES AUTOMOC ON)

@@ -6,6 +6,7 @@ vigil_add_library(vigil_gui_commissioning
     still_picture.h still_picture.cpp
     zone_editor.h zone_editor.cpp
     vp_check.h vp_check.cpp
+    calibration_tab.h calibration_tab.cpp
     commissioning_window.h commissioning_window.cpp
     commissioning_demo.h commissioning_demo.cpp
   PUBLIC_DEPS vigil_gui_station_files vigil_widgets_commissioning vigil_widgets vigil_engine Qt6::Widgets

@@ -1,9 +1,14 @@
 #include "commissioning_window.h"
 
+#include "calibration_tab.h"
+#include "station_document.h"
 #include "vp_check.h"
 #include "zone_editor.h"
 
 #include <QEvent>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
 #include <QTabWidget>
 #include <QVBoxLayout>
 
@@ -14,12 +19,38 @@ CommissioningWindow::CommissioningWindow(QWidget* parent) : QWidget(parent, Qt::
   tabs_ = new QTabWidget(this);
   zones_ = new ZoneEditor(tabs_);
   vps_ = new VpCheck(tabs_);
+  calibration_ = new CalibrationTab(tabs_);
   tabs_->addTab(zones_, QString());
   tabs_->addTab(vps_, QString());
+  tabs_->addTab(calibration_, QString());
+  undoButton_ = new QPushButton(this);
+  redoButton_ = new QPushButton(this);
+  saveButton_ = new QPushButton(this);
+  saveButton_->setObjectName(QStringLiteral("saveStation"));
+  stationStatus_ = new QLabel(this);
+  stationStatus_->setObjectName(QStringLiteral("stationStatus"));
+  stationStatus_->setWordWrap(true);
+  auto* bar = new QHBoxLayout;
+  bar->addWidget(stationStatus_, 1);
+  bar->addWidget(undoButton_);
+  bar->addWidget(redoButton_);
+  bar->addWidget(saveButton_);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(6, 6, 6, 6);
   layout->addWidget(tabs_);
+  layout->addLayout(bar);
   connect(zones_, &ZoneEditor::saved, this, [this](const QString& file) { emit zonesSaved(camera_, file); });
+  // The calibration works on the VP check's picture and its detection.
+  connect(vps_, &VpCheck::detectionReady, this, [this] {
+    if (vps_->detection()) calibration_->setPicture(vps_->picture(), vps_->detection()->vps);
+  });
+  connect(undoButton_, &QPushButton::clicked, this, [this] {
+    if (document_) document_->undoStack()->undo();
+  });
+  connect(redoButton_, &QPushButton::clicked, this, [this] {
+    if (document_) document_->undoStack()->redo();
+  });
+  connect(saveButton_, &QPushButton::clicked, this, &CommissioningWindow::saveStation);
   resize(1400, 850);
   retranslate();
 }
@@ -27,7 +58,13 @@ CommissioningWindow::CommissioningWindow(QWidget* parent) : QWidget(parent, Qt::
 void CommissioningWindow::retranslate() {
   tabs_->setTabText(0, tr("Danger &zones"));
   tabs_->setTabText(1, tr("&Vanishing points"));
+  tabs_->setTabText(2, tr("Ca&libration"));
+  undoButton_->setText(tr("&Undo"));
+  redoButton_->setText(tr("&Redo"));
+  saveButton_->setText(tr("&Save station"));
+  saveButton_->setToolTip(tr("Write the station file; every change goes into the audit trail"));
   setWindowTitle(camera_.isEmpty() ? tr("Vigil — commissioning") : tr("Vigil — commissioning %1").arg(camera_));
+  updateStationBar();
 }
 
 void CommissioningWindow::changeEvent(QEvent* event) {
@@ -43,12 +80,66 @@ void CommissioningWindow::setCamera(const QString& camera, const QString& zonesF
   retranslate();
 }
 
-void CommissioningWindow::setTechnician(const QString& name) { vps_->setTechnician(name); }
+void CommissioningWindow::setStation(StationDocument* document, int camera) {
+  if (document_) disconnect(document_, nullptr, this, nullptr);
+  if (document_) disconnect(document_->undoStack(), nullptr, this, nullptr);
+  document_ = document;
+  stationMessage_.clear();
+  stationError_ = false;
+  calibration_->setStation(document, camera);
+  if (document_) {
+    auto refresh = [this] { updateStationBar(); };
+    connect(document_->undoStack(), &QUndoStack::indexChanged, this, refresh);
+    connect(document_, &StationDocument::reset, this, refresh);
+    connect(document_, &StationDocument::saveFailed, this, [this](const QString& message) {
+      stationMessage_ = message;
+      stationError_ = true;
+      updateStationBar();
+    });
+  }
+  updateStationBar();
+}
+
+void CommissioningWindow::saveStation() {
+  if (!document_) return;
+  if (document_->save()) {
+    stationMessage_ = tr("Saved %1.").arg(document_->path());
+    stationError_ = false;
+  }
+  updateStationBar();
+}
+
+void CommissioningWindow::updateStationBar() {
+  const bool open = document_ != nullptr;
+  undoButton_->setEnabled(open && document_->undoStack()->canUndo());
+  redoButton_->setEnabled(open && document_->undoStack()->canRedo());
+  saveButton_->setEnabled(open && (document_->isModified() || !document_->unrecorded().empty()));
+  undoButton_->setToolTip(open && document_->undoStack()->canUndo() ? tr("Undo %1").arg(document_->undoStack()->undoText())
+                                                                    : QString());
+  redoButton_->setToolTip(open && document_->undoStack()->canRedo() ? tr("Redo %1").arg(document_->undoStack()->redoText())
+                                                                    : QString());
+  QString text;
+  if (!open) {
+    text = tr("No station file open: the calibration cannot be stored.");
+  } else {
+    const int changes = static_cast<int>(document_->changesSinceSave().size());
+    text = changes ? tr("%n unsaved change(s) to the station.", nullptr, changes) : tr("The station is saved.");
+    if (!stationMessage_.isEmpty()) text = stationMessage_ + u' ' + text;
+  }
+  stationStatus_->setText(text);
+  stationStatus_->setStyleSheet(stationError_ ? QStringLiteral("color: #ff6b6b;") : QString());
+}
+
+void CommissioningWindow::setTechnician(const QString& name) {
+  vps_->setTechnician(name);
+  calibration_->setTechnician(name);
+}
 
 void CommissioningWindow::showLiveFrame(const QImage& frame) {
-  // Both keep the latest frame for "Take picture"; only the shown tab repaints it.
+  // Each keeps the latest frame for "Take picture"; only the shown tab repaints it.
   zones_->showLiveFrame(frame);
   vps_->showLiveFrame(frame);
+  calibration_->showLiveFrame(frame);
 }
 
 }  // namespace vigil::gui

@@ -1,15 +1,21 @@
 #pragma once
-// The technician's commissioning screen: the danger-zone editor and the check of the
-// vanishing points, one tab each, both fed with the live camera's frames. A window of its
-// own beside the operator's (never modal: live video goes on).
+// The technician's commissioning screen: the danger-zone editor, the check of the vanishing
+// points and the calibration from them, one tab each, all fed with the live camera's
+// frames. A window of its own beside the operator's (never modal: live video goes on).
+// With a station open (setStation), the Calibration tab edits the camera's configuration
+// through the StationDocument; Undo, Redo and Save station act on it.
 
 #include <QImage>
 #include <QWidget>
 
+class QLabel;
+class QPushButton;
 class QTabWidget;
 
 namespace vigil::gui {
 
+class CalibrationTab;
+class StationDocument;
 class VpCheck;
 class ZoneEditor;
 
@@ -24,9 +30,15 @@ class CommissioningWindow : public QWidget {
   void setCamera(const QString& camera, const QString& zonesFile = QString(), const QString& checkLog = QString());
   void setTechnician(const QString& name);
   QString camera() const { return camera_; }
+  // The station being commissioned and the index of this camera in it (not owned; null:
+  // none, the station tabs then say so).
+  void setStation(StationDocument* document, int camera);
+  StationDocument* station() const { return document_; }
 
   ZoneEditor* zoneEditor() const { return zones_; }
   VpCheck* vpCheck() const { return vps_; }
+  CalibrationTab* calibrationTab() const { return calibration_; }
+  QLabel* stationStatus() const { return stationStatus_; }
   QTabWidget* tabs() const { return tabs_; }
 
  public slots:
@@ -41,11 +53,21 @@ class CommissioningWindow : public QWidget {
 
  private:
   void retranslate();
+  void updateStationBar();
+  void saveStation();
 
   QString camera_;
   QTabWidget* tabs_ = nullptr;
   ZoneEditor* zones_ = nullptr;
   VpCheck* vps_ = nullptr;
+  CalibrationTab* calibration_ = nullptr;
+  StationDocument* document_ = nullptr;
+  QPushButton* undoButton_ = nullptr;
+  QPushButton* redoButton_ = nullptr;
+  QPushButton* saveButton_ = nullptr;
+  QLabel* stationStatus_ = nullptr;
+  QString stationMessage_;
+  bool stationError_ = false;
 };
 
 }  // namespace vigil::gui

@@ -51,6 +51,7 @@ class VpCheck : public QWidget {
 
   void setPicture(const cv::Mat& bgr);
   bool hasPicture() const { return !picture_.empty(); }
+  const cv::Mat& picture() const { return picture_; }
   bool detecting() const { return watcher_.isRunning(); }
   const std::optional<VpResult>& detection() const { return detection_; }
   const std::optional<VpCheckResult>& check() const { return check_; }

@@ -90,4 +90,13 @@ std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> horizonInImage(double
                                                                           const Eigen::Vector3d& upCv, int width,
                                                                           int height);
 
+// How the camera looks at the floor, in degrees: the optical axis below the horizontal
+// (positive looking down) and the roll of the image about it (positive: the horizon falls to
+// the right).
+struct CameraAngles {
+  double tiltDownDeg = 0;
+  double rollDeg = 0;
+};
+CameraAngles cameraAngles(const Eigen::Matrix3d& cvFromWorld);
+
 }  // namespace vigil

@@ -88,6 +88,9 @@ TEST(FloorModel, HorizonRunsThroughTheVanishingPointsOfFloorDirections) {
     const Eigen::Vector3d v = cam.vanishingPoint(d);
     EXPECT_NEAR(line.dot(v / v.z()) / line.head<2>().norm(), 0.0, 1e-6);
   }
+  const CameraAngles angles = cameraAngles(cam.cvFromWorld());
+  EXPECT_NEAR(std::abs(angles.rollDeg), 6.0, 1e-6);
+  EXPECT_NEAR(angles.tiltDownDeg, std::atan2(3.0 - 1.2, std::hypot(2.0, 6.0)) * 180 / M_PI, 1e-6);
   // A camera looking straight down sees no horizon.
   EXPECT_FALSE(horizonInImage(700, 639.5, 479.5, Eigen::Vector3d(0, 0, -1), 1280, 960).has_value());
 }
