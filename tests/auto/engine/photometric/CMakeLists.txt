@@ -9,3 +9,4 @@ vigil_add_test(engine photometric_diligent SOURCES tst_photometric_diligent.cpp
 target_compile_definitions(tst_engine_photometric_diligent PRIVATE
                            VIGIL_PS_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data/ps")
 vigil_add_test(engine shadow_completion SOURCES tst_shadow_completion.cpp DEPS vigil_engine)
+vigil_add_test(engine light_rise SOURCES tst_light_rise.cpp DEPS vigil_engine)
