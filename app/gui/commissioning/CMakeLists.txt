@@ -7,6 +7,8 @@ vigil_add_library(vigil_gui_commissioning
     zone_editor.h zone_editor.cpp
     vp_check.h vp_check.cpp
     calibration_tab.h calibration_tab.cpp
+    rig_checks.h rig_checks.cpp sequence_panel.h sequence_panel.cpp
+    camera_lights_tab.h camera_lights_tab.cpp
     commissioning_window.h commissioning_window.cpp
     commissioning_demo.h commissioning_demo.cpp
   PUBLIC_DEPS vigil_gui_station_files vigil_widgets_commissioning vigil_widgets vigil_engine Qt6::Widgets

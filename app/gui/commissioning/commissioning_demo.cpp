@@ -84,7 +84,7 @@ int runCommissioningDemo(const QString& screenshotPath, int timeoutSeconds) {
   auto finish = [&] {
     if (!clustersDone || !vpsDone) return;
     if (screenshotPath.isEmpty()) return;
-    window.tabs()->setCurrentIndex(0);
+    window.tabs()->setCurrentWidget(window.zoneEditor());
     QTimer::singleShot(500, &window, [&] {
       if (!window.grab().save(screenshotPath, "PNG")) {
         printError(QApplication::translate("main", "cannot write the screenshot %1").arg(screenshotPath));

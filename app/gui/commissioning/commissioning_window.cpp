@@ -1,6 +1,7 @@
 #include "commissioning_window.h"
 
 #include "calibration_tab.h"
+#include "camera_lights_tab.h"
 #include "station_document.h"
 #include "vp_check.h"
 #include "zone_editor.h"
@@ -20,6 +21,8 @@ CommissioningWindow::CommissioningWindow(QWidget* parent) : QWidget(parent, Qt::
   zones_ = new ZoneEditor(tabs_);
   vps_ = new VpCheck(tabs_);
   calibration_ = new CalibrationTab(tabs_);
+  cameraLights_ = new CameraLightsTab(tabs_);
+  tabs_->addTab(cameraLights_, QString());  // the technician's first step
   tabs_->addTab(zones_, QString());
   tabs_->addTab(vps_, QString());
   tabs_->addTab(calibration_, QString());
@@ -56,9 +59,10 @@ CommissioningWindow::CommissioningWindow(QWidget* parent) : QWidget(parent, Qt::
 }
 
 void CommissioningWindow::retranslate() {
-  tabs_->setTabText(0, tr("Danger &zones"));
-  tabs_->setTabText(1, tr("&Vanishing points"));
-  tabs_->setTabText(2, tr("Ca&libration"));
+  tabs_->setTabText(tabs_->indexOf(cameraLights_), tr("&Camera && lights"));
+  tabs_->setTabText(tabs_->indexOf(zones_), tr("Danger &zones"));
+  tabs_->setTabText(tabs_->indexOf(vps_), tr("&Vanishing points"));
+  tabs_->setTabText(tabs_->indexOf(calibration_), tr("Ca&libration"));
   undoButton_->setText(tr("&Undo"));
   redoButton_->setText(tr("&Redo"));
   saveButton_->setText(tr("&Save station"));
@@ -87,6 +91,7 @@ void CommissioningWindow::setStation(StationDocument* document, int camera) {
   stationMessage_.clear();
   stationError_ = false;
   calibration_->setStation(document, camera);
+  cameraLights_->setStation(document, camera);
   if (document_) {
     auto refresh = [this] { updateStationBar(); };
     connect(document_->undoStack(), &QUndoStack::indexChanged, this, refresh);

@@ -1,8 +1,8 @@
 #pragma once
-// The technician's commissioning screen: the danger-zone editor, the check of the vanishing
-// points and the calibration from them, one tab each, all fed with the live camera's
+// The technician's commissioning screen: the camera and its lights, the danger-zone editor,
+// the check of the vanishing points and the calibration from them, one tab each, all fed with the live camera's
 // frames. A window of its own beside the operator's (never modal: live video goes on).
-// With a station open (setStation), the Calibration tab edits the camera's configuration
+// With a station open (setStation), the Camera & lights and Calibration tabs edit the camera's configuration
 // through the StationDocument; Undo, Redo and Save station act on it.
 
 #include <QImage>
@@ -15,6 +15,7 @@ class QTabWidget;
 namespace vigil::gui {
 
 class CalibrationTab;
+class CameraLightsTab;
 class StationDocument;
 class VpCheck;
 class ZoneEditor;
@@ -38,6 +39,7 @@ class CommissioningWindow : public QWidget {
   ZoneEditor* zoneEditor() const { return zones_; }
   VpCheck* vpCheck() const { return vps_; }
   CalibrationTab* calibrationTab() const { return calibration_; }
+  CameraLightsTab* cameraLightsTab() const { return cameraLights_; }
   QLabel* stationStatus() const { return stationStatus_; }
   QTabWidget* tabs() const { return tabs_; }
 
@@ -61,6 +63,7 @@ class CommissioningWindow : public QWidget {
   ZoneEditor* zones_ = nullptr;
   VpCheck* vps_ = nullptr;
   CalibrationTab* calibration_ = nullptr;
+  CameraLightsTab* cameraLights_ = nullptr;
   StationDocument* document_ = nullptr;
   QPushButton* undoButton_ = nullptr;
   QPushButton* redoButton_ = nullptr;
