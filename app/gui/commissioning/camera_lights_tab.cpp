@@ -43,8 +43,11 @@ QDoubleSpinBox* metresBox(QWidget* parent) {
   return box;
 }
 
-void setLabel(QFormLayout* form, QWidget* field, const QString& text) {
-  if (auto* label = qobject_cast<QLabel*>(form->labelForField(field))) label->setText(text);
+void setLabel(QFormLayout* form, QWidget* field, const QString& text, QWidget* buddy = nullptr) {
+  if (auto* label = qobject_cast<QLabel*>(form->labelForField(field))) {
+    label->setText(text);
+    label->setBuddy(buddy ? buddy : field);  // the mnemonic focuses the field
+  }
 }
 
 }  // namespace
@@ -81,6 +84,8 @@ CameraLightsTab::CameraLightsTab(QWidget* parent) : QWidget(parent) {
   sourceResult_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   preview_ = new widgets::CameraView(sourceGroup_);
   preview_->setMinimumSize(240, 180);
+  preview_->setMaximumHeight(220);
+  preview_->hide();  // until a test shows a frame
   sourceForm_ = new QFormLayout(sourceGroup_);
   sourceForm_->addRow(new QLabel(sourceGroup_), sourceKind_);
   sourceForm_->addRow(new QLabel(sourceGroup_), simScene_);
@@ -251,7 +256,7 @@ void CameraLightsTab::retranslate() {
   setLabel(sourceForm_, simScene_, tr("Scene:"));
   setLabel(sourceForm_, simSeed_, tr("Seed:"));
   setLabel(sourceForm_, usbIndex_, tr("Camera index:"));
-  setLabel(sourceForm_, location_->parentWidget(), tr("Location:"));
+  setLabel(sourceForm_, location_->parentWidget(), tr("Location:"), location_);
   setLabel(sourceForm_, fps_, tr("Frame rate:"));
   location_->setPlaceholderText(tr("rtsp://camera/stream, a file or a folder"));
   browse_->setText(tr("&Browse…"));
@@ -459,9 +464,11 @@ void CameraLightsTab::sourceDone() {
   const SourceTest r = sourceWatcher_.result();
   if (!r.error.empty()) {
     preview_->clear();
+    preview_->hide();
     setText(sourceResult_, &sourceText_, tr("The camera does not answer: %1").arg(QString::fromStdString(r.error)), true);
   } else {
     preview_->setImage(widgets::toQImage(r.lastFrame));
+    preview_->show();
     setText(sourceResult_, &sourceText_,
             tr("%1 frames in %2 s, %3 fps, %4×%5, %6 outage(s).")
                 .arg(r.probe.frames)

@@ -29,8 +29,9 @@ SequencePanel::SequencePanel(QWidget* parent) : QGroupBox(parent) {
   frames_ = new QGridLayout;
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(runButton_);
-  layout->addLayout(frames_, 1);
+  layout->addLayout(frames_);
   layout->addWidget(status_);
+  layout->addStretch(1);
   connect(runButton_, &QPushButton::clicked, this, &SequencePanel::run);
   connect(&watcher_, &QFutureWatcher<SequenceTest>::finished, this, &SequencePanel::done);
   retranslate();
@@ -84,6 +85,7 @@ void SequencePanel::showFrames() {
   while (views_.size() < count) {
     auto* view = new widgets::CameraView(this);
     view->setMinimumSize(160, 120);
+    view->setMaximumHeight(340);  // frames side by side, not tall strips
     auto* caption = new QLabel(this);
     caption->setAlignment(Qt::AlignCenter);
     caption->setWordWrap(true);

@@ -56,3 +56,11 @@ add_test(NAME gui/french_complete
 # Issue 17: a corrupt settings file set aside, no writable data folder named.
 vigil_add_test(gui startup_checks SOURCES tst_startup_checks.cpp
                DEPS vigil_gui vigil_qt_test_support QT)
+# The commissioning tabs in English and French, saved as pictures ($VIGIL_SCREENSHOT_DIR).
+vigil_add_test(gui commissioning_screens SOURCES tst_commissioning_screens.cpp
+               DEPS vigil_gui vigil_gui_commissioning vigil_hw vigil_qt_test_support Qt6::Test QT TIMEOUT 180)
+target_include_directories(tst_gui_commissioning_screens PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../widgets/support)
+qt_add_lrelease(tst_gui_commissioning_screens TS_FILES ${PROJECT_SOURCE_DIR}/translations/vigil_fr.ts
+                NO_GLOBAL_TARGET QM_FILES_OUTPUT_VARIABLE commissioning_screens_qm)
+qt_add_resources(tst_gui_commissioning_screens commissioning_screens_i18n PREFIX /i18n BASE ${CMAKE_CURRENT_BINARY_DIR}
+                 FILES ${commissioning_screens_qm})
