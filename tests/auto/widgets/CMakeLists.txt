@@ -29,6 +29,8 @@ vigil_add_test(widgets incident_filter_bar SOURCES tst_incident_filter_bar.cpp
                DEPS vigil_widgets_review vigil_qt_test_support Qt6::Test QT)
 vigil_add_test(widgets incident_view SOURCES tst_incident_view.cpp
                DEPS vigil_widgets_review vigil_qt_test_support Qt6::Test QT)
+vigil_add_test(widgets ruler_tool SOURCES tst_ruler_tool.cpp
+               DEPS vigil_widgets_commissioning vigil_qt_test_support Qt6::Test QT)
 vigil_add_test(widgets polygon_tool SOURCES tst_polygon_tool.cpp
                DEPS vigil_widgets_commissioning vigil_qt_test_support Qt6::Test QT)
 vigil_add_test(widgets zone_views SOURCES tst_zone_views.cpp

@@ -22,6 +22,7 @@ class RulerTool : public CameraTool {
 
  public:
   enum class Mode { FloorDistance, Height, KnownLength };
+  Q_ENUM(Mode)
 
   struct Measurement {
     Mode mode = Mode::FloorDistance;
