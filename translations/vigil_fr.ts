@@ -252,10 +252,6 @@
         <translation>%1 m</translation>
     </message>
     <message>
-        <source>Detect the vanishing points on the Vanishing points tab (or take a picture here), tick two or three of orthogonal directions and calibrate. Then give the scale: the camera height, or a known length on the floor. The ruler measures on the floor and upwards.</source>
-        <translation>Détectez les points de fuite dans l&apos;onglet Points de fuite (ou prenez une image ici), cochez-en deux ou trois de directions orthogonales et étalonnez. Donnez ensuite l&apos;échelle : la hauteur de la caméra ou une longueur connue au sol. La règle mesure au sol et en hauteur.</translation>
-    </message>
-    <message>
         <source>Take &amp;picture</source>
         <translation>&amp;Prendre l&apos;image</translation>
     </message>
@@ -450,6 +446,14 @@
     <message>
         <source>Accepted into the station (save the station to keep it).</source>
         <translation>Accepté dans la station (enregistrez la station pour le garder).</translation>
+    </message>
+    <message>
+        <source>Detect the vanishing points on the Vanishing points tab (or take a picture here), tick two or three of orthogonal directions and calibrate. Then give the scale: the camera height, or a known length on the floor. The ruler measures on the floor and upwards. A still at the camera&apos;s full resolution (Open picture on the Vanishing points tab) gives a more precise focal length than a live frame.</source>
+        <translation>Détectez les points de fuite dans l&apos;onglet Points de fuite (ou prenez une image ici), cochez-en deux ou trois de directions orthogonales et étalonnez. Donnez ensuite l&apos;échelle : la hauteur de la caméra ou une longueur connue au sol. La règle mesure au sol et en hauteur. Une image fixe à la pleine résolution de la caméra (Ouvrir une image dans l&apos;onglet Points de fuite) donne une focale plus précise qu&apos;une image en direct.</translation>
+    </message>
+    <message>
+        <source>This picture is only %1 px wide: a still at the camera&apos;s full resolution gives a more precise focal length.</source>
+        <translation>Cette image n&apos;a que %1 px de large : une image fixe à la pleine résolution de la caméra donne une focale plus précise.</translation>
     </message>
 </context>
 <context>
@@ -1964,6 +1968,26 @@
     <message>
         <source>Recorded in %1.</source>
         <translation>Enregistré dans %1.</translation>
+    </message>
+    <message>
+        <source>Still picture of the camera</source>
+        <translation>Image fixe de la caméra</translation>
+    </message>
+    <message>
+        <source>Pictures (*.png *.jpg *.jpeg *.bmp *.tif *.tiff)</source>
+        <translation>Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff)</translation>
+    </message>
+    <message>
+        <source>&amp;Open picture…</source>
+        <translation>&amp;Ouvrir une image…</translation>
+    </message>
+    <message>
+        <source>A still from the camera&apos;s full-resolution stream (its snapshot): the vanishing points far outside the picture, and so the focal length, are found more precisely than on a live frame</source>
+        <translation>Une image fixe du flux pleine résolution de la caméra (son instantané) : les points de fuite loin hors de l&apos;image, et donc la focale, sont trouvés plus précisément que sur une image en direct</translation>
+    </message>
+    <message>
+        <source>Cannot read the picture %1</source>
+        <translation>Impossible de lire l&apos;image %1</translation>
     </message>
 </context>
 <context>

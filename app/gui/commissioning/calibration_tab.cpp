@@ -129,7 +129,9 @@ CalibrationTab::CalibrationTab(QWidget* parent) : QWidget(parent) {
 void CalibrationTab::retranslate() {
   help_->setText(tr("Detect the vanishing points on the Vanishing points tab (or take a picture here), tick two or "
                     "three of orthogonal directions and calibrate. Then give the scale: the camera height, or "
-                    "a known length on the floor. The ruler measures on the floor and upwards."));
+                    "a known length on the floor. The ruler measures on the floor and upwards. A still at the camera's full "
+                    "resolution (Open picture on the Vanishing points tab) gives a more precise focal length than a "
+                    "live frame."));
   pictureButton_->setText(tr("Take &picture"));
   vpGroup_->setTitle(tr("Accepted vanishing points"));
   calibrateButton_->setText(tr("&Calibrate from the ticked points"));
@@ -316,6 +318,10 @@ void CalibrationTab::showIntrinsics() {
                    number(angles.rollDeg, 1));
   if (k.acceptedVps.size() == 3) text += u' ' + tr("The three directions miss a right angle by %1°.").arg(number(k.orthogonalityErrorDeg, 2));
   if (width > 0 && !horizon) text += u' ' + tr("The horizon is outside the picture.");
+  // Measured on the simulated station: from 640×480 live frames the zenith, far outside the
+  // picture, is found too imprecisely for a 2 % focal length; from 1280×960 stills it is not.
+  if (!fromDocument_ && width > 0 && width < 1000)
+    text += u' ' + tr("This picture is only %1 px wide: a still at the camera's full resolution gives a more precise focal length.").arg(width);
   text += u' ' + (cameraHeight() ? tr("Camera %1 above the floor.").arg(metres(*cameraHeight()))
                                  : tr("No metric scale yet: enter the camera height or measure a known length."));
   showResult(text);

@@ -14,6 +14,7 @@
 #include <QDir>
 #include <QEvent>
 #include <QFile>
+#include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QJsonArray>
@@ -51,12 +52,14 @@ VpCheck::VpCheck(QWidget* parent) : QWidget(parent) {
   result_->setWordWrap(true);
   result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   pictureButton_ = new QPushButton(this);
+  openButton_ = new QPushButton(this);
   detectButton_ = new QPushButton(this);
   clearButton_ = new QPushButton(this);
   recordButton_ = new QPushButton(this);
   auto* side = new QVBoxLayout;
   side->addWidget(help_);
   side->addWidget(pictureButton_);
+  side->addWidget(openButton_);
   side->addWidget(detectButton_);
   side->addWidget(clearButton_);
   side->addWidget(result_, 1);
@@ -66,6 +69,11 @@ VpCheck::VpCheck(QWidget* parent) : QWidget(parent) {
   layout->addLayout(side, 1);
 
   connect(pictureButton_, &QPushButton::clicked, this, &VpCheck::takePicture);
+  connect(openButton_, &QPushButton::clicked, this, [this] {
+    const QString file = QFileDialog::getOpenFileName(this, tr("Still picture of the camera"), QString(),
+                                                      tr("Pictures (*.png *.jpg *.jpeg *.bmp *.tif *.tiff)"));
+    if (!file.isEmpty()) openPicture(file);
+  });
   connect(detectButton_, &QPushButton::clicked, this, &VpCheck::detect);
   connect(clearButton_, &QPushButton::clicked, this, &VpCheck::clearLines);
   connect(recordButton_, &QPushButton::clicked, this, &VpCheck::recordCheck);
@@ -83,6 +91,9 @@ void VpCheck::retranslate() {
                     "along edges that run to one of them (rails, platform edge). Vigil compares the point "
                     "where your lines meet with the nearest detection."));
   pictureButton_->setText(tr("Take &picture"));
+  openButton_->setText(tr("&Open picture…"));
+  openButton_->setToolTip(tr("A still from the camera's full-resolution stream (its snapshot): the vanishing points far "
+                             "outside the picture, and so the focal length, are found more precisely than on a live frame"));
   detectButton_->setText(tr("&Detect vanishing points"));
   clearButton_->setText(tr("C&lear lines"));
   recordButton_->setText(tr("&Record check"));
@@ -111,6 +122,16 @@ void VpCheck::takePicture() {
     return;
   }
   setPicture(bgrCopy(latestFrame_));
+}
+
+bool VpCheck::openPicture(const QString& file) {
+  QImage image;
+  if (!image.load(file)) {
+    showText(tr("Cannot read the picture %1").arg(QFileInfo(file).fileName()), true);
+    return false;
+  }
+  setPicture(bgrCopy(image));
+  return true;
 }
 
 void VpCheck::setPicture(const cv::Mat& bgr) {

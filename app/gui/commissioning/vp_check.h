@@ -50,6 +50,9 @@ class VpCheck : public QWidget {
   QString logFile() const { return logFile_; }
 
   void setPicture(const cv::Mat& bgr);
+  // A still from a file (the camera's full-resolution snapshot); false (reason shown) when
+  // it cannot be read.
+  bool openPicture(const QString& file);
   bool hasPicture() const { return !picture_.empty(); }
   const cv::Mat& picture() const { return picture_; }
   bool detecting() const { return watcher_.isRunning(); }
@@ -94,6 +97,7 @@ class VpCheck : public QWidget {
   QLabel* help_ = nullptr;
   QLabel* result_ = nullptr;
   QPushButton* pictureButton_ = nullptr;
+  QPushButton* openButton_ = nullptr;
   QPushButton* detectButton_ = nullptr;
   QPushButton* clearButton_ = nullptr;
   QPushButton* recordButton_ = nullptr;

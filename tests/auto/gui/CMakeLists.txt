@@ -31,7 +31,7 @@ vigil_add_test(gui scene_overlays SOURCES tst_scene_overlays.cpp
 vigil_add_test(gui zone_editor SOURCES tst_zone_editor.cpp
                DEPS vigil_gui_commissioning vigil_qt_test_support Qt6::Test QT TIMEOUT 120)
 vigil_add_test(gui calibration_tab SOURCES tst_calibration_tab.cpp
-               DEPS vigil_gui_commissioning vigil_hw vigil_qt_test_support Qt6::Test QT TIMEOUT 120)
+               DEPS vigil_gui_commissioning vigil_hw vigil_qt_test_support Qt6::Test opencv_imgcodecs QT TIMEOUT 120)
 target_include_directories(tst_gui_calibration_tab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../widgets/support)
 vigil_add_test(gui camera_lights_tab SOURCES tst_camera_lights_tab.cpp
                DEPS vigil_gui_commissioning vigil_hw vigil_qt_test_support Qt6::Test QT TIMEOUT 180)

@@ -7,6 +7,7 @@
 #include "calibration_tab.h"
 #include "commissioning_window.h"
 #include "station_document.h"
+#include "vp_check.h"
 
 #include "camera_tool_driver.h"
 #include "qt_test_application.h"
@@ -22,7 +23,10 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QTemporaryDir>
+#include <QSignalSpy>
 #include <QTest>
+
+#include <opencv2/imgcodecs.hpp>
 
 namespace {
 
@@ -189,6 +193,27 @@ TEST_F(CalibrationTabTest, AcceptingPutsItIntoTheStationUndoablyAndSavingAuditsI
   EXPECT_EQ(reread.cameras[0].calibration->acceptedBy, "tech");
   ASSERT_EQ(audited.size(), 1u);
   EXPECT_EQ(audited[0].rfind("cam " + doc.camera(0).name + ": calibration = f ", 0), 0u) << audited[0];
+}
+
+TEST_F(CalibrationTabTest, TheTechniciansStillFromAFileIsDetectedOnTheVpTabAndCalibratedHere) {
+  const QString still = dir_.filePath(QStringLiteral("snapshot.png"));
+  ASSERT_TRUE(cv::imwrite(still.toStdString(), set_->ambient));
+  vigil::gui::CommissioningWindow window;
+  window.resize(1600, 1000);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  vigil::gui::VpCheck* vps = window.vpCheck();
+  EXPECT_FALSE(vps->openPicture(dir_.filePath(QStringLiteral("missing.png"))));
+  EXPECT_TRUE(vps->resultText().contains(QStringLiteral("missing.png"))) << vps->resultText().toStdString();
+  ASSERT_TRUE(vps->openPicture(still));
+  QSignalSpy ready(vps, &vigil::gui::VpCheck::detectionReady);
+  vps->detect();
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return ready.count() == 1; }, 60000));
+  CalibrationTab* tab = window.calibrationTab();
+  ASSERT_TRUE(tab->hasPicture());
+  ASSERT_TRUE(tab->calibrate()) << tab->resultText().toStdString();
+  EXPECT_NEAR(tab->intrinsics()->focal, scene_->camera.intrinsics().fx, 0.02 * scene_->camera.intrinsics().fx);
+  EXPECT_FALSE(tab->resultText().contains(QStringLiteral("only")));  // a full-resolution still
 }
 
 }  // namespace
