@@ -4,6 +4,7 @@
 // station (undoable), the settle time too; the test sequence on the simulated rig shows the
 // ambient and both light frames with each light's rise; Calibrate timing waits, disabled.
 #include "camera_lights_tab.h"
+#include "commissioning_window.h"
 #include "sequence_panel.h"
 #include "station_document.h"
 
@@ -15,6 +16,8 @@
 #include <gtest/gtest.h>
 
 #include <QComboBox>
+#include <QDir>
+#include <QFile>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
@@ -157,6 +160,40 @@ TEST_F(CameraLightsTabTest, TimingEditsAndTheTestSequenceOnTheSimulatedRig) {
   QTest::mouseClick(sequence->runButton(), Qt::LeftButton);
   ASSERT_TRUE(vigil::test::waitUntil([&] { return finished.count() == 2; }, 60000));
   EXPECT_TRUE(sequence->text().startsWith(QStringLiteral("The sequence failed"))) << sequence->text().toStdString();
+}
+
+TEST(CommissioningWindowStation, SaveStationWritesTheFileOrSaysWhyAndKeepsTheChanges) {
+  vigil::test::ensureApplication();
+  QTemporaryDir dir;
+  hw::SimulatedStationRequest r;
+  r.cameras = 2;
+  r.calibrate = false;
+  const QString path = dir.filePath(QStringLiteral("station.json"));
+  hw::saveStationConfig(hw::simulatedStation(r), path.toStdString());
+  vigil::gui::StationDocument doc;
+  ASSERT_TRUE(doc.open(path));
+  vigil::gui::CommissioningWindow window;
+  auto* save = window.findChild<QPushButton*>(QStringLiteral("saveStation"));
+  ASSERT_NE(save, nullptr);
+  EXPECT_FALSE(save->isEnabled());  // no station yet
+  window.setStation(&doc, 1);
+  EXPECT_FALSE(save->isEnabled());  // nothing to save
+  window.cameraLightsTab()->settle()->setValue(230);
+  EXPECT_EQ(doc.camera(1).settleMs, 230);
+  EXPECT_EQ(doc.camera(0).settleMs, hw::loadStationConfig(path.toStdString()).cameras[0].settleMs);
+  ASSERT_TRUE(save->isEnabled());
+  // The file's place taken by a folder: the save fails, says why, keeps the change.
+  ASSERT_TRUE(QFile::remove(path));
+  ASSERT_TRUE(QDir().mkdir(path));
+  QTest::mouseClick(save, Qt::LeftButton);
+  EXPECT_TRUE(window.stationStatus()->text().contains(QStringLiteral("not saved"))) << window.stationStatus()->text().toStdString();
+  EXPECT_TRUE(window.stationStatus()->text().contains(QStringLiteral("1 unsaved change")));
+  EXPECT_EQ(doc.camera(1).settleMs, 230);
+  ASSERT_TRUE(QDir().rmdir(path));
+  QTest::mouseClick(save, Qt::LeftButton);
+  EXPECT_TRUE(window.stationStatus()->text().startsWith(QStringLiteral("Saved "))) << window.stationStatus()->text().toStdString();
+  EXPECT_EQ(hw::loadStationConfig(path.toStdString()).cameras[1].settleMs, 230);
+  EXPECT_FALSE(save->isEnabled());
 }
 
 }  // namespace
