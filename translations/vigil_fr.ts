@@ -455,6 +455,26 @@
         <source>This picture is only %1 px wide: a still at the camera&apos;s full resolution gives a more precise focal length.</source>
         <translation>Cette image n&apos;a que %1 px de large : une image fixe à la pleine résolution de la caméra donne une focale plus précise.</translation>
     </message>
+    <message>
+        <source>Your lines&apos; point as:</source>
+        <translation>Point de vos lignes comme :</translation>
+    </message>
+    <message>
+        <source>Add to the &amp;list</source>
+        <translation>Ajouter à la &amp;liste</translation>
+    </message>
+    <message>
+        <source>The point where the lines you drew on the Vanishing points tab meet, ticked instead of the detection of that direction</source>
+        <translation>Le point où se rencontrent les lignes tracées dans l&apos;onglet Points de fuite, coché à la place de la détection de cette direction</translation>
+    </message>
+    <message>
+        <source>%1 (your lines)</source>
+        <translation>%1 (vos lignes)</translation>
+    </message>
+    <message>
+        <source>No point of your lines: draw two or more lines on the Vanishing points tab that meet in the picture&apos;s plane</source>
+        <translation>Pas de point de vos lignes : tracez dans l&apos;onglet Points de fuite deux lignes ou plus qui se rencontrent dans le plan de l&apos;image</translation>
+    </message>
 </context>
 <context>
     <name>vigil::gui::CameraLightsTab</name>

@@ -9,6 +9,7 @@
 #include "vigil/widgets/image_conversion.h"
 
 #include <QButtonGroup>
+#include <QComboBox>
 #include <QDateTime>
 #include <QDoubleSpinBox>
 #include <QEvent>
@@ -53,8 +54,18 @@ CalibrationTab::CalibrationTab(QWidget* parent) : QWidget(parent) {
   result_->setObjectName(QStringLiteral("calibrationResult"));
   result_->setWordWrap(true);
   result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  manualLabel_ = new QLabel(vpGroup_);
+  manualLabelBox_ = new QComboBox(vpGroup_);
+  for (VpLabel l : {VpLabel::Tracks, VpLabel::Horizontal, VpLabel::Vertical})
+    manualLabelBox_->addItem(QString::fromLatin1(toString(l)), static_cast<int>(l));
+  manualButton_ = new QPushButton(vpGroup_);
+  auto* manualRow = new QHBoxLayout;
+  manualRow->addWidget(manualLabel_);
+  manualRow->addWidget(manualLabelBox_);
+  manualRow->addWidget(manualButton_, 1);
   auto* vpLayout = new QVBoxLayout(vpGroup_);
   vpLayout->addWidget(vpList_);
+  vpLayout->addLayout(manualRow);
   vpLayout->addWidget(calibrateButton_);
   vpLayout->addWidget(result_);
 
@@ -113,6 +124,9 @@ CalibrationTab::CalibrationTab(QWidget* parent) : QWidget(parent) {
 
   connect(pictureButton_, &QPushButton::clicked, this, &CalibrationTab::takePicture);
   connect(calibrateButton_, &QPushButton::clicked, this, &CalibrationTab::calibrate);
+  connect(manualButton_, &QPushButton::clicked, this, [this] {
+    addManualVp(static_cast<VpLabel>(manualLabelBox_->currentData().toInt()));
+  });
   connect(knownButton_, &QPushButton::clicked, this, &CalibrationTab::scaleFromKnownLength);
   connect(clearButton_, &QPushButton::clicked, this, &CalibrationTab::clearMeasurements);
   connect(acceptButton_, &QPushButton::clicked, this, &CalibrationTab::accept);
@@ -135,6 +149,10 @@ void CalibrationTab::retranslate() {
   pictureButton_->setText(tr("Take &picture"));
   vpGroup_->setTitle(tr("Accepted vanishing points"));
   calibrateButton_->setText(tr("&Calibrate from the ticked points"));
+  manualLabel_->setText(tr("Your lines' point as:"));
+  manualButton_->setText(tr("Add to the &list"));
+  manualButton_->setToolTip(tr("The point where the lines you drew on the Vanishing points tab meet, ticked instead of "
+                               "the detection of that direction"));
   scaleGroup_->setTitle(tr("Metric scale"));
   heightLabel_->setText(tr("Camera &height above the floor:"));
   heightLabel_->setBuddy(height_);
@@ -224,6 +242,7 @@ void CalibrationTab::setPicture(const cv::Mat& bgr, const std::vector<VanishingP
   const bool resized = !hasPicture() || bgr.size() != picture_.size();
   picture_ = bgr.clone();
   detected_ = detected;
+  byHand_.assign(detected_.size(), false);
   view_->setImage(widgets::toQImage(picture_));
   picks_.clear();
   known_.reset();
@@ -249,7 +268,8 @@ void CalibrationTab::fillVpList(const std::vector<VanishingPoint>& preselected) 
   vpList_->clear();
   for (std::size_t i = 0; i < detected_.size(); ++i) {
     const VanishingPoint& v = detected_[i];
-    const QString label = QString::fromLatin1(toString(v.label));
+    QString label = QString::fromLatin1(toString(v.label));
+    if (i < byHand_.size() && byHand_[i]) label = tr("%1 (your lines)").arg(label);
     auto* item = new QListWidgetItem(
         v.atInfinity() ? tr("%1: at infinity (no focal length from it)").arg(label)
                        : tr("%1 at (%2, %3)").arg(label, number(v.x, 1), number(v.y, 1)),
@@ -262,6 +282,35 @@ void CalibrationTab::fillVpList(const std::vector<VanishingPoint>& preselected) 
     item->setCheckState(on && !v.atInfinity() ? Qt::Checked : Qt::Unchecked);
   }
   calibrateButton_->setEnabled(!detected_.empty());
+  manualButton_->setEnabled(hasPicture() && manual_ && !manual_->atInfinity());
+}
+
+void CalibrationTab::setManualVp(const std::optional<VanishingPoint>& vp) {
+  manual_ = vp;
+  manualButton_->setEnabled(hasPicture() && manual_ && !manual_->atInfinity());
+}
+
+bool CalibrationTab::addManualVp(VpLabel label) {
+  if (!hasPicture() || !manual_ || manual_->atInfinity()) {
+    showResult(tr("No point of your lines: draw two or more lines on the Vanishing points tab that meet in the picture's plane"), true);
+    return false;
+  }
+  std::vector<bool> ticked;
+  for (int i = 0; i < vpList_->count(); ++i) ticked.push_back(vpList_->item(i)->checkState() == Qt::Checked);
+  VanishingPoint v = *manual_;
+  v.label = label;
+  detected_.push_back(v);
+  byHand_.resize(detected_.size() - 1, false);
+  byHand_.push_back(true);
+  ticked.push_back(true);
+  // Ticked instead of the other points of that direction.
+  for (std::size_t i = 0; i + 1 < detected_.size(); ++i)
+    if (detected_[i].label == label) ticked[i] = false;
+  fillVpList({});
+  for (int i = 0; i < vpList_->count(); ++i)
+    if (vpList_->item(i)->flags() & Qt::ItemIsUserCheckable)
+      vpList_->item(i)->setCheckState(ticked[static_cast<std::size_t>(i)] ? Qt::Checked : Qt::Unchecked);
+  return true;
 }
 
 bool CalibrationTab::calibrate() {

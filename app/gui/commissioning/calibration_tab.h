@@ -21,6 +21,7 @@
 #include <vector>
 
 class QButtonGroup;
+class QComboBox;
 class QDoubleSpinBox;
 class QGroupBox;
 class QLabel;
@@ -56,6 +57,12 @@ class CalibrationTab : public QWidget {
 
   // The picture to calibrate on and the VPs detected on it (the VP check's), engine pixels.
   void setPicture(const cv::Mat& bgr, const std::vector<VanishingPoint>& detected);
+  // The point where the technician's lines on the VP check meet (empty: none). "Add your
+  // lines' point" puts it into the list as the direction chosen, ticked instead of the
+  // detection of that direction (a zenith far outside a small picture is found better by
+  // lines drawn along two poles far apart).
+  void setManualVp(const std::optional<VanishingPoint>& vp);
+  bool addManualVp(VpLabel label);
   bool hasPicture() const { return !picture_.empty(); }
 
   const std::optional<Intrinsics>& intrinsics() const { return intrinsics_; }
@@ -108,7 +115,9 @@ class CalibrationTab : public QWidget {
   QString technician_;
   cv::Mat picture_;
   QImage latestFrame_;
-  std::vector<VanishingPoint> detected_;
+  std::vector<VanishingPoint> detected_;  // and the technician's points added to the list
+  std::vector<bool> byHand_;
+  std::optional<VanishingPoint> manual_;
   std::optional<Intrinsics> intrinsics_;
   bool fromDocument_ = false;  // intrinsics_ is the stored calibration
   bool accepting_ = false;
@@ -123,6 +132,9 @@ class CalibrationTab : public QWidget {
   QGroupBox* vpGroup_ = nullptr;
   QListWidget* vpList_ = nullptr;
   QPushButton* calibrateButton_ = nullptr;
+  QLabel* manualLabel_ = nullptr;
+  QComboBox* manualLabelBox_ = nullptr;
+  QPushButton* manualButton_ = nullptr;
   QLabel* result_ = nullptr;
   QGroupBox* scaleGroup_ = nullptr;
   QLabel* heightLabel_ = nullptr;

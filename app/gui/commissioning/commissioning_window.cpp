@@ -6,6 +6,8 @@
 #include "vp_check.h"
 #include "zone_editor.h"
 
+#include "vigil/widgets/line_tool.h"
+
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -46,6 +48,10 @@ CommissioningWindow::CommissioningWindow(QWidget* parent) : QWidget(parent, Qt::
   // The calibration works on the VP check's picture and its detection.
   connect(vps_, &VpCheck::detectionReady, this, [this] {
     if (vps_->detection()) calibration_->setPicture(vps_->picture(), vps_->detection()->vps);
+  });
+  // The point where the technician's lines meet (the check recomputes first: connected first).
+  connect(vps_->lineTool(), &widgets::LineTool::linesChanged, this, [this] {
+    calibration_->setManualVp(vps_->check() ? std::optional<VanishingPoint>(vps_->check()->manual.vp) : std::nullopt);
   });
   connect(undoButton_, &QPushButton::clicked, this, [this] {
     if (document_) document_->undoStack()->undo();

@@ -216,4 +216,54 @@ TEST_F(CalibrationTabTest, TheTechniciansStillFromAFileIsDetectedOnTheVpTabAndCa
   EXPECT_FALSE(tab->resultText().contains(QStringLiteral("only")));  // a full-resolution still
 }
 
+// On a 640×480 live frame the detected zenith is far off (seed 4: the focal length 37 % too
+// long); lines drawn along the vertical edges at both sides of the picture give it back.
+TEST_F(CalibrationTabTest, LinesDrawnAlongVerticalsReplaceAPoorlyDetectedZenith) {
+  sim::SceneOptions o;
+  o.seed = 4;
+  o.width = 640;
+  o.height = 480;
+  const sim::RenderedSet small = sim::renderSet(o);
+  const sim::SimScene world = sim::buildScene(o);
+  vigil::VanishingPoint zenith;
+  for (const vigil::VanishingPoint& v : world.vps)
+    if (v.label == vigil::VpLabel::Vertical) zenith = v;
+  ASSERT_FALSE(zenith.atInfinity());
+  const double truth = world.camera.intrinsics().fx;
+
+  vigil::gui::CommissioningWindow window;
+  window.resize(1600, 1000);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  vigil::gui::VpCheck* vps = window.vpCheck();
+  vps->setPicture(small.ambient);
+  QSignalSpy ready(vps, &vigil::gui::VpCheck::detectionReady);
+  vps->detect();
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return ready.count() == 1; }, 60000));
+  CalibrationTab* tab = window.calibrationTab();
+  ASSERT_TRUE(tab->calibrate()) << tab->resultText().toStdString();
+  EXPECT_GT(std::abs(tab->intrinsics()->focal / truth - 1), 0.05);  // the detection alone
+  EXPECT_TRUE(tab->resultText().contains(QStringLiteral("only 640 px"))) << tab->resultText().toStdString();
+  EXPECT_FALSE(tab->addManualVp(vigil::VpLabel::Vertical));  // no lines yet
+
+  // Two lines towards the true zenith, near the left and right edges of the picture.
+  window.tabs()->setCurrentWidget(vps);
+  vigil::test::CameraToolDriver mouse(vps->view());
+  const QPointF z(zenith.x + 0.5, zenith.y + 0.5);
+  for (double x0 : {40.0, 600.0}) {
+    const QPointF top(x0, 10.0);
+    mouse.drag(top, top + (z - top) * ((470.0 - 10.0) / (z.y() - 10.0)));
+  }
+  ASSERT_TRUE(vps->check().has_value()) << vps->resultText().toStdString();
+  const int before = tab->vpList()->count();
+  ASSERT_TRUE(tab->addManualVp(vigil::VpLabel::Vertical));
+  ASSERT_EQ(tab->vpList()->count(), before + 1);
+  EXPECT_TRUE(tab->vpList()->item(before)->text().contains(QStringLiteral("your lines")));
+  int ticked = 0;
+  for (int i = 0; i < tab->vpList()->count(); ++i) ticked += tab->vpList()->item(i)->checkState() == Qt::Checked;
+  EXPECT_EQ(ticked, 2);  // the detected tracks and your vertical
+  ASSERT_TRUE(tab->calibrate()) << tab->resultText().toStdString();
+  EXPECT_NEAR(tab->intrinsics()->focal, truth, 0.02 * truth);
+}
+
 }  // namespace
