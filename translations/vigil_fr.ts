@@ -475,6 +475,22 @@
         <source>No point of your lines: draw two or more lines on the Vanishing points tab that meet in the picture&apos;s plane</source>
         <translation>Pas de point de vos lignes : tracez dans l&apos;onglet Points de fuite deux lignes ou plus qui se rencontrent dans le plan de l&apos;image</translation>
     </message>
+    <message>
+        <source>tracks</source>
+        <translation>voies</translation>
+    </message>
+    <message>
+        <source>horizontal</source>
+        <translation>horizontal</translation>
+    </message>
+    <message>
+        <source>vertical</source>
+        <translation>vertical</translation>
+    </message>
+    <message>
+        <source>other</source>
+        <translation>autre</translation>
+    </message>
 </context>
 <context>
     <name>vigil::gui::CameraLightsTab</name>

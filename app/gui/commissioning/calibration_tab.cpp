@@ -35,6 +35,16 @@ QPointF toTool(const Eigen::Vector2d& p) { return {p.x() + 0.5, p.y() + 0.5}; }
 QString number(double v, int digits) { return QLocale().toString(v, 'f', digits); }
 QString metres(double v) { return CalibrationTab::tr("%1 m").arg(number(v, 2)); }
 
+QString directionName(VpLabel label) {
+  switch (label) {
+    case VpLabel::Tracks: return CalibrationTab::tr("tracks");
+    case VpLabel::Horizontal: return CalibrationTab::tr("horizontal");
+    case VpLabel::Vertical: return CalibrationTab::tr("vertical");
+    case VpLabel::Other: break;
+  }
+  return CalibrationTab::tr("other");
+}
+
 }  // namespace
 
 CalibrationTab::CalibrationTab(QWidget* parent) : QWidget(parent) {
@@ -57,7 +67,7 @@ CalibrationTab::CalibrationTab(QWidget* parent) : QWidget(parent) {
   manualLabel_ = new QLabel(vpGroup_);
   manualLabelBox_ = new QComboBox(vpGroup_);
   for (VpLabel l : {VpLabel::Tracks, VpLabel::Horizontal, VpLabel::Vertical})
-    manualLabelBox_->addItem(QString::fromLatin1(toString(l)), static_cast<int>(l));
+    manualLabelBox_->addItem(QString(), static_cast<int>(l));
   manualButton_ = new QPushButton(vpGroup_);
   auto* manualRow = new QHBoxLayout;
   manualRow->addWidget(manualLabel_);
@@ -150,6 +160,8 @@ void CalibrationTab::retranslate() {
   vpGroup_->setTitle(tr("Accepted vanishing points"));
   calibrateButton_->setText(tr("&Calibrate from the ticked points"));
   manualLabel_->setText(tr("Your lines' point as:"));
+  for (int i = 0; i < manualLabelBox_->count(); ++i)
+    manualLabelBox_->setItemText(i, directionName(static_cast<VpLabel>(manualLabelBox_->itemData(i).toInt())));
   manualButton_->setText(tr("Add to the &list"));
   manualButton_->setToolTip(tr("The point where the lines you drew on the Vanishing points tab meet, ticked instead of "
                                "the detection of that direction"));
@@ -268,7 +280,7 @@ void CalibrationTab::fillVpList(const std::vector<VanishingPoint>& preselected) 
   vpList_->clear();
   for (std::size_t i = 0; i < detected_.size(); ++i) {
     const VanishingPoint& v = detected_[i];
-    QString label = QString::fromLatin1(toString(v.label));
+    QString label = directionName(v.label);
     if (i < byHand_.size() && byHand_[i]) label = tr("%1 (your lines)").arg(label);
     auto* item = new QListWidgetItem(
         v.atInfinity() ? tr("%1: at infinity (no focal length from it)").arg(label)
