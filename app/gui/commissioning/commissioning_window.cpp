@@ -9,6 +9,8 @@
 #include "vigil/widgets/line_tool.h"
 
 #include <QEvent>
+
+#include <algorithm>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -133,7 +135,8 @@ void CommissioningWindow::updateStationBar() {
   if (!open) {
     text = tr("No station file open: the calibration cannot be stored.");
   } else {
-    const int changes = static_cast<int>(document_->changesSinceSave().size());
+    // A change finer than the audit's words still counts as one.
+    const int changes = std::max(static_cast<int>(document_->changesSinceSave().size()), document_->isModified() ? 1 : 0);
     text = changes ? tr("%n unsaved change(s) to the station.", nullptr, changes) : tr("The station is saved.");
     if (!stationMessage_.isEmpty()) text = stationMessage_ + u' ' + text;
   }

@@ -10,7 +10,13 @@ namespace vigil::gui {
 
 namespace {
 
-bool sameCamera(const hw::CameraConfig& a, const hw::CameraConfig& b) { return hw::cameraChanges(a, b).empty(); }
+// Exactly, as the file would hold them (the audit's words round numbers to 6 digits).
+std::string cameraJson(const hw::CameraConfig& c) {
+  hw::StationConfig one;
+  one.cameras.push_back(c);
+  return hw::stationConfigJson(one);
+}
+bool sameCamera(const hw::CameraConfig& a, const hw::CameraConfig& b) { return cameraJson(a) == cameraJson(b); }
 
 }  // namespace
 
@@ -61,6 +67,10 @@ void StationDocument::setConfig(hw::StationConfig config, const QString& path) {
   unrecorded_.clear();
   undo_.clear();
   emit reset();
+}
+
+bool StationDocument::isModified() const {
+  return hw::stationConfigJson(saved_) != hw::stationConfigJson(config_);
 }
 
 const hw::CameraConfig& StationDocument::camera(int index) const {

@@ -52,7 +52,7 @@ class StationDocument : public QObject {
   bool editCamera(int index, const hw::CameraConfig& after, const QString& description, int mergeKey = -1);
 
   QUndoStack* undoStack() { return &undo_; }
-  bool isModified() const { return !changesSinceSave().empty(); }
+  bool isModified() const;
   // What save() would put in the audit trail.
   std::vector<hw::StationChange> changesSinceSave() const { return hw::stationChanges(saved_, config_); }
 

@@ -103,6 +103,12 @@ TEST_F(StationDocumentTest, TurningOneFieldIsOneUndoStep) {
   doc_.editCamera(0, doc_.camera(0), QStringLiteral("nothing"));
   EXPECT_EQ(doc_.undoStack()->count(), 1);
   EXPECT_EQ(doc_.undoStack()->index(), 0);
+  // A change below the audit's six digits is still a change.
+  hw::CameraConfig fine = doc_.camera(0);
+  fine.placements[0].position.x() += 1e-9;
+  doc_.editCamera(0, fine, QStringLiteral("light 1 position"));
+  EXPECT_TRUE(doc_.isModified());
+  EXPECT_EQ(doc_.undoStack()->index(), 1);
   EXPECT_FALSE(doc_.editCamera(5, doc_.camera(0), QStringLiteral("no such camera")));
 }
 
