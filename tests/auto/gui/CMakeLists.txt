@@ -3,6 +3,7 @@
 # Every test runs offscreen and with its own settings folder, never the user's.
 
 vigil_add_test(gui command_line SOURCES tst_command_line.cpp DEPS vigil_gui QT)
+vigil_add_test(gui station_document SOURCES tst_station_document.cpp DEPS vigil_gui_station_files Qt6::Test QT)
 vigil_add_test(gui main_window SOURCES tst_main_window.cpp
                DEPS vigil_gui vigil_qt_test_support Qt6::Test QT)
 vigil_add_test(gui screenshot_run SOURCES tst_screenshot_run.cpp
@@ -29,6 +30,11 @@ vigil_add_test(gui scene_overlays SOURCES tst_scene_overlays.cpp
                DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 180)
 vigil_add_test(gui zone_editor SOURCES tst_zone_editor.cpp
                DEPS vigil_gui_commissioning vigil_qt_test_support Qt6::Test QT TIMEOUT 120)
+vigil_add_test(gui calibration_tab SOURCES tst_calibration_tab.cpp
+               DEPS vigil_gui_commissioning vigil_hw vigil_qt_test_support Qt6::Test opencv_imgcodecs QT TIMEOUT 120)
+target_include_directories(tst_gui_calibration_tab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../widgets/support)
+vigil_add_test(gui camera_lights_tab SOURCES tst_camera_lights_tab.cpp
+               DEPS vigil_gui_commissioning vigil_hw vigil_qt_test_support Qt6::Test QT TIMEOUT 180)
 vigil_add_test(gui vp_check SOURCES tst_vp_check.cpp
                DEPS vigil_gui_commissioning vigil_hw vigil_qt_test_support Qt6::Test QT TIMEOUT 120)
 vigil_add_test(gui camera_switch SOURCES tst_camera_switch.cpp
@@ -50,3 +56,11 @@ add_test(NAME gui/french_complete
 # Issue 17: a corrupt settings file set aside, no writable data folder named.
 vigil_add_test(gui startup_checks SOURCES tst_startup_checks.cpp
                DEPS vigil_gui vigil_qt_test_support QT)
+# The commissioning tabs in English and French, saved as pictures ($VIGIL_SCREENSHOT_DIR).
+vigil_add_test(gui commissioning_screens SOURCES tst_commissioning_screens.cpp
+               DEPS vigil_gui vigil_gui_commissioning vigil_hw vigil_qt_test_support Qt6::Test QT TIMEOUT 180)
+target_include_directories(tst_gui_commissioning_screens PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../widgets/support)
+qt_add_lrelease(tst_gui_commissioning_screens TS_FILES ${PROJECT_SOURCE_DIR}/translations/vigil_fr.ts
+                NO_GLOBAL_TARGET QM_FILES_OUTPUT_VARIABLE commissioning_screens_qm)
+qt_add_resources(tst_gui_commissioning_screens commissioning_screens_i18n PREFIX /i18n BASE ${CMAKE_CURRENT_BINARY_DIR}
+                 FILES ${commissioning_screens_qm})

@@ -24,3 +24,4 @@ vigil_add_test(hw rtsp_camera SOURCES camera/tst_rtsp_camera.cpp DEPS vigil_hw o
 target_compile_definitions(tst_hw_rtsp_camera PRIVATE
   VIGIL_PYTHON="${Python3_EXECUTABLE}"
   VIGIL_RTSP_SERVER="${PROJECT_SOURCE_DIR}/tests/support/rtsp_server.py")
+vigil_add_test(hw station_changes SOURCES station/tst_station_changes.cpp DEPS vigil_hw)
