@@ -246,6 +246,550 @@
     </message>
 </context>
 <context>
+    <name>vigil::gui::CalibrationTab</name>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <source>tracks</source>
+        <translation>voies</translation>
+    </message>
+    <message>
+        <source>horizontal</source>
+        <translation>horizontal</translation>
+    </message>
+    <message>
+        <source>vertical</source>
+        <translation>vertical</translation>
+    </message>
+    <message>
+        <source>other</source>
+        <translation>autre</translation>
+    </message>
+    <message>
+        <source>Detect the vanishing points on the Vanishing points tab (or take a picture here), tick two or three of orthogonal directions and calibrate. Then give the scale: the camera height, or a known length on the floor. The ruler measures on the floor and upwards. A still at the camera&apos;s full resolution (Open picture on the Vanishing points tab) gives a more precise focal length than a live frame.</source>
+        <translation>Détectez les points de fuite dans l&apos;onglet Points de fuite (ou prenez une image ici), cochez-en deux ou trois de directions orthogonales et étalonnez. Donnez ensuite l&apos;échelle : la hauteur de la caméra ou une longueur connue au sol. La règle mesure au sol et en hauteur. Une image fixe à la pleine résolution de la caméra (Ouvrir une image dans l&apos;onglet Points de fuite) donne une focale plus précise qu&apos;une image en direct.</translation>
+    </message>
+    <message>
+        <source>Take &amp;picture</source>
+        <translation>&amp;Prendre l&apos;image</translation>
+    </message>
+    <message>
+        <source>Accepted vanishing points</source>
+        <translation>Points de fuite acceptés</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate from the ticked points</source>
+        <translation>&amp;Étalonner avec les points cochés</translation>
+    </message>
+    <message>
+        <source>Your lines&apos; point as:</source>
+        <translation>Point de vos lignes comme :</translation>
+    </message>
+    <message>
+        <source>Add to the &amp;list</source>
+        <translation>Ajouter à la &amp;liste</translation>
+    </message>
+    <message>
+        <source>The point where the lines you drew on the Vanishing points tab meet, ticked instead of the detection of that direction</source>
+        <translation>Le point où se rencontrent les lignes tracées dans l&apos;onglet Points de fuite, coché à la place de la détection de cette direction</translation>
+    </message>
+    <message>
+        <source>Metric scale</source>
+        <translation>Échelle métrique</translation>
+    </message>
+    <message>
+        <source>Camera &amp;height above the floor:</source>
+        <translation>&amp;Hauteur de la caméra au-dessus du sol :</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>inconnue</translation>
+    </message>
+    <message>
+        <source>&amp;Known length on the floor:</source>
+        <translation>Longueur &amp;connue au sol :</translation>
+    </message>
+    <message>
+        <source>&amp;Scale from the known length</source>
+        <translation>Échelle d&apos;après la longueur &amp;connue</translation>
+    </message>
+    <message>
+        <source>Choose Known length below, click both ends of it on the floor, enter its metres</source>
+        <translation>Choisissez Longueur connue ci-dessous, cliquez ses deux extrémités au sol, saisissez ses mètres</translation>
+    </message>
+    <message>
+        <source>Ruler</source>
+        <translation>Règle</translation>
+    </message>
+    <message>
+        <source>&amp;Floor distance (two floor points)</source>
+        <translation>Distance au &amp;sol (deux points du sol)</translation>
+    </message>
+    <message>
+        <source>H&amp;eight (a floor point, then the point above it)</source>
+        <translation>H&amp;auteur (un point du sol, puis le point au-dessus)</translation>
+    </message>
+    <message>
+        <source>Known &amp;length (both ends on the floor)</source>
+        <translation>Longueur co&amp;nnue (ses deux extrémités au sol)</translation>
+    </message>
+    <message>
+        <source>Clear &amp;measurements</source>
+        <translation>Effacer les &amp;mesures</translation>
+    </message>
+    <message>
+        <source>&amp;Accept calibration</source>
+        <translation>&amp;Accepter l&apos;étalonnage</translation>
+    </message>
+    <message>
+        <source>Put this calibration into the camera&apos;s configuration (undoable until the station is saved)</source>
+        <translation>Mettre cet étalonnage dans la configuration de la caméra (annulable jusqu&apos;à l&apos;enregistrement de la station)</translation>
+    </message>
+    <message>
+        <source>The stored calibration does not fit this picture: %1</source>
+        <translation>L&apos;étalonnage enregistré ne convient pas à cette image : %1</translation>
+    </message>
+    <message>
+        <source>No live frame yet</source>
+        <translation>Pas encore d&apos;image en direct</translation>
+    </message>
+    <message>
+        <source>The picture must be an 8-bit colour image</source>
+        <translation>L&apos;image doit être une image couleur 8 bits</translation>
+    </message>
+    <message>
+        <source>%1 (your lines)</source>
+        <translation>%1 (vos lignes)</translation>
+    </message>
+    <message>
+        <source>%1: at infinity (no focal length from it)</source>
+        <translation>%1 : à l&apos;infini (aucune focale d&apos;après lui)</translation>
+    </message>
+    <message>
+        <source>%1 at (%2, %3)</source>
+        <translation>%1 en (%2, %3)</translation>
+    </message>
+    <message>
+        <source>No point of your lines: draw two or more lines on the Vanishing points tab that meet in the picture&apos;s plane</source>
+        <translation>Pas de point de vos lignes : tracez dans l&apos;onglet Points de fuite deux lignes ou plus qui se rencontrent dans le plan de l&apos;image</translation>
+    </message>
+    <message>
+        <source>No picture yet: detect the vanishing points first</source>
+        <translation>Pas encore d&apos;image : détectez d&apos;abord les points de fuite</translation>
+    </message>
+    <message>
+        <source>Refused: %1</source>
+        <translation>Refusé : %1</translation>
+    </message>
+    <message>
+        <source>Not calibrated. No vanishing points yet.</source>
+        <translation>Non étalonnée. Pas encore de points de fuite.</translation>
+    </message>
+    <message>
+        <source>Not calibrated. Tick two or three vanishing points and calibrate.</source>
+        <translation>Non étalonnée. Cochez deux ou trois points de fuite et étalonnez.</translation>
+    </message>
+    <message>
+        <source>Stored calibration.</source>
+        <translation>Étalonnage enregistré.</translation>
+    </message>
+    <message>
+        <source>Focal length %1 px, principal point (%2, %3); the camera looks %4° down, rolled %5°.</source>
+        <translation>Focale %1 px, point principal (%2, %3) ; la caméra regarde %4° vers le bas, roulis %5°.</translation>
+    </message>
+    <message>
+        <source>The three directions miss a right angle by %1°.</source>
+        <translation>Les trois directions s&apos;écartent de l&apos;angle droit de %1°.</translation>
+    </message>
+    <message>
+        <source>The horizon is outside the picture.</source>
+        <translation>L&apos;horizon est hors de l&apos;image.</translation>
+    </message>
+    <message>
+        <source>This picture is only %1 px wide: a still at the camera&apos;s full resolution gives a more precise focal length.</source>
+        <translation>Cette image n&apos;a que %1 px de large : une image fixe à la pleine résolution de la caméra donne une focale plus précise.</translation>
+    </message>
+    <message>
+        <source>Camera %1 above the floor.</source>
+        <translation>Caméra à %1 au-dessus du sol.</translation>
+    </message>
+    <message>
+        <source>No metric scale yet: enter the camera height or measure a known length.</source>
+        <translation>Pas encore d&apos;échelle métrique : saisissez la hauteur de la caméra ou mesurez une longueur connue.</translation>
+    </message>
+    <message>
+        <source>Calibrate first: the known length is measured on the calibrated floor</source>
+        <translation>Étalonnez d&apos;abord : la longueur connue se mesure sur le sol étalonné</translation>
+    </message>
+    <message>
+        <source>known: %1</source>
+        <translation>connue : %1</translation>
+    </message>
+    <message>
+        <source>Enter the known length&apos;s metres and scale from it.</source>
+        <translation>Saisissez les mètres de la longueur connue et calculez l&apos;échelle.</translation>
+    </message>
+    <message>
+        <source>Click two points on the picture to measure.</source>
+        <translation>Cliquez deux points sur l&apos;image pour mesurer.</translation>
+    </message>
+    <message>
+        <source>No metric scale: enter the camera height or measure a known length first.</source>
+        <translation>Pas d&apos;échelle métrique : saisissez d&apos;abord la hauteur de la caméra ou mesurez une longueur connue.</translation>
+    </message>
+    <message>
+        <source>Not calibrated: calibrate from the vanishing points first.</source>
+        <translation>Non étalonnée : étalonnez d&apos;abord avec les points de fuite.</translation>
+    </message>
+    <message>
+        <source>Height: %1 above the floor.</source>
+        <translation>Hauteur : %1 au-dessus du sol.</translation>
+    </message>
+    <message>
+        <source>Floor distance: %1.</source>
+        <translation>Distance au sol : %1.</translation>
+    </message>
+    <message>
+        <source>no floor</source>
+        <translation>pas de sol</translation>
+    </message>
+    <message>
+        <source>Not measured: %1</source>
+        <translation>Non mesuré : %1</translation>
+    </message>
+    <message>
+        <source>Calibrate, then click both ends of a known length on the floor (Known length)</source>
+        <translation>Étalonnez, puis cliquez les deux extrémités d&apos;une longueur connue au sol (Longueur connue)</translation>
+    </message>
+    <message>
+        <source>No scale from the known length: %1</source>
+        <translation>Pas d&apos;échelle d&apos;après la longueur connue : %1</translation>
+    </message>
+    <message>
+        <source>Nothing to accept: calibrate on a picture first</source>
+        <translation>Rien à accepter : étalonnez d&apos;abord sur une image</translation>
+    </message>
+    <message>
+        <source>No station is open for this camera</source>
+        <translation>Aucune station n&apos;est ouverte pour cette caméra</translation>
+    </message>
+    <message>
+        <source>No technician: a calibration is accepted by a logged-in technician</source>
+        <translation>Aucun technicien : un étalonnage est accepté par un technicien connecté</translation>
+    </message>
+    <message>
+        <source>calibration of %1</source>
+        <translation>étalonnage de %1</translation>
+    </message>
+    <message>
+        <source>Accepted into the station (save the station to keep it).</source>
+        <translation>Accepté dans la station (enregistrez la station pour le garder).</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::gui::CameraLightsTab</name>
+    <message>
+        <source>simulated scene</source>
+        <translation>scène simulée</translation>
+    </message>
+    <message>
+        <source>simulated seed</source>
+        <translation>graine simulée</translation>
+    </message>
+    <message>
+        <source>USB camera index</source>
+        <translation>numéro de caméra USB</translation>
+    </message>
+    <message>
+        <source>source location</source>
+        <translation>emplacement de la source</translation>
+    </message>
+    <message>
+        <source>Image folder</source>
+        <translation>Dossier d&apos;images</translation>
+    </message>
+    <message>
+        <source>Video file</source>
+        <translation>Fichier vidéo</translation>
+    </message>
+    <message>
+        <source>frame rate</source>
+        <translation>cadence</translation>
+    </message>
+    <message>
+        <source>lights</source>
+        <translation>éclairages</translation>
+    </message>
+    <message>
+        <source>relay board</source>
+        <translation>carte relais</translation>
+    </message>
+    <message>
+        <source>Relay test failed: %1</source>
+        <translation>Échec du test du relais : %1</translation>
+    </message>
+    <message>
+        <source>settle time</source>
+        <translation>temps de stabilisation</translation>
+    </message>
+    <message>
+        <source>watchdog</source>
+        <translation>chien de garde</translation>
+    </message>
+    <message>
+        <source>aim distance</source>
+        <translation>distance de visée</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>Caméra</translation>
+    </message>
+    <message>
+        <source>Simulated camera</source>
+        <translation>Caméra simulée</translation>
+    </message>
+    <message>
+        <source>USB camera</source>
+        <translation>Caméra USB</translation>
+    </message>
+    <message>
+        <source>Network stream (RTSP or HTTP URL)</source>
+        <translation>Flux réseau (URL RTSP ou HTTP)</translation>
+    </message>
+    <message>
+        <source>&amp;Source:</source>
+        <translation>&amp;Source :</translation>
+    </message>
+    <message>
+        <source>Scene:</source>
+        <translation>Scène&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Seed:</source>
+        <translation>Graine&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Camera index:</source>
+        <translation>Numéro de caméra :</translation>
+    </message>
+    <message>
+        <source>Location:</source>
+        <translation>Emplacement :</translation>
+    </message>
+    <message>
+        <source>Frame rate:</source>
+        <translation>Cadence&#xa0;:</translation>
+    </message>
+    <message>
+        <source>rtsp://camera/stream, a file or a folder</source>
+        <translation>rtsp://camera/flux, un fichier ou un dossier</translation>
+    </message>
+    <message>
+        <source>&amp;Browse…</source>
+        <translation>&amp;Parcourir…</translation>
+    </message>
+    <message>
+        <source> fps</source>
+        <translation> im/s</translation>
+    </message>
+    <message>
+        <source>&amp;Test camera</source>
+        <translation>&amp;Tester la caméra</translation>
+    </message>
+    <message>
+        <source>Open the camera for two seconds (no lights) and count its frames</source>
+        <translation>Ouvrir la caméra deux secondes (sans éclairage) et compter ses images</translation>
+    </message>
+    <message>
+        <source>Lights</source>
+        <translation>Éclairages</translation>
+    </message>
+    <message>
+        <source>Simulated lights</source>
+        <translation>Éclairages simulés</translation>
+    </message>
+    <message>
+        <source>Relay board (dcttech USB)</source>
+        <translation>Carte relais (USB dcttech)</translation>
+    </message>
+    <message>
+        <source>No lights</source>
+        <translation>Pas d&apos;éclairage</translation>
+    </message>
+    <message>
+        <source>&amp;Find relay boards</source>
+        <translation>&amp;Chercher les cartes relais</translation>
+    </message>
+    <message>
+        <source>Relay</source>
+        <translation>Relais</translation>
+    </message>
+    <message>
+        <source>Position x</source>
+        <translation>Position x</translation>
+    </message>
+    <message>
+        <source>Position y</source>
+        <translation>Position y</translation>
+    </message>
+    <message>
+        <source>Position z</source>
+        <translation>Position z</translation>
+    </message>
+    <message>
+        <source>Aim x</source>
+        <translation>Visée x</translation>
+    </message>
+    <message>
+        <source>Aim y</source>
+        <translation>Visée y</translation>
+    </message>
+    <message>
+        <source>Aim z</source>
+        <translation>Visée z</translation>
+    </message>
+    <message>
+        <source>Metres in the camera&apos;s frame: x right, y up, z towards the viewer (in front of the camera is negative z)</source>
+        <translation>Mètres dans le repère de la caméra : x à droite, y en haut, z vers l&apos;observateur (devant la caméra, z est négatif)</translation>
+    </message>
+    <message>
+        <source>&amp;Add light</source>
+        <translation>&amp;Ajouter un éclairage</translation>
+    </message>
+    <message>
+        <source>Remove last light</source>
+        <translation>Retirer le dernier éclairage</translation>
+    </message>
+    <message>
+        <source>Timing</source>
+        <translation>Temporisation</translation>
+    </message>
+    <message>
+        <source>S&amp;ettle time:</source>
+        <translation>Temps de &amp;stabilisation :</translation>
+    </message>
+    <message>
+        <source>&amp;Watchdog (longest a light stays on):</source>
+        <translation>&amp;Chien de garde (durée maximale allumée) :</translation>
+    </message>
+    <message>
+        <source>Lights&apos; aim &amp;distance:</source>
+        <translation>&amp;Distance de visée des éclairages :</translation>
+    </message>
+    <message>
+        <source> ms</source>
+        <translation> ms</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>inconnue</translation>
+    </message>
+    <message>
+        <source>Calibrate timing</source>
+        <translation>Étalonner la temporisation</translation>
+    </message>
+    <message>
+        <source>Not in this version yet: it arrives with the timing calibration (each light switched several times, the first frame that shows it found, the settle time set from it)</source>
+        <translation>Pas encore dans cette version : arrive avec l&apos;étalonnage de la temporisation (chaque éclairage commuté plusieurs fois, la première image qui le montre trouvée, le temps de stabilisation réglé d&apos;après elle)</translation>
+    </message>
+    <message>
+        <source>No search for relay boards yet.</source>
+        <translation>Pas encore de recherche de cartes relais.</translation>
+    </message>
+    <message>
+        <source>source</source>
+        <translation>source</translation>
+    </message>
+    <message>
+        <source>No station is open for this camera.</source>
+        <translation>Aucune station n&apos;est ouverte pour cette caméra.</translation>
+    </message>
+    <message>
+        <source>Light %1</source>
+        <translation>Éclairage %1</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>aucune</translation>
+    </message>
+    <message>
+        <source>light %1 relay</source>
+        <translation>relais de l&apos;éclairage %1</translation>
+    </message>
+    <message>
+        <source>light %1 position</source>
+        <translation>position de l&apos;éclairage %1</translation>
+    </message>
+    <message>
+        <source>light %1 aim</source>
+        <translation>visée de l&apos;éclairage %1</translation>
+    </message>
+    <message>
+        <source>add light</source>
+        <translation>ajout d&apos;un éclairage</translation>
+    </message>
+    <message>
+        <source>remove light</source>
+        <translation>retrait d&apos;un éclairage</translation>
+    </message>
+    <message>
+        <source>Opening %1…</source>
+        <translation>Ouverture de %1…</translation>
+    </message>
+    <message>
+        <source>The camera does not answer: %1</source>
+        <translation>La caméra ne répond pas : %1</translation>
+    </message>
+    <message>
+        <source>%1 frames in %2 s, %3 fps, %4×%5, %6 outage(s).</source>
+        <translation>%1 images en %2 s, %3 im/s, %4×%5, %6 coupure(s).</translation>
+    </message>
+    <message>
+        <source>Looking for relay boards…</source>
+        <translation>Recherche des cartes relais…</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 (%n relay(s), at %2)</source>
+        <translation>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No relay board can be searched for: %1</source>
+        <translation>Impossible de chercher des cartes relais : %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n relay board(s) found.</source>
+        <translation>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Test relay %1</source>
+        <translation>Tester le relais %1</translation>
+    </message>
+    <message>
+        <source>Switch relay %1 on for a second, then off</source>
+        <translation>Allumer le relais %1 une seconde, puis l&apos;éteindre</translation>
+    </message>
+    <message>
+        <source>Relay %1 of %2 switched on and off.</source>
+        <translation>Relais %1 de %2 allumé puis éteint.</translation>
+    </message>
+</context>
+<context>
     <name>vigil::gui::CameraSwitcher</name>
     <message>
         <source>waiting for a preview</source>
@@ -313,10 +857,6 @@
     <message>
         <source>the lights are cycling for the live normals: switch Live normals off to control them by hand</source>
         <translation>les éclairages alternent pour les normales en direct&#xa0;: désactivez Normales en direct pour les commander à la main</translation>
-    </message>
-    <message>
-        <source>camera &quot;%1&quot; sent no picture within 5 s</source>
-        <translation>la caméra « %1 » n’a envoyé aucune image en 5 s</translation>
     </message>
     <message>
         <source>this camera has no lights</source>
@@ -447,6 +987,57 @@
         <source>Vigil — commissioning %1</source>
         <translation>Vigil — mise en service %1</translation>
     </message>
+    <message>
+        <source>&amp;Camera &amp;&amp; lights</source>
+        <translation>&amp;Caméra et éclairages</translation>
+    </message>
+    <message>
+        <source>Ca&amp;libration</source>
+        <translation>É&amp;talonnage</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Annuler</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Rétablir</translation>
+    </message>
+    <message>
+        <source>&amp;Save station</source>
+        <translation>&amp;Enregistrer la station</translation>
+    </message>
+    <message>
+        <source>Write the station file; every change goes into the audit trail</source>
+        <translation>Écrire le fichier de la station ; chaque modification entre dans la piste d&apos;audit</translation>
+    </message>
+    <message>
+        <source>Saved %1.</source>
+        <translation>%1 enregistré.</translation>
+    </message>
+    <message>
+        <source>Undo %1</source>
+        <translation>Annuler : %1</translation>
+    </message>
+    <message>
+        <source>Redo %1</source>
+        <translation>Rétablir : %1</translation>
+    </message>
+    <message>
+        <source>No station file open: the calibration cannot be stored.</source>
+        <translation>Aucun fichier de station ouvert : l&apos;étalonnage ne peut pas être enregistré.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n unsaved change(s) to the station.</source>
+        <translation>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The station is saved.</source>
+        <translation>La station est enregistrée.</translation>
+    </message>
 </context>
 <context>
     <name>vigil::gui::FrameStudies</name>
@@ -484,6 +1075,10 @@
     <message>
         <source>no analysis to raise: run Illuminate &amp; analyse first</source>
         <translation>aucune analyse à déclarer&#xa0;: lancez d&apos;abord Éclairer et analyser</translation>
+    </message>
+    <message>
+        <source>camera event not logged (%1 %2): %3</source>
+        <translation>événement de caméra non journalisé (%1 %2) : %3</translation>
     </message>
 </context>
 <context>
@@ -1038,6 +1633,49 @@
     </message>
 </context>
 <context>
+    <name>vigil::gui::SequencePanel</name>
+    <message>
+        <source>Test sequence</source>
+        <translation>Séquence de test</translation>
+    </message>
+    <message>
+        <source>Run &amp;test sequence</source>
+        <translation>Lancer la séquence de &amp;test</translation>
+    </message>
+    <message>
+        <source>All lights off, the ambient frame, then each light on alone with the settle time</source>
+        <translation>Tous les éclairages éteints, l&apos;image ambiante, puis chaque éclairage seul allumé avec le temps de stabilisation</translation>
+    </message>
+    <message>
+        <source>Not run yet.</source>
+        <translation>Pas encore lancée.</translation>
+    </message>
+    <message>
+        <source>Running the sequence on %1…</source>
+        <translation>Séquence en cours sur %1…</translation>
+    </message>
+    <message>
+        <source>The sequence failed (all lights off): %1</source>
+        <translation>La séquence a échoué (tous les éclairages éteints) : %1</translation>
+    </message>
+    <message>
+        <source>Ambient: level %1 in the region</source>
+        <translation>Ambiante : niveau %1 dans la région</translation>
+    </message>
+    <message>
+        <source>Light %1: %2%3 levels</source>
+        <translation>Éclairage %1 : %2%3 niveaux</translation>
+    </message>
+    <message>
+        <source>Sequence of %1 light(s) in %2 ms, settle time %3 ms; region %4×%5 at (%6, %7), drag on the ambient frame to choose another.</source>
+        <translation>Séquence de %1 éclairage(s) en %2 ms, temps de stabilisation %3 ms ; région %4×%5 en (%6, %7), faites glisser sur l&apos;image ambiante pour en choisir une autre.</translation>
+    </message>
+    <message>
+        <source>Light(s) %1 gave no visible rise: not switched, aimed elsewhere, or the settle time is too short for this camera.</source>
+        <translation>Éclairage(s) %1 sans hausse visible : non commuté, visant ailleurs, ou temps de stabilisation trop court pour cette caméra.</translation>
+    </message>
+</context>
+<context>
     <name>vigil::gui::SessionController</name>
     <message>
         <source>Locked after inactivity.</source>
@@ -1104,6 +1742,24 @@
     <message>
         <source>the built-in station&apos;s file cannot be kept (%1): it is commissioned again at every start</source>
         <translation>le fichier de la station intégrée ne peut être conservé (%1) : elle est remise en service à chaque démarrage</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::gui::StationDocument</name>
+    <message>
+        <source>The station was not saved: it has no file yet (use Save as)</source>
+        <translation>La station n&apos;a pas été enregistrée : elle n&apos;a pas encore de fichier (utilisez Enregistrer sous)</translation>
+    </message>
+    <message>
+        <source>The station was not saved: %1. Your changes are kept.</source>
+        <translation>La station n&apos;a pas été enregistrée : %1. Vos modifications sont conservées.</translation>
+    </message>
+    <message numerus="yes">
+        <source>The station was saved, but %n change(s) are not in the audit trail yet (%1); they are recorded with the next save.</source>
+        <translation>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1379,6 +2035,26 @@
     <message>
         <source>Recorded in %1.</source>
         <translation>Enregistré dans %1.</translation>
+    </message>
+    <message>
+        <source>Still picture of the camera</source>
+        <translation>Image fixe de la caméra</translation>
+    </message>
+    <message>
+        <source>Pictures (*.png *.jpg *.jpeg *.bmp *.tif *.tiff)</source>
+        <translation>Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff)</translation>
+    </message>
+    <message>
+        <source>&amp;Open picture…</source>
+        <translation>&amp;Ouvrir une image…</translation>
+    </message>
+    <message>
+        <source>A still from the camera&apos;s full-resolution stream (its snapshot): the vanishing points far outside the picture, and so the focal length, are found more precisely than on a live frame</source>
+        <translation>Une image fixe du flux pleine résolution de la caméra (son instantané) : les points de fuite loin hors de l&apos;image, et donc la focale, sont trouvés plus précisément que sur une image en direct</translation>
+    </message>
+    <message>
+        <source>Cannot read the picture %1</source>
+        <translation>Impossible de lire l&apos;image %1</translation>
     </message>
 </context>
 <context>
@@ -2094,6 +2770,21 @@ précédent %3</translation>
     <message>
         <source>Nudge region</source>
         <translation>Décaler la région</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::widgets::RulerTool</name>
+    <message>
+        <source>Now click the point straight above it</source>
+        <translation>Cliquez maintenant le point juste au-dessus</translation>
+    </message>
+    <message>
+        <source>Now click the other end on the floor</source>
+        <translation>Cliquez maintenant l&apos;autre extrémité au sol</translation>
+    </message>
+    <message>
+        <source>horizon</source>
+        <translation>horizon</translation>
     </message>
 </context>
 <context>

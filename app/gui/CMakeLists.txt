@@ -28,7 +28,7 @@ vigil_add_library(vigil_gui
     translations.h translations.cpp
     workstation.h workstation.cpp
     zone_watch.h zone_watch.cpp
-  PUBLIC_DEPS vigil_widgets vigil_hw vigil_engine vigil_gui_station_files vigil_app_common Qt6::Widgets
+  PUBLIC_DEPS vigil_widgets vigil_widgets_health vigil_hw vigil_engine vigil_gui_station_files vigil_app_common Qt6::Widgets
               Qt6::Concurrent)
 # The headers sit beside the sources (no public include/ for an application).
 target_include_directories(vigil_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

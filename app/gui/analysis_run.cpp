@@ -114,8 +114,9 @@ void AnalysisRun::start(const QRect& roi) {
   emit progress(0.0, tr("Capturing…"));
   const int settle = settleMs_;
   CaptureWorker* worker = worker_;
+  // The rectangle goes with the sequence: each light frame must show its light there.
   QMetaObject::invokeMethod(
-      worker_, [worker, id, settle] { worker->runSequence(id, settle); }, Qt::QueuedConnection);
+      worker_, [worker, id, settle, roi] { worker->runSequence(id, settle, roi); }, Qt::QueuedConnection);
 }
 
 void AnalysisRun::cancel() {

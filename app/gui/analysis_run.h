@@ -66,7 +66,8 @@ class AnalysisRun : public QObject {
   bool busy() const { return busy_; }
   // Why analyses have no object class (empty when the tree loaded).
   QString objectTreeProblem() const { return treeProblem_; }
-  // The settle time after each light switch (ms).
+  // The settle time after each light switch (ms); -1 (the default): the camera's own, from
+  // its commissioning.
   void setSettleMs(int ms) { settleMs_ = ms; }
 
  public slots:
@@ -101,7 +102,7 @@ class AnalysisRun : public QObject {
   std::shared_ptr<vigil::CancellableProgress> solveProgress_;  // the running solve's
   std::shared_ptr<const vigil::ObjectClassifier> tree_;
   QString treeProblem_;
-  int settleMs_ = 100;
+  int settleMs_ = -1;
   QRect roi_;
   QVector<QRect> people_;
   QVector<QPointF> feet_;

@@ -1,6 +1,7 @@
 #include "camera_previews.h"
 
 #include "vigil/hw/sim/sim_station.h"
+#include "vigil/widgets/camera_health_table.h"
 #include "vigil/widgets/image_conversion.h"
 
 #include <algorithm>
@@ -54,6 +55,8 @@ void CameraPreviews::renderNext() {
       frame = latest->image;
     }
     emit previewReady(index, frame.empty() ? QImage() : widgets::toQImage(frame));
+    const widgets::TileHealth tile = widgets::tileHealth(rig->health());
+    emit cameraHealth(index, tile.text, tile.healthy || rig->simulation() != nullptr);
   } catch (const std::exception&) {
     rig.reset();  // tried again at its next turn
     emit previewReady(index, QImage());

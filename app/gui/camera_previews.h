@@ -39,6 +39,8 @@ class CameraPreviews : public QObject {
  signals:
   // A small recent picture of camera `camera`; a null image when it could not be made.
   void previewReady(int camera, const QImage& image);
+  // The previewed camera's health (see CaptureWorker::cameraHealth).
+  void cameraHealth(int camera, const QString& text, bool healthy);
 
  private:
   void renderNext();

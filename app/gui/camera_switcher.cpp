@@ -88,7 +88,18 @@ void CameraSwitcher::showSwitchRefused(const QString& reason) {
 void CameraSwitcher::showPreview(int camera, const QImage& image) {
   if (camera < 0 || camera >= strip_->cameraCount() || camera == liveCamera_) return;
   strip_->setThumbnail(camera, image);
+  if (offline_.contains(camera)) return;
   strip_->setHealth(camera, image.isNull() ? tr("no preview") : tr("preview"), !image.isNull());
+}
+
+void CameraSwitcher::showCameraHealth(int camera, const QString& text, bool healthy) {
+  if (camera < 0 || camera >= strip_->cameraCount()) return;
+  if (healthy) {
+    if (offline_.remove(camera) && camera == liveCamera_) updateHealth();
+    return;
+  }
+  offline_[camera] = text;
+  strip_->setHealth(camera, text, false);
 }
 
 void CameraSwitcher::showLiveFrame(const QImage& image) {
@@ -130,7 +141,9 @@ void CameraSwitcher::showActionTexts() {
 void CameraSwitcher::updateHealth() const {
   if (strip_->cameraCount() == 0) return;
   const QLocale locale;
-  if (!status_->sourceError().isEmpty())
+  if (offline_.contains(liveCamera_))
+    strip_->setHealth(liveCamera_, offline_.value(liveCamera_), false);
+  else if (!status_->sourceError().isEmpty())
     strip_->setHealth(liveCamera_, tr("failed: %1").arg(status_->sourceError()), false);
   else if (!status_->connected())
     strip_->setHealth(liveCamera_, tr("connecting…"), true);

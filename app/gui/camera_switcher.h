@@ -10,6 +10,7 @@
 #include <QElapsedTimer>
 #include <QImage>
 #include <QObject>
+#include <QMap>
 #include <QStringList>
 #include <QVector>
 
@@ -47,6 +48,9 @@ class CameraSwitcher : public QObject {
   void showSwitchRefused(const QString& reason);
   // A camera that is not live: its tile's picture (null: it could not be made).
   void showPreview(int camera, const QImage& image);
+  // A camera's health from its watched source: while offline ("offline since 12:03:10") its
+  // tile is red and says so, whatever previews or frame counts say.
+  void showCameraHealth(int camera, const QString& text, bool healthy);
   // The live camera's frame: its tile's picture is renewed once a second.
   void showLiveFrame(const QImage& image);
   // The live camera failed: its tile loses its picture, no switch is under way.
@@ -75,6 +79,7 @@ class CameraSwitcher : public QObject {
   int liveCamera_ = 0;    // the strip's tile of the live camera
   bool switchPending_ = false;
   QElapsedTimer thumbnailClock_;
+  QMap<int, QString> offline_;  // cameras offline now, with their tile's text
 };
 
 }  // namespace vigil::gui

@@ -6,6 +6,8 @@
 #include "vigil/hw/sim/sim_scene.h"
 #include "vigil/hw/sim/sim_station.h"
 #include "vigil/hw/station/simulated_station.h"
+#include "vigil/hw/camera/camera_probe.h"
+#include "vigil/widgets/camera_health_table.h"
 #include "vigil/widgets/image_conversion.h"
 
 #include <QMetaObject>
@@ -128,36 +130,43 @@ bool CaptureWorker::openCurrent() {
     return false;
   }
   const hw::CameraConfig& c = liveConfig();
+  rig_->setCameraEventListener([this](const hw::CameraEvent& e) {
+    emit cameraEvent(QString::fromStdString(e.camera), QString::fromLatin1(hw::toString(e.kind)),
+                     QString::fromStdString(hw::toIso8601Utc(e.atUtc)), QString::fromStdString(e.detail));
+  });
+  cv::Size size;
+  if (c.source.kind == hw::SourceKind::Sim) {
+    size = cv::Size(c.source.sim.width, c.source.sim.height);
+    streamStart_ = rig_->simulation()->start();
+  } else {
+    // A real camera tells its size with its first frame; one that does not answer yet is
+    // shown offline and reopened on its own (its size comes with its first frame).
+    try {
+      if (std::optional<hw::Frame> first = camera_->grab(std::chrono::milliseconds(3000))) {
+        size = first->image.size();
+        streamStart_ = first->exposure;
+      }
+    } catch (const std::exception&) {
+    }
+  }
+  announce(size);
+  return true;
+}
+
+void CaptureWorker::announce(const cv::Size& size) {
+  const hw::CameraConfig& c = liveConfig();
+  frameSize_ = size;
   widgets::StationInfo info;
   info.sourceName = QString::fromStdString(c.name);
   if (c.source.kind == hw::SourceKind::Sim) {
     info.scene = QString::fromStdString(c.source.sim.scene);
     info.seed = c.source.sim.seed;
-    frameSize_ = cv::Size(c.source.sim.width, c.source.sim.height);
-    streamStart_ = rig_->simulation()->start();
-  } else {
-    // A real camera tells its size with its first frame.
-    std::optional<hw::Frame> first;
-    try {
-      first = camera_->grab(std::chrono::milliseconds(5000));
-    } catch (const std::exception& e) {
-      closeCurrent();
-      emit failed(QString::fromStdString(e.what()));
-      return false;
-    }
-    if (!first) {
-      closeCurrent();
-      emit failed(tr("camera \"%1\" sent no picture within 5 s").arg(QString::fromStdString(c.name)));
-      return false;
-    }
-    frameSize_ = first->image.size();
-    streamStart_ = first->exposure;
   }
   info.frameSize = QSize(frameSize_.width, frameSize_.height);
   info.nominalFps = camera_->nominalFps();
   info.lightCount = lights_ ? lights_->lightCount() : 0;
   info.source = QString::fromStdString(c.source.describe());
-  if (c.calibration) {
+  if (c.calibration && !frameSize_.empty()) {
     try {
       const hw::CameraCalibration k = c.calibration->scaledTo(frameSize_.width, frameSize_.height);
       info.calibrated = true;
@@ -174,7 +183,12 @@ bool CaptureWorker::openCurrent() {
   reportLights();
   emit opened(info);
   emit zonesFound(stationZones());
-  return true;
+}
+
+void CaptureWorker::reportHealth() {
+  if (!rig_) return;
+  const widgets::TileHealth tile = widgets::tileHealth(rig_->health());
+  emit cameraHealth(current_, tile.text, tile.healthy);
 }
 
 void CaptureWorker::closeCurrent() {
@@ -185,6 +199,28 @@ void CaptureWorker::closeCurrent() {
 
 void CaptureWorker::announceZones() {
   if (rig_) emit zonesFound(stationZones());
+}
+
+void CaptureWorker::setCameraConfig(int index, const hw::CameraConfig& camera) {
+  if (index < 0 || index >= static_cast<int>(station_.cameras.size())) return;
+  hw::CameraConfig& old = station_.cameras[static_cast<std::size_t>(index)];
+  // What the rig's devices are made from; placements, timing and calibration are read at
+  // each sequence.
+  const bool reopen = old.source.describe() != camera.source.describe() || old.source.kind != camera.source.kind ||
+                      old.source.fps != camera.source.fps || old.lights.kind != camera.lights.kind ||
+                      old.lights.serial != camera.lights.serial || old.lights.relays != camera.lights.relays ||
+                      old.watchdogMs != camera.watchdogMs || old.lightCount() != camera.lightCount();
+  old = camera;
+  if (index != current_ || !rig_) return;
+  if (reopen) {
+    const bool looping = camera_ != nullptr;
+    if (cycling_) stopCycling();
+    switchAllOff();
+    closeCurrent();
+    if (openCurrent() && !looping) QMetaObject::invokeMethod(this, &CaptureWorker::step, Qt::QueuedConnection);
+  } else {
+    announce(frameSize_);  // the calibration and the rest show at once
+  }
 }
 
 void CaptureWorker::switchCamera(int index) {
@@ -208,7 +244,12 @@ void CaptureWorker::step() {
     return;
   }
   try {
-    if (std::optional<hw::Frame> frame = camera_->grab(grabTimeout_)) deliver(*frame, true);
+    if (std::optional<hw::Frame> frame = camera_->grab(grabTimeout_)) {
+      deliver(*frame, true);
+    } else if (hw::Clock::now() - lastHealth_ > std::chrono::milliseconds(500)) {
+      lastHealth_ = hw::Clock::now();
+      reportHealth();  // offline: the tile says since when
+    }
   } catch (const std::exception& e) {
     closeCurrent();
     emit failed(QString::fromStdString(e.what()));
@@ -218,6 +259,16 @@ void CaptureWorker::step() {
 }
 
 void CaptureWorker::deliver(const hw::Frame& frame, bool ambient) {
+  // A camera that came back with another size (or answered for the first time) is
+  // announced again.
+  if (frame.image.size() != frameSize_) {
+    if (frameSize_.empty()) streamStart_ = frame.exposure;
+    announce(frame.image.size());
+  }
+  if (hw::Clock::now() - lastHealth_ > std::chrono::milliseconds(500)) {
+    lastHealth_ = hw::Clock::now();
+    reportHealth();
+  }
   if (ambient && rig_)
     emit sceneFrame(frame.image, std::chrono::duration<double>(frame.exposure - streamStart_).count());
   if (framesInFlight_.load() >= kMaxFramesInFlight) return;
@@ -312,7 +363,7 @@ zones::CameraZones CaptureWorker::stationZones() const {
 
 void CaptureWorker::describeRig(CapturedSet& set) const {
   const hw::CameraConfig& c = liveConfig();
-  set.lights = rig_->lightSources();
+  set.lights = hw::lightSourcesOf(c);
   const bool calibrated = c.calibration.has_value();
   if (calibrated) {
     const hw::CameraCalibration k = c.calibration->scaledTo(set.ambient.cols, set.ambient.rows);
@@ -352,7 +403,7 @@ void CaptureWorker::allOff() {
   reportLights();
 }
 
-void CaptureWorker::runSequence(quint64 id, int settleMs) {
+void CaptureWorker::runSequence(quint64 id, int settleMs, const QRect& region) {
   cancel_.store(false);
   if (!camera_) {
     emit sequenceFailed(id, tr("the camera is not running"), false);
@@ -369,7 +420,9 @@ void CaptureWorker::runSequence(quint64 id, int settleMs) {
   }
   hw::CaptureOptions options;
   options.lights = lights_->lightCount();
-  options.settle = std::chrono::milliseconds(settleMs);
+  options.settle = std::chrono::milliseconds(settleMs >= 0 ? settleMs : liveConfig().settleMs);
+  options.minRise = liveConfig().minRise;
+  if (!region.isEmpty()) options.region = cv::Rect(region.x(), region.y(), region.width(), region.height());
   SequenceProgress progress(this, id, cancel_, [this] { reportLights(); });
   try {
     // Lit frames are not scene frames: the zone watch's background model skips them.

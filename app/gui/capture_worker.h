@@ -96,8 +96,11 @@ class CaptureWorker : public QObject {
   void allOff();
   // Runs the capture sequence (ambient, then one frame per light) on the live camera, in
   // this thread: the live grab loop waits meanwhile, so only one thread ever grabs. The
-  // lights' states are reported at every step. `id` comes back with the result.
-  void runSequence(quint64 id, int settleMs);
+  // lights' states are reported at every step. `id` comes back with the result. `settleMs`
+  // < 0: the camera's commissioned settle time. Each light frame must show its light in
+  // `region` (the whole frame when empty) by the camera's commissioned margin, or the
+  // sequence fails ("light 2 not seen in its frame") with every light off.
+  void runSequence(quint64 id, int settleMs, const QRect& region = QRect());
   // The demo script's help: a simulated camera's held item, as seen now (its visible box), or
   // an empty rect (other cameras: always empty).
   void findHeldItem();
@@ -112,6 +115,9 @@ class CaptureWorker : public QObject {
   void switchCamera(int index);
   // zonesFound() again for the live camera (after a technician saved its zones).
   void announceZones();
+  // A technician saved camera `index`'s configuration: the analysis uses it from the next
+  // sequence; a changed source or lights reopen the live rig.
+  void setCameraConfig(int index, const vigil::hw::CameraConfig& camera);
 
  signals:
   void opened(const vigil::widgets::StationInfo& info);
@@ -126,6 +132,12 @@ class CaptureWorker : public QObject {
   // The sequence failed or was cancelled; the lights are off.
   void sequenceFailed(quint64 id, const QString& message, bool cancelled);
   void heldItemFound(const QRect& imageBox);
+  // About twice a second: camera `index`'s health as its tile shows it ("OK · 15.0 fps",
+  // "offline since 12:03:10"); `healthy` false for an offline camera.
+  void cameraHealth(int index, const QString& text, bool healthy);
+  // The live camera went offline or came back (`event` "offline" / "online", `atUtc` ISO
+  // 8601): for the supervisor's audit trail.
+  void cameraEvent(const QString& camera, const QString& event, const QString& atUtc, const QString& detail);
   // A complete set of the latest frames in each light state (see setLiveCycling).
   void liveSetReady(const vigil::gui::CapturedSet& set, quint64 serial);
   // Every frame under the scene's own light (all rig lights off while they cycle; as the
@@ -153,6 +165,9 @@ class CaptureWorker : public QObject {
   // The rig's lights and camera as the photometric solve needs them.
   void describeRig(CapturedSet& set) const;
   void reportLights();
+  void reportHealth();
+  // Announces the live camera (opened, zones) for frames of `size`.
+  void announce(const cv::Size& size);
 
   hw::StationConfig station_;
   int current_ = 0;
@@ -161,6 +176,7 @@ class CaptureWorker : public QObject {
   hw::LightController* lights_ = nullptr;  // the rig's (null: the camera has no lights)
   hw::Clock::time_point streamStart_;      // the live camera's first frame
   cv::Size frameSize_;
+  hw::Clock::time_point lastHealth_;
   std::atomic<int> framesInFlight_{0};
   std::atomic<bool> cancel_{false};
   std::chrono::milliseconds grabTimeout_{200};

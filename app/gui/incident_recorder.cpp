@@ -4,6 +4,7 @@
 #include "vigil/record/analysis_record.h"
 
 #include <QDir>
+#include <QPointer>
 #include <QFileInfo>
 #include <QStandardPaths>
 #include <QtConcurrent/QtConcurrentRun>
@@ -59,11 +60,16 @@ void IncidentRecorder::setSession(std::shared_ptr<incidents::IncidentStore> stor
   watcher_.waitForFinished();
   store_ = std::move(store);
   actor_.emplace(actor);
+  if (!pendingEvents_.isEmpty()) {
+    storeCameraEvents(pendingEvents_);
+    pendingEvents_.clear();
+  }
   emit sessionChanged();
 }
 
 void IncidentRecorder::clearSession() {
   watcher_.waitForFinished();
+  pool_.waitForDone();  // camera events being stored
   store_.reset();
   actor_.reset();
   emit sessionChanged();
@@ -116,6 +122,44 @@ void IncidentRecorder::raise(const AnalysisResult& result, const IncidentContext
     }
     return outcome;
   }));
+}
+
+void IncidentRecorder::recordCameraEvent(const QString& camera, const QString& event, const QString& atUtc,
+                                         const QString& detail) {
+  pendingEvents_.push_back({camera, event, atUtc, detail});
+  if (store_ && actor_) {
+    storeCameraEvents(pendingEvents_);
+    pendingEvents_.clear();
+  }
+}
+
+void IncidentRecorder::recordStationChange(const std::string& what, const std::string& before,
+                                           const std::string& after) {
+  if (!store_ || !actor_) throw InputError("nobody is logged in to record the change");
+  std::shared_ptr<incidents::IncidentStore> store = store_;
+  const incidents::Actor actor = *actor_;
+  QtConcurrent::run(&pool_, [store, actor, what, before, after] {
+    store->recordStationChange(actor, what, before, after);
+  }).waitForFinished();  // rethrows the store's error here
+}
+
+void IncidentRecorder::storeCameraEvents(QVector<CameraEvent> events) {
+  std::shared_ptr<incidents::IncidentStore> store = store_;
+  const incidents::Actor actor = *actor_;
+  QPointer<IncidentRecorder> self(this);
+  // On the store's one thread, after any incident being stored.
+  QThreadPool* pool = &pool_;
+  pool->start([store, actor, events, self] {
+    for (const CameraEvent& e : events) {
+      try {
+        store->recordCameraEvent(actor, e.camera.toStdString(), e.event.toStdString(), e.atUtc.toStdString(),
+                                 e.detail.toStdString());
+      } catch (const std::exception& ex) {
+        const QString message = tr("camera event not logged (%1 %2): %3").arg(e.camera, e.event, QString::fromStdString(ex.what()));
+        QMetaObject::invokeMethod(self, [self, message] { if (self) emit self->failed(message); }, Qt::QueuedConnection);
+      }
+    }
+  });
 }
 
 void IncidentRecorder::done() {

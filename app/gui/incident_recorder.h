@@ -12,6 +12,7 @@
 
 #include <QFutureWatcher>
 #include <QObject>
+#include <QVector>
 #include <QString>
 #include <QThreadPool>
 
@@ -63,6 +64,15 @@ class IncidentRecorder : public QObject {
  public slots:
   // Ignored (failed() says why) without a session or while a raise is in progress.
   void raise(const vigil::gui::AnalysisResult& result, const vigil::gui::IncidentContext& context);
+  // A camera went offline or came back (CaptureWorker::cameraEvent): into the audit trail as
+  // the logged-in user; kept until someone logs in when nobody is.
+  void recordCameraEvent(const QString& camera, const QString& event, const QString& atUtc, const QString& detail);
+
+ public:
+  // A technician's saved change to the station configuration, into the audit trail as the
+  // logged-in user, on the store's thread; returns once it is stored. Throws (the store's
+  // error, or "nobody is logged in") so the station document keeps it for the next save.
+  void recordStationChange(const std::string& what, const std::string& before, const std::string& after);
 
  signals:
   void raised(qint64 id);
@@ -79,6 +89,11 @@ class IncidentRecorder : public QObject {
   QThreadPool pool_;  // one thread: the store is used by one thread at a time
   std::shared_ptr<incidents::IncidentStore> store_;
   std::optional<incidents::Actor> actor_;
+  struct CameraEvent {
+    QString camera, event, atUtc, detail;
+  };
+  QVector<CameraEvent> pendingEvents_;  // seen while nobody was logged in
+  void storeCameraEvents(QVector<CameraEvent> events);
   QFutureWatcher<Outcome> watcher_;
 };
 

@@ -17,6 +17,7 @@
 #include "session_controller.h"
 #include "startup_checks.h"
 #include "station_choice.h"
+#include "station_document.h"
 #include "translations.h"
 #include "workstation.h"
 #include "vigil/core/version.h"
@@ -187,8 +188,13 @@ int main(int argc, char** argv) {
   vigil::gui::connectWorkstation(window, *station, analysis);
   vigil::gui::IncidentRecorder recorder;
   vigil::gui::connectIncidents(window, recorder);
+  // A camera going dark can be tampering: its outages go into the audit trail.
+  QObject::connect(worker, &vigil::gui::CaptureWorker::cameraEvent, &recorder,
+                   &vigil::gui::IncidentRecorder::recordCameraEvent);
   vigil::gui::SessionController session(window, recorder);
-  vigil::gui::CommissioningRoute commissioning(session, *station);
+  vigil::gui::StationDocument stationDocument;
+  stationDocument.setConfig(stationChoice.config, stationChoice.file);
+  vigil::gui::CommissioningRoute commissioning(session, *station, stationDocument, recorder);
   if (options.demo) {
     // The demo runs as the simulated station's demo operator, without a login.
     QString error;

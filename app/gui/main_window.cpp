@@ -335,6 +335,10 @@ void MainWindow::showCameraSwitchRefused(const QString& reason) { cameras_->show
 
 void MainWindow::showPreview(int camera, const QImage& image) { cameras_->showPreview(camera, image); }
 
+void MainWindow::showCameraHealth(int camera, const QString& text, bool healthy) {
+  cameras_->showCameraHealth(camera, text, healthy);
+}
+
 void MainWindow::updateTitle() {
   if (status_->connected())
     setWindowTitle(tr("Vigil — %1").arg(displayName(info_.sourceName)));

@@ -117,6 +117,8 @@ class MainWindow : public QMainWindow {
   void showCameraSwitchRefused(const QString& reason);
   // A camera that is not live: its tile's picture (null: it could not be made).
   void showPreview(int camera, const QImage& image);
+  // A camera's health (its tile: "offline since 12:03:10" in red while it is out).
+  void showCameraHealth(int camera, const QString& text, bool healthy);
   void showLightError(const QString& message);
   // Illuminate & analyse, as AnalysisRun reports it.
   void showAnalysisStarted();

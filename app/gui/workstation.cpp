@@ -25,6 +25,8 @@ void connectWorkstation(MainWindow& window, LiveStation& station, AnalysisRun& a
   QObject::connect(&window, &MainWindow::lightToggleRequested, &station, &LiveStation::setLight);
   QObject::connect(&window, &MainWindow::allLightsOffRequested, &station, &LiveStation::allOff);
   QObject::connect(station.previews(), &CameraPreviews::previewReady, &window, &MainWindow::showPreview);
+  QObject::connect(station.previews(), &CameraPreviews::cameraHealth, &window, &MainWindow::showCameraHealth);
+  QObject::connect(station.worker(), &CaptureWorker::cameraHealth, &window, &MainWindow::showCameraHealth);
   QObject::connect(&window, &MainWindow::cameraSwitchRequested, &station, &LiveStation::switchCamera);
   QObject::connect(&station, &LiveStation::switchRefused, &window, &MainWindow::showCameraSwitchRefused);
   LiveMapsWorker* maps = station.mapsWorker();

@@ -22,6 +22,8 @@ SimStationOptions simOptions(const CameraConfig& c, int downscale) {
   o.scene.lightCount = std::max(2, c.lightCount());
   o.fps = c.source.fps;
   o.cameraName = c.name;
+  o.deliveryDelayFrames = c.source.sim.deliveryDelayFrames;
+  o.streamBuffer = c.source.sim.streamBufferFrames;
   return o;
 }
 
@@ -38,6 +40,7 @@ std::unique_ptr<FrameSource> openSource(const CameraConfig& c) {
       OpenCvSourceOptions o;
       o.spec = c.source.location;
       o.realTime = c.source.kind == SourceKind::VideoFile;
+      o.maxReconnects = 0;  // the watched camera reopens it, with back-off and its events
       return openOpenCvSource(o);
     }
     case SourceKind::Sim: break;
@@ -79,9 +82,11 @@ Rig::~Rig() {
   if (board_) board_->allOff();
 }
 
-std::vector<LightSource> Rig::lightSources() const {
+std::vector<LightSource> Rig::lightSources() const { return lightSourcesOf(config_); }
+
+std::vector<LightSource> lightSourcesOf(const CameraConfig& camera) {
   std::vector<LightSource> out;
-  for (const auto& p : config_.placements)
+  for (const auto& p : camera.placements)
     out.push_back(p.distant ? LightSource::distant(p.position - p.aim, p.intensity)
                             : LightSource::near(p.position, p.aim, p.intensity));
   return out;
@@ -95,18 +100,25 @@ std::unique_ptr<Rig> openRig(const CameraConfig& camera, const RigDevices& devic
   const bool simSource = camera.source.kind == SourceKind::Sim;
   if (simSource != (camera.lights.kind == LightsKind::Sim) && camera.lights.kind != LightsKind::None)
     throw InputError("camera \"" + camera.name + "\": simulated lights go with a simulated camera only");
-  if (camera.source.sim.deliveryDelayFrames > 0)
-    throw InputError("camera \"" + camera.name + "\": a simulated delivery delay is not supported by this build yet");
 
   std::unique_ptr<Rig> rig(new Rig());
   rig->config_ = camera;
   try {
     if (simSource) {
       rig->simulation_ = std::make_shared<SimStation>(simOptions(camera, devices.simDownscale));
-      rig->camera_ = std::make_unique<SimCamera>(rig->simulation_);
+      rig->camera_ = std::make_unique<MonitoredCamera>(camera.name, std::make_unique<SimCamera>(rig->simulation_),
+                                                       nullptr);
       if (camera.lights.kind == LightsKind::Sim && devices.lights) rig->board_ = std::make_unique<SimLights>(rig->simulation_);
     } else {
-      rig->camera_ = openSource(camera);
+      // Absent now is not an error: the watched camera reopens it until it answers.
+      std::unique_ptr<FrameSource> source;
+      try {
+        source = openSource(camera);
+      } catch (const DeviceError&) {
+        // Reopened by the watched camera; health() says why it is out meanwhile.
+      }
+      rig->camera_ = std::make_unique<MonitoredCamera>(camera.name, std::move(source),
+                                                       [camera] { return openSource(camera); });
       if (camera.lights.kind == LightsKind::Dcttech && devices.lights) {
         std::shared_ptr<UsbTransport> usb = devices.usb ? devices.usb() : std::shared_ptr<UsbTransport>(makeLibusbTransport());
         std::optional<std::string> serial;

@@ -106,7 +106,8 @@ VpLabel vpLabelFrom(const Node& n) {
 }
 
 CameraSourceConfig parseSource(const Node& n) {
-  n.requireObject({"kind", "scene", "seed", "width", "height", "delivery_delay_frames", "usb_index", "location", "fps"});
+  n.requireObject({"kind", "scene", "seed", "width", "height", "delivery_delay_frames", "stream_buffer_frames",
+                   "usb_index", "location", "fps"});
   CameraSourceConfig s;
   s.kind = sourceKindFrom(n["kind"]);
   if (n.has("fps")) s.fps = n["fps"].number(0.1, 240);
@@ -116,7 +117,9 @@ CameraSourceConfig parseSource(const Node& n) {
     if (n.has("width")) s.sim.width = static_cast<int>(n["width"].integer(64, 4096));
     if (n.has("height")) s.sim.height = static_cast<int>(n["height"].integer(48, 4096));
     if (n.has("delivery_delay_frames"))
-      s.sim.deliveryDelayFrames = static_cast<int>(n["delivery_delay_frames"].integer(0, 30));
+      s.sim.deliveryDelayFrames = static_cast<int>(n["delivery_delay_frames"].integer(0, 60));
+    if (n.has("stream_buffer_frames"))
+      s.sim.streamBufferFrames = static_cast<int>(n["stream_buffer_frames"].integer(0, 600));
   } else if (s.kind == SourceKind::Usb) {
     s.usbIndex = static_cast<int>(n["usb_index"].integer(0, 63));
   } else {
@@ -176,8 +179,8 @@ CameraCalibration parseCalibration(const Node& n) {
 }
 
 CameraConfig parseCamera(const Node& n) {
-  n.requireObject({"name", "source", "lights", "placements", "settle_ms", "watchdog_ms", "aim_distance_m",
-                   "calibration", "zones_file"});
+  n.requireObject({"name", "source", "lights", "placements", "settle_ms", "watchdog_ms", "min_rise",
+                   "aim_distance_m", "calibration", "zones_file"});
   CameraConfig c;
   c.name = n["name"].text();
   if (c.name.empty() || c.name.size() > 80) n["name"].fail("must have 1 to 80 characters");
@@ -201,6 +204,7 @@ CameraConfig parseCamera(const Node& n) {
     }
   if (n.has("settle_ms")) c.settleMs = static_cast<int>(n["settle_ms"].integer(0, 5000));
   if (n.has("watchdog_ms")) c.watchdogMs = static_cast<int>(n["watchdog_ms"].integer(200, 60000));
+  if (n.has("min_rise")) c.minRise = n["min_rise"].number(0, 255);
   if (n.has("aim_distance_m")) c.aimDistanceM = n["aim_distance_m"].number(0, 500);
   if (n.has("calibration")) c.calibration = parseCalibration(n["calibration"]);
   if (n.has("zones_file")) c.zonesFile = n["zones_file"].text();
@@ -222,6 +226,7 @@ json cameraJson(const CameraConfig& c) {
       source["width"] = c.source.sim.width;
       source["height"] = c.source.sim.height;
       if (c.source.sim.deliveryDelayFrames) source["delivery_delay_frames"] = c.source.sim.deliveryDelayFrames;
+      if (c.source.sim.streamBufferFrames) source["stream_buffer_frames"] = c.source.sim.streamBufferFrames;
       break;
     case SourceKind::Usb: source["usb_index"] = c.source.usbIndex; break;
     default: source["location"] = c.source.location;
@@ -232,7 +237,7 @@ json cameraJson(const CameraConfig& c) {
     lights["relays"] = c.lights.relays;
   }
   json out = {{"name", c.name}, {"source", source}, {"lights", lights}, {"settle_ms", c.settleMs},
-              {"watchdog_ms", c.watchdogMs}};
+              {"watchdog_ms", c.watchdogMs}, {"min_rise", c.minRise}};
   json placements = json::array();
   for (const auto& p : c.placements)
   {

@@ -1,16 +1,34 @@
 #include "commissioning_route.h"
 
 #include "capture_worker.h"
+#include "incident_recorder.h"
+#include "station_document.h"
 #include "commissioning_window.h"
 #include "live_station.h"
 #include "session_controller.h"
 
 namespace vigil::gui {
 
-CommissioningRoute::CommissioningRoute(SessionController& session, LiveStation& station, QObject* parent)
-    : QObject(parent), station_(station) {
-  connect(station.worker(), &CaptureWorker::opened, this,
-          [this](const widgets::StationInfo& info) { camera_ = info.sourceName; });
+CommissioningRoute::CommissioningRoute(SessionController& session, LiveStation& station, StationDocument& document,
+                                       IncidentRecorder& recorder, QObject* parent)
+    : QObject(parent), station_(station), document_(document) {
+  connect(station.worker(), &CaptureWorker::opened, this, [this](const widgets::StationInfo& info) {
+    camera_ = info.sourceName;
+    cameraIndex_ = info.cameraIndex;
+  });
+  // Every saved change: who, what, old -> new into the audit trail (a refusal keeps the
+  // change for the next save), and the live station uses the new configuration.
+  document_.setAuditSink([&recorder](const std::string& what, const std::string& before, const std::string& after) {
+    recorder.recordStationChange(what, before, after);
+  });
+  connect(&document_, &StationDocument::saved, this, [this] {
+    CaptureWorker* worker = station_.worker();
+    for (int k = 0; k < document_.cameraCount(); ++k) {
+      const hw::CameraConfig camera = document_.camera(k);
+      QMetaObject::invokeMethod(worker, [worker, k, camera] { worker->setCameraConfig(k, camera); },
+                                Qt::QueuedConnection);
+    }
+  });
   connect(&session, &SessionController::commissioningRequested, this, &CommissioningRoute::open);
   connect(&session, &SessionController::sessionLocked, this, [this] {
     if (window_) window_->close();
@@ -38,6 +56,7 @@ void CommissioningRoute::open(const QString& technician) {
   connect(window_, &QObject::destroyed, &station_, &LiveStation::unlockCamera, Qt::UniqueConnection);
   window_->setCamera(camera_.isEmpty() ? QStringLiteral("camera") : camera_);
   window_->setTechnician(technician);
+  if (cameraIndex_ >= 0 && cameraIndex_ < document_.cameraCount()) window_->setStation(&document_, cameraIndex_);
   window_->show();
   window_->raise();
   window_->activateWindow();

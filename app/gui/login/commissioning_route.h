@@ -14,11 +14,17 @@ class CommissioningWindow;
 class LiveStation;
 class SessionController;
 
+class IncidentRecorder;
+class StationDocument;
+
 class CommissioningRoute : public QObject {
   Q_OBJECT
 
  public:
-  CommissioningRoute(SessionController& session, LiveStation& station, QObject* parent = nullptr);
+  // `document`: the open station's configuration, which the technician's tabs edit; its saves
+  // go into the audit trail through `recorder` and to the live station.
+  CommissioningRoute(SessionController& session, LiveStation& station, StationDocument& document,
+                     IncidentRecorder& recorder, QObject* parent = nullptr);
   ~CommissioningRoute() override;
 
   CommissioningWindow* window() const;
@@ -28,7 +34,9 @@ class CommissioningRoute : public QObject {
 
  private:
   LiveStation& station_;
+  StationDocument& document_;
   QString camera_;
+  int cameraIndex_ = 0;
   QPointer<CommissioningWindow> window_;
 };
 

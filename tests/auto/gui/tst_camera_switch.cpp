@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include <QStatusBar>
+
 #include <QAction>
 #include <QLocale>
 #include <QTest>
@@ -59,8 +61,15 @@ TEST(CameraSwitch, AClickOnATileMakesThatCameraLiveAndItsRigAnalyses) {
     for (int x = 0; x < second.width(); x += 8) differing += second.pixel(x, y) != first.pixel(x, y);
   EXPECT_GT(differing, (second.width() / 8) * (second.height() / 8) / 4);
 
-  // Illuminate & analyse on the new camera.
-  window.roiTool()->setRoi(QRect(300, 200, 48, 96));
+  // Illuminate & analyse on the new camera, on its held item (where its lights are aimed:
+  // elsewhere a light frame may not show its light well enough, and the sequence refuses).
+  QRect item;
+  QObject::connect(station.worker(), &vigil::gui::CaptureWorker::heldItemFound, &window,
+                   [&](const QRect& box) { item = box; });
+  QMetaObject::invokeMethod(station.worker(), &vigil::gui::CaptureWorker::findHeldItem, Qt::QueuedConnection);
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return !item.isEmpty(); }, 10000));
+  window.roiTool()->setRoi(item.adjusted(-item.width() / 5 - 2, -item.height() / 5 - 2, item.width() / 5 + 2,
+                                         item.height() / 5 + 2));
   bool shown = false, ok = false;
   QObject::connect(&window, &MainWindow::analysisShown, &window, [&](bool succeeded) {
     shown = true;
@@ -69,7 +78,7 @@ TEST(CameraSwitch, AClickOnATileMakesThatCameraLiveAndItsRigAnalyses) {
   ASSERT_TRUE(vigil::test::waitUntil([&] { return window.analyseAction()->isEnabled(); }, 10000));
   window.analyseAction()->trigger();
   ASSERT_TRUE(vigil::test::waitUntil([&] { return shown; }, 30000));
-  EXPECT_TRUE(ok);
+  EXPECT_TRUE(ok) << window.statusBar()->currentMessage().toStdString();
   station.stop();
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "vigil/core/light.h"
+#include "vigil/hw/camera/camera_health.h"
 #include "vigil/hw/frame_source.h"
 #include "vigil/hw/light_controller.h"
 #include "vigil/hw/station/station_config.h"
@@ -49,7 +50,14 @@ class Rig {
  public:
   ~Rig();  // every light off
   const CameraConfig& config() const { return config_; }
+  // The camera, watched: a lost or absent camera is reopened on its own, with its health
+  // and its offline / online events.
   FrameSource& camera() { return *camera_; }
+  CameraHealth health() const { return camera_->health(); }
+  // Called on the grabbing thread (or the polling one) for each offline / online event.
+  void setCameraEventListener(std::function<void(const CameraEvent&)> listener) {
+    camera_->setEventListener(std::move(listener));
+  }
   // Null when the camera has no lights.
   LightController* lights() { return lights_.get(); }
   // The lights as the photometric solve needs them: near lights at the commissioned
@@ -65,15 +73,20 @@ class Rig {
   Rig() = default;
   CameraConfig config_;
   std::shared_ptr<SimStation> simulation_;
-  std::unique_ptr<FrameSource> camera_;
+  std::unique_ptr<MonitoredCamera> camera_;
   std::unique_ptr<LightController> board_;   // the device
   std::unique_ptr<LightController> lights_;  // the watchdog over it
 };
 
+// The lights of a camera as the photometric solve needs them (near lights at the
+// commissioned positions aimed at the commissioned points; distant ones by direction).
+std::vector<LightSource> lightSourcesOf(const CameraConfig& camera);
+
 // Opens the camera and its lights. Throws InputError for a configuration problem of this
-// camera (StationConfig::cameraProblems) and DeviceError naming the camera when a device
-// cannot be opened (no such camera index, a URL that never answers, the relay board's serial
-// not plugged in).
+// camera (StationConfig::cameraProblems) and DeviceError naming the camera when its lights
+// cannot be opened (the relay board's serial not plugged in). A camera that cannot be opened
+// (no such index, a URL that never answers) is not an error: the rig starts with it offline,
+// says why in health().lastError, and keeps trying to reopen it.
 std::unique_ptr<Rig> openRig(const CameraConfig& camera, const RigDevices& devices = {});
 
 }  // namespace vigil::hw

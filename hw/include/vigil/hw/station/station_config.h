@@ -32,8 +32,10 @@ struct SimSourceConfig {
   std::string scene = "station";
   std::uint32_t seed = 1;
   int width = 640, height = 480;
-  // Frames the simulated camera delivers late (0: at once), as real cameras and streams do.
+  // Frames the simulated camera delivers late (0: at once), and how many undelivered frames
+  // it queues (0: none, the newest wins), as real cameras and streams do.
   int deliveryDelayFrames = 0;
+  int streamBufferFrames = 0;
 };
 
 struct CameraSourceConfig {
@@ -88,6 +90,9 @@ struct CameraConfig {
   std::vector<LightPlacement> placements;  // one per light
   int settleMs = 100;                       // after a switch, before a usable frame
   int watchdogMs = 3000;                    // longest a light may stay on
+  // The capture sequence's check: each light frame must be this much brighter than ambient
+  // in the operator's rectangle (grey levels; the test sequence suggests it). 0: unchecked.
+  double minRise = 3.0;
   // The lights' aim distance set at commissioning (m along the optical axis); 0: unknown.
   double aimDistanceM = 0;
   std::optional<CameraCalibration> calibration;
