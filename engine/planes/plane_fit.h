@@ -1,0 +1,48 @@
+#pragma once
+// The plane extraction's inner pieces (private to engine/planes): points as plain arrays so
+// the inlier counts vectorise, least-squares fits, the joint refit near corners, regions.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "vigil/planes/plane_extraction.h"
+
+namespace vigil::planes::detail {
+
+struct Candidate {
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  double d = 0;
+};
+
+// Points as three coordinate arrays, each with its index in the input cloud.
+struct Soa {
+  std::vector<float> x, y, z;
+  std::vector<int> index;
+  int size() const { return static_cast<int>(index.size()); }
+  void reserve(int n) { x.reserve(n), y.reserve(n), z.reserve(n), index.reserve(n); }
+  void push(float px, float py, float pz, int i) { x.push_back(px), y.push_back(py), z.push_back(pz), index.push_back(i); }
+  Eigen::Vector3f point(int k) const { return {x[k], y[k], z[k]}; }
+};
+
+int countWithin(const Candidate& p, const Soa& s, double threshold);
+// Positions (into s) of the points within the threshold.
+std::vector<int> within(const Candidate& p, const Soa& s, double threshold);
+// The points farther than the threshold.
+Soa outside(const Candidate& p, const Soa& s, double threshold);
+// Least squares (PCA) through the points s[k] for k in `which` (at least 3).
+Candidate fitPlane(const Soa& s, const std::vector<int>& which);
+// Towards the sensor: the origin on the positive side (d > 0); through the origin, b >= 0.
+void orient(Candidate& p);
+
+// Each plane refitted on its points within the threshold that are not also within the
+// threshold of another plane near that plane's points (the strip along a corner), twice.
+// A plane left with fewer than max(minInliers, half its points) keeps all of them (two
+// parallel planes closer than twice the threshold share everything).
+std::vector<Candidate> refineJointly(const std::vector<Eigen::Vector3f>& points, const std::vector<Candidate>& planes,
+                                     double threshold, int minInliers);
+
+// The connected parts of the points `members` (indices into points) on a regionGap grid.
+void splitRegions(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& members, double gap,
+                  int minRegion, Plane& plane);
+
+}  // namespace vigil::planes::detail
