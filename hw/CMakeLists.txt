@@ -4,7 +4,7 @@
 vigil_add_library(vigil_hw_sim
   SOURCES sim/primitives.cpp sim/material.cpp sim/scene.cpp sim/renderer.cpp sim/sim_scene.cpp
           sim/sim_furniture.cpp
-          sim/render_set.cpp sim/lab_cases.cpp
+          sim/render_set.cpp sim/lab_cases.cpp sim/kinect_model.cpp
   PUBLIC_DEPS vigil_engine nlohmann_json::nlohmann_json opencv_core
   PRIVATE_DEPS opencv_imgproc)
 
@@ -19,8 +19,16 @@ vigil_add_library(vigil_hw_devices
           capture/capture_sequence.cpp capture/light_watchdog.cpp capture/emergency_off.cpp
           camera/frame_source.cpp camera/opencv_source.cpp camera/folder_source.cpp
           camera/camera_probe.cpp
+          depth/depth_frame.cpp depth/depth_sources.cpp
   PUBLIC_DEPS vigil_hw_sim vigil_hw_usb Threads::Threads
   PRIVATE_DEPS opencv_videoio opencv_imgcodecs opencv_imgproc)
+
+if(TARGET vigil_engine_planes)
+  # The depth bench's cases are scored against the plane extraction's results.
+  target_sources(vigil_hw_sim PRIVATE sim/depth_bench.cpp)
+  # Depth folders play PCD/PLY clouds back through the engine's reader.
+  target_compile_definitions(vigil_hw_devices PRIVATE VIGIL_HAVE_PLANES)
+endif()
 
 # libusb stays in this one library.
 vigil_add_library(vigil_hw_libusb

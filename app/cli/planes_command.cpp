@@ -28,6 +28,10 @@ class PlanesCommand : public Command {
     app.add_option("--iterations", options_.maxIterations, "RANSAC samples per plane at most (default 2000)");
     app.add_option("--region-gap", options_.regionGap,
                    "Coplanar parts further apart than this (metres) are separate regions (default 0.1)");
+    app.add_option("--normal-cell", options_.normalCell,
+                   "Count a point for a plane only if its local normal (from cubes of this size, metres) agrees "
+                   "within --normal-angle; 0 = off (default 0)");
+    app.add_option("--normal-angle", options_.normalAngleDeg, "With --normal-cell: the largest angle, degrees (default 10)");
     app.add_option("--seed", seed_, "Random seed, 0..4294967295 (default 1)");
     app.add_option("--out", out_, "PLY file of the cloud coloured by plane");
     app.add_flag("--json", json_, "Print JSON");

@@ -27,7 +27,8 @@ struct Scored {
 };
 
 // RANSAC on `sample`: the kVerified best distinct hypotheses, best first.
-std::vector<Scored> bestHypotheses(const Soa& sample, const PlaneOptions& options, std::mt19937& rng) {
+std::vector<Scored> bestHypotheses(const Soa& sample, const PlaneOptions& options, const detail::Reach& reach,
+                                   std::mt19937& rng) {
   std::vector<Scored> best;
   const int n = sample.size();
   std::uniform_int_distribution<int> pick(0, n - 1);
@@ -42,7 +43,7 @@ std::vector<Scored> bestHypotheses(const Soa& sample, const PlaneOptions& option
     Candidate c;
     c.n = nrm / norm;
     c.d = -c.n.dot(p0);
-    const int count = detail::countWithin(c, sample, options.threshold);
+    const int count = detail::countWithin(c, sample, reach);
     if (best.size() == kVerified && count <= best.back().count) continue;
     best.push_back({c, count});
     std::sort(best.begin(), best.end(), [](const Scored& a, const Scored& b) { return a.count > b.count; });
@@ -63,7 +64,7 @@ Soa scoringSample(const Soa& free, std::mt19937& rng) {
   std::uniform_int_distribution<int> pick(0, free.size() - 1);
   for (int k = 0; k < kScoringSample; ++k) {
     const int i = pick(rng);
-    s.push(free.x[i], free.y[i], free.z[i], free.index[i]);
+    s.pushFrom(free, i);
   }
   return s;
 }
@@ -80,6 +81,10 @@ void PlaneOptions::check() const {
              "RANSAC iterations must lie in 1..1000000, got " + std::to_string(maxIterations));
   checkInput(std::isfinite(regionGap) && regionGap >= 1e-3 && regionGap <= 100.0,
              "the region gap must lie in [0.001, 100] metres, got " + std::to_string(regionGap));
+  checkInput(std::isfinite(normalCell) && (normalCell == 0.0 || (normalCell >= 1e-3 && normalCell <= 10.0)),
+             "the normal cell must be 0 (off) or lie in [0.001, 10] metres, got " + std::to_string(normalCell));
+  checkInput(std::isfinite(normalAngleDeg) && normalAngleDeg > 0 && normalAngleDeg < 90,
+             "the normal angle must lie in (0, 90) degrees, got " + std::to_string(normalAngleDeg));
 }
 
 PlaneResult extractPlanes(const std::vector<Eigen::Vector3f>& points, const PlaneOptions& options,
@@ -93,6 +98,11 @@ PlaneResult extractPlanes(const std::vector<Eigen::Vector3f>& points, const Plan
     if (points[i].allFinite()) free.push(points[i].x(), points[i].y(), points[i].z(), i);
   checkInput(free.size() >= 3, "the cloud has " + std::to_string(free.size()) +
                                    " finite points; a plane needs at least 3");
+  detail::Reach reach;
+  reach.threshold = options.threshold;
+  reach.cosMax = std::cos(options.normalAngleDeg * M_PI / 180.0);
+  if (options.normalCell > 0) detail::addLocalNormals(free, options.normalCell);
+  const detail::Soa all = options.refitCorners ? free : detail::Soa();
   std::mt19937 rng(options.seed);
   std::vector<Candidate> found;
   while (static_cast<int>(found.size()) < options.maxPlanes && free.size() >= std::max(3, options.minInliers)) {
@@ -101,18 +111,18 @@ PlaneResult extractPlanes(const std::vector<Eigen::Vector3f>& points, const Plan
                     "plane " + std::to_string(found.size() + 1));
     const bool sampled = free.size() > 2 * kScoringSample;
     const std::vector<Scored> hypotheses =
-        bestHypotheses(sampled ? scoringSample(free, rng) : free, options, rng);
+        bestHypotheses(sampled ? scoringSample(free, rng) : free, options, reach, rng);
     Candidate best;
     int bestCount = 0;
     for (const Scored& h : hypotheses) {
-      const int count = sampled ? detail::countWithin(h.plane, free, options.threshold) : h.count;
+      const int count = sampled ? detail::countWithin(h.plane, free, reach) : h.count;
       if (count > bestCount) best = h.plane, bestCount = count;
     }
     if (bestCount < options.minInliers) break;
     // Local optimisation: least squares on the inliers while that takes no fewer points.
     for (int round = 0; round < 3; ++round) {
-      const Candidate refined = detail::fitPlane(free, detail::within(best, free, options.threshold));
-      const int count = detail::countWithin(refined, free, options.threshold);
+      const Candidate refined = detail::fitPlane(free, detail::within(best, free, reach));
+      const int count = detail::countWithin(refined, free, reach);
       if (count < bestCount) break;
       const bool same = count == bestCount;
       best = refined, bestCount = count;
@@ -125,7 +135,7 @@ PlaneResult extractPlanes(const std::vector<Eigen::Vector3f>& points, const Plan
   progress.report(0.9, "refining");
   // Points of a neighbouring plane near a corner lie within the threshold of both planes
   // and would tilt each least-squares fit towards the other: refit without them.
-  found = detail::refineJointly(points, found, options.threshold, options.minInliers);
+  if (options.refitCorners) found = detail::refineJointly(all, found, reach, options.minInliers);
   // Labels as the sequential search takes them: each plane its free points within reach.
   std::vector<std::vector<int>> members(found.size());
   for (std::size_t p = 0; p < found.size(); ++p) {

@@ -4,27 +4,78 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <unordered_map>
 
 namespace vigil::planes::detail {
 
-int countWithin(const Candidate& p, const Soa& s, double threshold) {
+int countWithin(const Candidate& p, const Soa& s, const Reach& reach) {
   const auto a = static_cast<float>(p.n.x()), b = static_cast<float>(p.n.y()), c = static_cast<float>(p.n.z());
-  const auto d = static_cast<float>(p.d), t = static_cast<float>(threshold);
+  const auto d = static_cast<float>(p.d), t = static_cast<float>(reach.threshold);
   const float *x = s.x.data(), *y = s.y.data(), *z = s.z.data();
   int count = 0;
   const int n = s.size();
-  for (int k = 0; k < n; ++k) count += std::abs(a * x[k] + b * y[k] + c * z[k] + d) < t;
+  if (s.nx.empty()) {
+    for (int k = 0; k < n; ++k) count += std::abs(a * x[k] + b * y[k] + c * z[k] + d) < t;
+    return count;
+  }
+  const float *nx = s.nx.data(), *ny = s.ny.data(), *nz = s.nz.data();
+  const auto cosMax = static_cast<float>(reach.cosMax);
+  for (int k = 0; k < n; ++k)
+    count += (std::abs(a * x[k] + b * y[k] + c * z[k] + d) < t) & (std::abs(a * nx[k] + b * ny[k] + c * nz[k]) > cosMax);
   return count;
 }
 
-std::vector<int> within(const Candidate& p, const Soa& s, double threshold) {
+std::vector<int> within(const Candidate& p, const Soa& s, const Reach& reach) {
   const Eigen::Vector3f n = p.n.cast<float>();
-  const auto d = static_cast<float>(p.d), t = static_cast<float>(threshold);
+  const auto d = static_cast<float>(p.d), t = static_cast<float>(reach.threshold);
+  const auto cosMax = static_cast<float>(reach.cosMax);
+  const bool normals = !s.nx.empty();
   std::vector<int> in;
   for (int k = 0; k < s.size(); ++k)
-    if (std::abs(n.x() * s.x[k] + n.y() * s.y[k] + n.z() * s.z[k] + d) < t) in.push_back(k);
+    if (std::abs(n.x() * s.x[k] + n.y() * s.y[k] + n.z() * s.z[k] + d) < t &&
+        (!normals || std::abs(n.x() * s.nx[k] + n.y() * s.ny[k] + n.z() * s.nz[k]) > cosMax))
+      in.push_back(k);
   return in;
+}
+
+void addLocalNormals(Soa& s, double cell) {
+  auto key = [](const Eigen::Vector3i& c) {
+    return (static_cast<std::int64_t>(c.x() & 0x1fffff) << 42) | (static_cast<std::int64_t>(c.y() & 0x1fffff) << 21) |
+           static_cast<std::int64_t>(c.z() & 0x1fffff);
+  };
+  struct Cell {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+    int count = 0;
+    Eigen::Vector3f normal = Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN());
+  };
+  std::unordered_map<std::int64_t, int> cellOf;
+  std::vector<Cell> cells;
+  std::vector<int> cellOfPoint(static_cast<std::size_t>(s.size()));
+  const auto inv = static_cast<float>(1.0 / cell);
+  for (int k = 0; k < s.size(); ++k) {
+    const Eigen::Vector3f p = s.point(k);
+    const Eigen::Vector3i c((p * inv).array().floor().cast<int>());
+    const auto [it, added] = cellOf.emplace(key(c), static_cast<int>(cells.size()));
+    if (added) cells.emplace_back();
+    Cell& into = cells[static_cast<std::size_t>(it->second)];
+    const Eigen::Vector3d q = p.cast<double>();
+    into.sum += q, into.outer += q * q.transpose(), ++into.count;
+    cellOfPoint[static_cast<std::size_t>(k)] = it->second;
+  }
+  for (Cell& c : cells) {
+    if (c.count < 6) continue;
+    const Eigen::Vector3d mean = c.sum / c.count;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(c.outer / c.count - mean * mean.transpose());
+    c.normal = eig.eigenvectors().col(0).normalized().cast<float>();
+  }
+  s.nx.resize(s.x.size()), s.ny.resize(s.x.size()), s.nz.resize(s.x.size());
+  for (int k = 0; k < s.size(); ++k) {
+    const Eigen::Vector3f& n = cells[static_cast<std::size_t>(cellOfPoint[static_cast<std::size_t>(k)])].normal;
+    s.nx[k] = n.x(), s.ny[k] = n.y(), s.nz[k] = n.z();
+  }
 }
 
 Soa outside(const Candidate& p, const Soa& s, double threshold) {
@@ -33,7 +84,7 @@ Soa outside(const Candidate& p, const Soa& s, double threshold) {
   Soa rest;
   rest.reserve(s.size());
   for (int k = 0; k < s.size(); ++k)
-    if (!(std::abs(n.x() * s.x[k] + n.y() * s.y[k] + n.z() * s.z[k] + d) < t)) rest.push(s.x[k], s.y[k], s.z[k], s.index[k]);
+    if (!(std::abs(n.x() * s.x[k] + n.y() * s.y[k] + n.z() * s.z[k] + d) < t)) rest.pushFrom(s, k);
   return rest;
 }
 
@@ -58,16 +109,12 @@ void orient(Candidate& p) {
   if (flip) p.n = -p.n, p.d = -p.d;
 }
 
-std::vector<Candidate> refineJointly(const std::vector<Eigen::Vector3f>& points, const std::vector<Candidate>& planes,
-                                     double threshold, int minInliers) {
+std::vector<Candidate> refineJointly(const Soa& all, const std::vector<Candidate>& planes, const Reach& reach,
+                                     int minInliers) {
   const int count = static_cast<int>(planes.size());
   if (count < 2) return planes;
-  Soa all;
-  all.reserve(static_cast<int>(points.size()));
-  for (int i = 0; i < static_cast<int>(points.size()); ++i)
-    if (points[i].allFinite()) all.push(points[i].x(), points[i].y(), points[i].z(), i);
   std::vector<Candidate> current = planes;
-  const auto t = static_cast<float>(threshold);
+  const auto t = static_cast<float>(reach.threshold);
   for (int round = 0; round < 2; ++round) {
     // Which points each plane reaches, and the box of them (widened by the threshold).
     std::vector<std::vector<char>> near(static_cast<std::size_t>(count));
@@ -87,8 +134,7 @@ std::vector<Candidate> refineJointly(const std::vector<Eigen::Vector3f>& points,
     std::vector<Candidate> next = current;
     for (int p = 0; p < count; ++p) {
       std::vector<int> clean, every;
-      for (int k = 0; k < all.size(); ++k) {
-        if (!near[p][k]) continue;
+      for (int k : within(current[p], all, reach)) {
         every.push_back(k);
         bool shared = false;
         for (int q = 0; q < count && !shared; ++q) shared = q != p && near[q][k] && box[q].contains(all.point(k));

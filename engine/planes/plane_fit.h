@@ -14,19 +14,35 @@ struct Candidate {
   double d = 0;
 };
 
-// Points as three coordinate arrays, each with its index in the input cloud.
+// Points as three coordinate arrays, each with its index in the input cloud and, when the
+// local normals are used, its local normal (NaN where its cell has none).
 struct Soa {
   std::vector<float> x, y, z;
+  std::vector<float> nx, ny, nz;  // empty without local normals
   std::vector<int> index;
   int size() const { return static_cast<int>(index.size()); }
   void reserve(int n) { x.reserve(n), y.reserve(n), z.reserve(n), index.reserve(n); }
   void push(float px, float py, float pz, int i) { x.push_back(px), y.push_back(py), z.push_back(pz), index.push_back(i); }
+  void pushFrom(const Soa& o, int k) {
+    push(o.x[k], o.y[k], o.z[k], o.index[k]);
+    if (!o.nx.empty()) nx.push_back(o.nx[k]), ny.push_back(o.ny[k]), nz.push_back(o.nz[k]);
+  }
   Eigen::Vector3f point(int k) const { return {x[k], y[k], z[k]}; }
 };
 
-int countWithin(const Candidate& p, const Soa& s, double threshold);
-// Positions (into s) of the points within the threshold.
-std::vector<int> within(const Candidate& p, const Soa& s, double threshold);
+// What counts as a plane's point: within `threshold` of it and, with local normals, a local
+// normal within acos(cosMax) of the plane's (either sign).
+struct Reach {
+  double threshold = 0.02;
+  double cosMax = 0.0;  // used only when the points carry normals
+};
+
+int countWithin(const Candidate& p, const Soa& s, const Reach& reach);
+// Positions (into s) of the points within reach.
+std::vector<int> within(const Candidate& p, const Soa& s, const Reach& reach);
+// Local normals of the points (PCA of the points sharing a cell of `cell` metres; NaN for
+// cells of fewer than 6 points), stored into s.
+void addLocalNormals(Soa& s, double cell);
 // The points farther than the threshold.
 Soa outside(const Candidate& p, const Soa& s, double threshold);
 // Least squares (PCA) through the points s[k] for k in `which` (at least 3).
@@ -38,8 +54,8 @@ void orient(Candidate& p);
 // threshold of another plane near that plane's points (the strip along a corner), twice.
 // A plane left with fewer than max(minInliers, half its points) keeps all of them (two
 // parallel planes closer than twice the threshold share everything).
-std::vector<Candidate> refineJointly(const std::vector<Eigen::Vector3f>& points, const std::vector<Candidate>& planes,
-                                     double threshold, int minInliers);
+std::vector<Candidate> refineJointly(const Soa& all, const std::vector<Candidate>& planes, const Reach& reach,
+                                     int minInliers);
 
 // The connected parts of the points `members` (indices into points) on a regionGap grid.
 void splitRegions(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& members, double gap,

@@ -24,6 +24,17 @@ struct PlaneOptions {
   // inliers linked by steps shorter than `regionGap` metres form one region (steps longer
   // than 2√3 gaps never link).
   double regionGap = 0.1;
+  // After the search, refit each plane without the points it shares with a neighbouring
+  // plane near a corner (they tilt the least-squares fit towards that plane). Off: each plane
+  // keeps its own inliers' fit, as PCL's SACSegmentation does (for comparison).
+  bool refitCorners = true;
+  // Local normals (PCA of the points in cubes of normalCell metres; 0 = not used): a point
+  // counts for a plane only when its local normal lies within normalAngleDeg of the
+  // plane's, so a slice through a box's sides is no plane and a corner's other face does
+  // not pull the fit (PCL's normal-plane model). The cubes must be large against the noise
+  // (a quantised far depth map has no useful normals at a few centimetres).
+  double normalCell = 0.0;
+  double normalAngleDeg = 10.0;
   // Throws InputError naming the bad value.
   void check() const;
 };
