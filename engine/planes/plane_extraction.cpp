@@ -110,8 +110,9 @@ PlaneResult extractPlanes(const std::vector<Eigen::Vector3f>& points, const Plan
     progress.report(0.9 * static_cast<double>(found.size()) / options.maxPlanes,
                     "plane " + std::to_string(found.size() + 1));
     const bool sampled = free.size() > 2 * kScoringSample;
-    const std::vector<Scored> hypotheses =
-        bestHypotheses(sampled ? scoringSample(free, rng) : free, options, reach, rng);
+    const Soa sample = sampled ? scoringSample(free, rng) : Soa();
+    const Soa& pool = sampled ? sample : free;
+    const std::vector<Scored> hypotheses = bestHypotheses(pool, options, reach, rng);
     Candidate best;
     int bestCount = 0;
     for (const Scored& h : hypotheses) {
@@ -119,13 +120,16 @@ PlaneResult extractPlanes(const std::vector<Eigen::Vector3f>& points, const Plan
       if (count > bestCount) best = h.plane, bestCount = count;
     }
     if (bestCount < options.minInliers) break;
-    // Local optimisation: least squares on the inliers while that takes no fewer points.
+    // Local optimisation on the pool: least squares on the inliers while that takes no fewer
+    // points (the full-resolution fit comes with the joint refit below).
+    int poolCount = 0;
+    Candidate refined = detail::fitWithin(best, pool, reach, &poolCount);
     for (int round = 0; round < 3; ++round) {
-      const Candidate refined = detail::fitPlane(free, detail::within(best, free, reach));
-      const int count = detail::countWithin(refined, free, reach);
-      if (count < bestCount) break;
-      const bool same = count == bestCount;
-      best = refined, bestCount = count;
+      int count = 0;
+      const Candidate next = detail::fitWithin(refined, pool, reach, &count);  // counts `refined`
+      if (count < poolCount) break;
+      const bool same = count == poolCount;
+      best = refined, poolCount = count, refined = next;
       if (same) break;
     }
     detail::orient(best);
@@ -138,12 +142,21 @@ PlaneResult extractPlanes(const std::vector<Eigen::Vector3f>& points, const Plan
   if (options.refitCorners) found = detail::refineJointly(all, found, reach, options.minInliers);
   // Labels as the sequential search takes them: each plane its free points within reach.
   std::vector<std::vector<int>> members(found.size());
+  std::vector<int> open;  // finite points not labelled yet
+  open.reserve(points.size());
+  for (int i = 0; i < static_cast<int>(points.size()); ++i)
+    if (points[i].allFinite()) open.push_back(i);
   for (std::size_t p = 0; p < found.size(); ++p) {
     const Eigen::Vector3f n = found[p].n.cast<float>();
     const auto d = static_cast<float>(found[p].d), t = static_cast<float>(options.threshold);
-    for (std::size_t i = 0; i < points.size(); ++i)
-      if (result.labels[i] < 0 && points[i].allFinite() && std::abs(n.dot(points[i]) + d) < t)
-        result.labels[i] = static_cast<int>(p), members[p].push_back(static_cast<int>(i));
+    std::size_t kept = 0;
+    for (const int i : open) {
+      if (std::abs(n.dot(points[static_cast<std::size_t>(i)]) + d) < t)
+        result.labels[static_cast<std::size_t>(i)] = static_cast<int>(p), members[p].push_back(i);
+      else
+        open[kept++] = i;
+    }
+    open.resize(kept);
   }
   for (std::size_t p = 0; p < found.size(); ++p) {
     Plane plane;

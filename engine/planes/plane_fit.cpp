@@ -104,6 +104,32 @@ Candidate fitPlane(const Soa& s, const std::vector<int>& which) {
   return p;
 }
 
+Candidate PlaneSums::plane() const {
+  const Eigen::Vector3d mean = Eigen::Vector3d(sx, sy, sz) / count;
+  Eigen::Matrix3d outer;
+  outer << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(outer / count - mean * mean.transpose());
+  Candidate p;
+  p.n = eig.eigenvectors().col(0).normalized();
+  p.d = -p.n.dot(mean + ref);
+  return p;
+}
+
+Candidate fitWithin(const Candidate& p, const Soa& s, const Reach& reach, int* count) {
+  PlaneSums sums;
+  sums.ref = -p.d * p.n;
+  const Eigen::Vector3f n = p.n.cast<float>();
+  const auto d = static_cast<float>(p.d), t = static_cast<float>(reach.threshold);
+  const auto cosMax = static_cast<float>(reach.cosMax);
+  const bool normals = !s.nx.empty();
+  for (int k = 0; k < s.size(); ++k)
+    if (std::abs(n.x() * s.x[k] + n.y() * s.y[k] + n.z() * s.z[k] + d) < t &&
+        (!normals || std::abs(n.x() * s.nx[k] + n.y() * s.ny[k] + n.z() * s.nz[k]) > cosMax))
+      sums.add(s.x[k], s.y[k], s.z[k]);
+  *count = sums.count;
+  return sums.count >= 3 ? sums.plane() : p;
+}
+
 void orient(Candidate& p) {
   const bool flip = p.d < -1e-12 || (std::abs(p.d) <= 1e-12 && p.n.y() < 0);
   if (flip) p.n = -p.n, p.d = -p.d;
@@ -112,41 +138,57 @@ void orient(Candidate& p) {
 std::vector<Candidate> refineJointly(const Soa& all, const std::vector<Candidate>& planes, const Reach& reach,
                                      int minInliers) {
   const int count = static_cast<int>(planes.size());
-  if (count < 2) return planes;
+  if (count < 2 || count > 64) return planes;
   std::vector<Candidate> current = planes;
   const auto t = static_cast<float>(reach.threshold);
+  const auto cosMax = static_cast<float>(reach.cosMax);
+  const bool normals = !all.nx.empty();
+  std::vector<std::uint64_t> near(static_cast<std::size_t>(all.size()));  // bit p: within t of plane p
+  std::vector<std::uint64_t> reached(static_cast<std::size_t>(all.size()));  // bit p: within reach of p
   for (int round = 0; round < 2; ++round) {
+    std::vector<Eigen::Vector3f> n(static_cast<std::size_t>(count));
+    std::vector<float> d(static_cast<std::size_t>(count));
+    for (int p = 0; p < count; ++p) n[p] = current[p].n.cast<float>(), d[p] = static_cast<float>(current[p].d);
     // Which points each plane reaches, and the box of them (widened by the threshold).
-    std::vector<std::vector<char>> near(static_cast<std::size_t>(count));
     std::vector<Eigen::AlignedBox3f> box(static_cast<std::size_t>(count));
-    std::vector<int> reached(static_cast<std::size_t>(count), 0);
-    for (int p = 0; p < count; ++p) {
-      const Eigen::Vector3f n = current[p].n.cast<float>();
-      const auto d = static_cast<float>(current[p].d);
-      std::vector<char>& mark = near[p];
-      mark.resize(static_cast<std::size_t>(all.size()));
-      for (int k = 0; k < all.size(); ++k) {
-        mark[k] = std::abs(n.x() * all.x[k] + n.y() * all.y[k] + n.z() * all.z[k] + d) < t;
-        if (mark[k]) box[p].extend(all.point(k)), ++reached[p];
+    std::vector<int> reachedCount(static_cast<std::size_t>(count), 0);
+    for (int k = 0; k < all.size(); ++k) {
+      std::uint64_t mask = 0, hits = 0;
+      const Eigen::Vector3f q = all.point(k);
+      for (int p = 0; p < count; ++p) {
+        if (!(std::abs(n[p].dot(q) + d[p]) < t)) continue;
+        mask |= std::uint64_t{1} << p;
+        box[p].extend(q);
+        if (!normals || std::abs(n[p].x() * all.nx[k] + n[p].y() * all.ny[k] + n[p].z() * all.nz[k]) > cosMax)
+          hits |= std::uint64_t{1} << p, ++reachedCount[p];
       }
-      if (!box[p].isEmpty()) box[p].min().array() -= t, box[p].max().array() += t;
+      near[k] = mask, reached[k] = hits;
     }
-    std::vector<Candidate> next = current;
-    for (int p = 0; p < count; ++p) {
-      std::vector<int> clean, every;
-      for (int k : within(current[p], all, reach)) {
-        every.push_back(k);
-        bool shared = false;
-        for (int q = 0; q < count && !shared; ++q) shared = q != p && near[q][k] && box[q].contains(all.point(k));
-        if (!shared) clean.push_back(k);
+    for (Eigen::AlignedBox3f& b : box)
+      if (!b.isEmpty()) b.min().array() -= t, b.max().array() += t;
+    std::vector<PlaneSums> clean(static_cast<std::size_t>(count)), shared(static_cast<std::size_t>(count));
+    for (int p = 0; p < count; ++p) clean[p].ref = shared[p].ref = -current[p].d * current[p].n;
+    for (int k = 0; k < all.size(); ++k) {
+      if (!reached[k]) continue;
+      const Eigen::Vector3f q = all.point(k);
+      // Planes whose box holds the point among those it lies near: more than one = shared.
+      std::uint64_t boxed = 0;
+      for (int p = 0; p < count; ++p)
+        if ((near[k] >> p & 1) && box[p].contains(q)) boxed |= std::uint64_t{1} << p;
+      for (int p = 0; p < count; ++p) {
+        if (!(reached[k] >> p & 1)) continue;
+        PlaneSums& into = (boxed & ~(std::uint64_t{1} << p)) == 0 ? clean[p] : shared[p];
+        into.add(q.x(), q.y(), q.z());
       }
-      const auto enough = static_cast<std::size_t>(std::max(minInliers, reached[p] / 2));
-      const std::vector<int>& use = clean.size() >= std::max<std::size_t>(3, enough) ? clean : every;
-      if (use.size() < 3) continue;
-      next[p] = fitPlane(all, use);
-      orient(next[p]);
     }
-    current = next;
+    for (int p = 0; p < count; ++p) {
+      const int enough = std::max({3, minInliers, reachedCount[p] / 2});
+      PlaneSums use = clean[p];
+      if (use.count < enough) use.add(shared[p]);
+      if (use.count < 3) continue;
+      current[p] = use.plane();
+      orient(current[p]);
+    }
   }
   return current;
 }
@@ -162,12 +204,19 @@ void splitRegions(const std::vector<Eigen::Vector3f>& points, const std::vector<
     return (static_cast<std::int64_t>(c.x() & 0x1fffff) << 42) | (static_cast<std::int64_t>(c.y() & 0x1fffff) << 21) |
            static_cast<std::int64_t>(c.z() & 0x1fffff);
   };
+  cellOf.reserve(members.size() / 8 + 16);
+  std::int64_t lastKey = -1;
+  int lastCell = -1;
   for (std::size_t k = 0; k < members.size(); ++k) {
     const Eigen::Vector3f& p = points[members[k]];
     const Eigen::Vector3i c((p / static_cast<float>(gap)).array().floor().cast<int>());
-    const auto [it, added] = cellOf.emplace(key(c), static_cast<int>(cells.size()));
-    if (added) cells.push_back(c);
-    cellOfPoint[k] = it->second;
+    const std::int64_t cellKey = key(c);
+    if (cellKey != lastKey) {  // neighbours in a depth image mostly share a cell
+      const auto [it, added] = cellOf.emplace(cellKey, static_cast<int>(cells.size()));
+      if (added) cells.push_back(c);
+      lastKey = cellKey, lastCell = it->second;
+    }
+    cellOfPoint[k] = lastCell;
   }
   std::vector<int> parent(cells.size());
   for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
@@ -182,16 +231,19 @@ void splitRegions(const std::vector<Eigen::Vector3f>& points, const std::vector<
           const auto it = cellOf.find(key(cells[i] + Eigen::Vector3i(dx, dy, dz)));
           if (it != cellOf.end()) parent[find(static_cast<int>(i))] = find(it->second);
         }
-  std::unordered_map<int, PlaneRegion> byRoot;
+  std::vector<int> regionOfRoot(cells.size(), -1);
+  std::vector<PlaneRegion> regions;
   for (std::size_t k = 0; k < members.size(); ++k) {
-    PlaneRegion& r = byRoot[find(cellOfPoint[k])];
+    int& index = regionOfRoot[static_cast<std::size_t>(find(cellOfPoint[k]))];
+    if (index < 0) index = static_cast<int>(regions.size()), regions.emplace_back();
+    PlaneRegion& r = regions[static_cast<std::size_t>(index)];
     const Eigen::Vector3d p = points[members[k]].cast<double>();
     if (r.inliers == 0) r.min = r.max = p;
     r.min = r.min.cwiseMin(p), r.max = r.max.cwiseMax(p);
     r.centre += p;
     ++r.inliers;
   }
-  for (auto& [root, r] : byRoot) {
+  for (PlaneRegion& r : regions) {
     r.centre /= r.inliers;
     if (r.inliers >= minRegion) plane.regions.push_back(r);
     else plane.fragmentPoints += r.inliers;

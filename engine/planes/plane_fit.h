@@ -47,6 +47,25 @@ void addLocalNormals(Soa& s, double cell);
 Soa outside(const Candidate& p, const Soa& s, double threshold);
 // Least squares (PCA) through the points s[k] for k in `which` (at least 3).
 Candidate fitPlane(const Soa& s, const std::vector<int>& which);
+
+// Running sums for a least-squares plane, about a reference point (for precision).
+struct PlaneSums {
+  Eigen::Vector3d ref = Eigen::Vector3d::Zero();
+  double sx = 0, sy = 0, sz = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+  int count = 0;
+  void add(float px, float py, float pz) {
+    const double x = px - ref.x(), y = py - ref.y(), z = pz - ref.z();
+    sx += x, sy += y, sz += z, xx += x * x, xy += x * y, xz += x * z, yy += y * y, yz += y * z, zz += z * z;
+    ++count;
+  }
+  void add(const PlaneSums& o) {  // o about the same reference
+    sx += o.sx, sy += o.sy, sz += o.sz, xx += o.xx, xy += o.xy, xz += o.xz, yy += o.yy, yz += o.yz, zz += o.zz;
+    count += o.count;
+  }
+  Candidate plane() const;  // needs count >= 3
+};
+// In one pass: the least-squares plane of the points within reach of p, and their count.
+Candidate fitWithin(const Candidate& p, const Soa& s, const Reach& reach, int* count);
 // Towards the sensor: the origin on the positive side (d > 0); through the origin, b >= 0.
 void orient(Candidate& p);
 

@@ -6,7 +6,7 @@ target_link_libraries(vigil_bench PRIVATE vigil_hw benchmark::benchmark opencv_c
 vigil_warnings(vigil_bench)
 # The planes against PCL's own RANSAC (the one other PCL translation unit).
 if(TARGET vigil_engine_planes)
-  target_sources(vigil_bench PRIVATE bench_planes.cpp)
+  target_sources(vigil_bench PRIVATE bench_planes.cpp bench_planes_depth.cpp)
   target_link_libraries(vigil_bench PRIVATE vigil_engine_planes ${PCL_LIBRARIES})
   target_include_directories(vigil_bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
   target_compile_definitions(vigil_bench PRIVATE ${PCL_DEFINITIONS})
