@@ -143,9 +143,16 @@ class DepthEvalCommand : public Command {
     for (const sim::TruePlane& p : c.planes)
       planes.push_back({{"name", p.name}, {"normal", {p.normal.x(), p.normal.y(), p.normal.z()}}, {"d", p.d}});
     const Intrinsics& k = c.depthIntrinsics;
+    nlohmann::json vps = nlohmann::json::array();
+    for (const VanishingPoint& v : c.vps) vps.push_back({{"x", v.x}, {"y", v.y}, {"w", v.w}, {"label", toString(v.label)}});
+    const Eigen::Matrix3d K = c.colourIntrinsics.K();
+    const Eigen::Vector3d t = c.colourFromDepth.translation();
     const nlohmann::json truth = {{"depth_intrinsics", {k.fx, k.fy, k.cx, k.cy}},
                                   {"planes", planes},
-                                  {"camera_height", c.colourCameraHeight}};
+                                  {"camera_height", c.colourCameraHeight},
+                                  {"K", {{K(0, 0), K(0, 1), K(0, 2)}, {K(1, 0), K(1, 1), K(1, 2)}, {K(2, 0), K(2, 1), K(2, 2)}}},
+                                  {"vps", vps},
+                                  {"depth_offset", {t.x(), t.y(), t.z()}}};
     std::ofstream(stem + ".json") << truth.dump(2) << '\n';
   }
 

@@ -9,6 +9,8 @@
 #include "vigil/core/error.h"
 #include "vigil/planes/cloud_io.h"
 #include "vigil/planes/plane_extraction.h"
+#include "vigil/planes/vp_agreement.h"
+#include "vp_file.h"
 
 namespace vigil::cli {
 namespace {
@@ -34,6 +36,14 @@ class PlanesCommand : public Command {
     app.add_option("--normal-angle", options_.normalAngleDeg, "With --normal-cell: the largest angle, degrees (default 10)");
     app.add_option("--seed", seed_, "Random seed, 0..4294967295 (default 1)");
     app.add_option("--out", out_, "PLY file of the cloud coloured by plane");
+    app.add_option("--vps", vps_,
+                   "Check the planes against the colour camera's VPs: a JSON file with \"vps\" and \"K\" "
+                   "(a render's truth.json) or \"focal\" (vp --json); prints each floor/wall angle, the camera "
+                   "height from the floor, and flags over 2 degrees as VP or calibration suspect");
+    app.add_option("--camera", camera_, "With --vps: the colour camera's fx,fy,cx,cy (pixels), if the file has none");
+    app.add_option("--depth-offset", offset_,
+                   "With --vps: the depth camera's centre in the colour camera's frame, x,y,z metres "
+                   "(x right, y up, z backwards; same orientation; default 0,0,0)");
     app.add_flag("--json", json_, "Print JSON");
   }
   int run() override {
@@ -63,11 +73,16 @@ class PlanesCommand : public Command {
                       {"regions", regions}, {"fragment_points", p.fragmentPoints}});
       onPlanes += p.inliers;
     }
-    const nlohmann::json out = {{"planes", list},
+    nlohmann::json out = {{"planes", list},
                                 {"points", points.size()},
                                 {"unassigned", static_cast<long long>(points.size()) - onPlanes},
                                 {"threshold", options_.threshold},
                                 {"ms", millisecondsSince(start)}};
+    std::optional<planes::VpAgreement> check;
+    if (!vps_.empty()) {
+      check = vpCheck(result);
+      out["vp_check"] = checkJson(*check);
+    }
     if (json_) {
       printJson(out);
     } else {
@@ -77,11 +92,64 @@ class PlanesCommand : public Command {
                     p.c, p.d, p.inliers, p.regions.size());
       }
       std::printf("%zu points, %d on no plane\n", points.size(), static_cast<int>(points.size()) - onPlanes);
+      if (check) printCheck(*check);
     }
     return 0;
   }
 
  private:
+  planes::VpAgreement vpCheck(const planes::PlaneResult& result) const {
+    const VpFile file = readVpFile(vps_);
+    std::optional<Eigen::Matrix3d> K = file.K;
+    if (!camera_.empty()) {
+      const planes::DepthIntrinsics k = parseIntrinsics(camera_);
+      K = Eigen::Matrix3d();
+      *K << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1;
+    }
+    checkInput(K.has_value(), "--vps " + vps_ + " gives no camera intrinsics (K or focal); add --camera fx,fy,cx,cy");
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    if (!offset_.empty()) {
+      const std::vector<double> t = parseNumberList<double>(offset_, "--depth-offset \"" + offset_ + "\" is not x,y,z");
+      checkInput(t.size() == 3 && std::abs(t[0]) < 10 && std::abs(t[1]) < 10 && std::abs(t[2]) < 10,
+                 "--depth-offset \"" + offset_ + "\" is not x,y,z metres within 10 m");
+      pose.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
+    }
+    return planes::checkPlanesAgainstVps(result.planes, *K, file.vps, pose);
+  }
+  static nlohmann::json checkJson(const planes::VpAgreement& c) {
+    nlohmann::json angles = nlohmann::json::array();
+    for (const planes::PlaneVpAngle& a : c.angles)
+      angles.push_back({{"plane", a.plane + 1},
+                        {"role", a.role == planes::PlaneRole::Floor ? "floor" : "wall"},
+                        {"vp", a.vp >= 0 ? nlohmann::json(a.vp + 1) : nlohmann::json(nullptr)},
+                        {"angle_deg", a.angleDeg},
+                        {"tilt_deg", a.tiltDeg},
+                        {"suspect", a.suspect}});
+    auto optional = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+    return {{"angles", angles},
+            {"floor", c.floor ? nlohmann::json(*c.floor + 1) : nlohmann::json(nullptr)},
+            {"camera_height", optional(c.cameraHeight)},
+            {"depth_camera_height", optional(c.depthCameraHeight)},
+            {"limit_deg", planes::VpCheckOptions().limitDeg},
+            {"suspect", c.suspect}};
+  }
+  static void printCheck(const planes::VpAgreement& c) {
+    for (const planes::PlaneVpAngle& a : c.angles) {
+      if (a.role == planes::PlaneRole::Floor)
+        std::printf("floor (plane %d) vs vertical VP: %.2f deg%s\n", a.plane + 1, a.angleDeg,
+                    a.suspect ? "  VP or calibration suspect" : "");
+      else if (a.vp >= 0)
+        std::printf("wall (plane %d) vs VP %d: %.2f deg, %.2f deg off vertical%s\n", a.plane + 1, a.vp + 1, a.angleDeg,
+                    a.tiltDeg, a.suspect ? "  VP or calibration suspect" : "");
+      else
+        std::printf("wall (plane %d): %.2f deg off vertical, no horizontal VP%s\n", a.plane + 1, a.tiltDeg,
+                    a.suspect ? "  VP or calibration suspect" : "");
+    }
+    if (c.cameraHeight) std::printf("camera height above the floor: %.3f m\n", *c.cameraHeight);
+    else std::printf("no floor plane: no camera height\n");
+  }
+
+  std::string vps_, camera_, offset_;
   std::string cloud_, intrinsics_, out_;
   planes::PlaneOptions options_;
   long long seed_ = 1;

@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "vigil/core/error.h"
+#include "vigil/hw/sim/kinect_model.h"
 #include "vigil/hw/sim/render_set.h"
 
 namespace vigil::hw {
@@ -11,10 +12,16 @@ namespace {
 
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
+sim::SimScene buildWorld(const SimStationOptions& options) {
+  sim::SimScene world = sim::buildScene(options.scene);
+  if (options.depthMount) sim::mountForDepth(world);
+  return world;
+}
+
 }  // namespace
 
 SimStation::SimStation(const SimStationOptions& options)
-    : options_(options), world_(sim::buildScene(options.scene)) {
+    : options_(options), world_(buildWorld(options)) {
   checkInput(options.fps > 0.0 && options.fps <= 120.0, "frame rate must lie in (0, 120] fps");
   checkInput(!options.cameraName.empty(), "the simulated camera needs a name");
   staticBuffers_ = sim::renderGeometry(world_.scene, world_.camera, world_.rig);

@@ -14,3 +14,7 @@ add_test(NAME hw/libusb_umockdev COMMAND ${UMOCKDEV_WRAPPER} $<TARGET_FILE:tst_h
 set_tests_properties(hw/libusb_umockdev PROPERTIES TIMEOUT 120)
 vigil_add_test(hw camera_sources SOURCES camera/tst_camera_sources.cpp DEPS vigil_hw opencv_imgcodecs opencv_videoio)
 vigil_add_test(hw camera_probe SOURCES camera/tst_camera_probe.cpp DEPS vigil_hw opencv_imgcodecs opencv_videoio)
+if(TARGET vigil_engine_planes)
+  vigil_add_test(hw kinect_depth SOURCES sim/tst_kinect_depth.cpp DEPS vigil_hw opencv_imgproc)
+  vigil_add_test(hw depth_sources SOURCES camera/tst_depth_sources.cpp DEPS vigil_hw opencv_imgcodecs)
+endif()

@@ -1,3 +1,6 @@
 if(TARGET vigil_engine_planes)
   vigil_add_test(engine planes SOURCES tst_planes.cpp DEPS vigil_engine opencv_imgcodecs)
 endif()
+if(TARGET vigil_engine_planes)
+  vigil_add_test(engine plane_checks SOURCES tst_plane_checks.cpp DEPS vigil_engine)
+endif()

@@ -22,6 +22,9 @@ struct SimStationOptions {
   double fps = 15.0;
   // The camera's name (FrameSource::name): the workstation keeps per-camera settings under it.
   std::string cameraName = "simulated station";
+  // Station only: the camera hangs where a Kinect-class depth sensor beside it sees the
+  // platform and the back wall within its 4 m (sim::mountForDepth), for a depth source.
+  bool depthMount = false;
   SimStationOptions() {
     scene.width = 640;
     scene.height = 480;
