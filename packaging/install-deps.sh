@@ -17,6 +17,8 @@ packages=(
   qt6-l10n-tools qt6-qpa-plugins qt6-translations-l10n libqt6opengl6-dev libgl-dev libxkbcommon-dev
   # vision and geometry
   libopencv-dev libeigen3-dev libpcl-dev
+  # the 3D view (widgets/depth): VTK 9 (its Qt-free modules) and Mesa's software OpenGL under Xvfb
+  libvtk9-dev libgl1-mesa-dri
   # devices, storage, crypto
   libusb-1.0-0-dev libsqlite3-dev sqlite3 libsodium-dev
   # parsing and serialisation

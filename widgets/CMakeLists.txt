@@ -40,3 +40,4 @@ set_target_properties(vigil_widgets PROPERTIES AUTOMOC ON)
 
 add_subdirectory(review)
 add_subdirectory(commissioning)
+add_subdirectory(depth)

@@ -7,7 +7,7 @@ if(NOT PCL_FOUND)
   return()
 endif()
 vigil_add_library(vigil_engine_planes
-  SOURCES plane_extraction.cpp plane_fit.cpp vp_agreement.cpp cloud_io.cpp
+  SOURCES plane_extraction.cpp plane_fit.cpp plane_outline.cpp vp_agreement.cpp cloud_io.cpp
   PUBLIC_DEPS vigil_engine_core Eigen3::Eigen
   PRIVATE_DEPS opencv_imgcodecs ${PCL_LIBRARIES})
 target_include_directories(vigil_engine_planes SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

@@ -92,6 +92,7 @@ PlaneResult extractPlanes(const std::vector<Eigen::Vector3f>& points, const Plan
   options.check();
   PlaneResult result;
   result.labels.assign(points.size(), -1);
+  result.regionLabels.assign(points.size(), -1);
   Soa free;
   free.reserve(static_cast<int>(points.size()));
   for (int i = 0; i < static_cast<int>(points.size()); ++i)
@@ -162,7 +163,8 @@ PlaneResult extractPlanes(const std::vector<Eigen::Vector3f>& points, const Plan
     Plane plane;
     plane.a = found[p].n.x(), plane.b = found[p].n.y(), plane.c = found[p].n.z(), plane.d = found[p].d;
     plane.inliers = static_cast<int>(members[p].size());
-    detail::splitRegions(points, members[p], options.regionGap, std::max(3, options.minInliers / 10), plane);
+    detail::splitRegions(points, members[p], options.regionGap, std::max(3, options.minInliers / 10), plane,
+                         result.regionLabels);
     result.planes.push_back(std::move(plane));
   }
   progress.report(1.0, "done");

@@ -196,7 +196,7 @@ std::vector<Candidate> refineJointly(const Soa& all, const std::vector<Candidate
 // Points in the same or in touching cells of a regionGap grid are joined, so parts closer
 // than the gap always join and parts more than 2√3 gaps apart never do.
 void splitRegions(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& members, double gap,
-                  int minRegion, Plane& plane) {
+                  int minRegion, Plane& plane, std::vector<int>& regionLabels) {
   std::unordered_map<std::int64_t, int> cellOf;  // cell key -> cell index
   std::vector<Eigen::Vector3i> cells;
   std::vector<int> cellOfPoint(members.size());
@@ -243,15 +243,26 @@ void splitRegions(const std::vector<Eigen::Vector3f>& points, const std::vector<
     r.centre += p;
     ++r.inliers;
   }
-  for (PlaneRegion& r : regions) {
+  std::vector<int> listed;  // indices into regions of the ones listed
+  for (std::size_t i = 0; i < regions.size(); ++i) {
+    PlaneRegion& r = regions[i];
     r.centre /= r.inliers;
-    if (r.inliers >= minRegion) plane.regions.push_back(r);
+    if (r.inliers >= minRegion) listed.push_back(static_cast<int>(i));
     else plane.fragmentPoints += r.inliers;
   }
-  std::sort(plane.regions.begin(), plane.regions.end(), [](const PlaneRegion& a, const PlaneRegion& b) {
+  std::sort(listed.begin(), listed.end(), [&](int i, int j) {
+    const PlaneRegion &a = regions[static_cast<std::size_t>(i)], &b = regions[static_cast<std::size_t>(j)];
     if (a.inliers != b.inliers) return a.inliers > b.inliers;
     return std::lexicographical_compare(a.centre.data(), a.centre.data() + 3, b.centre.data(), b.centre.data() + 3);
   });
+  std::vector<int> rank(regions.size(), -1);
+  for (std::size_t k = 0; k < listed.size(); ++k) {
+    rank[static_cast<std::size_t>(listed[k])] = static_cast<int>(k);
+    plane.regions.push_back(regions[static_cast<std::size_t>(listed[k])]);
+  }
+  for (std::size_t k = 0; k < members.size(); ++k)
+    regionLabels[static_cast<std::size_t>(members[k])] =
+        rank[static_cast<std::size_t>(regionOfRoot[static_cast<std::size_t>(find(cellOfPoint[k]))])];
 }
 
 }  // namespace vigil::planes::detail

@@ -76,8 +76,9 @@ void orient(Candidate& p);
 std::vector<Candidate> refineJointly(const Soa& all, const std::vector<Candidate>& planes, const Reach& reach,
                                      int minInliers);
 
-// The connected parts of the points `members` (indices into points) on a regionGap grid.
+// The connected parts of the points `members` (indices into points) on a regionGap grid;
+// regionLabels[member] = its region's index in plane.regions (-1: a fragment).
 void splitRegions(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& members, double gap,
-                  int minRegion, Plane& plane);
+                  int minRegion, Plane& plane, std::vector<int>& regionLabels);
 
 }  // namespace vigil::planes::detail

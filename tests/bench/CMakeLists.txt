@@ -23,3 +23,11 @@ if(TARGET vigil_gui AND TARGET vigil_qt_test_support)
   vigil_warnings(vigil_latency_probe)
   add_dependencies(bench vigil_latency_probe)
 endif()
+
+# The 3D view's redraw while turning (needs an X display with OpenGL: run under xvfb-run).
+if(TARGET vigil_widgets_cloud3d)
+  add_executable(vigil_bench_cloud_view bench_main.cpp bench_cloud_view.cpp)
+  target_link_libraries(vigil_bench_cloud_view PRIVATE vigil_widgets_cloud3d benchmark::benchmark opencv_core)
+  vigil_warnings(vigil_bench_cloud_view)
+  add_dependencies(bench vigil_bench_cloud_view)
+endif()

@@ -35,3 +35,15 @@ vigil_add_test(widgets zone_views SOURCES tst_zone_views.cpp
                DEPS vigil_widgets vigil_qt_test_support QT)
 vigil_add_test(widgets camera_strip SOURCES tst_camera_strip.cpp
                DEPS vigil_widgets vigil_qt_test_support Qt6::Test QT)
+
+# The VTK 3D view needs a real OpenGL context: under Xvfb (Mesa), on the xcb platform.
+find_program(XVFB_RUN xvfb-run)
+if(TARGET vigil_widgets_cloud3d AND XVFB_RUN)
+  add_executable(tst_widgets_cloud_view_3d tst_cloud_view_3d.cpp)
+  target_link_libraries(tst_widgets_cloud_view_3d PRIVATE vigil_widgets_cloud3d vigil_qt_test_support
+                        vigil_test_support GTest::gtest)
+  vigil_warnings(tst_widgets_cloud_view_3d)
+  add_test(NAME widgets/cloud_view_3d
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:tst_widgets_cloud_view_3d>)
+  set_tests_properties(widgets/cloud_view_3d PROPERTIES TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endif()

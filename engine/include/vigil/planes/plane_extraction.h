@@ -60,7 +60,16 @@ struct Plane {
 struct PlaneResult {
   std::vector<Plane> planes;  // in the order found (largest first, as RANSAC takes them)
   std::vector<int> labels;    // per input point: its plane's index, or -1
+  std::vector<int> regionLabels;  // per input point: its region's index in its plane, or -1
 };
+
+// The outline of a plane's region: the convex hull of its points, on the plane (metres, the
+// cloud's frame), counter-clockwise seen from the side the normal points to.
+struct RegionOutline {
+  int plane = -1, region = -1;
+  std::vector<Eigen::Vector3d> corners;
+};
+std::vector<RegionOutline> regionOutlines(const std::vector<Eigen::Vector3f>& points, const PlaneResult& result);
 
 // Non-finite points are never inliers (label -1). Throws InputError for bad options or
 // fewer than 3 finite points.

@@ -164,3 +164,35 @@ TEST(PlaneVpCheck, NoFloorNoVerticalVpAndBadIntrinsics) {
 }
 
 }  // namespace
+
+namespace {
+
+// Two table tops at one height, 1 m apart: two outlines on the plane, each the tops' square.
+TEST(PlaneOutlines, EachRegionGetsItsConvexHullOnThePlane) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(0.0f, 0.6f);
+  std::vector<Eigen::Vector3f> p;
+  for (int i = 0; i < 2000; ++i) p.emplace_back(-1.6f + u(rng), -0.5f, -2.0f - u(rng));
+  for (int i = 0; i < 1000; ++i) p.emplace_back(0.0f + u(rng), -0.5f, -2.0f - u(rng));
+  PlaneOptions o;
+  o.maxPlanes = 1;
+  const PlaneResult r = extractPlanes(p, o);
+  ASSERT_EQ(r.regionLabels.size(), p.size());
+  EXPECT_EQ(r.regionLabels[0], 0) << "the larger top is region 0";
+  EXPECT_EQ(r.regionLabels[2500], 1);
+  const std::vector<RegionOutline> outlines = regionOutlines(p, r);
+  ASSERT_EQ(outlines.size(), 2u);
+  for (const RegionOutline& o2 : outlines) {
+    EXPECT_GE(o2.corners.size(), 4u);
+    Eigen::AlignedBox3d box;
+    for (const Eigen::Vector3d& c : o2.corners) {
+      box.extend(c);
+      EXPECT_NEAR(c.y(), -0.5, 1e-3) << "on the plane";
+    }
+    EXPECT_NEAR(box.sizes().x(), 0.6, 0.02);
+    EXPECT_NEAR(box.sizes().z(), 0.6, 0.02);
+    EXPECT_NEAR(box.min().x(), o2.region == 0 ? -1.6 : 0.0, 0.02);
+  }
+}
+
+}  // namespace

@@ -1,0 +1,94 @@
+#pragma once
+// A 3D view of a point cloud and its planes, drawn by VTK (its Qt-free modules): Debian's
+// VTK 9.1 builds its own Qt widget for Qt 5 only, so VTK renders off-screen (its own OpenGL
+// context on the X display, Mesa under Xvfb) and the widget paints the picture. (Rendering
+// through vtkGenericOpenGLRenderWindow into a QOpenGLWidget was tried first: under Xvfb's
+// Mesa the blit into Qt's framebuffer left it unwritten.) VTK stays behind this header (only
+// cloud_view_3d.cpp includes it). Without an X display (the offscreen platform) it says so
+// instead of drawing.
+//
+// It draws what it is given (CloudScene: points with their colours, outlines, arrows, the
+// camera's frustum) and computes nothing. Mouse: left drag rotates, right or middle drag
+// pans, the wheel zooms; views from the camera, the top and the front. While dragging it
+// draws at most `reducedPoints` points so that the view keeps up on software OpenGL.
+
+#include <QColor>
+#include <QImage>
+#include <QWidget>
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace vigil::widgets {
+
+struct CloudScene {
+  using Point = std::array<float, 3>;
+  // Points in the depth camera's Vigil frame (x right, y up, z towards the viewer), metres,
+  // with one RGB colour each.
+  std::vector<Point> points;
+  std::vector<std::array<std::uint8_t, 3>> colours;
+  struct Polyline {
+    std::vector<Point> points;
+    bool closed = true;
+    QColor colour = Qt::white;
+  };
+  std::vector<Polyline> outlines;  // e.g. the planes' regions
+  struct Arrow {
+    Point origin{}, direction{};  // direction: unit
+    float length = 0.3f;
+    QColor colour = Qt::white;
+  };
+  std::vector<Arrow> arrows;  // e.g. the planes' normals, or needles
+  // The camera's frustum: its centre, then the four corners of the far rectangle in image
+  // order (top left, top right, bottom right, bottom left). Empty: none.
+  std::vector<Point> frustum;
+};
+
+enum class CloudViewpoint { Camera, Top, Front };
+
+class CloudView3D : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit CloudView3D(QWidget* parent = nullptr);
+  ~CloudView3D() override;
+
+  void setScene(const CloudScene& scene);
+  // Looks at the whole scene from that side; keeps the scene.
+  void setViewpoint(CloudViewpoint viewpoint);
+  CloudViewpoint viewpoint() const { return viewpoint_; }
+  // Turns the view about the scene's centre (degrees), as a left drag does.
+  void rotate(double azimuthDeg, double elevationDeg);
+  // True while the user drags: fewer points are drawn.
+  void setInteracting(bool on);
+  bool interacting() const { return interacting_; }
+  void setReducedPoints(int count);
+  // Points drawn in the last frame.
+  int drawnPoints() const { return drawnPoints_; }
+  // False without an X display to render on (then it shows a message instead).
+  bool renderingAvailable() const { return available_; }
+  // Renders now (if anything changed) and returns the picture, as painted.
+  QImage renderedImage();
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+
+ private:
+  struct Vtk;
+  std::unique_ptr<Vtk> vtk_;
+  CloudViewpoint viewpoint_ = CloudViewpoint::Camera;
+  bool interacting_ = false;
+  bool available_ = false;
+  bool dirty_ = true;
+  QImage image_;
+  int drawnPoints_ = 0;
+  QPoint lastMouse_;
+  Qt::MouseButton dragButton_ = Qt::NoButton;
+};
+
+}  // namespace vigil::widgets
