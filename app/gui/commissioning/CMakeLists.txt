@@ -8,8 +8,17 @@ vigil_add_library(vigil_gui_commissioning
     vp_check.h vp_check.cpp
     commissioning_window.h commissioning_window.cpp
     commissioning_demo.h commissioning_demo.cpp
+    depth_tab.h depth_tab.cpp
+    depth_scene.h depth_scene.cpp
   PUBLIC_DEPS vigil_gui_station_files vigil_widgets_commissioning vigil_widgets vigil_engine Qt6::Widgets
               Qt6::Concurrent
   PRIVATE_DEPS vigil_hw)
 target_include_directories(vigil_gui_commissioning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(vigil_gui_commissioning PROPERTIES AUTOMOC ON)
+# The Depth tab draws in 3D when the VTK view was built (widgets/depth).
+if(TARGET vigil_widgets_cloud3d)
+  target_link_libraries(vigil_gui_commissioning PUBLIC vigil_widgets_cloud3d)
+  target_compile_definitions(vigil_gui_commissioning PRIVATE VIGIL_HAVE_CLOUD_VIEW)
+else()
+  target_include_directories(vigil_gui_commissioning PRIVATE ${PROJECT_SOURCE_DIR}/widgets/include)
+endif()

@@ -1,5 +1,6 @@
 #include "commissioning_window.h"
 
+#include "depth_tab.h"
 #include "vp_check.h"
 #include "zone_editor.h"
 
@@ -16,9 +17,19 @@ CommissioningWindow::CommissioningWindow(QWidget* parent) : QWidget(parent, Qt::
   vps_ = new VpCheck(tabs_);
   tabs_->addTab(zones_, QString());
   tabs_->addTab(vps_, QString());
+  depth_ = new DepthTab(tabs_);
+  tabs_->addTab(depth_, QString());
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(6, 6, 6, 6);
   layout->addWidget(tabs_);
+  // The Depth tab checks the planes against the VPs the VP check detected.
+  connect(vps_, &VpCheck::detectionReady, depth_, [this] {
+    const std::optional<VpResult>& d = vps_->detection();
+    if (!d || !d->focal) return;
+    Eigen::Matrix3d K;
+    K << *d->focal, 0, (d->width - 1) / 2.0, 0, *d->focal, (d->height - 1) / 2.0, 0, 0, 1;
+    depth_->setColourCalibration(K, d->vps);
+  });
   connect(zones_, &ZoneEditor::saved, this, [this](const QString& file) { emit zonesSaved(camera_, file); });
   resize(1400, 850);
   retranslate();
@@ -27,6 +38,7 @@ CommissioningWindow::CommissioningWindow(QWidget* parent) : QWidget(parent, Qt::
 void CommissioningWindow::retranslate() {
   tabs_->setTabText(0, tr("Danger &zones"));
   tabs_->setTabText(1, tr("&Vanishing points"));
+  tabs_->setTabText(2, tr("&Depth"));
   setWindowTitle(camera_.isEmpty() ? tr("Vigil — commissioning") : tr("Vigil — commissioning %1").arg(camera_));
 }
 

@@ -10,6 +10,7 @@ class QTabWidget;
 
 namespace vigil::gui {
 
+class DepthTab;
 class VpCheck;
 class ZoneEditor;
 
@@ -27,6 +28,7 @@ class CommissioningWindow : public QWidget {
 
   ZoneEditor* zoneEditor() const { return zones_; }
   VpCheck* vpCheck() const { return vps_; }
+  DepthTab* depthTab() const { return depth_; }
   QTabWidget* tabs() const { return tabs_; }
 
  public slots:
@@ -46,6 +48,7 @@ class CommissioningWindow : public QWidget {
   QTabWidget* tabs_ = nullptr;
   ZoneEditor* zones_ = nullptr;
   VpCheck* vps_ = nullptr;
+  DepthTab* depth_ = nullptr;
 };
 
 }  // namespace vigil::gui

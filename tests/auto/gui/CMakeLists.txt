@@ -50,3 +50,16 @@ add_test(NAME gui/french_complete
 # Issue 17: a corrupt settings file set aside, no writable data folder named.
 vigil_add_test(gui startup_checks SOURCES tst_startup_checks.cpp
                DEPS vigil_gui vigil_qt_test_support QT)
+# The commissioning Depth tab: offscreen (the planes and the VP check as text), and under Xvfb
+# (xcb, Mesa) with the 3D view drawing.
+if(TARGET vigil_engine_planes)
+  vigil_add_test(gui depth_tab SOURCES tst_depth_tab.cpp
+                 DEPS vigil_gui_commissioning vigil_hw vigil_qt_test_support QT TIMEOUT 180)
+  find_program(XVFB_RUN xvfb-run)
+  if(TARGET vigil_widgets_cloud3d AND XVFB_RUN)
+    add_test(NAME gui/depth_tab_xvfb
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:tst_gui_depth_tab>)
+    set_tests_properties(gui/depth_tab_xvfb PROPERTIES TIMEOUT 180 ENVIRONMENT
+      "QT_QPA_PLATFORM=xcb;XDG_DATA_HOME=${CMAKE_BINARY_DIR}/test-data/gui_depth_tab_xvfb;VIGIL_DEPTH_SCREENSHOT=${CMAKE_CURRENT_BINARY_DIR}/depth_tab.png")
+  endif()
+endif()
