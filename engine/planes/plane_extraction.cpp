@@ -141,8 +141,23 @@ PlaneResult extractPlanes(const std::vector<Eigen::Vector3f>& points, const Plan
   // Points of a neighbouring plane near a corner lie within the threshold of both planes
   // and would tilt each least-squares fit towards the other: refit without them.
   if (options.refitCorners) found = detail::refineJointly(all, found, reach, options.minInliers);
-  // Labels as the sequential search takes them: each plane its free points within reach.
-  std::vector<std::vector<int>> members(found.size());
+  // A quantised depth map leaves the points of a plane that fall outside its band as planes
+  // parallel to it at its offset (its layers, 2-4 cm apart at 3 m for a Kinect): with
+  // mergeLayers each such plane becomes a layer of the first, and its points the first's.
+  std::vector<int> owner(found.size());
+  std::vector<Candidate> kept;
+  std::vector<bool> layered;
+  const double cosLayer = std::cos(M_PI / 180.0);
+  for (std::size_t j = 0; j < found.size(); ++j) {
+    owner[j] = -1;
+    for (std::size_t k = 0; k < kept.size() && options.mergeLayers && owner[j] < 0; ++k)
+      if (kept[k].n.dot(found[j].n) > cosLayer && std::abs(kept[k].d - found[j].d) < options.threshold)
+        owner[j] = static_cast<int>(k), layered[k] = true;
+    if (owner[j] < 0) owner[j] = static_cast<int>(kept.size()), kept.push_back(found[j]), layered.push_back(false);
+  }
+  // Labels as the sequential search takes them: each plane (or layer) its free points within
+  // reach.
+  std::vector<std::vector<int>> members(kept.size());
   std::vector<int> open;  // finite points not labelled yet
   open.reserve(points.size());
   for (int i = 0; i < static_cast<int>(points.size()); ++i)
@@ -150,18 +165,28 @@ PlaneResult extractPlanes(const std::vector<Eigen::Vector3f>& points, const Plan
   for (std::size_t p = 0; p < found.size(); ++p) {
     const Eigen::Vector3f n = found[p].n.cast<float>();
     const auto d = static_cast<float>(found[p].d), t = static_cast<float>(options.threshold);
-    std::size_t kept = 0;
+    std::size_t stay = 0;
     for (const int i : open) {
       if (std::abs(n.dot(points[static_cast<std::size_t>(i)]) + d) < t)
-        result.labels[static_cast<std::size_t>(i)] = static_cast<int>(p), members[p].push_back(i);
+        result.labels[static_cast<std::size_t>(i)] = owner[p], members[static_cast<std::size_t>(owner[p])].push_back(i);
       else
-        open[kept++] = i;
+        open[stay++] = i;
     }
-    open.resize(kept);
+    open.resize(stay);
   }
-  for (std::size_t p = 0; p < found.size(); ++p) {
+  for (std::size_t p = 0; p < kept.size(); ++p) {
+    if (layered[p] && members[p].size() >= 3) {  // the surface through all its layers
+      detail::PlaneSums sums;
+      sums.ref = -kept[p].d * kept[p].n;
+      for (const int i : members[p]) {
+        const Eigen::Vector3f& q = points[static_cast<std::size_t>(i)];
+        sums.add(q.x(), q.y(), q.z());
+      }
+      kept[p] = sums.plane();
+      detail::orient(kept[p]);
+    }
     Plane plane;
-    plane.a = found[p].n.x(), plane.b = found[p].n.y(), plane.c = found[p].n.z(), plane.d = found[p].d;
+    plane.a = kept[p].n.x(), plane.b = kept[p].n.y(), plane.c = kept[p].n.z(), plane.d = kept[p].d;
     plane.inliers = static_cast<int>(members[p].size());
     detail::splitRegions(points, members[p], options.regionGap, std::max(3, options.minInliers / 10), plane,
                          result.regionLabels);

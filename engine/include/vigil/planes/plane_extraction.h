@@ -34,6 +34,10 @@ struct PlaneOptions {
   // not pull the fit (PCL's normal-plane model). The cubes must be large against the noise
   // (a quantised far depth map has no useful normals at a few centimetres).
   double normalCell = 0.0;
+  // A plane found parallel (within 1°) to an earlier one at its offset (within the threshold)
+  // is a layer of it (a quantised depth map's steps): its points go to the earlier plane,
+  // refitted on all of them. Off: every layer is a plane of its own, as PCL finds them.
+  bool mergeLayers = true;
   double normalAngleDeg = 10.0;
   // Throws InputError naming the bad value.
   void check() const;

@@ -196,3 +196,35 @@ TEST(PlaneOutlines, EachRegionGetsItsConvexHullOnThePlane) {
 }
 
 }  // namespace
+
+namespace {
+
+// A floor seen through a quantised depth map: its points come in steps of 7 cm along the
+// view ray, so a 2 cm band holds only some of them and the rest look like parallel planes
+// at the floor's offset. Merged, the floor is one plane with all its points.
+TEST(PlaneLayers, AQuantisedFloorIsOnePlane) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  std::normal_distribution<float> noise(0.0f, 0.02f);
+  std::vector<Eigen::Vector3f> p;
+  for (int i = 0; i < 30000; ++i) {
+    // A point of the floor y = -1.5 seen along its ray, its depth rounded to 3 cm steps.
+    const Eigen::Vector3f onFloor(-2.0f + 4.0f * u(rng), -1.5f, -2.0f - 2.0f * u(rng));
+    const float depth = onFloor.norm() + noise(rng);
+    const float quantised = std::round(depth / 0.07f) * 0.07f;
+    p.push_back(onFloor.normalized() * quantised);
+  }
+  PlaneOptions o;
+  o.maxPlanes = 4;
+  o.minInliers = 500;
+  const PlaneResult merged = extractPlanes(p, o);
+  ASSERT_GE(merged.planes.size(), 1u);
+  EXPECT_EQ(merged.planes.size(), 1u) << "the layers are the floor's";
+  EXPECT_GT(merged.planes[0].inliers, 28000);
+  EXPECT_NEAR(merged.planes[0].d, 1.5, 0.01);
+  EXPECT_GT(merged.planes[0].b, 0.999);
+  o.mergeLayers = false;
+  EXPECT_GT(extractPlanes(p, o).planes.size(), 1u) << "unmerged, the layers are planes of their own";
+}
+
+}  // namespace
