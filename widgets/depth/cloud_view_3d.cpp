@@ -189,6 +189,9 @@ void CloudView3D::setScene(const CloudScene& scene) {
   v.arrows->GetPointData()->SetScalars(arrowColours);
   v.arrowActor->SetVisibility(!scene.arrows.empty());
   if (v.fullCount > 0) v.full->GetBounds(v.bounds);
+  for (const CloudScene::Point& p : scene.frustum)  // the camera is part of the picture
+    for (int a = 0; a < 3; ++a)
+      v.bounds[2 * a] = std::min<double>(v.bounds[2 * a], p[a]), v.bounds[2 * a + 1] = std::max<double>(v.bounds[2 * a + 1], p[a]);
   setViewpoint(viewpoint_);
 }
 

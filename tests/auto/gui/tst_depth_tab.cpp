@@ -69,7 +69,10 @@ TEST(DepthTab, TheStationsFloorConfirmsTheVerticalVpAndGivesTheHeight) {
     EXPECT_GT(tab.view()->drawnPoints(), 100000) << "the cloud is drawn";
   }
   if (const QByteArray path = qgetenv("VIGIL_DEPTH_SCREENSHOT"); !path.isEmpty()) {
-    if (tab.view()) tab.view()->rotate(-40, 25);  // a three-quarter view: the planes, their normals, the frustum
+    if (tab.view()) {  // a three-quarter view: the planes, their normals, the camera's frustum
+      tab.view()->setViewpoint(widgets::CloudViewpoint::Front);
+      tab.view()->rotate(35, 25);
+    }
     test::processEventsFor(300);
     EXPECT_TRUE(window.grab().save(QString::fromLocal8Bit(path), "PNG"));
   }
