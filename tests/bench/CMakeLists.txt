@@ -6,7 +6,7 @@ target_link_libraries(vigil_bench PRIVATE vigil_hw benchmark::benchmark opencv_c
 vigil_warnings(vigil_bench)
 # The planes against PCL's own RANSAC (the one other PCL translation unit).
 if(TARGET vigil_engine_planes)
-  target_sources(vigil_bench PRIVATE bench_planes.cpp)
+  target_sources(vigil_bench PRIVATE bench_planes.cpp bench_planes_depth.cpp)
   target_link_libraries(vigil_bench PRIVATE vigil_engine_planes ${PCL_LIBRARIES})
   target_include_directories(vigil_bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
   target_compile_definitions(vigil_bench PRIVATE ${PCL_DEFINITIONS})
@@ -22,4 +22,12 @@ if(TARGET vigil_gui AND TARGET vigil_qt_test_support)
                                                     GTest::gtest)
   vigil_warnings(vigil_latency_probe)
   add_dependencies(bench vigil_latency_probe)
+endif()
+
+# The 3D view's redraw while turning (needs an X display with OpenGL: run under xvfb-run).
+if(TARGET vigil_widgets_cloud3d)
+  add_executable(vigil_bench_cloud_view bench_main.cpp bench_cloud_view.cpp)
+  target_link_libraries(vigil_bench_cloud_view PRIVATE vigil_widgets_cloud3d benchmark::benchmark opencv_core)
+  vigil_warnings(vigil_bench_cloud_view)
+  add_dependencies(bench vigil_bench_cloud_view)
 endif()

@@ -3,6 +3,7 @@
 #include "calibration_tab.h"
 #include "camera_lights_tab.h"
 #include "station_document.h"
+#include "depth_tab.h"
 #include "vp_check.h"
 #include "zone_editor.h"
 
@@ -30,6 +31,8 @@ CommissioningWindow::CommissioningWindow(QWidget* parent) : QWidget(parent, Qt::
   tabs_->addTab(zones_, QString());
   tabs_->addTab(vps_, QString());
   tabs_->addTab(calibration_, QString());
+  depth_ = new DepthTab(tabs_);
+  tabs_->addTab(depth_, QString());
   undoButton_ = new QPushButton(this);
   redoButton_ = new QPushButton(this);
   saveButton_ = new QPushButton(this);
@@ -46,6 +49,14 @@ CommissioningWindow::CommissioningWindow(QWidget* parent) : QWidget(parent, Qt::
   layout->setContentsMargins(6, 6, 6, 6);
   layout->addWidget(tabs_);
   layout->addLayout(bar);
+  // The Depth tab checks the planes against the VPs the VP check detected.
+  connect(vps_, &VpCheck::detectionReady, depth_, [this] {
+    const std::optional<VpResult>& d = vps_->detection();
+    if (!d || !d->focal) return;
+    Eigen::Matrix3d K;
+    K << *d->focal, 0, (d->width - 1) / 2.0, 0, *d->focal, (d->height - 1) / 2.0, 0, 0, 1;
+    depth_->setColourCalibration(K, d->vps);
+  });
   connect(zones_, &ZoneEditor::saved, this, [this](const QString& file) { emit zonesSaved(camera_, file); });
   // The calibration works on the VP check's picture and its detection.
   connect(vps_, &VpCheck::detectionReady, this, [this] {
@@ -75,6 +86,7 @@ void CommissioningWindow::retranslate() {
   redoButton_->setText(tr("&Redo"));
   saveButton_->setText(tr("&Save station"));
   saveButton_->setToolTip(tr("Write the station file; every change goes into the audit trail"));
+  tabs_->setTabText(tabs_->indexOf(depth_), tr("&Depth"));
   setWindowTitle(camera_.isEmpty() ? tr("Vigil — commissioning") : tr("Vigil — commissioning %1").arg(camera_));
   updateStationBar();
 }

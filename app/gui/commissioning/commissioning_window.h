@@ -17,6 +17,7 @@ namespace vigil::gui {
 class CalibrationTab;
 class CameraLightsTab;
 class StationDocument;
+class DepthTab;
 class VpCheck;
 class ZoneEditor;
 
@@ -41,6 +42,7 @@ class CommissioningWindow : public QWidget {
   CalibrationTab* calibrationTab() const { return calibration_; }
   CameraLightsTab* cameraLightsTab() const { return cameraLights_; }
   QLabel* stationStatus() const { return stationStatus_; }
+  DepthTab* depthTab() const { return depth_; }
   QTabWidget* tabs() const { return tabs_; }
 
  public slots:
@@ -71,6 +73,7 @@ class CommissioningWindow : public QWidget {
   QLabel* stationStatus_ = nullptr;
   QString stationMessage_;
   bool stationError_ = false;
+  DepthTab* depth_ = nullptr;
 };
 
 }  // namespace vigil::gui

@@ -24,6 +24,21 @@ struct PlaneOptions {
   // inliers linked by steps shorter than `regionGap` metres form one region (steps longer
   // than 2√3 gaps never link).
   double regionGap = 0.1;
+  // After the search, refit each plane without the points it shares with a neighbouring
+  // plane near a corner (they tilt the least-squares fit towards that plane). Off: each plane
+  // keeps its own inliers' fit, as PCL's SACSegmentation does (for comparison).
+  bool refitCorners = true;
+  // Local normals (PCA of the points in cubes of normalCell metres; 0 = not used): a point
+  // counts for a plane only when its local normal lies within normalAngleDeg of the
+  // plane's, so a slice through a box's sides is no plane and a corner's other face does
+  // not pull the fit (PCL's normal-plane model). The cubes must be large against the noise
+  // (a quantised far depth map has no useful normals at a few centimetres).
+  double normalCell = 0.0;
+  // A plane found parallel (within 1°) to an earlier one at its offset (within the threshold)
+  // is a layer of it (a quantised depth map's steps): its points go to the earlier plane,
+  // refitted on all of them. Off: every layer is a plane of its own, as PCL finds them.
+  bool mergeLayers = true;
+  double normalAngleDeg = 10.0;
   // Throws InputError naming the bad value.
   void check() const;
 };
@@ -49,7 +64,16 @@ struct Plane {
 struct PlaneResult {
   std::vector<Plane> planes;  // in the order found (largest first, as RANSAC takes them)
   std::vector<int> labels;    // per input point: its plane's index, or -1
+  std::vector<int> regionLabels;  // per input point: its region's index in its plane, or -1
 };
+
+// The outline of a plane's region: the convex hull of its points, on the plane (metres, the
+// cloud's frame), counter-clockwise seen from the side the normal points to.
+struct RegionOutline {
+  int plane = -1, region = -1;
+  std::vector<Eigen::Vector3d> corners;
+};
+std::vector<RegionOutline> regionOutlines(const std::vector<Eigen::Vector3f>& points, const PlaneResult& result);
 
 // Non-finite points are never inliers (label -1). Throws InputError for bad options or
 // fewer than 3 finite points.

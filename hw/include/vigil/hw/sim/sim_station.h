@@ -29,6 +29,9 @@ struct SimStationOptions {
   // exposed: Frame::exposure is when it was handed over (as the OpenCV source stamps it).
   int deliveryDelayFrames = 0;  // 0..60
   int streamBuffer = 0;         // 0..600 frames
+  // Station only: the camera hangs where a Kinect-class depth sensor beside it sees the
+  // platform and the back wall within its 4 m (sim::mountForDepth), for a depth source.
+  bool depthMount = false;
   SimStationOptions() {
     scene.width = 640;
     scene.height = 480;
