@@ -1038,6 +1038,95 @@
         <source>The station is saved.</source>
         <translation>La station est enregistrée.</translation>
     </message>
+    <message>
+        <source>&amp;Depth</source>
+        <translation>&amp;Profondeur</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::gui::DepthTab</name>
+    <message>
+        <source>The depth camera&apos;s cloud, coloured by plane, with each region&apos;s outline and each plane&apos;s normal. Left drag turns the view, right drag moves it, the wheel zooms.</source>
+        <translation>Le nuage de la caméra de profondeur, coloré par plan, avec le contour de chaque région et la normale de chaque plan. Glisser avec le bouton gauche tourne la vue, avec le bouton droit la déplace, la molette zoome.</translation>
+    </message>
+    <message>
+        <source>&amp;Capture depth</source>
+        <translation>&amp;Capturer la profondeur</translation>
+    </message>
+    <message>
+        <source>From the ca&amp;mera</source>
+        <translation>Depuis la ca&amp;méra</translation>
+    </message>
+    <message>
+        <source>From the &amp;top</source>
+        <translation>Vue de &amp;dessus</translation>
+    </message>
+    <message>
+        <source>From the &amp;side</source>
+        <translation>Vue de c&amp;ôté</translation>
+    </message>
+    <message>
+        <source>This build has no 3D view (VTK was not found); the planes are listed on the right.</source>
+        <translation>Cette version n&apos;a pas de vue 3D (VTK introuvable) ; les plans sont listés à droite.</translation>
+    </message>
+    <message>
+        <source>This camera has no depth sensor.</source>
+        <translation>Cette caméra n&apos;a pas de capteur de profondeur.</translation>
+    </message>
+    <message>
+        <source>No depth frame yet: capture one.</source>
+        <translation>Pas encore d&apos;image de profondeur : capturez-en une.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;No depth:&lt;/b&gt; %1.</source>
+        <translation>&lt;b&gt;Pas de profondeur :&lt;/b&gt; %1.</translation>
+    </message>
+    <message>
+        <source>The colour analysis goes on without depth.</source>
+        <translation>L&apos;analyse couleur continue sans la profondeur.</translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;b&gt;%n plane(s)&lt;/b&gt; in %1 points:</source>
+        <translation>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;span style=&quot;color:%1&quot;&gt;■&lt;/span&gt; plane %2: %3 points, %n region(s), %4 m from the depth camera</source>
+        <translation>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No VPs of the colour camera to check the planes against (run the VP check first).</source>
+        <translation>Aucun point de fuite de la caméra couleur pour vérifier les plans (faites d&apos;abord la vérification des points de fuite).</translation>
+    </message>
+    <message>
+        <source>VP or calibration suspect</source>
+        <translation>Point de fuite ou calibration suspect</translation>
+    </message>
+    <message>
+        <source>No floor plane found: no camera height.</source>
+        <translation>Aucun plan de sol trouvé : pas de hauteur de caméra.</translation>
+    </message>
+    <message>
+        <source>Floor (plane %1) against the vertical VP: %2</source>
+        <translation>Sol (plan %1) contre le point de fuite vertical : %2</translation>
+    </message>
+    <message>
+        <source>Wall (plane %1) against VP %2: %3, %4 off vertical</source>
+        <translation>Mur (plan %1) contre le point de fuite %2 : %3, %4 hors de la verticale</translation>
+    </message>
+    <message>
+        <source>Wall (plane %1): %2 off vertical, no horizontal VP</source>
+        <translation>Mur (plan %1) : %2 hors de la verticale, aucun point de fuite horizontal</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Camera height above the floor: %1 m&lt;/b&gt; (the calibration&apos;s metric scale)</source>
+        <translation>&lt;b&gt;Hauteur de la caméra au-dessus du sol : %1 m&lt;/b&gt; (l&apos;échelle métrique de la calibration)</translation>
+    </message>
 </context>
 <context>
     <name>vigil::gui::FrameStudies</name>
@@ -2352,6 +2441,13 @@
     <message>
         <source>Camera view</source>
         <translation>Vue caméra</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::widgets::CloudView3D</name>
+    <message>
+        <source>The 3D view needs an X display with OpenGL.</source>
+        <translation>La vue 3D a besoin d&apos;un affichage X avec OpenGL.</translation>
     </message>
 </context>
 <context>
