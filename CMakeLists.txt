@@ -35,6 +35,8 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+# The incident store's PostgreSQL backend (issue 15); included only in engine/incidents/pg_backend.cpp.
+pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)
 find_package(SQLite3 REQUIRED)
 
 # PCL's config would find VTK, and Debian's VTK drags Qt 5 in: keep VTK out.

@@ -19,6 +19,8 @@ packages=(
   libopencv-dev libeigen3-dev libpcl-dev
   # devices, storage, crypto
   libusb-1.0-0-dev libsqlite3-dev sqlite3 libsodium-dev
+  # the incident store's PostgreSQL backend (libpq) and the server its tests start
+  libpq-dev postgresql postgresql-client
   # parsing and serialisation
   libcli11-dev nlohmann-json3-dev
   # tests and benchmarks; clang and its runtimes (libFuzzer, sanitizers) for the fuzz preset
@@ -30,6 +32,14 @@ packages=(
   dpkg-dev fakeroot file librsvg2-bin lintian appstream desktop-file-utils man-db
 )
 
+# The tests run the PostgreSQL server as this unprivileged user (the server refuses root).
+ensure_test_user() {
+  if ! id vigil-pgtest >/dev/null 2>&1; then
+    useradd --system --no-create-home --home-dir /nonexistent --shell /usr/sbin/nologin vigil-pgtest
+    echo "install-deps: created the user vigil-pgtest (for the PostgreSQL test server)"
+  fi
+}
+
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
@@ -38,6 +48,7 @@ for p in "${packages[@]}"; do
 done
 
 if [ ${#missing[@]} -eq 0 ]; then
+  ensure_test_user
   echo "install-deps: all ${#packages[@]} packages already installed"
   exit 0
 fi
@@ -45,4 +56,5 @@ fi
 echo "install-deps: installing ${#missing[@]} packages: ${missing[*]}"
 apt-get update -q
 apt-get install -y -q --no-install-recommends "${missing[@]}"
+ensure_test_user
 echo "install-deps: done"

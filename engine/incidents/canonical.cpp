@@ -1,7 +1,9 @@
 #include "canonical.h"
 
+#include <algorithm>
 #include <cstdio>
 
+#include "db.h"
 #include "vigil/incidents/sha256.h"
 
 namespace vigil::incidents::detail {
@@ -65,6 +67,43 @@ std::string recordColumns(sqlite3* db, const std::string& schema) {
 std::string rowSha256(sqlite3_stmt* stmt) {
   std::string text;
   for (const auto& [name, value] : canonicalRow(stmt)) text += name + "=" + value + "\n";
+  return sha256Hex(text);
+}
+
+std::string canonicalValue(const Value& v) {
+  switch (v.kind) {
+    case Value::Kind::Int:
+      return "i" + std::to_string(v.i);
+    case Value::Kind::Real: {
+      char buffer[40];
+      std::snprintf(buffer, sizeof buffer, "r%.17g", v.r);
+      return buffer;
+    }
+    case Value::Kind::Null:
+      return "n";
+    case Value::Kind::Blob:
+      return "b" + std::to_string(v.s.size()) + ":" + v.s;
+    case Value::Kind::Text:
+      break;
+  }
+  return "t" + std::to_string(v.s.size()) + ":" + v.s;
+}
+
+std::vector<std::pair<std::string, std::string>> canonicalRow(const Row& r) {
+  std::vector<std::pair<std::string, std::string>> row;
+  for (size_t c = 0; c < r.size(); ++c) {
+    std::string value = canonicalValue(r[c]);
+    if (r.name(c) == kAnalysisColumn && value == "t0:") continue;
+    row.emplace_back(r.name(c), std::move(value));
+  }
+  return row;
+}
+
+std::string rowSha256(const Row& r, bool exceptLast) {
+  std::string text;
+  const auto row = canonicalRow(r);
+  const size_t n = exceptLast && !row.empty() ? row.size() - 1 : row.size();
+  for (size_t c = 0; c < n; ++c) text += row[c].first + "=" + row[c].second + "\n";
   return sha256Hex(text);
 }
 

@@ -11,6 +11,9 @@
 
 namespace vigil::incidents::detail {
 
+struct Value;
+struct Row;
+
 // Columns of the incidents table covered by the record hash, in order.
 extern const char* const kRecordColumns;  // "id, time, operator, ..."
 // A column added after the first release (schema 3): hashed after the others, and only when
@@ -31,5 +34,11 @@ std::vector<std::pair<std::string, std::string>> canonicalRow(sqlite3_stmt* stmt
 
 // SHA-256 hex over "name=value\n" for every column of the current row.
 std::string rowSha256(sqlite3_stmt* stmt);
+
+// The same over the backend-neutral rows (db.h): identical text for identical values.
+std::string canonicalValue(const Value& value);
+std::vector<std::pair<std::string, std::string>> canonicalRow(const Row& row);
+// SHA-256 over "name=value\n" of every column (but the last one, e.g. the stored hash).
+std::string rowSha256(const Row& row, bool exceptLast = false);
 
 }  // namespace vigil::incidents::detail

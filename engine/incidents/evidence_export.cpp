@@ -23,6 +23,7 @@
 #include <set>
 
 #include "canonical.h"
+#include "db.h"
 #include "schema.h"
 #include "sqlite_db.h"
 #include "vigil/incidents/incident_store.h"
@@ -32,7 +33,10 @@
 namespace vigil::incidents {
 
 using detail::exec;
+using detail::Params;
+using detail::Row;
 using detail::Statement;
+using detail::Value;
 using detail::Transaction;
 
 namespace {
@@ -121,19 +125,16 @@ ExportResult IncidentStore::exportIncident(const Actor& actor, std::int64_t id, 
                                            const StationKey& key) {
   requireRole(actor, Role::Supervisor, "export evidence");
   {
-    Statement q(db_, "SELECT camera FROM incidents WHERE id = ?");
-    q.bind(1, id);
-    if (!q.step() || !maySee(actor, q.text(0))) throw InputError("no incident " + std::to_string(id));
+    Row q;
+    if (!db_->one("SELECT camera FROM incidents WHERE id = ?", {id}, q) || !maySee(actor, q.text(0)))
+      throw InputError("no incident " + std::to_string(id));
   }
   // Never export evidence that no longer matches its own hashes.
-  {
-    Statement q(db_, "SELECT name, data, sha256 FROM evidence WHERE incident_id = ?");
-    q.bind(1, id);
-    while (q.step())
-      if (sha256Hex(q.blob(1)) != q.text(2))
-        throw InputError("incident " + std::to_string(id) + ": evidence " + q.text(0) +
-                         " does not match its sha256 in the database; not exported");
-  }
+  db_->query("SELECT name, data, sha256 FROM evidence WHERE incident_id = ?", {id}, [id](const Row& q) {
+    if (sha256Hex(q.text(1)) != q.text(2))
+      throw InputError("incident " + std::to_string(id) + ": evidence " + q.text(0) +
+                       " does not match its sha256 in the database; not exported");
+  });
   checkInput(!outFile.empty(), "no output file given");
   if (!detail::createOwnerOnly(outFile))
     throw InputError(outFile + " already exists; an evidence file is never overwritten");
@@ -146,33 +147,28 @@ ExportResult IncidentStore::exportIncident(const Actor& actor, std::int64_t id, 
     sqlite3_busy_timeout(out.db, options_.busyTimeoutMs);
     exec(out.db, "PRAGMA journal_mode = DELETE; PRAGMA synchronous = FULL", "preparing the evidence file");
     exec(out.db, detail::kEvidenceTablesSql, "creating the evidence file's tables");
-    {
-      Statement a(out.db, "ATTACH DATABASE ? AS src");
-      a.bind(1, path_);
-      a.run();
-    }
     Transaction t(out.db);
-    const std::string record = detail::recordColumns(out.db, "src") + ", record_sha256";
-    {
-      Statement c(out.db, "INSERT INTO main.incidents (" + record + ") SELECT " + record +
-                              " FROM src.incidents WHERE id = ?");
-      c.bind(1, id);
-      c.run();
-    }
-    {
-      Statement c(out.db,
-                  "INSERT INTO main.evidence SELECT incident_id, name, format, width, height, data, sha256 "
-                  "FROM src.evidence WHERE incident_id = ?");
-      c.bind(1, id);
-      c.run();
-    }
-    {
-      Statement c(out.db,
-                  "INSERT INTO main.audit SELECT seq, time, actor, action, incident_id, detail, prev_sha256, "
-                  "sha256 FROM src.audit WHERE incident_id = ?");
-      c.bind(1, id);
-      c.run();
-    }
+    const auto target = detail::wrapSqlite(out.db, outFile);
+    // Every value is copied with its type (whichever backend it comes from): the hashes hold.
+    const std::string record = detail::recordColumns(*db_) + ", record_sha256";
+    auto copy = [&](const std::string& select, const std::string& table, bool blobLast6) {
+      db_->query(select, {id}, [&](const Row& r) {
+        Params p = r.values;
+        if (blobLast6) p[5] = Value::blob(p[5].s);
+        std::string marks;
+        for (size_t k = 0; k < p.size(); ++k) marks += k ? ", ?" : "?";
+        std::string columns;
+        for (size_t k = 0; k < r.size(); ++k) columns += (k ? ", " : "") + r.name(k);
+        target->run("INSERT INTO main." + table + " (" + columns + ") VALUES (" + marks + ")", p);
+      });
+    };
+    copy("SELECT " + record + " FROM incidents WHERE id = ?", "incidents", false);
+    copy("SELECT incident_id, name, format, width, height, data, sha256 FROM evidence WHERE incident_id = ?",
+         "evidence", true);
+    copy("SELECT seq, time, actor, action, incident_id, detail, prev_sha256, sha256 FROM audit WHERE incident_id = ? "
+         "ORDER BY seq",
+         "audit", false);
+    const std::string outRecord = detail::recordColumns(out.db) + ", record_sha256";
     // The manifest describes what is in the file now.
     nlohmann::json manifest = {{"format", kFormat},
                                {"incident", id},
@@ -181,7 +177,7 @@ ExportResult IncidentStore::exportIncident(const Actor& actor, std::int64_t id, 
                                {"station_public_key", toHex(reinterpret_cast<const unsigned char*>(key.publicKey().data()), key.publicKey().size())},
                                {"pdf_report", "made by the app layer (not part of this file)"}};
     {
-      Statement q(out.db, "SELECT " + record + " FROM main.incidents");
+      Statement q(out.db, "SELECT " + outRecord + " FROM main.incidents");
       if (!q.step()) throw std::runtime_error("the incident vanished during export");
       const auto row = detail::canonicalRow(q.raw());
       nlohmann::json fields = nlohmann::json::object();
@@ -218,7 +214,6 @@ ExportResult IncidentStore::exportIncident(const Actor& actor, std::int64_t id, 
       m.run();
     }
     t.commit();
-    exec(out.db, "DETACH DATABASE src", "closing the source");
     exec(out.db, "VACUUM", "compacting the evidence file");
     sqlite3_close(out.db);
     out.db = nullptr;
@@ -230,7 +225,7 @@ ExportResult IncidentStore::exportIncident(const Actor& actor, std::int64_t id, 
     ::unlink((outFile + "-journal").c_str());
     throw;
   }
-  Transaction t(db_);
+  detail::Tx t(*db_);
   appendAudit(actor.name(), "export", id,
               "file " + outFile + "; manifest sha256 " + result.manifestSha256 + "; station key " +
                   result.stationKeyFingerprint);
@@ -359,6 +354,13 @@ VerifyReport verifyEvidence(sqlite3* db) {
 }  // namespace
 
 VerifyReport verifyFile(const std::string& path) {
+  if (detail::isPostgresUri(path)) {
+    StoreOptions options;
+    options.migrateUpTo = 0;  // verifying never migrates
+    IncidentStore store(path, options);
+    if (store.schemaVersion() == 0) throw SchemaError(store.displayName() + " holds no Vigil incident log");
+    return store.verify();
+  }
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) throw InputError("no such file: " + path);
   if (!S_ISREG(st.st_mode)) throw InputError(path + " is not a regular file");
@@ -403,7 +405,7 @@ VerifyReport verifyFile(const std::string& path) {
       const int version = detail::schemaVersion(c.db);
       if (version > IncidentStore::kSchemaVersion)
         throw SchemaError(path + " has schema version " + std::to_string(version) + ", newer than this Vigil");
-      return detail::verifyDatabase(c.db);
+      return detail::verifyDatabase(*detail::wrapSqlite(c.db, path));
     }
   } catch (const SchemaError&) {
     throw;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "canonical.h"
+#include "db.h"
 #include "sqlite_db.h"
 #include "vigil/incidents/sha256.h"
 
@@ -177,10 +178,14 @@ std::string integrityCheck(sqlite3* db) {
   return q.step() ? q.text(0) : std::string("no answer");
 }
 
-VerifyReport verifyDatabase(sqlite3* db) {
+std::string recordColumns(Db& db) {
+  return std::string(kRecordColumns) + (db.hasAnalysisColumn() ? std::string(", ") + kAnalysisColumn : "");
+}
+
+VerifyReport verifyDatabase(Db& db) {
   VerifyReport report;
   report.kind = "incident database";
-  const std::string integrity = integrityCheck(db);
+  const std::string integrity = db.integrityCheck();
   if (integrity != "ok") report.problems.push_back("database: integrity check failed: " + integrity);
 
   // The audit chain: every row's hash, its link to the previous row, no gap in seq. The
@@ -188,23 +193,15 @@ VerifyReport verifyDatabase(sqlite3* db) {
   std::map<std::int64_t, std::string> recordInAudit;
   std::map<std::pair<std::int64_t, std::string>, std::string> blobInAudit;
   {
-    Statement q(db, std::string("SELECT ") + kAuditColumns + ", sha256 FROM audit ORDER BY seq");
     std::string prev(64, '0');
     std::int64_t expected = 1;
-    while (q.step()) {
+    db.query(std::string("SELECT ") + kAuditColumns + ", sha256 FROM audit ORDER BY seq", {}, [&](const Row& q) {
       ++report.auditRows;
       const std::int64_t seq = q.integer(0);
       if (seq != expected)
         report.problems.push_back("audit: rows " + std::to_string(expected) + ".." + std::to_string(seq - 1) + " are missing");
       expected = seq + 1;
-      std::string content;
-      {
-        // rowSha256 over the audit columns only (the statement has sha256 last).
-        std::string text;
-        const auto row = canonicalRow(q.raw());
-        for (size_t c = 0; c + 1 < row.size(); ++c) text += row[c].first + "=" + row[c].second + "\n";
-        content = sha256Hex(text);
-      }
+      const std::string content = rowSha256(q, true);
       const std::string stored = q.text(7);
       if (content != stored) report.problems.push_back("audit row " + std::to_string(seq) + ": content does not match its sha256");
       if (q.text(6) != prev) report.problems.push_back("audit row " + std::to_string(seq) + ": prev_sha256 does not match row " + std::to_string(seq - 1));
@@ -213,7 +210,7 @@ VerifyReport verifyDatabase(sqlite3* db) {
         // Details of rows about an incident's content start with "record=<sha256>"; the
         // "create" row goes on with "evidence=name:sha256,...;".
         const std::int64_t id = q.integer(4);
-        const std::string d = q.text(5);
+        const std::string& d = q.text(5);
         if (d.rfind("record=", 0) == 0 && d.size() >= 71) recordInAudit[id] = d.substr(7, 64);
         const size_t e = d.find(" evidence=");
         if (q.text(3) == "create" && e != std::string::npos) {
@@ -226,41 +223,32 @@ VerifyReport verifyDatabase(sqlite3* db) {
           }
         }
       }
-    }
+    });
   }
-  {
-    Statement q(db, "SELECT " + recordColumns(db) + ", record_sha256 FROM incidents ORDER BY id");
-    while (q.step()) {
-      ++report.incidents;
-      const std::int64_t id = q.integer(0);
-      std::string text;
-      const auto row = canonicalRow(q.raw());
-      for (size_t c = 0; c + 1 < row.size(); ++c) text += row[c].first + "=" + row[c].second + "\n";
-      const std::string hash = sha256Hex(text);
-      const std::string stored = q.text(sqlite3_column_count(q.raw()) - 1);
-      if (hash != stored) report.problems.push_back("incident " + std::to_string(id) + ": record does not match its sha256");
-      const auto a = recordInAudit.find(id);
-      if (a == recordInAudit.end())
-        report.problems.push_back("incident " + std::to_string(id) + ": no audit row records its creation");
-      else if (a->second != stored)
-        report.problems.push_back("incident " + std::to_string(id) + ": record sha256 differs from the one the audit trail recorded");
-    }
-  }
-  {
-    Statement q(db, "SELECT incident_id, name, data, sha256 FROM evidence ORDER BY incident_id, name");
-    while (q.step()) {
-      ++report.blobs;
-      const std::int64_t id = q.integer(0);
-      const std::string name = q.text(1);
-      const std::string hash = sha256Hex(q.blob(2));
-      const std::string stored = q.text(3);
-      const std::string where = "incident " + std::to_string(id) + ": evidence " + name;
-      if (hash != stored) report.problems.push_back(where + " does not match its sha256");
-      const auto a = blobInAudit.find({id, name});
-      if (a == blobInAudit.end() || a->second != stored)
-        report.problems.push_back(where + ": sha256 differs from the one the audit trail recorded");
-    }
-  }
+  db.query("SELECT " + recordColumns(db) + ", record_sha256 FROM incidents ORDER BY id", {}, [&](const Row& q) {
+    ++report.incidents;
+    const std::int64_t id = q.integer(0);
+    const std::string hash = rowSha256(q, true);
+    const std::string& stored = q.text(q.size() - 1);
+    if (hash != stored) report.problems.push_back("incident " + std::to_string(id) + ": record does not match its sha256");
+    const auto a = recordInAudit.find(id);
+    if (a == recordInAudit.end())
+      report.problems.push_back("incident " + std::to_string(id) + ": no audit row records its creation");
+    else if (a->second != stored)
+      report.problems.push_back("incident " + std::to_string(id) + ": record sha256 differs from the one the audit trail recorded");
+  });
+  db.query("SELECT incident_id, name, data, sha256 FROM evidence ORDER BY incident_id, name", {}, [&](const Row& q) {
+    ++report.blobs;
+    const std::int64_t id = q.integer(0);
+    const std::string& name = q.text(1);
+    const std::string hash = sha256Hex(q.text(2));
+    const std::string& stored = q.text(3);
+    const std::string where = "incident " + std::to_string(id) + ": evidence " + name;
+    if (hash != stored) report.problems.push_back(where + " does not match its sha256");
+    const auto a = blobInAudit.find({id, name});
+    if (a == blobInAudit.end() || a->second != stored)
+      report.problems.push_back(where + ": sha256 differs from the one the audit trail recorded");
+  });
   return report;
 }
 

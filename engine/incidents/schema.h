@@ -23,7 +23,11 @@ int schemaVersion(sqlite3* db);
 // First line of PRAGMA integrity_check ("ok" when sound).
 std::string integrityCheck(sqlite3* db);
 
+class Db;
+// kRecordColumns, plus the analysis column when the incidents table has it.
+std::string recordColumns(Db& db);
+
 // Record hashes, blob hashes, the audit chain and the hashes the audit rows recorded.
-VerifyReport verifyDatabase(sqlite3* db);
+VerifyReport verifyDatabase(Db& db);
 
 }  // namespace vigil::incidents::detail

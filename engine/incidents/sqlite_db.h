@@ -70,3 +70,10 @@ class Transaction {
 bool createOwnerOnly(const std::string& path);
 
 }  // namespace vigil::incidents::detail
+
+#include <memory>
+namespace vigil::incidents::detail {
+class Db;
+// The store's database interface over a connection the caller keeps and closes.
+std::unique_ptr<Db> wrapSqlite(sqlite3* db, const std::string& path);
+}  // namespace vigil::incidents::detail

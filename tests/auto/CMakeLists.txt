@@ -2,6 +2,11 @@
 add_library(vigil_test_support STATIC support/test_main.cpp support/temp_dir.cpp)
 target_include_directories(vigil_test_support PUBLIC support)
 target_link_libraries(vigil_test_support PUBLIC GTest::gtest)
+# The PostgreSQL server of the suites that run against both incident-store backends.
+add_library(vigil_test_pg STATIC support/pg_test_server.cpp)
+target_include_directories(vigil_test_pg PUBLIC support)
+target_compile_definitions(vigil_test_pg PRIVATE
+  VIGIL_PG_TEST_SERVER="${PROJECT_SOURCE_DIR}/tests/pg/pg_test_server.sh")
 
 add_subdirectory(engine)
 add_subdirectory(hw)

@@ -1,5 +1,5 @@
 #pragma once
-// The incident log on SQLite (SPEC "Incident log", issue 7).
+// The incident log on SQLite or PostgreSQL (SPEC "Incident log", issues 7 and 15).
 //
 // - One database file, created owner-only (mode 600) before SQLite opens it; WAL,
 //   synchronous=FULL, foreign keys on, a busy timeout. Versioned migrations in a
@@ -19,6 +19,10 @@
 // - Passwords: Argon2id (crypto_pwhash_str, interactive limits), 8 to 4096 characters and
 //   not the user's name; an account locks after kMaxFailedLogins consecutive failures until
 //   an admin sets a new password. Logins and failed logins are audited with the workstation.
+// - PostgreSQL (a "postgresql://" URI): the same tables, hashes and behaviour; the server
+//   also enforces roles (database roles vigil_workstation / vigil_supervisor / vigil_admin),
+//   audit appends are serialised by an advisory lock, new incidents are announced with
+//   NOTIFY vigil_incidents.
 
 #include <cstdint>
 #include <functional>
@@ -30,9 +34,12 @@
 #include "vigil/incidents/incident.h"
 #include "vigil/incidents/store_errors.h"
 
-struct sqlite3;
-
 namespace vigil::incidents {
+
+namespace detail {
+class Db;
+struct StoreAccess;
+}  // namespace detail
 
 class IncidentStore;
 class StationKey;
@@ -90,15 +97,22 @@ class IncidentStore {
   static constexpr int kSchemaVersion = 3;
   static constexpr int kMaxFailedLogins = 5;
 
-  // Opens (creating, mode 600) the database and migrates it. Throws SchemaError for a file
-  // that is not a Vigil database or comes from a newer schema, OutputError when it cannot
-  // be created.
-  explicit IncidentStore(const std::string& path, StoreOptions options = {});
+  // Opens the log and migrates it: a file path (SQLite, created mode 600) or a libpq
+  // connection URI "postgresql://..." (PostgreSQL; multi-host URIs and
+  // target_session_attrs=read-write as libpq has them). Throws SchemaError for a database
+  // that is not a Vigil log or comes from a newer schema, OutputError when it cannot be
+  // created, StoreUnreachableError when the server cannot be reached, AuthError when the
+  // server refuses the login, InputError for a malformed URI.
+  explicit IncidentStore(const std::string& location, StoreOptions options = {});
   ~IncidentStore();
   IncidentStore(const IncidentStore&) = delete;
   IncidentStore& operator=(const IncidentStore&) = delete;
 
+  // The file path or URI as given.
   const std::string& path() const { return path_; }
+  // For messages and reports: the file path, or the URI without its password.
+  std::string displayName() const;
+  bool isPostgres() const;
   int schemaVersion() const;
   // UTC now from the store's clock.
   std::string now() const;
@@ -159,7 +173,14 @@ class IncidentStore {
   VerifyReport verify() const;
 
   // Page quota of this connection (PRAGMA max_page_count), e.g. to simulate a full disk.
+  // SQLite only (InputError on PostgreSQL).
   void setMaxPageCount(std::int64_t pages);
+
+  // ---- live changes (PostgreSQL LISTEN/NOTIFY; SQLite: none)
+  // A socket that becomes readable when another connection commits an incident (-1: this
+  // backend cannot tell), and the ids committed since the last call.
+  int changeSocket();
+  std::vector<std::int64_t> takeChanges();
 
  private:
   void requireActor(const Actor& actor) const;
@@ -167,16 +188,19 @@ class IncidentStore {
   bool maySee(const Actor& actor, const std::string& camera) const;
   void appendAudit(const std::string& actor, const std::string& action,
                    std::optional<std::int64_t> incidentId, const std::string& detail);
-  void rehashRecord(std::int64_t id);
+  // Recomputes and stores the record hash of incident id; returns it.
+  std::string rehashRecord(std::int64_t id);
 
+  friend struct detail::StoreAccess;
   std::string path_;
   StoreOptions options_;
-  sqlite3* db_ = nullptr;
+  std::unique_ptr<detail::Db> db_;
 };
 
 // Checks a file given to `incidents verify`: an evidence file (signature, manifest, every
 // hash) or an incident database (as IncidentStore::verify). Opens it read-only; throws
-// SchemaError when it is neither (not SQLite, truncated, another schema).
+// SchemaError when it is neither (not SQLite, truncated, another schema). A
+// "postgresql://" URI is verified as IncidentStore::verify on that server (read only).
 VerifyReport verifyFile(const std::string& path);
 
 }  // namespace vigil::incidents

@@ -39,4 +39,11 @@ class StoreBusyError : public OutputError {
   using OutputError::OutputError;
 };
 
+// The database server cannot be reached (down, network, wrong host). Nothing was written;
+// a workstation keeps logging into its local spool meanwhile.
+class StoreUnreachableError : public OutputError {
+ public:
+  using OutputError::OutputError;
+};
+
 }  // namespace vigil::incidents

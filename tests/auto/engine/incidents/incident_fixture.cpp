@@ -66,3 +66,76 @@ void writeFileBytes(const std::string& path, const std::string& bytes) {
 }
 
 }  // namespace vigil::test
+
+// ---- both backends
+
+#include <libpq-fe.h>
+
+#include "pg_test_server.h"
+#include "temp_dir.h"
+
+namespace vigil::test {
+
+std::string backendName(Backend backend) { return backend == Backend::Sqlite ? "sqlite" : "postgresql"; }
+
+std::string newLog(Backend backend, const TempDir& dir, const std::string& file) {
+  if (backend == Backend::Sqlite) return dir.file(file);
+  return PgTestServer::instance().createDatabase();
+}
+
+RawLog::RawLog(Backend backend, const std::string& location) : backend_(backend) {
+  if (backend == Backend::Sqlite) {
+    sqlite_ = std::make_unique<RawDb>(location);
+    return;
+  }
+  PGconn* c = PQconnectdb(location.c_str());
+  if (PQstatus(c) != CONNECTION_OK) {
+    const std::string m = PQerrorMessage(c);
+    PQfinish(c);
+    throw std::runtime_error("cannot connect: " + m);
+  }
+  PQsetNoticeProcessor(c, [](void*, const char*) {}, nullptr);
+  pg_ = c;
+}
+
+RawLog::~RawLog() {
+  if (pg_) PQfinish(static_cast<PGconn*>(pg_));
+}
+
+RawLog::Result RawLog::exec(const std::string& sql) {
+  if (sqlite_) {
+    const int rc = sqlite_->exec(sql);
+    error_ = sqlite_->errmsg();
+    return rc == SQLITE_OK ? Ok : (rc & 0xff) == SQLITE_CONSTRAINT ? Refused : Failed;
+  }
+  PGresult* r = PQexec(static_cast<PGconn*>(pg_), sql.c_str());
+  const ExecStatusType st = PQresultStatus(r);
+  Result result = Ok;
+  error_.clear();
+  if (st != PGRES_COMMAND_OK && st != PGRES_TUPLES_OK) {
+    error_ = PQresultErrorMessage(r);
+    const char* s = PQresultErrorField(r, PG_DIAG_SQLSTATE);
+    const std::string state = s ? s : "";
+    result = state == "P0001" || state == "42501" || state.rfind("23", 0) == 0 ? Refused : Failed;
+  }
+  PQclear(r);
+  return result;
+}
+
+long long RawLog::scalar(const std::string& sql) {
+  if (sqlite_) return sqlite_->scalar(sql);
+  PGresult* r = PQexec(static_cast<PGconn*>(pg_), sql.c_str());
+  long long value = -1;
+  if (PQresultStatus(r) == PGRES_TUPLES_OK && PQntuples(r) > 0 && !PQgetisnull(r, 0, 0)) {
+    const std::string v = PQgetvalue(r, 0, 0);
+    value = v == "t" ? 1 : v == "f" ? 0 : std::atoll(v.c_str());
+  } else if (PQresultStatus(r) != PGRES_TUPLES_OK) {
+    const std::string m = PQresultErrorMessage(r);
+    PQclear(r);
+    throw std::runtime_error(m);
+  }
+  PQclear(r);
+  return value;
+}
+
+}  // namespace vigil::test

@@ -2,6 +2,7 @@
 // Shared helpers of the incident store tests: small synthetic incidents, raw SQLite access.
 #include <sqlite3.h>
 
+#include <memory>
 #include <string>
 
 #include "vigil/incidents/incident_store.h"
@@ -28,5 +29,38 @@ std::string readFileBytes(const std::string& path);
 void writeFileBytes(const std::string& path, const std::string& bytes);
 
 constexpr const char* kPassword = "correct horse battery";
+
+}  // namespace vigil::test
+
+namespace vigil::test {
+
+class TempDir;
+
+// The two backends the whole store suite runs against.
+enum class Backend { Sqlite, Postgres };
+std::string backendName(Backend backend);
+
+// A place for a new, empty incident log: a file in dir (SQLite) or a fresh database on the
+// test program's PostgreSQL server (its URI, as the database owner).
+std::string newLog(Backend backend, const TempDir& dir, const std::string& file = "log.db");
+
+// Raw SQL on a log with the owner's rights, for tampering and locking (one session, kept).
+class RawLog {
+ public:
+  enum Result { Ok, Refused, Failed };  // Refused: a constraint, trigger or privilege said no
+  RawLog(Backend backend, const std::string& location);
+  ~RawLog();
+  RawLog(const RawLog&) = delete;
+  RawLog& operator=(const RawLog&) = delete;
+  Result exec(const std::string& sql);
+  std::string errmsg() const { return error_; }
+  long long scalar(const std::string& sql);
+
+ private:
+  Backend backend_;
+  std::unique_ptr<RawDb> sqlite_;
+  void* pg_ = nullptr;
+  std::string error_;
+};
 
 }  // namespace vigil::test

@@ -1,6 +1,7 @@
 // The incident store: schema and migrations, file mode, roles enforced in the store,
 // lock-out, hostile strings, hash chain and append-only audit, full disk, locked database,
-// retention.
+// retention. Every test runs on both backends: SQLite and PostgreSQL (a server of this test
+// program, tests/pg/pg_test_server.sh).
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
@@ -13,7 +14,9 @@
 using namespace vigil::incidents;
 using vigil::test::kPassword;
 using vigil::test::makeIncident;
+using vigil::test::Backend;
 using vigil::test::RawDb;
+using vigil::test::RawLog;
 using vigil::test::TempDir;
 
 namespace {
@@ -41,29 +44,51 @@ struct Station {
   IncidentStore store;
 };
 
+class Store : public ::testing::TestWithParam<Backend> {
+ protected:
+  bool pg() const { return GetParam() == Backend::Postgres; }
+  std::string newLog(const TempDir& dir, const std::string& file = "log.db") const {
+    return vigil::test::newLog(GetParam(), dir, file);
+  }
+  // The SQL for this backend.
+  std::string sql(const std::string& sqlite, const std::string& postgres) const { return pg() ? postgres : sqlite; }
+};
+
 }  // namespace
 
-TEST(IncidentStore, NewDatabaseIsOwnerOnlyWalAndCurrentSchema) {
+TEST_P(Store, NewDatabaseIsOwnerOnlyWalAndCurrentSchema) {
   TempDir dir;
-  const std::string path = dir.file("log.db");
+  const std::string path = newLog(dir);
   ::umask(022);
   {
     Station s(path);
     s.store.insert(s.as("op"), makeIncident(1));
     EXPECT_EQ(s.store.schemaVersion(), IncidentStore::kSchemaVersion);
-    EXPECT_EQ(fileMode(path), 0600);
-    EXPECT_EQ(fileMode(path + "-wal"), 0600);
+    EXPECT_EQ(s.store.isPostgres(), pg());
+    if (!pg()) {
+      EXPECT_EQ(fileMode(path), 0600);
+      EXPECT_EQ(fileMode(path + "-wal"), 0600);
+    }
   }
-  RawDb raw(path);
-  EXPECT_EQ(raw.scalar("SELECT journal_mode = 'wal' FROM pragma_journal_mode"), 1);
+  RawLog raw(GetParam(), path);
   EXPECT_EQ(raw.scalar("SELECT max(version) FROM schema_version"), IncidentStore::kSchemaVersion);
+  if (pg()) {
+    // Owner-only on a server: no right for PUBLIC; workstations insert and read, never change.
+    EXPECT_EQ(raw.scalar("SELECT has_table_privilege('public', 'incidents', 'SELECT')"), 0);
+    EXPECT_EQ(raw.scalar("SELECT has_table_privilege('vigil_workstation', 'incidents', 'INSERT')"), 1);
+    EXPECT_EQ(raw.scalar("SELECT has_table_privilege('vigil_workstation', 'incidents', 'UPDATE')"), 0);
+    EXPECT_EQ(raw.scalar("SELECT has_table_privilege('vigil_workstation', 'audit', 'DELETE')"), 0);
+    EXPECT_EQ(raw.scalar("SELECT count(*) FROM pg_indexes WHERE tablename = 'incidents'"), 5);  // pkey + 4 filters
+    return;
+  }
+  EXPECT_EQ(raw.scalar("SELECT journal_mode = 'wal' FROM pragma_journal_mode"), 1);
   EXPECT_EQ(raw.scalar("SELECT auto_vacuum FROM pragma_auto_vacuum"), 2);  // incremental
   EXPECT_EQ(raw.scalar("SELECT page_size FROM pragma_page_size"), 65536);
 }
 
-TEST(IncidentStore, MigratesAnOlderSchemaKeepingItsData) {
+TEST_P(Store, MigratesAnOlderSchemaKeepingItsData) {
   TempDir dir;
-  const std::string path = dir.file("log.db");
+  const std::string path = newLog(dir);
   {
     StoreOptions v1;
     v1.migrateUpTo = 1;
@@ -72,35 +97,60 @@ TEST(IncidentStore, MigratesAnOlderSchemaKeepingItsData) {
     old.bootstrapUser("root", Role::Admin, kPassword);
   }
   {
-    RawDb raw(path);
-    EXPECT_EQ(raw.scalar("SELECT count(*) FROM pragma_table_info('users') WHERE name = 'cameras'"), 0);
+    RawLog raw(GetParam(), path);
+    EXPECT_EQ(raw.scalar(sql("SELECT count(*) FROM pragma_table_info('users') WHERE name = 'cameras'",
+                             "SELECT count(*) FROM information_schema.columns WHERE table_name = 'users' "
+                             "AND column_name = 'cameras'")),
+              0);
   }
   IncidentStore store(path);
   EXPECT_EQ(store.schemaVersion(), IncidentStore::kSchemaVersion);
   Actor root = store.login("root", kPassword);  // the v1 user survived; v2 reads cameras
   EXPECT_EQ(root.role(), Role::Admin);
-  RawDb raw(path);
+  RawLog raw(GetParam(), path);
   EXPECT_EQ(raw.scalar("SELECT count(*) FROM schema_version"), IncidentStore::kSchemaVersion);
-  EXPECT_EQ(raw.scalar("SELECT count(*) FROM sqlite_master WHERE name = 'incidents_camera_time'"), 1);
+  EXPECT_EQ(raw.scalar(sql("SELECT count(*) FROM sqlite_master WHERE name = 'incidents_camera_time'",
+                           "SELECT count(*) FROM pg_indexes WHERE indexname = 'incidents_camera_time'")),
+            1);
 }
 
-TEST(IncidentStore, RefusesNewerSchemaAndForeignFilesWithoutChangingThem) {
+TEST_P(Store, RefusesNewerSchemaAndForeignFilesWithoutChangingThem) {
   TempDir dir;
-  const std::string path = dir.file("log.db");
+  const std::string path = newLog(dir);
   { Station s(path); }
   {
-    RawDb raw(path);
-    ASSERT_EQ(raw.exec("INSERT INTO schema_version VALUES (99, 'future')"), SQLITE_OK);
-    raw.exec("PRAGMA wal_checkpoint(TRUNCATE)");
+    RawLog raw(GetParam(), path);
+    ASSERT_EQ(raw.exec("INSERT INTO schema_version VALUES (99, 'future')"), RawLog::Ok);
+    if (!pg()) raw.exec("PRAGMA wal_checkpoint(TRUNCATE)");
   }
-  const std::string before = vigil::test::readFileBytes(path);
+  const auto state = [&] {
+    if (!pg()) return vigil::test::readFileBytes(path);
+    RawLog raw(GetParam(), path);
+    return std::to_string(raw.scalar("SELECT count(*) FROM schema_version")) + "/" +
+           std::to_string(raw.scalar("SELECT count(*) FROM audit"));
+  };
+  const std::string before = state();
   try {
     IncidentStore store(path);
     FAIL() << "a schema from the future was accepted";
   } catch (const SchemaError& e) {
     EXPECT_NE(std::string(e.what()).find("99"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(vigil::test::readFileBytes(path), before);
+  EXPECT_EQ(state(), before);
+  EXPECT_THROW(verifyFile(path), SchemaError);
+  if (pg()) {
+    // A database of another program: refused, left as it was.
+    const std::string foreign = newLog(dir);
+    {
+      RawLog other(GetParam(), foreign);
+      ASSERT_EQ(other.exec("CREATE TABLE orders (id integer)"), RawLog::Ok);
+    }
+    EXPECT_THROW(IncidentStore{foreign}, SchemaError);
+    EXPECT_THROW(verifyFile(foreign), SchemaError);
+    RawLog other(GetParam(), foreign);
+    EXPECT_EQ(other.scalar("SELECT count(*) FROM pg_tables WHERE schemaname = 'public'"), 1);
+    return;
+  }
 
   const std::string text = dir.file("notes.txt");
   vigil::test::writeFileBytes(text, "this is not a database, it is a text file of some length...\n");
@@ -109,9 +159,9 @@ TEST(IncidentStore, RefusesNewerSchemaAndForeignFilesWithoutChangingThem) {
   EXPECT_THROW(verifyFile(text), SchemaError);
 }
 
-TEST(IncidentStore, EvidenceRoundTripsExactlyWithHashes) {
+TEST_P(Store, EvidenceRoundTripsExactlyWithHashes) {
   TempDir dir;
-  Station s(dir.file("log.db"));
+  Station s(newLog(dir));
   const NewIncident n = makeIncident(7, 80, 60);
   Actor op = s.as("op");
   const auto id = s.store.insert(op, n);
@@ -131,9 +181,9 @@ TEST(IncidentStore, EvidenceRoundTripsExactlyWithHashes) {
   EXPECT_TRUE(s.store.verify().ok());
 }
 
-TEST(IncidentStore, RolesAreEnforcedInTheStore) {
+TEST_P(Store, RolesAreEnforcedInTheStore) {
   TempDir dir;
-  Station s(dir.file("log.db"));
+  Station s(newLog(dir));
   Actor op = s.as("op");
   Actor sup = s.as("sup");
   Actor root = s.as("root");
@@ -154,7 +204,7 @@ TEST(IncidentStore, RolesAreEnforcedInTheStore) {
   EXPECT_THROW(s.store.setReview(sup, id, ReviewState::Reviewed), PermissionError);
   // An Actor of another store is refused.
   TempDir other;
-  Station t(other.file("other.db"));
+  Station t(newLog(other, "other.db"));
   EXPECT_THROW(s.store.insert(t.as("op"), makeIncident(2)), PermissionError);
   // Role changes are audited.
   bool seen = false;
@@ -162,9 +212,9 @@ TEST(IncidentStore, RolesAreEnforcedInTheStore) {
   EXPECT_TRUE(seen);
 }
 
-TEST(IncidentStore, CameraRestrictedUsersSeeOnlyTheirCameras) {
+TEST_P(Store, CameraRestrictedUsersSeeOnlyTheirCameras) {
   TempDir dir;
-  Station s(dir.file("log.db"));
+  Station s(newLog(dir));
   Actor root = s.as("root");
   s.store.addUser(root, "east", Role::Operator, kPassword, "cam-east");
   Actor op = s.as("op");
@@ -178,9 +228,9 @@ TEST(IncidentStore, CameraRestrictedUsersSeeOnlyTheirCameras) {
   EXPECT_THROW(s.store.get(east, west), vigil::InputError);
 }
 
-TEST(IncidentStore, LocksOutAfterFiveFailuresUntilAdminResets) {
+TEST_P(Store, LocksOutAfterFiveFailuresUntilAdminResets) {
   TempDir dir;
-  Station s(dir.file("log.db"));
+  Station s(newLog(dir));
   for (int k = 0; k < IncidentStore::kMaxFailedLogins; ++k)
     EXPECT_THROW(s.store.login("op", "wrong password"), AuthError);
   try {
@@ -206,11 +256,11 @@ TEST(IncidentStore, LocksOutAfterFiveFailuresUntilAdminResets) {
   EXPECT_NO_THROW(s.as("sup"));
 }
 
-TEST(IncidentStore, PasswordPolicyAndLoginsAuditedWithTheWorkstation) {
+TEST_P(Store, PasswordPolicyAndLoginsAuditedWithTheWorkstation) {
   TempDir dir;
   StoreOptions o;
   o.workstation = "control-room-3";
-  Station s(dir.file("log.db"), o);
+  Station s(newLog(dir), o);
   Actor root = s.as("root");
   // Too short, or the user's own name in any case: refused, nothing stored.
   EXPECT_THROW(s.store.addUser(root, "newcomer", Role::Operator, "short"), vigil::InputError);
@@ -231,7 +281,7 @@ TEST(IncidentStore, PasswordPolicyAndLoginsAuditedWithTheWorkstation) {
   EXPECT_EQ(named, logins);
   // Without a name given, the host's name.
   TempDir other;
-  Station t(other.file("log.db"));
+  Station t(newLog(other));
   EXPECT_THROW(t.store.login("nobody", kPassword), AuthError);
   const std::string expected = "unknown user at workstation " + t.store.workstationName();
   EXPECT_NE(t.store.workstationName(), "");
@@ -240,9 +290,9 @@ TEST(IncidentStore, PasswordPolicyAndLoginsAuditedWithTheWorkstation) {
   EXPECT_TRUE(found) << expected;
 }
 
-TEST(IncidentStore, HostileStringsAreStoredVerbatim) {
+TEST_P(Store, HostileStringsAreStoredVerbatim) {
   TempDir dir;
-  Station s(dir.file("log.db"));
+  Station s(newLog(dir));
   Actor op = s.as("op");
   NewIncident n = makeIncident(3);
   const std::string sql = "'); DROP TABLE incidents; -- \" OR 1=1; /*";
@@ -276,17 +326,17 @@ TEST(IncidentStore, HostileStringsAreStoredVerbatim) {
   EXPECT_EQ(s.store.audit(root).back().actor, sql);
 }
 
-TEST(IncidentStore, AuditTrailIsAppendOnly) {
+TEST_P(Store, AuditTrailIsAppendOnly) {
   TempDir dir;
-  const std::string path = dir.file("log.db");
+  const std::string path = newLog(dir);
   Station s(path);
   s.store.insert(s.as("op"), makeIncident(1));
-  RawDb raw(path);
+  RawLog raw(GetParam(), path);
   const long long rows = raw.scalar("SELECT count(*) FROM audit");
-  EXPECT_EQ(raw.exec("UPDATE audit SET detail = 'nothing happened' WHERE seq = 1"), SQLITE_CONSTRAINT);
+  EXPECT_EQ(raw.exec("UPDATE audit SET detail = 'nothing happened' WHERE seq = 1"), RawLog::Refused);
   EXPECT_NE(raw.errmsg().find("append-only"), std::string::npos) << raw.errmsg();
-  EXPECT_EQ(raw.exec("DELETE FROM audit WHERE seq = 2"), SQLITE_CONSTRAINT);
-  EXPECT_EQ(raw.exec("DELETE FROM audit"), SQLITE_CONSTRAINT);
+  EXPECT_EQ(raw.exec("DELETE FROM audit WHERE seq = 2"), RawLog::Refused);
+  EXPECT_EQ(raw.exec("DELETE FROM audit"), RawLog::Refused);
   EXPECT_EQ(raw.scalar("SELECT count(*) FROM audit"), rows);
   // Every row links to the previous one.
   const auto trail = s.store.audit(s.as("root"));
@@ -294,38 +344,42 @@ TEST(IncidentStore, AuditTrailIsAppendOnly) {
   EXPECT_EQ(trail.front().prevSha256, std::string(64, '0'));
 }
 
-TEST(IncidentStore, HashChainAndRecordHashesDetectTampering) {
+TEST_P(Store, HashChainAndRecordHashesDetectTampering) {
   TempDir dir;
-  const std::string path = dir.file("log.db");
+  const std::string path = newLog(dir);
   Station s(path);
   Actor op = s.as("op");
   for (int k = 0; k < 3; ++k) s.store.insert(op, makeIncident(k));
   ASSERT_TRUE(s.store.verify().ok()) << s.store.verify().problems.front();
-  RawDb raw(path);
+  RawLog raw(GetParam(), path);
   // Someone with file access drops the triggers and rewrites history.
-  ASSERT_EQ(raw.exec("DROP TRIGGER audit_no_update; DROP TRIGGER audit_no_delete"), SQLITE_OK);
-  ASSERT_EQ(raw.exec("UPDATE audit SET actor = 'someone else' WHERE seq = 4"), SQLITE_OK);
+  ASSERT_EQ(raw.exec(sql("DROP TRIGGER audit_no_update; DROP TRIGGER audit_no_delete",
+                         "DROP TRIGGER audit_no_update ON audit")),
+            RawLog::Ok);
+  ASSERT_EQ(raw.exec("UPDATE audit SET actor = 'someone else' WHERE seq = 4"), RawLog::Ok);
   VerifyReport r = s.store.verify();
   EXPECT_TRUE(anyProblemContains(r, "audit row 4: content")) << (r.ok() ? "" : r.problems.front());
   // Deleting a row breaks the chain.
-  ASSERT_EQ(raw.exec("DELETE FROM audit WHERE seq = 6"), SQLITE_OK);
+  ASSERT_EQ(raw.exec("DELETE FROM audit WHERE seq = 6"), RawLog::Ok);
   r = s.store.verify();
   EXPECT_TRUE(anyProblemContains(r, "missing"));
   EXPECT_TRUE(anyProblemContains(r, "audit row 7: prev_sha256"));
   // A changed note: the record no longer matches its hash.
-  ASSERT_EQ(raw.exec("UPDATE incidents SET notes = 'nothing to see' WHERE id = 2"), SQLITE_OK);
+  ASSERT_EQ(raw.exec("UPDATE incidents SET notes = 'nothing to see' WHERE id = 2"), RawLog::Ok);
   EXPECT_TRUE(anyProblemContains(s.store.verify(), "incident 2: record does not match"));
   // The record hash recomputed to match: the audit trail still remembers the original.
-  ASSERT_EQ(raw.exec("UPDATE incidents SET verdict = 'umbrella', record_sha256 = 'f' WHERE id = 3"), SQLITE_OK);
+  ASSERT_EQ(raw.exec("UPDATE incidents SET verdict = 'umbrella', record_sha256 = 'f' WHERE id = 3"), RawLog::Ok);
   EXPECT_TRUE(anyProblemContains(s.store.verify(), "incident 3: record sha256 differs"));
   // A swapped blob.
-  ASSERT_EQ(raw.exec("UPDATE evidence SET data = X'00' WHERE incident_id = 1 AND name = 'light1'"), SQLITE_OK);
+  ASSERT_EQ(raw.exec(sql("UPDATE evidence SET data = X'00' WHERE incident_id = 1 AND name = 'light1'",
+                         "UPDATE evidence SET data = '\\x00'::bytea WHERE incident_id = 1 AND name = 'light1'")),
+            RawLog::Ok);
   EXPECT_TRUE(anyProblemContains(s.store.verify(), "incident 1: evidence light1 does not match"));
 }
 
-TEST(IncidentStore, AnalysisIsStoredAndCoveredByTheRecordHash) {
+TEST_P(Store, AnalysisIsStoredAndCoveredByTheRecordHash) {
   TempDir dir;
-  const std::string path = dir.file("log.db");
+  const std::string path = newLog(dir);
   Station s(path);
   Actor op = s.as("op");
   const std::int64_t with = s.store.insert(op, makeIncident(1));
@@ -333,25 +387,39 @@ TEST(IncidentStore, AnalysisIsStoredAndCoveredByTheRecordHash) {
   EXPECT_EQ(s.store.get(op, with).analysisJson, makeIncident(1).analysisJson);
   EXPECT_EQ(s.store.get(op, without).analysisJson, "");
   ASSERT_TRUE(s.store.verify().ok()) << s.store.verify().problems.front();
-  RawDb raw(path);
-  ASSERT_EQ(raw.exec("UPDATE incidents SET analysis = '{}' WHERE id = " + std::to_string(with)), SQLITE_OK);
+  RawLog raw(GetParam(), path);
+  ASSERT_EQ(raw.exec("UPDATE incidents SET analysis = '{}' WHERE id = " + std::to_string(with)), RawLog::Ok);
   EXPECT_TRUE(anyProblemContains(s.store.verify(), "incident " + std::to_string(with) + ": record does not match"));
   // An analysis slipped into a record that had none is caught too.
   ASSERT_EQ(raw.exec("UPDATE incidents SET analysis = '{\"object_class\":\"umbrella\"}' WHERE id = " +
                      std::to_string(without)),
-            SQLITE_OK);
+            RawLog::Ok);
   EXPECT_TRUE(anyProblemContains(s.store.verify(), "incident " + std::to_string(without) + ": record does not match"));
 }
 
-TEST(IncidentStore, FullDiskIsAClearErrorAndNothingCommittedIsLost) {
+TEST_P(Store, FullDiskIsAClearErrorAndNothingCommittedIsLost) {
   TempDir dir;
-  const std::string path = dir.file("log.db");
+  const std::string path = newLog(dir);
   Station s(path);
   Actor op = s.as("op");
   const auto first = s.store.insert(op, makeIncident(1, 64, 48));
-  RawDb raw(path);
-  const long long pages = raw.scalar("SELECT page_count FROM pragma_page_count");
-  s.store.setMaxPageCount(pages + 4);  // room for a few pages only
+  RawLog raw(GetParam(), path);
+  // SQLite: a page quota. PostgreSQL: the server answers a large write with disk_full
+  // (SQLSTATE 53100), as a server whose disk is full does.
+  const auto diskFull = [&](bool full) {
+    if (!pg()) {
+      s.store.setMaxPageCount(full ? raw.scalar("SELECT page_count FROM pragma_page_count") + 4 : 1 << 30);
+      return;
+    }
+    ASSERT_EQ(raw.exec(full ? "CREATE FUNCTION full_disk() RETURNS trigger LANGUAGE plpgsql AS $$ BEGIN "
+                              "IF octet_length(NEW.data) > 20000 THEN RAISE EXCEPTION 'could not extend file' "
+                              "USING ERRCODE = 'disk_full'; END IF; RETURN NEW; END $$; "
+                              "CREATE TRIGGER full_disk BEFORE INSERT ON evidence FOR EACH ROW EXECUTE FUNCTION full_disk()"
+                            : "DROP TRIGGER full_disk ON evidence"),
+              RawLog::Ok)
+        << raw.errmsg();
+  };
+  diskFull(true);  // room for a few pages only
   try {
     s.store.insert(op, makeIncident(2, 640, 480));
     FAIL() << "a 640x480 incident fitted in 4 pages";
@@ -360,36 +428,36 @@ TEST(IncidentStore, FullDiskIsAClearErrorAndNothingCommittedIsLost) {
   }
   EXPECT_EQ(s.store.list(op, {}).total, 1);
   EXPECT_EQ(s.store.get(op, first, false).summary.id, first);
-  s.store.setMaxPageCount(1 << 30);  // space is back
+  diskFull(false);  // space is back
   const auto next = s.store.insert(op, makeIncident(3, 640, 480));
   EXPECT_GT(next, first);
   EXPECT_EQ(s.store.list(op, {}).total, 2);
   EXPECT_TRUE(s.store.verify().ok());
 }
 
-TEST(IncidentStore, LockedDatabaseIsAClearErrorAndWorksOnceReleased) {
+TEST_P(Store, LockedDatabaseIsAClearErrorAndWorksOnceReleased) {
   TempDir dir;
-  const std::string path = dir.file("log.db");
+  const std::string path = newLog(dir);
   StoreOptions quick;
   quick.busyTimeoutMs = 100;
   Station s(path, quick);
   Actor op = s.as("op");
   s.store.insert(op, makeIncident(1));
-  RawDb other(path);  // a second process's connection
-  ASSERT_EQ(other.exec("BEGIN EXCLUSIVE"), SQLITE_OK);
+  RawLog other(GetParam(), path);  // a second process's connection
+  ASSERT_EQ(other.exec(sql("BEGIN EXCLUSIVE", "BEGIN; LOCK TABLE audit IN ACCESS EXCLUSIVE MODE")), RawLog::Ok);
   EXPECT_THROW(s.store.insert(op, makeIncident(2)), StoreBusyError);
-  ASSERT_EQ(other.exec("ROLLBACK"), SQLITE_OK);
+  ASSERT_EQ(other.exec("ROLLBACK"), RawLog::Ok);
   EXPECT_NO_THROW(s.store.insert(op, makeIncident(3)));
   EXPECT_EQ(s.store.list(op, {}).total, 2);
   EXPECT_TRUE(s.store.verify().ok());
 }
 
-TEST(IncidentStore, ListFiltersPagesAndCountsEveryMatch) {
+TEST_P(Store, ListFiltersPagesAndCountsEveryMatch) {
   TempDir dir;
   std::string clock = "2026-01-01T00:00:00.000Z";
   StoreOptions o;
   o.clock = [&clock] { return clock; };
-  Station s(dir.file("log.db"), o);
+  Station s(newLog(dir), o);
   Actor op = s.as("op");
   Actor sup = s.as("sup");
   for (int k = 0; k < 20; ++k) {
@@ -423,9 +491,9 @@ TEST(IncidentStore, ListFiltersPagesAndCountsEveryMatch) {
   EXPECT_THROW(s.store.list(op, f), vigil::InputError);
 }
 
-TEST(IncidentStore, ListSortsByAnyColumnBothWays) {
+TEST_P(Store, ListSortsByAnyColumnBothWays) {
   TempDir dir;
-  Station s(dir.file("log.db"));
+  Station s(newLog(dir));
   Actor op = s.as("op");
   for (int k = 0; k < 12; ++k) s.store.insert(op, makeIncident(k * 7 % 12, 16, 12, "cam-" + std::to_string(k % 3)));
   IncidentFilter f;
@@ -451,9 +519,9 @@ TEST(IncidentStore, ListSortsByAnyColumnBothWays) {
   EXPECT_EQ(s.store.list(op, f).incidents.front().id, 1);
 }
 
-TEST(IncidentStore, PurgeKeepsHeldIncidentsAuditsAndReclaimsSpace) {
+TEST_P(Store, PurgeKeepsHeldIncidentsAuditsAndReclaimsSpace) {
   TempDir dir;
-  const std::string path = dir.file("log.db");
+  const std::string path = newLog(dir);
   std::string clock = "2026-01-01T08:00:00.000Z";
   StoreOptions o;
   o.clock = [&clock] { return clock; };
@@ -469,7 +537,9 @@ TEST(IncidentStore, PurgeKeepsHeldIncidentsAuditsAndReclaimsSpace) {
   const PurgeResult r = s.store.purge(sup, 31);
   EXPECT_EQ(r.purged, 5);
   EXPECT_EQ(r.keptOnHold, 1);
-  EXPECT_LT(r.bytesAfter, r.bytesBefore);
+  if (!pg()) {
+    EXPECT_LT(r.bytesAfter, r.bytesBefore);
+  }
   const IncidentPage page = s.store.list(op, {});
   ASSERT_EQ(page.total, 2);
   EXPECT_EQ(page.incidents[0].id, recent);
@@ -479,13 +549,20 @@ TEST(IncidentStore, PurgeKeepsHeldIncidentsAuditsAndReclaimsSpace) {
   EXPECT_EQ(trail.back().action, "purge");
   EXPECT_NE(trail.back().detail.find("5 purged"), std::string::npos) << trail.back().detail;
   EXPECT_TRUE(s.store.verify().ok()) << s.store.verify().problems.front();
-  RawDb raw(path);
+  RawLog raw(GetParam(), path);
   EXPECT_EQ(raw.scalar("SELECT count(*) FROM evidence"), 2 * 6);  // cascaded
+  if (pg()) {
+    // The server keeps its files and reuses what the purge freed (VACUUM): five new
+    // incidents of the same size fit in it, the log hardly grows.
+    for (int k = 0; k < 5; ++k) s.store.insert(op, makeIncident(20 + k, 320, 240));
+    const long long after = raw.scalar("SELECT pg_total_relation_size('evidence')");
+    EXPECT_LT(after, r.bytesBefore) << "before the purge " << r.bytesBefore << ", after 5 new " << after;
+  }
 }
 
-TEST(IncidentStore, CamerasAndReportsFollowTheRoles) {
+TEST_P(Store, CamerasAndReportsFollowTheRoles) {
   TempDir dir;
-  Station s(dir.file("log.db"));
+  Station s(newLog(dir));
   Actor op = s.as("op");
   Actor sup = s.as("sup");
   const auto id = s.store.insert(op, makeIncident(1, 16, 12, "cam-b"));
@@ -502,9 +579,9 @@ TEST(IncidentStore, CamerasAndReportsFollowTheRoles) {
   EXPECT_TRUE(s.store.verify().ok());
 }
 
-TEST(IncidentStore, StationChangesAndCameraEventsJoinTheAuditChain) {
+TEST_P(Store, StationChangesAndCameraEventsJoinTheAuditChain) {
   TempDir dir;
-  Station s(dir.file("log.db"));
+  Station s(newLog(dir));
   Actor admin = s.as("root");
   s.store.addUser(admin, "tech", Role::Technician, kPassword);
   s.store.addUser(admin, "cam1op", Role::Operator, kPassword, "cam1");
@@ -525,3 +602,6 @@ TEST(IncidentStore, StationChangesAndCameraEventsJoinTheAuditChain) {
   EXPECT_EQ(events[1].detail, "camera cam2 at 2026-12-20T12:03:10.000Z; no frame for 2 s");
   EXPECT_TRUE(s.store.verify().ok());
 }
+
+INSTANTIATE_TEST_SUITE_P(Backends, Store, ::testing::Values(Backend::Sqlite, Backend::Postgres),
+                         [](const ::testing::TestParamInfo<Backend>& p) { return vigil::test::backendName(p.param); });

@@ -1,0 +1,339 @@
+// The incident store's PostgreSQL backend (libpq). One connection per store; multi-host
+// URIs and target_session_attrs are libpq's own. A broken connection is re-established
+// before the next transaction (the failed one reported its error and wrote nothing).
+
+#include <libpq-fe.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+
+#include "db.h"
+#include "pg_schema.h"
+
+namespace vigil::incidents::detail {
+
+namespace {
+
+// Type OIDs of pg_type.dat (stable across releases).
+constexpr Oid kBool = 16, kBytea = 17, kInt8 = 20, kInt2 = 21, kInt4 = 23, kOid = 26, kFloat4 = 700,
+              kFloat8 = 701, kNumeric = 1700;
+
+// ?N and ? become $N (outside quotes).
+std::string toDollarParams(const std::string& sql) {
+  std::string out;
+  out.reserve(sql.size() + 8);
+  int next = 1;
+  char quote = 0;
+  for (size_t k = 0; k < sql.size(); ++k) {
+    const char c = sql[k];
+    if (quote) {
+      out += c;
+      if (c == quote) quote = 0;
+      continue;
+    }
+    if (c == '\'' || c == '"') {
+      quote = c;
+      out += c;
+      continue;
+    }
+    if (c != '?') {
+      out += c;
+      continue;
+    }
+    size_t e = k + 1;
+    while (e < sql.size() && sql[e] >= '0' && sql[e] <= '9') ++e;
+    if (e > k + 1) {
+      const int n = std::atoi(sql.substr(k + 1, e - k - 1).c_str());
+      out += "$" + std::to_string(n);
+      next = std::max(next, n + 1);
+      k = e - 1;
+    } else {
+      out += "$" + std::to_string(next++);
+    }
+  }
+  return out;
+}
+
+int hexDigit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  throw std::runtime_error("bad hex in a bytea value");
+}
+
+std::string decodeBytea(const char* p, int n) {
+  if (n < 2 || p[0] != '\\' || p[1] != 'x') throw std::runtime_error("bytea value not in hex format");
+  std::string out;
+  out.reserve(static_cast<size_t>(n - 2) / 2);
+  for (int k = 2; k + 1 < n; k += 2) out += static_cast<char>(hexDigit(p[k]) << 4 | hexDigit(p[k + 1]));
+  return out;
+}
+
+std::string firstLines(const char* message) {
+  std::string m = message ? message : "";
+  while (!m.empty() && (m.back() == '\n' || m.back() == ' ')) m.pop_back();
+  for (char& c : m)
+    if (c == '\n') c = ' ';
+  return m;
+}
+
+class PgDb final : public Db {
+ public:
+  PgDb(PGconn* conn, std::string uri, int busyTimeoutMs)
+      : conn_(conn), uri_(std::move(uri)), busyTimeoutMs_(busyTimeoutMs) {
+    PQsetNoticeProcessor(conn_, [](void*, const char*) {}, nullptr);
+    configureSession();
+  }
+  ~PgDb() override { PQfinish(conn_); }
+  bool postgres() const override { return true; }
+  std::string where() const override { return redactUri(uri_); }
+
+  std::int64_t query(const std::string& sql, const Params& params, const RowHandler& onRow) override {
+    if (!inTransaction_) reconnectIfBroken();
+    const std::string text = toDollarParams(sql);
+    std::vector<std::string> numbers(params.size());
+    std::vector<const char*> values(params.size());
+    std::vector<int> lengths(params.size()), formats(params.size());
+    std::vector<Oid> types(params.size());
+    for (size_t k = 0; k < params.size(); ++k) {
+      const Value& v = params[k];
+      switch (v.kind) {
+        case Value::Kind::Null: values[k] = nullptr; break;
+        case Value::Kind::Int:
+          numbers[k] = std::to_string(v.i);
+          values[k] = numbers[k].c_str();
+          types[k] = kInt8;
+          break;
+        case Value::Kind::Real: {
+          char buffer[40];
+          std::snprintf(buffer, sizeof buffer, "%.17g", v.r);
+          numbers[k] = buffer;
+          values[k] = numbers[k].c_str();
+          types[k] = kFloat8;
+          break;
+        }
+        case Value::Kind::Text:
+        case Value::Kind::Blob:
+          // Binary format: the bytes as they are, for bytea and text alike.
+          values[k] = v.s.data();
+          lengths[k] = static_cast<int>(v.s.size());
+          formats[k] = 1;
+          break;
+      }
+    }
+    if (!PQsendQueryParams(conn_, text.c_str(), static_cast<int>(params.size()), types.data(), values.data(),
+                           lengths.data(), formats.data(), 0))
+      throwConnection("sending a query");
+    PQsetSingleRowMode(conn_);
+    std::int64_t changed = 0;
+    std::shared_ptr<std::vector<std::string>> names;
+    std::string error, state;
+    bool handlerFailed = false;
+    std::exception_ptr handlerError;
+    while (PGresult* res = PQgetResult(conn_)) {
+      const ExecStatusType st = PQresultStatus(res);
+      if (st == PGRES_SINGLE_TUPLE && onRow && !handlerFailed) {
+        if (!names) {
+          names = std::make_shared<std::vector<std::string>>();
+          for (int c = 0; c < PQnfields(res); ++c) names->push_back(PQfname(res, c));
+        }
+        try {
+          onRow(readRow(res, names));
+        } catch (...) {
+          handlerFailed = true;
+          handlerError = std::current_exception();
+        }
+      } else if (st == PGRES_COMMAND_OK || st == PGRES_TUPLES_OK) {
+        const char* n = PQcmdTuples(res);
+        if (n && *n) changed = std::atoll(n);
+      } else if (st == PGRES_FATAL_ERROR && error.empty()) {
+        error = firstLines(PQresultErrorField(res, PG_DIAG_MESSAGE_PRIMARY));
+        if (error.empty()) error = firstLines(PQresultErrorMessage(res));
+        const char* s = PQresultErrorField(res, PG_DIAG_SQLSTATE);
+        state = s ? s : "";
+      }
+      PQclear(res);
+    }
+    if (!error.empty()) throwTyped(state, error);
+    if (PQstatus(conn_) == CONNECTION_BAD) throwConnection("reading an answer");
+    if (handlerFailed) std::rethrow_exception(handlerError);
+    return changed;
+  }
+
+  void exec(const std::string& sql) override {
+    if (!inTransaction_) reconnectIfBroken();
+    PGresult* res = PQexec(conn_, sql.c_str());
+    const ExecStatusType st = res ? PQresultStatus(res) : PGRES_FATAL_ERROR;
+    if (st == PGRES_COMMAND_OK || st == PGRES_TUPLES_OK) {
+      PQclear(res);
+      return;
+    }
+    if (!res || PQstatus(conn_) == CONNECTION_BAD) {
+      PQclear(res);
+      throwConnection("running a statement");
+    }
+    const char* s = PQresultErrorField(res, PG_DIAG_SQLSTATE);
+    const std::string state = s ? s : "", message = firstLines(PQresultErrorField(res, PG_DIAG_MESSAGE_PRIMARY));
+    PQclear(res);
+    throwTyped(state, message);
+  }
+
+  void begin() override {
+    reconnectIfBroken();
+    exec("BEGIN");
+    inTransaction_ = true;
+  }
+  void commit() override {
+    inTransaction_ = false;
+    exec("COMMIT");
+  }
+  void rollback() noexcept override {
+    inTransaction_ = false;
+    if (PQstatus(conn_) == CONNECTION_OK) PQclear(PQexec(conn_, "ROLLBACK"));
+  }
+  void lockAuditChain() override { run("SELECT pg_advisory_xact_lock(?)", {kAuditLockKey}); }
+
+  void openSchema(int targetVersion, const std::string& now) override { openPgSchema(*this, targetVersion, now); }
+  int schemaVersion() override { return pgSchemaVersion(*this); }
+  bool hasAnalysisColumn() override {
+    return scalarInt("SELECT count(*) FROM information_schema.columns WHERE table_schema = current_schema() "
+                     "AND table_name = 'incidents' AND column_name = 'analysis'") > 0;
+  }
+  std::string integrityCheck() override { return "ok"; }  // the server checks its pages itself
+  std::int64_t nextIncidentId() override { return scalarInt("SELECT nextval('incidents_id_seq')"); }
+  std::int64_t sizeBytes() override {
+    return scalarInt("SELECT (pg_total_relation_size('incidents') + pg_total_relation_size('evidence') + "
+                     "pg_total_relation_size('audit'))::bigint");
+  }
+  void reclaimSpace() override {
+    // Freed space is reused by the server; VACUUM (the owner only) makes it reusable now and
+    // gives trailing pages back. Another role is skipped with a notice, not an error.
+    exec("VACUUM incidents, evidence");
+  }
+  void setMaxPageCount(std::int64_t) override {
+    throw InputError("a page quota is SQLite's; on PostgreSQL the server's disk is the limit");
+  }
+
+  int changeSocket() override {
+    if (!listening_) {
+      exec("LISTEN vigil_incidents");
+      listening_ = true;
+    }
+    return PQsocket(conn_);
+  }
+  std::vector<std::int64_t> takeChanges() override {
+    std::vector<std::int64_t> ids;
+    if (!listening_) return ids;
+    PQconsumeInput(conn_);
+    while (PGnotify* n = PQnotifies(conn_)) {
+      ids.push_back(std::atoll(n->extra));
+      PQfreemem(n);
+    }
+    return ids;
+  }
+
+ private:
+  void configureSession() {
+    // Lock waits end like SQLite's busy timeout; a statement never hangs a workstation.
+    exec("SET lock_timeout = " + std::to_string(busyTimeoutMs_) + "; SET statement_timeout = " +
+         std::to_string(std::max(30000, 6 * busyTimeoutMs_)) + "; SET client_min_messages = warning");
+    if (listening_) exec("LISTEN vigil_incidents");
+  }
+
+  void reconnectIfBroken() {
+    if (PQstatus(conn_) == CONNECTION_OK) return;
+    PQreset(conn_);
+    if (PQstatus(conn_) != CONNECTION_OK) throwConnection("reconnecting");
+    configureSession();
+  }
+
+  Row readRow(PGresult* res, const std::shared_ptr<std::vector<std::string>>& names) {
+    Row row;
+    row.names = names;
+    const int n = PQnfields(res);
+    row.values.resize(static_cast<size_t>(n));
+    for (int c = 0; c < n; ++c) {
+      if (PQgetisnull(res, 0, c)) continue;
+      const char* p = PQgetvalue(res, 0, c);
+      const int len = PQgetlength(res, 0, c);
+      Value& v = row.values[static_cast<size_t>(c)];
+      switch (PQftype(res, c)) {
+        case kInt2: case kInt4: case kInt8: case kOid: v = Value(static_cast<std::int64_t>(std::atoll(p))); break;
+        case kBool: v = Value(static_cast<std::int64_t>(p[0] == 't')); break;
+        case kFloat4: case kFloat8: case kNumeric: v = Value(std::strtod(p, nullptr)); break;
+        case kBytea: v = Value(decodeBytea(p, len)); break;
+        default: v = Value(std::string(p, static_cast<size_t>(len))); break;
+      }
+    }
+    return row;
+  }
+
+  [[noreturn]] void throwConnection(const std::string& what) {
+    inTransaction_ = false;
+    throw StoreUnreachableError("the incident database server " + where() + " cannot be reached (" + what +
+                                ": " + firstLines(PQerrorMessage(conn_)) + "); nothing was written");
+  }
+
+  [[noreturn]] void throwTyped(const std::string& state, const std::string& message) {
+    const std::string cls = state.substr(0, 2);
+    if (cls == "53")
+      throw StoreFullError("the incident database server's disk is full (" + message +
+                           "); nothing of this operation was written, free space on the server and retry");
+    if (state == "55P03" || state == "40P01" || state == "40001")
+      throw StoreBusyError("the incident database is locked by another connection (" + message +
+                           "); nothing was written, retry when it is released");
+    if (state == "57014")
+      throw StoreBusyError("the incident database server did not answer in time (" + message +
+                           "); nothing was written, retry");
+    if (state == "42501")
+      throw PermissionError("the database server refused it: " + message +
+                            " (this connection's database role lacks the right; use the supervisor's or admin's)");
+    if (cls == "08" || cls == "57")
+      throw StoreUnreachableError("the incident database server " + where() + " went away (" + message +
+                                  "); nothing was written");
+    if (cls == "23" || cls == "22" || state == "P0001") throw InputError("the incident database refused it: " + message);
+    throw std::runtime_error("incident database " + where() + ": " + message + " (SQLSTATE " + state + ")");
+  }
+
+  PGconn* conn_;
+  std::string uri_;
+  int busyTimeoutMs_;
+  bool inTransaction_ = false;
+  bool listening_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Db> openPostgres(const std::string& uri, int busyTimeoutMs) {
+  char* parseError = nullptr;
+  PQconninfoOption* parsed = PQconninfoParse(uri.c_str(), &parseError);
+  if (!parsed) {
+    const std::string why = parseError ? firstLines(parseError) : "out of memory";
+    PQfreemem(parseError);
+    throw InputError("not a valid PostgreSQL connection URI " + redactUri(uri) + ": " + why);
+  }
+  PQconninfoFree(parsed);
+  // Defaults first: what the URI says wins (expand_dbname).
+  const char* keys[] = {"connect_timeout", "application_name", "dbname", nullptr};
+  const char* values[] = {"5", "vigil", uri.c_str(), nullptr};
+  PGconn* conn = PQconnectdbParams(keys, values, 1);
+  if (!conn) throw std::runtime_error("out of memory connecting to the incident database");
+  if (PQstatus(conn) != CONNECTION_OK) {
+    const std::string message = firstLines(PQerrorMessage(conn));
+    PQfinish(conn);
+    const std::string where = redactUri(uri);
+    if (message.find("password authentication failed") != std::string::npos ||
+        message.find("no password supplied") != std::string::npos ||
+        message.find("authentication failed") != std::string::npos)
+      throw AuthError("the database server " + where + " refused the login: " + message);
+    if (message.find("does not exist") != std::string::npos)
+      throw InputError("the database server " + where + " has no such database or role: " + message);
+    throw StoreUnreachableError("the incident database server " + where + " cannot be reached: " + message);
+  }
+  return std::make_unique<PgDb>(conn, uri, busyTimeoutMs);
+}
+
+}  // namespace vigil::incidents::detail

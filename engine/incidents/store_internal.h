@@ -1,0 +1,38 @@
+#pragma once
+// Private: small pieces the store's files share.
+
+#include <cstdint>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "db.h"
+
+namespace vigil::incidents::detail {
+
+inline std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) items.push_back(item);
+  return items;
+}
+
+inline Row makeRow(std::vector<std::string> names, std::vector<Value> values) {
+  Row r;
+  r.names = std::make_shared<const std::vector<std::string>>(std::move(names));
+  r.values = std::move(values);
+  return r;
+}
+
+// An audit row's hashed columns (kAuditColumns) with their types.
+inline Row auditRow(std::int64_t seq, const std::string& time, const std::string& actor, const std::string& action,
+                    std::optional<std::int64_t> incidentId, const std::string& detail, const std::string& prev) {
+  return makeRow({"seq", "time", "actor", "action", "incident_id", "detail", "prev_sha256"},
+                 {Value(seq), Value(time), Value(actor), Value(action), Value::optionalInt(incidentId), Value(detail),
+                  Value(prev)});
+}
+
+}  // namespace vigil::incidents::detail
