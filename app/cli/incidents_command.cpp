@@ -1,5 +1,6 @@
-// vigil-cli incidents demo|list|show|review|hold|note|export|verify|purge|users: the incident
-// log (engine/incidents).
+// vigil-cli incidents demo|list|show|review|hold|note|export|verify|purge|users|migrate: the
+// incident log (engine/incidents). Every --db takes a file (SQLite) or a libpq URI
+// "postgresql://..." (PostgreSQL, also multi-host).
 //
 // Who acts: --user NAME, with the password in the environment variable VIGIL_PASSWORD or,
 // when it is unset, on the first line of stdin. Without --user the command acts as the demo
@@ -20,6 +21,7 @@
 #include "demo_incidents.h"
 #include "vigil/core/error.h"
 #include "vigil/incidents/incident_store.h"
+#include "vigil/incidents/migrate.h"
 #include "vigil/incidents/station_key.h"
 
 #ifdef VIGIL_HAVE_REPORT
@@ -69,13 +71,15 @@ class IncidentsCommand : public Command {
  public:
   const char* name() const override { return "incidents"; }
   const char* description() const override {
-    return "The incident log: demo, list, show, review, hold, note, export, verify, purge, users";
+    return "The incident log: demo, list, show, review, hold, note, export, verify, purge, users, migrate";
   }
 
   void define(CLI::App& app) override {
     app.require_subcommand(1);
     auto db = [this](CLI::App* sub) {
-      sub->add_option("--db", db_, "Incident database file (created mode 600)")->required();
+      sub->add_option("--db", db_,
+                      "Incident log: a database file (created mode 600) or a postgresql:// URI")
+          ->required();
       sub->add_option("--user", user_, "Acting user (password: VIGIL_PASSWORD or stdin); default: demo");
       sub->add_flag("--json", json_, "Print JSON");
     };
@@ -123,9 +127,11 @@ class IncidentsCommand : public Command {
     export_->add_option("ID", id_, "Incident id")->required();
     export_->add_option("--out", out_, "Evidence file to create (never overwritten)")->required();
     export_->add_option("--pdf", pdf_, "Also write a PDF report (never overwritten; audited)");
+    export_->add_option("--station-key", stationKey_,
+                        "Station signing key (created mode 600; default: beside the --db file; needed for a URI)");
 
     verify_ = app.add_subcommand("verify", "Verify an evidence file or an incident database (exit 3 on a mismatch)");
-    verify_->add_option("FILE", file_, "Evidence file or incident database")->required();
+    verify_->add_option("FILE", file_, "Evidence file, incident database or postgresql:// URI")->required();
     verify_->add_flag("--json", json_, "Print JSON");
 
     purge_ = app.add_subcommand("purge", "Delete incidents older than DAYS, except those on hold (supervisor)");
@@ -147,10 +153,17 @@ class IncidentsCommand : public Command {
     usersAdd_->add_option("--role", role_, "operator, technician, supervisor or admin")->required();
     usersAdd_->add_option("--cameras", cameras_, "Comma-separated cameras the user may see (default all)");
     usersRole_->add_option("--role", role_, "operator, technician, supervisor or admin")->required();
+
+    migrate_ = app.add_subcommand(
+        "migrate", "Copy a whole log to another (file or postgresql:// URI), verified, resumable (exit 3 on a mismatch)");
+    migrate_->add_option("FROM", file_, "The log to copy (file or URI); it must verify")->required();
+    migrate_->add_option("TO", out_, "The target (file or URI): new, or an earlier partial copy")->required();
+    migrate_->add_flag("--json", json_, "Print JSON");
   }
 
   int run() override {
     if (verify_->parsed()) return verify();
+    if (migrate_->parsed()) return migrate();
     IncidentStore store(db_);
     if (demo_->parsed()) return demo(store);
     if (usersAdd_->parsed() && !store.hasUsers()) {
@@ -224,7 +237,10 @@ class IncidentsCommand : public Command {
   // should the PDF still fail, the evidence file made by this call is removed again.
   int exportIncident(IncidentStore& store, const Actor& actor) {
     if (!pdf_.empty()) checkPdfTarget();
-    const StationKey key = StationKey::loadOrCreate(StationKey::pathForDatabase(db_));
+    checkInput(!stationKey_.empty() || (db_.rfind("postgresql://", 0) != 0 && db_.rfind("postgres://", 0) != 0),
+               "--station-key FILE is needed to export from a log on a server");
+    const StationKey key =
+        StationKey::loadOrCreate(stationKey_.empty() ? StationKey::pathForDatabase(db_) : stationKey_);
     const ExportResult r = store.exportIncident(actor, id_, out_, key);
     nlohmann::json result = {{"incident", id_}, {"file", r.file}, {"manifest_sha256", r.manifestSha256},
                              {"station_key", r.stationKeyFingerprint}};
@@ -345,11 +361,11 @@ class IncidentsCommand : public Command {
   int verify() {
     const VerifyReport r = verifyFile(file_);
     if (json_) {
-      printJsonSafe({{"file", file_}, {"kind", r.kind}, {"ok", r.ok()}, {"problems", r.problems},
+      printJsonSafe({{"file", displayLocation(file_)}, {"kind", r.kind}, {"ok", r.ok()}, {"problems", r.problems},
                      {"incidents", r.incidents}, {"blobs", r.blobs}, {"audit_rows", r.auditRows},
                      {"station_key", r.stationKeyFingerprint}});
     } else {
-      std::cout << file_ << ": " << r.kind << ", " << r.incidents << " incident(s), " << r.blobs
+      std::cout << displayLocation(file_) << ": " << r.kind << ", " << r.incidents << " incident(s), " << r.blobs
                 << " blob(s), " << r.auditRows << " audit row(s): " << (r.ok() ? "ok" : "MISMATCH") << "\n";
       if (!r.stationKeyFingerprint.empty()) std::cout << "signed by station key " << r.stationKeyFingerprint << "\n";
       for (const std::string& p : r.problems) std::cout << "  " << p << "\n";
@@ -358,11 +374,30 @@ class IncidentsCommand : public Command {
     return r.ok() ? 0 : 3;
   }
 
-  CLI::App *demo_ = nullptr, *list_ = nullptr, *show_ = nullptr, *review_ = nullptr, *hold_ = nullptr,
+  int migrate() {
+    MigrateReport r;
+    try {
+      r = migrateLog(file_, out_, [this](std::int64_t done, std::int64_t total) {
+        if (!json_) std::cout << "copied " << done << " / " << total << " incidents" << std::endl;
+      });
+    } catch (const SchemaError& e) {
+      // A log that does not verify (source or copy) is exit 3, as incidents verify.
+      const std::string what = e.what();
+      if (what.find("does not verify") == std::string::npos) throw;
+      std::cerr << "vigil-cli: " << what << std::endl;
+      return 3;
+    }
+    return done({{"from", r.from}, {"to", r.to}, {"incidents", r.incidents}, {"copied", r.incidentsCopied},
+                 {"updated", r.incidentsUpdated}, {"already_there", r.incidentsSkipped},
+                 {"audit_rows", r.auditRows}, {"audit_rows_copied", r.auditRowsCopied}, {"users", r.users},
+                 {"audit_head", r.auditHead}, {"verified", true}});
+  }
+
+  CLI::App *migrate_ = nullptr, *demo_ = nullptr, *list_ = nullptr, *show_ = nullptr, *review_ = nullptr, *hold_ = nullptr,
            *note_ = nullptr, *export_ = nullptr, *verify_ = nullptr, *purge_ = nullptr, *users_ = nullptr,
            *usersAdd_ = nullptr, *usersPasswd_ = nullptr, *usersRole_ = nullptr, *usersList_ = nullptr;
   std::string db_, user_, camera_ = "sim-station-1", since_, until_, filterCamera_, verdict_, reviewState_, tag_,
-      text_, out_, pdf_, file_, name_, role_, cameras_;
+      text_, out_, pdf_, file_, name_, role_, cameras_, stationKey_;
   long long seed_ = 1;
   int count_ = 0, width_ = 320, height_ = 240, limit_ = -1, offset_ = 0;
   std::int64_t id_ = 0;

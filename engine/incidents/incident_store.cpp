@@ -272,6 +272,10 @@ std::vector<UserInfo> IncidentStore::users(const Actor& actor) const {
   return out;
 }
 
+std::string displayLocation(const std::string& location) {
+  return detail::isPostgresUri(location) ? detail::redactUri(location) : location;
+}
+
 VerifyReport IncidentStore::verify() const { return detail::verifyDatabase(*db_); }
 
 }  // namespace vigil::incidents

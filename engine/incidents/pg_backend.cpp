@@ -75,8 +75,13 @@ std::string decodeBytea(const char* p, int n) {
 std::string firstLines(const char* message) {
   std::string m = message ? message : "";
   while (!m.empty() && (m.back() == '\n' || m.back() == ' ')) m.pop_back();
-  for (char& c : m)
-    if (c == '\n') c = ' ';
+  std::string out;
+  for (char c : m) {
+    if (c == '\n' || c == '\t') c = ' ';
+    if (c == ' ' && !out.empty() && out.back() == ' ') continue;
+    out += c;
+  }
+  m = out;
   return m;
 }
 

@@ -203,4 +203,7 @@ class IncidentStore {
 // "postgresql://" URI is verified as IncidentStore::verify on that server (read only).
 VerifyReport verifyFile(const std::string& path);
 
+// A log's location for messages: a file path as it is, a URI without its password.
+std::string displayLocation(const std::string& location);
+
 }  // namespace vigil::incidents

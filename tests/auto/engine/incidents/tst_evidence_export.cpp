@@ -15,18 +15,24 @@
 using namespace vigil::incidents;
 using vigil::test::kPassword;
 using vigil::test::makeIncident;
+using vigil::test::Backend;
 using vigil::test::RawDb;
 using vigil::test::TempDir;
 
 namespace {
 
+// A station key beside a log file; for a log on a server, in the test folder.
+std::string keyPathFor(const std::string& db, const TempDir& dir) {
+  return db.rfind("postgresql://", 0) == 0 ? dir.file("station.key") : StationKey::pathForDatabase(db);
+}
+
 struct Exported {
   TempDir dir;
-  std::string db = dir.file("log.db");
+  std::string db;
   std::string file = dir.file("evidence-1.sqlite");
   std::int64_t id = 0;
   std::string fingerprint;
-  Exported() {
+  explicit Exported(Backend backend = Backend::Sqlite) : db(vigil::test::newLog(backend, dir)) {
     IncidentStore store(db);
     Actor root = store.bootstrapUser("root", Role::Admin, kPassword);
     store.addUser(root, "sup", Role::Supervisor, kPassword);
@@ -38,7 +44,7 @@ struct Exported {
     store.addNote(op, id, "seen on platform 2");
     Actor sup = store.login("sup", kPassword);
     store.setReview(sup, id, ReviewState::Escalated);
-    const StationKey key = StationKey::loadOrCreate(StationKey::pathForDatabase(db));
+    const StationKey key = StationKey::loadOrCreate(keyPathFor(db, dir));
     fingerprint = key.fingerprint();
     EXPECT_THROW(store.exportIncident(op, id, file, key), PermissionError);
     store.exportIncident(sup, id, file, key);
@@ -57,14 +63,17 @@ bool detected(const std::string& path, std::string* message = nullptr) {
   }
 }
 
+// The export from either backend: the same standalone signed SQLite evidence file.
+class ExportFrom : public ::testing::TestWithParam<Backend> {};
+
 }  // namespace
 
-TEST(EvidenceExport, ExportedFileVerifiesAndIsOwnerOnly) {
-  Exported e;
+TEST_P(ExportFrom, ExportedFileVerifiesAndIsOwnerOnly) {
+  Exported e(GetParam());
   struct stat st {};
   ASSERT_EQ(::stat(e.file.c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 0777, 0600u);
-  ASSERT_EQ(::stat(StationKey::pathForDatabase(e.db).c_str(), &st), 0);
+  ASSERT_EQ(::stat(keyPathFor(e.db, e.dir).c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 0777, 0600u);
   const VerifyReport r = verifyFile(e.file);
   EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.problems.front());
@@ -81,21 +90,21 @@ TEST(EvidenceExport, ExportedFileVerifiesAndIsOwnerOnly) {
   const auto trail = store.audit(store.login("sup", kPassword), e.id);
   EXPECT_EQ(trail.back().action, "export");
   // Never overwritten.
-  const StationKey key = StationKey::loadOrCreate(StationKey::pathForDatabase(e.db));
+  const StationKey key = StationKey::loadOrCreate(keyPathFor(e.db, e.dir));
   EXPECT_THROW(store.exportIncident(store.login("sup", kPassword), e.id, e.file, key), vigil::InputError);
   EXPECT_THROW(store.exportIncident(store.login("sup", kPassword), 999, e.dir.file("x.sqlite"), key),
                vigil::InputError);
 }
 
-TEST(EvidenceExport, FilesExportedBeforeTheAnalysisColumnStillVerify) {
+TEST_P(ExportFrom, FilesExportedBeforeTheAnalysisColumnStillVerify) {
   TempDir dir;
-  const std::string db = dir.file("log.db");
+  const std::string db = vigil::test::newLog(GetParam(), dir);
   const std::string file = dir.file("evidence.sqlite");
   IncidentStore store(db);
   Actor root = store.bootstrapUser("root", Role::Admin, kPassword);
   store.addUser(root, "sup", Role::Supervisor, kPassword);
   const std::int64_t id = store.insert(root, makeIncident(3));  // no analysis, as before schema 3
-  const StationKey key = StationKey::loadOrCreate(StationKey::pathForDatabase(db));
+  const StationKey key = StationKey::loadOrCreate(keyPathFor(db, dir));
   store.exportIncident(store.login("sup", kPassword), id, file, key);
   {
     RawDb raw(file);
@@ -293,3 +302,6 @@ TEST(EvidenceExport, TruncatedFilesAreRefused) {
   EXPECT_TRUE(detected(copy, &message));
   EXPECT_NE(message.find("whole-file signature is damaged"), std::string::npos) << message;
 }
+
+INSTANTIATE_TEST_SUITE_P(Backends, ExportFrom, ::testing::Values(Backend::Sqlite, Backend::Postgres),
+                         [](const ::testing::TestParamInfo<Backend>& p) { return vigil::test::backendName(p.param); });
