@@ -21,7 +21,12 @@ constexpr const char* kDemoPassword = "vigil-demo-operator";
 
 const widgets::SettingsEntry<QString> IncidentRecorder::kDatabasePath(
     QStringLiteral("incidents/database"), QString(),
-    QStringLiteral("The incident log (SQLite file); empty: incidents.sqlite in the data folder"));
+    QStringLiteral("The incident log: an SQLite file, or a postgresql:// URI (a control room's server, "
+                   "multi-host URIs too); empty: incidents.sqlite in the data folder"));
+
+bool IncidentRecorder::isServerLog(const QString& location) {
+  return location.startsWith(QLatin1String("postgresql://")) || location.startsWith(QLatin1String("postgres://"));
+}
 
 QString IncidentRecorder::defaultDatabasePath() {
   return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
@@ -76,7 +81,7 @@ QString IncidentRecorder::userName() const {
 bool IncidentRecorder::useDemoOperator(const QString& path, QString* error) {
   try {
     const QFileInfo file(path);
-    if (!QDir().mkpath(file.absolutePath())) {
+    if (!isServerLog(path) && !QDir().mkpath(file.absolutePath())) {
       if (error) *error = tr("cannot create the folder %1").arg(QDir::toNativeSeparators(file.absolutePath()));
       return false;
     }

@@ -41,6 +41,8 @@ class IncidentRecorder : public QObject {
   static QString defaultDatabasePath();
   // kDatabasePath's value, or the default.
   static QString databasePath();
+  // A postgresql:// URI rather than a file.
+  static bool isServerLog(const QString& location);
 
   explicit IncidentRecorder(QObject* parent = nullptr);
   ~IncidentRecorder() override;  // waits for a raise in progress

@@ -36,7 +36,9 @@ ReportResult writeReportFromStore(incidents::IncidentStore& store, const inciden
   }
   input.preparedBy = QString::fromStdString(actor.name());
   input.preparedAt = QString::fromStdString(store.now());
-  input.database = QFileInfo(QString::fromStdString(store.path())).fileName();
+  // A file by its name; a log on a server by its URI without the password.
+  input.database = store.isPostgres() ? QString::fromStdString(store.displayName())
+                                      : QFileInfo(QString::fromStdString(store.path())).fileName();
   step(0.1);
   ReportResult result;
   result.pages = IncidentReportWriter::write(input, pdfPath, [&step](double f) { step(0.1 + 0.85 * f); });

@@ -98,6 +98,9 @@ class Db {
   virtual void setMaxPageCount(std::int64_t pages) = 0;
   // Live changes (PostgreSQL LISTEN/NOTIFY): a socket to watch (-1: none), and the ids of the
   // incidents other connections committed since the last call.
+  // PostgreSQL: the bound on one statement (0: none), e.g. lifted for a whole-log verify or
+  // copy, whose reads stream for minutes. SQLite: nothing to bound.
+  virtual void setStatementTimeout(int /*ms*/) {}
   virtual int changeSocket() { return -1; }
   virtual std::vector<std::int64_t> takeChanges() { return {}; }
 };

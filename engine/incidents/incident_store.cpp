@@ -276,6 +276,20 @@ std::string displayLocation(const std::string& location) {
   return detail::isPostgresUri(location) ? detail::redactUri(location) : location;
 }
 
-VerifyReport IncidentStore::verify() const { return detail::verifyDatabase(*db_); }
+VerifyReport IncidentStore::verify() const {
+  // A whole log streams for minutes: no bound on this one statement.
+  db_->setStatementTimeout(0);
+  try {
+    VerifyReport r = detail::verifyDatabase(*db_);
+    db_->setStatementTimeout(std::max(30000, 6 * options_.busyTimeoutMs));
+    return r;
+  } catch (...) {
+    try {
+      db_->setStatementTimeout(std::max(30000, 6 * options_.busyTimeoutMs));
+    } catch (...) {
+    }
+    throw;
+  }
+}
 
 }  // namespace vigil::incidents

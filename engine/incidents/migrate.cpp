@@ -90,6 +90,9 @@ MigrateReport migrateLog(const std::string& from, const std::string& to,
     throw SchemaError(source.displayName() + " does not verify (" + before.problems.front() + "); nothing copied");
   IncidentStore target(to);
   Db& b = detail::StoreAccess::db(target);
+  // Whole-log reads stream for minutes: no statement bound while copying.
+  a.setStatementTimeout(0);
+  b.setStatementTimeout(0);
 
   MigrateReport report;
   report.from = source.displayName();

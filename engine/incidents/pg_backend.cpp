@@ -88,7 +88,8 @@ std::string firstLines(const char* message) {
 class PgDb final : public Db {
  public:
   PgDb(PGconn* conn, std::string uri, int busyTimeoutMs)
-      : conn_(conn), uri_(std::move(uri)), busyTimeoutMs_(busyTimeoutMs) {
+      : conn_(conn), uri_(std::move(uri)), busyTimeoutMs_(busyTimeoutMs),
+        statementTimeoutMs_(std::max(30000, 6 * busyTimeoutMs)) {
     PQsetNoticeProcessor(conn_, [](void*, const char*) {}, nullptr);
     configureSession();
   }
@@ -222,6 +223,11 @@ class PgDb final : public Db {
     throw InputError("a page quota is SQLite's; on PostgreSQL the server's disk is the limit");
   }
 
+  void setStatementTimeout(int ms) override {
+    statementTimeoutMs_ = ms;
+    exec("SET statement_timeout = " + std::to_string(ms));
+  }
+
   int changeSocket() override {
     if (!listening_) {
       exec("LISTEN vigil_incidents");
@@ -244,7 +250,7 @@ class PgDb final : public Db {
   void configureSession() {
     // Lock waits end like SQLite's busy timeout; a statement never hangs a workstation.
     exec("SET lock_timeout = " + std::to_string(busyTimeoutMs_) + "; SET statement_timeout = " +
-         std::to_string(std::max(30000, 6 * busyTimeoutMs_)) + "; SET client_min_messages = warning");
+         std::to_string(statementTimeoutMs_) + "; SET client_min_messages = warning");
     if (listening_) exec("LISTEN vigil_incidents");
   }
 
@@ -306,6 +312,7 @@ class PgDb final : public Db {
   PGconn* conn_;
   std::string uri_;
   int busyTimeoutMs_;
+  int statementTimeoutMs_;
   bool inTransaction_ = false;
   bool listening_ = false;
 };

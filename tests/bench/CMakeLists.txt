@@ -23,3 +23,21 @@ if(TARGET vigil_gui AND TARGET vigil_qt_test_support)
   vigil_warnings(vigil_latency_probe)
   add_dependencies(bench vigil_latency_probe)
 endif()
+
+# The incident log with several writers at once (issue 15): one writer process, and the driver
+# that runs 8 of them against a PostgreSQL server of its own (or an SQLite file), checks that
+# every reported commit is there and the chain verifies, and with --crash kills writers and
+# the server (pg_ctl stop -m immediate) mid-write:
+#   python3 tests/bench/pg_writers.py build/release [--writers 8 --count 500] [--crash 10]
+add_executable(vigil_incident_writer incident_writer.cpp)
+target_link_libraries(vigil_incident_writer PRIVATE vigil_app_common vigil_engine)
+vigil_warnings(vigil_incident_writer)
+add_dependencies(bench vigil_incident_writer)
+
+# The review page of 100 from 100,000 incidents on PostgreSQL (with its plan) against SQLite:
+#   build/release/tests/bench/vigil_bench_pg
+add_executable(vigil_bench_pg bench_main.cpp bench_pg_review.cpp)
+target_link_libraries(vigil_bench_pg PRIVATE vigil_engine vigil_test_pg vigil_test_support benchmark::benchmark
+                                             SQLite::SQLite3 opencv_core)
+vigil_warnings(vigil_bench_pg)
+add_dependencies(bench vigil_bench_pg)

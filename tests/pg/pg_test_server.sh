@@ -4,6 +4,8 @@
 #   pg_test_server.sh start DIR [OWNER_PID] [--durable]   prints the port; the admin URI is
 #                                                         postgresql://vigiltest:<DIR/password>@127.0.0.1:<port>/postgres
 #   pg_test_server.sh stop DIR                            stops it (immediately) and removes DIR
+#   pg_test_server.sh crash DIR                           pg_ctl stop -m immediate (a power cut, as
+#                                                         far as the server knows), DIR kept
 #   pg_test_server.sh restart DIR                         pg_ctl start again after a crash
 #
 # initdb runs in DIR/data as an unprivileged user (the server refuses root): the caller when it
@@ -40,7 +42,7 @@ start_server() {
 }
 
 cmd=${1:-}; dir=${2:-}
-[ -n "$cmd" ] && [ -n "$dir" ] || { echo "usage: $0 start|stop|restart DIR [OWNER_PID] [--durable]" >&2; exit 2; }
+[ -n "$cmd" ] && [ -n "$dir" ] || { echo "usage: $0 start|stop|crash|restart DIR [OWNER_PID] [--durable]" >&2; exit 2; }
 pick_user
 case "$cmd" in
   start)
@@ -67,6 +69,9 @@ case "$cmd" in
     fi
     echo "$port"
     ;;
+  crash)
+    as_user "$pg_bin/pg_ctl" -D "$dir/data" -m immediate -w -s stop >/dev/null
+    ;;
   restart)
     start_server "$dir" "$(cat "$dir/port")" || { tail -5 "$dir/server.log" >&2; exit 1; }
     ;;
@@ -76,5 +81,5 @@ case "$cmd" in
     fi
     rm -rf "$dir"
     ;;
-  *) echo "usage: $0 start|stop|restart DIR [OWNER_PID] [--durable]" >&2; exit 2 ;;
+  *) echo "usage: $0 start|stop|crash|restart DIR [OWNER_PID] [--durable]" >&2; exit 2 ;;
 esac

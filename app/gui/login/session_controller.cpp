@@ -76,7 +76,7 @@ QString SessionController::userName() const {
 bool SessionController::start(const QString& databasePath, QString* error) {
   try {
     const QFileInfo file(databasePath);
-    QDir().mkpath(file.absolutePath());
+    if (!IncidentRecorder::isServerLog(databasePath)) QDir().mkpath(file.absolutePath());
     store_ = std::make_shared<incidents::IncidentStore>(databasePath.toStdString());
   } catch (const std::exception& e) {
     if (error) *error = QString::fromUtf8(e.what());
