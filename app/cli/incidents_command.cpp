@@ -22,6 +22,7 @@
 #include "vigil/core/error.h"
 #include "vigil/incidents/incident_store.h"
 #include "vigil/incidents/migrate.h"
+#include "vigil/incidents/spool.h"
 #include "vigil/incidents/station_key.h"
 
 #ifdef VIGIL_HAVE_REPORT
@@ -90,6 +91,9 @@ class IncidentsCommand : public Command {
     demo_->add_option("--width", width_, "Frame width (default 320)");
     demo_->add_option("--height", height_, "Frame height (default 240)");
     demo_->add_option("--camera", camera_, "Camera name (default sim-station-1)");
+    demo_->add_option("--spool", spool_,
+                      "Local SQLite spool: used while the --db server cannot be reached, forwarded (in order) "
+                      "once it can");
 
     list_ = app.add_subcommand("list", "List incidents, newest first");
     db(list_);
@@ -164,6 +168,7 @@ class IncidentsCommand : public Command {
   int run() override {
     if (verify_->parsed()) return verify();
     if (migrate_->parsed()) return migrate();
+    if (demo_->parsed() && !spool_.empty()) return demoWithSpool();
     IncidentStore store(db_);
     if (demo_->parsed()) return demo(store);
     if (usersAdd_->parsed() && !store.hasUsers()) {
@@ -309,6 +314,50 @@ class IncidentsCommand : public Command {
     return 0;
   }
 
+  // A workstation with a spool: forwards what the spool holds when the server is there, logs
+  // into the spool while it is not (and from the first failed insert on).
+  int demoWithSpool() {
+    checkInput(count_ >= 1 && count_ <= 100000, "--count must lie in 1..100000, got " + std::to_string(count_));
+    checkInput(!user_.empty(), "--spool needs --user (the spool checks the server's users)");
+    IncidentStore spool(spool_);
+    std::unique_ptr<IncidentStore> server;
+    std::optional<Actor> online, offline;
+    auto goOffline = [&](const std::string& why) {
+      server.reset();
+      online.reset();
+      std::cerr << "vigil-cli: offline, logging into the spool " << spool_ << ": " << why << std::endl;
+      offline = login(spool);
+    };
+    try {
+      server = std::make_unique<IncidentStore>(db_);
+      online = login(*server);
+      refreshSpoolUsers(*server, spool);
+      forwardSpool(spool, *server, *online, [](std::int64_t from, std::int64_t to) {
+        std::cout << nlohmann::json{{"forwarded", to}, {"spool_id", from}}.dump() << std::endl;
+      });
+    } catch (const StoreUnreachableError& e) {
+      goOffline(e.what());
+    }
+    app::DemoIncidentOptions demo;
+    demo.firstSeed = static_cast<std::uint32_t>(seed_);
+    demo.width = width_;
+    demo.height = height_;
+    demo.camera = camera_;
+    for (int i = 0; i < count_; ++i) {
+      const NewIncident n = app::makeDemoIncident(i, demo);
+      if (server) {
+        try {
+          std::cout << nlohmann::json{{"committed", server->insert(*online, n)}}.dump() << std::endl;
+          continue;
+        } catch (const StoreUnreachableError& e) {
+          goOffline(e.what());
+        }
+      }
+      std::cout << nlohmann::json{{"spooled", spool.insert(*offline, n)}}.dump() << std::endl;
+    }
+    return 0;
+  }
+
   int list(IncidentStore& store, const Actor& actor) {
     IncidentFilter f;
     if (!since_.empty()) f.since = since_;
@@ -397,7 +446,7 @@ class IncidentsCommand : public Command {
            *note_ = nullptr, *export_ = nullptr, *verify_ = nullptr, *purge_ = nullptr, *users_ = nullptr,
            *usersAdd_ = nullptr, *usersPasswd_ = nullptr, *usersRole_ = nullptr, *usersList_ = nullptr;
   std::string db_, user_, camera_ = "sim-station-1", since_, until_, filterCamera_, verdict_, reviewState_, tag_,
-      text_, out_, pdf_, file_, name_, role_, cameras_, stationKey_;
+      text_, out_, pdf_, file_, name_, role_, cameras_, stationKey_, spool_;
   long long seed_ = 1;
   int count_ = 0, width_ = 320, height_ = 240, limit_ = -1, offset_ = 0;
   std::int64_t id_ = 0;

@@ -110,11 +110,24 @@ std::int64_t IncidentStore::insert(const Actor& actor, const NewIncident& incide
   std::vector<EvidenceBlob> blobs;
   for (auto& f : encoding) blobs.push_back(f.get());
   Tx t(*db_);
+  const auto [id, recordHash] = insertRecord(actor.name(), now(), incident, blobs);
+  std::string evidenceList;
+  for (const EvidenceBlob& b : blobs) evidenceList += (evidenceList.empty() ? "" : ",") + b.name + ":" + b.sha256;
+  appendAudit(actor.name(), "create", id,
+              "record=" + recordHash + " evidence=" + evidenceList + "; camera " + incident.camera +
+                  ", verdict " + incident.verdict);
+  t.commit();
+  return id;
+}
+
+std::pair<std::int64_t, std::string> IncidentStore::insertRecord(const std::string& operatorName, const std::string& time,
+                                                                 const NewIncident& incident,
+                                                                 const std::vector<EvidenceBlob>& blobs) {
   const std::int64_t id = db_->nextIncidentId();
   // The record hash is computed here over the values as typed: a workstation never updates
   // its own row (on PostgreSQL it may not).
   const bool withAnalysis = db_->hasAnalysisColumn();
-  std::vector<Value> values = {Value(id), Value(now()), Value(actor.name()), Value(incident.camera),
+  std::vector<Value> values = {Value(id), Value(time), Value(operatorName), Value(incident.camera),
                                Value(incident.roi.x), Value(incident.roi.y), Value(incident.roi.width),
                                Value(incident.roi.height), Value(incident.verdict), Value(incident.shape),
                                Value(incident.confidence), Value(incident.distancesJson), Value(incident.reason),
@@ -128,7 +141,6 @@ std::int64_t IncidentStore::insert(const Actor& actor, const NewIncident& incide
   std::string placeholders;
   for (size_t k = 1; k <= p.size(); ++k) placeholders += (k > 1 ? ", ?" : "?") + std::to_string(k);
   db_->run("INSERT INTO incidents (" + detail::recordColumns(*db_) + ", record_sha256) VALUES (" + placeholders + ")", p);
-  std::string evidenceList;
   int ord = 0;
   for (const EvidenceBlob& b : blobs) {
     Params e = {id, b.name, b.format, b.width, b.height, Value::blob(b.data), b.sha256};
@@ -138,11 +150,44 @@ std::int64_t IncidentStore::insert(const Actor& actor, const NewIncident& incide
                              : "INSERT INTO evidence (incident_id, name, format, width, height, data, sha256) "
                                "VALUES (?, ?, ?, ?, ?, ?, ?)",
              e);
-    evidenceList += (evidenceList.empty() ? "" : ",") + b.name + ":" + b.sha256;
   }
-  appendAudit(actor.name(), "create", id,
-              "record=" + recordHash + " evidence=" + evidenceList + "; camera " + incident.camera +
-                  ", verdict " + incident.verdict);
+  return {id, recordHash};
+}
+
+std::int64_t IncidentStore::forward(const Actor& actor, const Incident& spooled, const std::string& station,
+                                    const std::string& origin) {
+  requireRole(actor, Role::Operator, "forward incidents");
+  checkInput(!station.empty() && !origin.empty(), "a forwarded incident needs its station and origin");
+  detail::parseUtc(spooled.summary.time);
+  for (const EvidenceBlob& b : spooled.evidence)
+    checkInput(sha256Hex(b.data) == b.sha256, "spooled evidence " + b.name + " does not match its sha256; not forwarded");
+  const std::string detailText = "forwarded from " + station + ": " + origin;
+  Tx t(*db_);
+  // Once only: the chain lock makes the check and the insert one step for every forwarder.
+  db_->lockAuditChain();
+  Row already;
+  if (db_->one("SELECT incident_id FROM audit WHERE action = ? AND detail = ?", {"forwarded", detailText}, already))
+    return already.integer(0);
+  NewIncident fields;
+  fields.camera = spooled.summary.camera;
+  fields.roi = spooled.roi;
+  fields.verdict = spooled.summary.verdict;
+  fields.shape = spooled.shape;
+  fields.confidence = spooled.summary.confidence;
+  fields.distancesJson = spooled.distancesJson;
+  fields.reason = spooled.reason;
+  fields.notes = spooled.notes;
+  fields.tags = spooled.tags;
+  fields.clustersJson = spooled.clustersJson;
+  fields.vpsJson = spooled.vpsJson;
+  fields.analysisJson = spooled.analysisJson;
+  const auto [id, recordHash] = insertRecord(spooled.summary.operatorName, spooled.summary.time, fields, spooled.evidence);
+  std::string evidenceList;
+  for (const EvidenceBlob& b : spooled.evidence) evidenceList += (evidenceList.empty() ? "" : ",") + b.name + ":" + b.sha256;
+  appendAudit(spooled.summary.operatorName, "create", id,
+              "record=" + recordHash + " evidence=" + evidenceList + "; camera " + fields.camera + ", verdict " +
+                  fields.verdict + "; recorded offline at " + spooled.summary.time);
+  appendAudit(actor.name(), "forwarded", id, detailText);
   t.commit();
   return id;
 }

@@ -7,16 +7,10 @@
 
 #include "db.h"
 #include "schema.h"
+#include "store_internal.h"
 #include "vigil/incidents/incident_store.h"
 
 namespace vigil::incidents {
-
-namespace detail {
-// The store's database for the copy (the copy works below the roles: it moves rows verbatim).
-struct StoreAccess {
-  static Db& db(IncidentStore& store) { return *store.db_; }
-};
-}  // namespace detail
 
 namespace {
 
@@ -40,6 +34,10 @@ std::string columnsOf(const Row& r) {
   return c;
 }
 
+}  // namespace
+
+namespace detail {
+
 void copyUsers(Db& from, Db& to) {
   Tx t(to);
   for (const Row& u : from.all("SELECT name, role, password_hash, failed_attempts, locked, created, cameras FROM users")) {
@@ -52,6 +50,10 @@ void copyUsers(Db& from, Db& to) {
   }
   t.commit();
 }
+
+}  // namespace detail
+
+namespace {
 
 // Copies incident `id` (its row and its evidence in their order) into the open transaction.
 void copyIncident(Db& from, Db& to, std::int64_t id, bool replace) {
@@ -109,7 +111,7 @@ MigrateReport migrateLog(const std::string& from, const std::string& to,
     copiedSeq = r.integer(0);
   });
   report.auditRows = static_cast<std::int64_t>(sourceAudit.size());
-  copyUsers(a, b);
+  detail::copyUsers(a, b);
   report.users = a.scalarInt("SELECT count(*) FROM users");
 
   // Incidents: new ones copied, changed ones replaced, equal ones skipped; batch by batch.

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "db.h"
+#include "vigil/incidents/incident_store.h"
 
 namespace vigil::incidents::detail {
 
@@ -34,5 +35,13 @@ inline Row auditRow(std::int64_t seq, const std::string& time, const std::string
                  {Value(seq), Value(time), Value(actor), Value(action), Value::optionalInt(incidentId), Value(detail),
                   Value(prev)});
 }
+
+// The store's database below the roles, for moving rows verbatim (migrate, spool users).
+struct StoreAccess {
+  static Db& db(IncidentStore& store) { return *store.db_; }
+};
+
+// Users (name, role, password hash, counters, cameras) of `from` into `to`: added or updated.
+void copyUsers(Db& from, Db& to);
 
 }  // namespace vigil::incidents::detail

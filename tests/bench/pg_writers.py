@@ -56,7 +56,8 @@ def main():
         else:
             port = int(subprocess.run(["bash", SERVER, "start", sdir, str(os.getpid()), "--durable"],
                                       capture_output=True, text=True, check=True).stdout)
-            pw = open(os.path.join(sdir, "password")).read().strip()
+            with open(os.path.join(sdir, "password")) as f:
+                pw = f.read().strip()
             base = "postgresql://%s:%s@127.0.0.1:%d/%s"
             subprocess.run(["psql", "-X", "-q", base % ("vigiltest", pw, port, "postgres"), "-c",
                             "CREATE DATABASE log"], check=True)

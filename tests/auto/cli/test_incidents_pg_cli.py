@@ -7,6 +7,8 @@
   the supervisor's database role, whatever the Vigil user;
 - incidents migrate SQLite -> PostgreSQL -> SQLite: verified, idempotent, resumed after a
   SIGKILL; incidents verify on a URI;
+- an outage: a workstation logs 50 incidents while its server is down (killed once), then
+  forwards all of them in order once the server is back; the chain verifies;
 - bad input as one line and exit 2: a wrong password, a server that is down, a malformed
   URI, a database of a newer schema, a database that is not Vigil's.
 Standard library only."""
@@ -162,6 +164,67 @@ class OnPostgres(unittest.TestCase):
         err = self.one_line_error("incidents", "migrate", src, other)
         self.assertIn("another incident log", err)
         tmp.cleanup()
+
+    def test_outage_spools_and_forwards_in_order(self):
+        tmp = tempfile.TemporaryDirectory(dir="/tmp")
+        os.chmod(tmp.name, 0o755)
+        sdir = os.path.join(tmp.name, "server")
+        port = int(subprocess.run(["bash", SERVER, "start", sdir, str(os.getpid())], capture_output=True, text=True,
+                                  check=True).stdout)
+        with open(os.path.join(sdir, "password")) as f:
+            pw = f.read().strip()
+        log = "postgresql://vigiltest:%s@127.0.0.1:%d/postgres" % (pw, port)
+        spool = os.path.join(tmp.name, "spool.db")
+        try:
+            self.ok("incidents", "users", "add", "root", "--role", "admin", "--db", log, stdin=ADMIN_PW + "\n")
+            self.ok("incidents", "users", "add", "op", "--role", "operator", "--db", log, "--user", "root",
+                    password=ADMIN_PW, stdin=OP_PW + "\n")
+            demo = ["incidents", "demo", "--db", log, "--spool", spool, "--user", "op", "--width", "64", "--height", "48"]
+            out = self.ok(*demo, "--count", "1", password=OP_PW)  # online: the spool learns the users
+            self.assertIn("committed", out)
+            subprocess.run(["bash", SERVER, "crash", sdir], check=True)
+            code, out, err = run(*demo, "--count", "30", password=OP_PW)
+            self.assertEqual(code, 0, err)
+            self.assertIn("offline", err)
+            spooled = [json.loads(l)["spooled"] for l in out.splitlines()]
+            # Killed while offline, after 20 more.
+            env = dict(os.environ, VIGIL_PASSWORD=OP_PW)
+            p = subprocess.Popen([CLI, *demo, "--count", "1000"], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                                 text=True, env=env)
+            for _ in range(20):
+                spooled.append(json.loads(p.stdout.readline())["spooled"])
+            p.kill()
+            p.wait()
+            p.stdout.close()
+            self.assertEqual(len(spooled), 50)
+            with sqlite3.connect(spool) as db:
+                times = [r[0] for r in db.execute("SELECT time FROM incidents ORDER BY id")]
+            self.assertGreaterEqual(len(times), 50)  # the killed run may have committed one unreported
+            subprocess.run(["bash", SERVER, "restart", sdir], check=True)
+            code, out, err = run(*demo, "--count", "1", password=OP_PW)
+            self.assertEqual(code, 0, err)
+            lines = [json.loads(l) for l in out.splitlines()]
+            forwarded = [l for l in lines if "forwarded" in l]
+            self.assertEqual([l["spool_id"] for l in forwarded][:50], spooled)  # in order
+            server_ids = [l["forwarded"] for l in forwarded]
+            self.assertEqual(server_ids, sorted(server_ids))
+            self.assertIn("committed", lines[-1])
+            # Original times kept, in order; the audit names the station; the chain verifies.
+            rows = subprocess.run(["psql", "-X", "-A", "-t", log, "-c",
+                                   "SELECT time FROM incidents WHERE id >= %d ORDER BY id" % server_ids[0]],
+                                  capture_output=True, text=True, check=True).stdout.split()
+            self.assertEqual(rows[:len(times)], times)
+            n = subprocess.run(["psql", "-X", "-A", "-t", log, "-c",
+                                "SELECT count(*) FROM audit WHERE convert_from(detail, 'UTF8') LIKE 'forwarded from %'"],
+                               capture_output=True, text=True, check=True).stdout.strip()
+            self.assertEqual(int(n), len(times))
+            self.assertTrue(json.loads(self.ok("incidents", "verify", log, "--json"))["ok"])
+            self.assertTrue(json.loads(self.ok("incidents", "verify", spool, "--json"))["ok"])
+            with sqlite3.connect(spool) as db:
+                self.assertEqual(db.execute("SELECT count(*) FROM incidents").fetchone()[0], 0)
+        finally:
+            subprocess.run(["bash", SERVER, "stop", sdir], capture_output=True)
+            tmp.cleanup()
 
     def test_bad_input_is_one_line(self):
         db = self.new_db()

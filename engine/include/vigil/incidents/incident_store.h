@@ -29,6 +29,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vigil/incidents/incident.h"
@@ -137,6 +138,13 @@ class IncidentStore {
   // Encodes and hashes the evidence, then inserts everything in one transaction. Returns
   // the id once committed.
   std::int64_t insert(const Actor& actor, const NewIncident& incident);
+  // An incident another log recorded (a workstation's offline spool, spool.h), committed here
+  // as it was: its time, operator, fields and evidence bytes, as a new incident of this log
+  // (chained here), followed by the audit row "forwarded" ("forwarded from <station>: ...").
+  // `origin` names the spooled incident uniquely; if this log already holds an incident
+  // forwarded with that origin, nothing is written and its id is returned.
+  std::int64_t forward(const Actor& actor, const Incident& spooled, const std::string& station,
+                       const std::string& origin);
   IncidentPage list(const Actor& actor, const IncidentFilter& filter) const;
   // Audited as "view". Throws InputError for an unknown id (or one the actor may not see).
   Incident get(const Actor& actor, std::int64_t id, bool withBlobData = true);
@@ -188,6 +196,10 @@ class IncidentStore {
   bool maySee(const Actor& actor, const std::string& camera) const;
   void appendAudit(const std::string& actor, const std::string& action,
                    std::optional<std::int64_t> incidentId, const std::string& detail);
+  // Inserts the record and its encoded evidence in the open transaction; returns the id and
+  // the record hash.
+  std::pair<std::int64_t, std::string> insertRecord(const std::string& operatorName, const std::string& time,
+                                                    const NewIncident& fields, const std::vector<EvidenceBlob>& blobs);
   // Recomputes and stores the record hash of incident id; returns it.
   std::string rehashRecord(std::int64_t id);
 
