@@ -81,10 +81,6 @@ std::string IncidentStore::workstationName() const {
 
 void IncidentStore::setMaxPageCount(std::int64_t pages) { db_->setMaxPageCount(pages); }
 
-int IncidentStore::changeSocket() { return db_->changeSocket(); }
-
-std::vector<std::int64_t> IncidentStore::takeChanges() { return db_->takeChanges(); }
-
 // ---------------------------------------------------------------- actors and roles
 
 void IncidentStore::requireActor(const Actor& actor) const {

@@ -238,7 +238,11 @@ class PgDb final : public Db {
   std::vector<std::int64_t> takeChanges() override {
     std::vector<std::int64_t> ids;
     if (!listening_) return ids;
-    PQconsumeInput(conn_);
+    if (!PQconsumeInput(conn_) || PQstatus(conn_) != CONNECTION_OK) {
+      // Lost: listen again on a new connection (what was sent meanwhile is gone: reload).
+      reconnectIfBroken();
+      throw StoreUnreachableError("the live-review connection to " + where() + " was lost and is back");
+    }
     while (PGnotify* n = PQnotifies(conn_)) {
       ids.push_back(std::atoll(n->extra));
       PQfreemem(n);

@@ -10,6 +10,7 @@
 #include <QLineEdit>
 #include <QScrollBar>
 #include <QShortcut>
+#include <QSocketNotifier>
 #include <QSplitter>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -156,6 +157,13 @@ ReviewWindow::ReviewWindow(std::shared_ptr<IncidentStore> store, const Actor& ac
   table_->setFocus();
   reloadCameras();
   model_->setFilter(filters_->filter());
+  relisten_.setSingleShot(true);
+  relisten_.setInterval(5000);
+  connect(&relisten_, &QTimer::timeout, this, [this] {
+    startListening();
+    if (listener_) model_->refresh();  // back: what came meanwhile
+  });
+  if (store_->isPostgres()) startListening();
 }
 
 ReviewWindow::~ReviewWindow() {
@@ -165,6 +173,34 @@ ReviewWindow::~ReviewWindow() {
 
 bool ReviewWindow::supervisor() const {
   return actor_.role() == incidents::Role::Supervisor || actor_.role() == incidents::Role::Admin;
+}
+
+void ReviewWindow::startListening() {
+  delete changes_;
+  changes_ = nullptr;
+  try {
+    if (!listener_) listener_ = std::make_unique<incidents::ChangeListener>(store_->path());
+    if (!listener_->listens()) return;
+    changes_ = new QSocketNotifier(static_cast<qintptr>(listener_->socket()), QSocketNotifier::Read, this);
+    connect(changes_, &QSocketNotifier::activated, this, &ReviewWindow::changesArrived);
+  } catch (const std::exception&) {
+    listener_.reset();
+    relisten_.start();  // the server is away: F5 still works, live review comes back later
+  }
+}
+
+void ReviewWindow::changesArrived() {
+  try {
+    if (!listener_->take().empty()) {
+      model_->refresh();
+      reloadCameras();
+    }
+  } catch (const std::exception&) {
+    // Lost and re-established (or not yet): reload once, watch the new socket.
+    model_->refresh();
+    listener_.reset();
+    startListening();
+  }
 }
 
 void ReviewWindow::retranslate() {

@@ -4,7 +4,9 @@
 // hashes, audit trail) with mark reviewed / escalate / hold / add note, and export of the
 // signed evidence file with its PDF report, progress shown. Every store call runs on the
 // store's thread (one at a time, in order); the GUI thread only shows results. The store
-// enforces the roles; the window only hides what the user may not do.
+// enforces the roles; the window only hides what the user may not do. On a log on a
+// PostgreSQL server the list reloads when another workstation commits an incident (LISTEN /
+// NOTIFY on a connection of its own, watched on the GUI thread without waiting).
 
 #include <QFutureWatcher>
 #include <QMainWindow>
@@ -13,10 +15,12 @@
 
 #include <memory>
 
+#include "vigil/incidents/change_listener.h"
 #include "vigil/incidents/incident_store.h"
 #include "vigil/widgets/incident_view.h"
 
 class QLabel;
+class QSocketNotifier;
 class QTableView;
 
 namespace vigil::widgets {
@@ -71,6 +75,9 @@ class ReviewWindow : public QMainWindow {
   void runAction(qint64 id, std::function<void(incidents::IncidentStore&, const incidents::Actor&)> action);
   void askExport(qint64 id);
   void updateStatus();
+  // Live review on a server log: other workstations' new incidents appear within a second.
+  void startListening();
+  void changesArrived();
 
   std::shared_ptr<incidents::IncidentStore> store_;
   incidents::Actor actor_;
@@ -87,6 +94,9 @@ class ReviewWindow : public QMainWindow {
   QFutureWatcher<QString> exportWatcher_;
   QFutureWatcher<std::vector<std::string>> camerasWatcher_;
   qint64 actionId_ = 0;
+  std::unique_ptr<incidents::ChangeListener> listener_;
+  QSocketNotifier* changes_ = nullptr;
+  QTimer relisten_;  // after a lost connection, listen again a little later
 };
 
 }  // namespace vigil::gui

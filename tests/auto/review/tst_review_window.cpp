@@ -4,6 +4,7 @@
 // file and the PDF with progress; a bad export target fails cleanly with nothing left; an
 // operator sees no supervisor action. Every store call runs on the store's thread.
 #include "demo_incidents.h"
+#include "pg_test_server.h"
 #include "incident_table_model.h"
 #include "qt_test_application.h"
 #include "review_window.h"
@@ -25,6 +26,7 @@
 #include <QTest>
 #include <QTreeWidget>
 
+#include <chrono>
 #include <memory>
 
 namespace {
@@ -153,3 +155,34 @@ TEST_F(ReviewWindowTest, FiltersNarrowTheList) {
 }
 
 }  // namespace
+
+// A control room on one PostgreSQL server: the supervisor's review screen is open; another
+// workstation (its own connection) commits an incident; it is in the list within a second.
+TEST(ReviewWindowLive, AnotherWorkstationsIncidentAppearsWithinASecond) {
+  vigil::test::ensureApplication();
+  const std::string log = vigil::test::PgTestServer::instance().createDatabase();
+  QThreadPool pool;
+  pool.setMaxThreadCount(1);
+  auto store = std::make_shared<IncidentStore>(log);
+  const Actor admin = store->bootstrapUser("root", Role::Admin, "admin password");
+  store->addUser(admin, "sup", Role::Supervisor, "super password");
+  store->addUser(admin, "op", Role::Operator, "operator password");
+  vigil::app::DemoIncidentOptions demo;
+  demo.width = 160;
+  demo.height = 120;
+  IncidentStore workstation(log);  // the other workstation
+  const Actor op = workstation.login("op", "operator password");
+  workstation.insert(op, vigil::app::makeDemoIncident(0, demo));
+  ReviewWindow w(store, store->login("sup", "super password"), &pool);
+  w.show();
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return w.model()->rowCount() == 1; }, 10000));
+  for (int k = 1; k <= 3; ++k) {
+    const auto committed = std::chrono::steady_clock::now();
+    workstation.insert(op, vigil::app::makeDemoIncident(k, demo));
+    ASSERT_TRUE(vigil::test::waitUntil([&] { return w.model()->rowCount() == k + 1; }, 1000))
+        << "incident " << k + 1 << " not in the review list 1 s after its commit";
+    const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - committed);
+    std::printf("live review: incident %d listed %lld ms after its commit\n", k + 1, static_cast<long long>(ms.count()));
+  }
+  pool.waitForDone();
+}

@@ -184,12 +184,6 @@ class IncidentStore {
   // SQLite only (InputError on PostgreSQL).
   void setMaxPageCount(std::int64_t pages);
 
-  // ---- live changes (PostgreSQL LISTEN/NOTIFY; SQLite: none)
-  // A socket that becomes readable when another connection commits an incident (-1: this
-  // backend cannot tell), and the ids committed since the last call.
-  int changeSocket();
-  std::vector<std::int64_t> takeChanges();
-
  private:
   void requireActor(const Actor& actor) const;
   void requireRole(const Actor& actor, Role minimum, const char* what) const;
