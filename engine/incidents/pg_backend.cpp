@@ -163,8 +163,9 @@ class PgDb final : public Db {
       }
       PQclear(res);
     }
-    if (!error.empty()) throwTyped(state, error);
+    // A connection lost mid-statement reports an error without SQLSTATE: unreachable first.
     if (PQstatus(conn_) == CONNECTION_BAD) throwConnection("reading an answer");
+    if (!error.empty()) throwTyped(state, error);
     if (handlerFailed) std::rethrow_exception(handlerError);
     return changed;
   }

@@ -15,6 +15,10 @@ the total rate (commits / time from the first to the last commit), the insert me
 --crash ROUNDS: each round starts the writers, SIGKILLs half of them at a random moment and
 stops the server with `pg_ctl stop -m immediate`, restarts it, and checks that every commit
 reported so far is present; at the end the log must verify.
+--failover: a second server runs as a synchronous hot standby (pg_basebackup -R, every
+commit waits for it); the writers use a multi-host URI with target_session_attrs=read-write
+and retry an unreachable server; mid-write the primary is stopped with -m immediate and the
+standby promoted; every reported commit must be on the new primary, which must verify.
 --sqlite: the same writers on one SQLite file instead (the single-seat backend, for comparison).
 """
 import argparse
@@ -41,6 +45,7 @@ def main():
     ap.add_argument("--size", default="320x240")
     ap.add_argument("--crash", type=int, default=0)
     ap.add_argument("--sqlite", action="store_true")
+    ap.add_argument("--failover", action="store_true")
     ap.add_argument("--seed", type=int, default=1)
     a = ap.parse_args()
     random.seed(a.seed)
@@ -63,6 +68,14 @@ def main():
                             "CREATE DATABASE log"], check=True)
             owner = base % ("vigiltest", pw, port, "log")
             workstation = base % ("ws", WS_PW.replace(" ", "%20"), port, "log")
+            if a.failover:
+                standby_dir = os.path.join(tmp, "standby")
+                sport = int(subprocess.run(["bash", SERVER, "standby", standby_dir, sdir, str(os.getpid())],
+                                           capture_output=True, text=True, check=True).stdout)
+                hosts = "127.0.0.1:%d,127.0.0.1:%d" % (port, sport)
+                multi = "postgresql://%s:%s@" + hosts + "/log?target_session_attrs=read-write"
+                owner = multi % ("vigiltest", pw)
+                workstation = multi % ("ws", WS_PW.replace(" ", "%20"))
 
         def cli_ok(*args, password=None, stdin=""):
             env = dict(os.environ, VIGIL_PASSWORD=password) if password else dict(os.environ)
@@ -97,8 +110,9 @@ def main():
         def start_writers(count):
             procs, threads = [], []
             for _ in range(a.writers):
+                env = dict(os.environ, VIGIL_WRITER_RETRY_S="60") if a.failover else None
                 p = subprocess.Popen([writer, workstation, "op", OP_PW, str(count), w, h], stdout=subprocess.PIPE,
-                                     stderr=subprocess.PIPE, text=True)
+                                     stderr=subprocess.DEVNULL if a.failover else subprocess.PIPE, text=True, env=env)
                 t = threading.Thread(target=reader, args=(p,), daemon=True)
                 t.start()
                 procs.append(p)
@@ -115,7 +129,23 @@ def main():
             return {int(x) for x in out.split()}
 
         rounds = []
-        if a.crash == 0:
+        failover = {}
+        if a.failover:
+            procs, threads = start_writers(a.count)
+            deadline = time.monotonic() + 120
+            while len(reported) < a.writers * a.count // 3 and time.monotonic() < deadline:
+                time.sleep(0.05)
+            failover["reported_before"] = len(reported)
+            subprocess.run(["bash", SERVER, "crash", sdir], check=True)
+            t0 = time.monotonic()
+            subprocess.run(["bash", SERVER, "promote", standby_dir], check=True)
+            failover["promoted_after_s"] = round(time.monotonic() - t0, 2)
+            for p in procs:
+                p.wait()
+            for t in threads:
+                t.join()
+            failover["writer_exit_codes"] = sorted({p.returncode for p in procs})
+        elif a.crash == 0:
             procs, threads = start_writers(a.count)
             failures = []
             for p in procs:
@@ -171,11 +201,14 @@ def main():
             "verify_ok": vj.get("ok"), "verify_problems": vj.get("problems", [])[:3],
             "audit_rows": vj.get("audit_rows"), "crash_rounds": len(rounds),
         }
+        if a.failover:
+            result["failover"] = failover
         print(json.dumps(result, indent=1))
         return 0 if not missing and vj.get("ok") else 1
     finally:
         if not a.sqlite:
             subprocess.run(["bash", SERVER, "stop", sdir], capture_output=True)
+            subprocess.run(["bash", SERVER, "stop", os.path.join(tmp, "standby")], capture_output=True)
         subprocess.run(["rm", "-rf", tmp])
 
 

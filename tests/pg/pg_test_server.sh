@@ -7,6 +7,9 @@
 #   pg_test_server.sh crash DIR                           pg_ctl stop -m immediate (a power cut, as
 #                                                         far as the server knows), DIR kept
 #   pg_test_server.sh restart DIR                         pg_ctl start again after a crash
+#   pg_test_server.sh standby DIR PRIMARY_DIR [OWNER_PID] a synchronous hot standby of the server in
+#                                                         PRIMARY_DIR (pg_basebackup -R), prints its port
+#   pg_test_server.sh promote DIR                         the standby takes writes
 #
 # initdb runs in DIR/data as an unprivileged user (the server refuses root): the caller when it
 # is not root, else vigil-pgtest (made by packaging/install-deps.sh) or nobody. The socket
@@ -42,7 +45,7 @@ start_server() {
 }
 
 cmd=${1:-}; dir=${2:-}
-[ -n "$cmd" ] && [ -n "$dir" ] || { echo "usage: $0 start|stop|crash|restart DIR [OWNER_PID] [--durable]" >&2; exit 2; }
+[ -n "$cmd" ] && [ -n "$dir" ] || { echo "usage: $0 start|stop|crash|restart|standby|promote DIR [OWNER_PID] [--durable]" >&2; exit 2; }
 pick_user
 case "$cmd" in
   start)
@@ -69,6 +72,32 @@ case "$cmd" in
     fi
     echo "$port"
     ;;
+  standby)
+    primary=${3:?standby needs the primary folder}; owner=${4:-}
+    mkdir -p "$dir"
+    chmod 0755 "$dir"
+    [ "$(id -u)" -eq 0 ] && chown "$run_user" "$dir"
+    cp "$primary/password" "$dir/password"
+    cp "$primary/options" "$dir/options"
+    pport=$(cat "$primary/port")
+    # Every commit waits for this standby (no reported commit is lost in a failover).
+    PGPASSWORD=$(cat "$primary/password") psql -X -q "postgresql://vigiltest@127.0.0.1:$pport/postgres" \
+      -c "ALTER SYSTEM SET synchronous_standby_names = '*'" -c "SELECT pg_reload_conf()" >/dev/null
+    as_user env PGPASSWORD="$(cat "$primary/password")" "$pg_bin/pg_basebackup" -h 127.0.0.1 -p "$pport" \
+      -U vigiltest -D "$dir/data" -R -X stream -c fast >"$dir/basebackup.log" 2>&1 || { cat "$dir/basebackup.log" >&2; exit 1; }
+    sed -i 's/^synchronous_standby_names.*//' "$dir/data/postgresql.auto.conf"
+    port=$(free_port)
+    echo "$port" >"$dir/port"
+    start_server "$dir" "$port" || { cat "$dir/server.log" >&2; exit 1; }
+    if [ -n "$owner" ]; then
+      setsid bash -c 'while kill -0 '"$owner"' 2>/dev/null && [ -d "'"$dir"'/data" ]; do sleep 1; done
+        "'"$0"'" stop "'"$dir"'"' </dev/null >/dev/null 2>&1 &
+    fi
+    echo "$port"
+    ;;
+  promote)
+    as_user "$pg_bin/pg_ctl" -D "$dir/data" -w -s promote >/dev/null
+    ;;
   crash)
     as_user "$pg_bin/pg_ctl" -D "$dir/data" -m immediate -w -s stop >/dev/null
     ;;
@@ -81,5 +110,5 @@ case "$cmd" in
     fi
     rm -rf "$dir"
     ;;
-  *) echo "usage: $0 start|stop|crash|restart DIR [OWNER_PID] [--durable]" >&2; exit 2 ;;
+  *) echo "usage: $0 start|stop|crash|restart|standby|promote DIR [OWNER_PID] [--durable]" >&2; exit 2 ;;
 esac

@@ -132,7 +132,7 @@ class OnPostgres(unittest.TestCase):
     def test_migrate_both_ways_idempotent_and_resumed_after_a_kill(self):
         tmp = tempfile.TemporaryDirectory()
         src = os.path.join(tmp.name, "log.db")
-        self.ok("incidents", "demo", "--db", src, "--count", "60", "--width", "320", "--height", "240")
+        self.ok("incidents", "demo", "--db", src, "--count", "60", "--width", "96", "--height", "72")
         db = self.new_db()
         # Killed as soon as the first batch is committed, then resumed.
         p = subprocess.Popen([CLI, "incidents", "migrate", src, uri(db)], stdout=subprocess.PIPE, text=True)
