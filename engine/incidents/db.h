@@ -130,6 +130,6 @@ std::string redactUri(const std::string& uri);
 
 // Opens (SQLite: creating mode 600) the store's database; busyTimeoutMs bounds lock waits.
 std::unique_ptr<Db> openSqlite(const std::string& path, int busyTimeoutMs);
-std::unique_ptr<Db> openPostgres(const std::string& uri, int busyTimeoutMs);
+std::unique_ptr<Db> openPostgres(const std::string& uri, int busyTimeoutMs, int statementTimeoutMs = 0);
 
 }  // namespace vigil::incidents::detail

@@ -57,7 +57,7 @@ IncidentStore::IncidentStore(const std::string& path, StoreOptions options)
     : path_(path), options_(std::move(options)) {
   detail::initSodium();
   checkInput(!path.empty(), "no incident database file or URI given");
-  db_ = detail::isPostgresUri(path) ? detail::openPostgres(path, options_.busyTimeoutMs)
+  db_ = detail::isPostgresUri(path) ? detail::openPostgres(path, options_.busyTimeoutMs, options_.statementTimeoutMs)
                                     : detail::openSqlite(path, options_.busyTimeoutMs);
   db_->openSchema(options_.migrateUpTo < 0 ? kSchemaVersion : options_.migrateUpTo, now());
 }
@@ -272,16 +272,20 @@ std::string displayLocation(const std::string& location) {
   return detail::isPostgresUri(location) ? detail::redactUri(location) : location;
 }
 
+int IncidentStore::statementBound() const {
+  return options_.statementTimeoutMs > 0 ? options_.statementTimeoutMs : std::max(30000, 6 * options_.busyTimeoutMs);
+}
+
 VerifyReport IncidentStore::verify() const {
   // A whole log streams for minutes: no bound on this one statement.
   db_->setStatementTimeout(0);
   try {
     VerifyReport r = detail::verifyDatabase(*db_);
-    db_->setStatementTimeout(std::max(30000, 6 * options_.busyTimeoutMs));
+    db_->setStatementTimeout(statementBound());
     return r;
   } catch (...) {
     try {
-      db_->setStatementTimeout(std::max(30000, 6 * options_.busyTimeoutMs));
+      db_->setStatementTimeout(statementBound());
     } catch (...) {
     }
     throw;

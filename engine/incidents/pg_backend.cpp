@@ -87,9 +87,9 @@ std::string firstLines(const char* message) {
 
 class PgDb final : public Db {
  public:
-  PgDb(PGconn* conn, std::string uri, int busyTimeoutMs)
+  PgDb(PGconn* conn, std::string uri, int busyTimeoutMs, int statementTimeoutMs)
       : conn_(conn), uri_(std::move(uri)), busyTimeoutMs_(busyTimeoutMs),
-        statementTimeoutMs_(std::max(30000, 6 * busyTimeoutMs)) {
+        statementTimeoutMs_(statementTimeoutMs > 0 ? statementTimeoutMs : std::max(30000, 6 * busyTimeoutMs)) {
     PQsetNoticeProcessor(conn_, [](void*, const char*) {}, nullptr);
     configureSession();
   }
@@ -324,7 +324,7 @@ class PgDb final : public Db {
 
 }  // namespace
 
-std::unique_ptr<Db> openPostgres(const std::string& uri, int busyTimeoutMs) {
+std::unique_ptr<Db> openPostgres(const std::string& uri, int busyTimeoutMs, int statementTimeoutMs) {
   char* parseError = nullptr;
   PQconninfoOption* parsed = PQconninfoParse(uri.c_str(), &parseError);
   if (!parsed) {
@@ -350,7 +350,7 @@ std::unique_ptr<Db> openPostgres(const std::string& uri, int busyTimeoutMs) {
       throw InputError("the database server " + where + " has no such database or role: " + message);
     throw StoreUnreachableError("the incident database server " + where + " cannot be reached: " + message);
   }
-  return std::make_unique<PgDb>(conn, uri, busyTimeoutMs);
+  return std::make_unique<PgDb>(conn, uri, busyTimeoutMs, statementTimeoutMs);
 }
 
 }  // namespace vigil::incidents::detail

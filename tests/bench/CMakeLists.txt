@@ -36,8 +36,10 @@ add_dependencies(bench vigil_incident_writer)
 
 # The review page of 100 from 100,000 incidents on PostgreSQL (with its plan) against SQLite:
 #   build/release/tests/bench/vigil_bench_pg
-add_executable(vigil_bench_pg bench_main.cpp bench_pg_review.cpp)
-target_link_libraries(vigil_bench_pg PRIVATE vigil_engine vigil_test_pg vigil_test_support benchmark::benchmark
-                                             SQLite::SQLite3 opencv_core)
-vigil_warnings(vigil_bench_pg)
-add_dependencies(bench vigil_bench_pg)
+if(TARGET vigil_test_pg)  # the tests' server fixture (tests/auto)
+  add_executable(vigil_bench_pg bench_main.cpp bench_pg_review.cpp)
+  target_link_libraries(vigil_bench_pg PRIVATE vigil_engine vigil_test_pg vigil_test_support benchmark::benchmark
+                                               SQLite::SQLite3 opencv_core)
+  vigil_warnings(vigil_bench_pg)
+  add_dependencies(bench vigil_bench_pg)
+endif()

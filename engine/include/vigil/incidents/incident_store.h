@@ -65,6 +65,9 @@ class Actor {
 
 struct StoreOptions {
   int busyTimeoutMs = 5000;
+  // PostgreSQL: the longest one statement may take before the server cancels it (0: the
+  // default, max(30 s, 6 busy timeouts)); a whole-log verify or copy is not bounded.
+  int statementTimeoutMs = 0;
   // Tests only: apply the migrations up to this version (-1: all).
   int migrateUpTo = -1;
   // UTC time source, ISO 8601 with milliseconds and 'Z'. Unset: the system clock.
@@ -194,6 +197,8 @@ class IncidentStore {
   // the record hash.
   std::pair<std::int64_t, std::string> insertRecord(const std::string& operatorName, const std::string& time,
                                                     const NewIncident& fields, const std::vector<EvidenceBlob>& blobs);
+  // StoreOptions::statementTimeoutMs or its default.
+  int statementBound() const;
   // Recomputes and stores the record hash of incident id; returns it.
   std::string rehashRecord(std::int64_t id);
 

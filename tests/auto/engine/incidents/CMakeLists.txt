@@ -4,3 +4,5 @@ vigil_add_test(engine incidents_store SOURCES tst_incident_store.cpp incident_fi
                DEPS vigil_engine SQLite::SQLite3 PkgConfig::LIBPQ vigil_test_pg)
 vigil_add_test(engine incidents_export SOURCES tst_evidence_export.cpp incident_fixture.cpp
                DEPS vigil_engine SQLite::SQLite3 PkgConfig::LIBPQ vigil_test_pg)
+vigil_add_test(engine incidents_server SOURCES tst_incident_store_server.cpp incident_fixture.cpp
+               DEPS vigil_engine SQLite::SQLite3 PkgConfig::LIBPQ vigil_test_pg)

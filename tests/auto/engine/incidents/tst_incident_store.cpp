@@ -138,19 +138,7 @@ TEST_P(Store, RefusesNewerSchemaAndForeignFilesWithoutChangingThem) {
   }
   EXPECT_EQ(state(), before);
   EXPECT_THROW(verifyFile(path), SchemaError);
-  if (pg()) {
-    // A database of another program: refused, left as it was.
-    const std::string foreign = newLog(dir);
-    {
-      RawLog other(GetParam(), foreign);
-      ASSERT_EQ(other.exec("CREATE TABLE orders (id integer)"), RawLog::Ok);
-    }
-    EXPECT_THROW(IncidentStore{foreign}, SchemaError);
-    EXPECT_THROW(verifyFile(foreign), SchemaError);
-    RawLog other(GetParam(), foreign);
-    EXPECT_EQ(other.scalar("SELECT count(*) FROM pg_tables WHERE schemaname = 'public'"), 1);
-    return;
-  }
+  if (pg()) return;  // another program's database: tst_incident_store_server.cpp
 
   const std::string text = dir.file("notes.txt");
   vigil::test::writeFileBytes(text, "this is not a database, it is a text file of some length...\n");
