@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 
 #include "db.h"
@@ -203,11 +204,17 @@ class PgDb final : public Db {
   }
   void lockAuditChain() override { run("SELECT pg_advisory_xact_lock(?)", {kAuditLockKey}); }
 
-  void openSchema(int targetVersion, const std::string& now) override { openPgSchema(*this, targetVersion, now); }
+  void openSchema(int targetVersion, const std::string& now) override {
+    analysis_.reset();
+    openPgSchema(*this, targetVersion, now);
+  }
   int schemaVersion() override { return pgSchemaVersion(*this); }
   bool hasAnalysisColumn() override {
-    return scalarInt("SELECT count(*) FROM information_schema.columns WHERE table_schema = current_schema() "
-                     "AND table_name = 'incidents' AND column_name = 'analysis'") > 0;
+    // Asked on every insert: the catalogue once per opening (migrations only add columns).
+    if (!analysis_)
+      analysis_ = scalarInt("SELECT count(*) FROM pg_catalog.pg_attribute WHERE attrelid = 'incidents'::regclass "
+                            "AND attname = 'analysis' AND NOT attisdropped") > 0;
+    return *analysis_;
   }
   std::string integrityCheck() override { return "ok"; }  // the server checks its pages itself
   std::int64_t nextIncidentId() override { return scalarInt("SELECT nextval('incidents_id_seq')"); }
@@ -320,6 +327,7 @@ class PgDb final : public Db {
   int statementTimeoutMs_;
   bool inTransaction_ = false;
   bool listening_ = false;
+  std::optional<bool> analysis_;
 };
 
 }  // namespace
