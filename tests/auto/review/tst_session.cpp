@@ -4,6 +4,7 @@
 // wrong passwords are refused; Lock and the inactivity timer end the session and close the
 // supervisor's windows.
 #include "incident_recorder.h"
+#include "pg_test_server.h"
 #include "login_window.h"
 #include "qt_test_application.h"
 #include "review_window.h"
@@ -30,11 +31,13 @@ using vigil::gui::SessionController;
 class SessionTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { vigil::test::ensureApplication(); }
+  // The incident log: a file here; a PostgreSQL server in SessionOnServer.
+  virtual std::string log() { return dir.file("log.db"); }
   void SetUp() override {
     window.show();
     session = std::make_unique<SessionController>(window, recorder);
     QString error;
-    ASSERT_TRUE(session->start(QString::fromStdString(dir.file("log.db")), &error)) << error.toStdString();
+    ASSERT_TRUE(session->start(QString::fromStdString(log()), &error)) << error.toStdString();
     ASSERT_TRUE(vigil::test::waitUntil([&] { return !login()->createdUsersText().isEmpty(); }, 20000));
     // The passwords shown once: <td>name</td><td>role&nbsp;&nbsp;</td><td><tt>password</tt></td>
     const QRegularExpression row(QStringLiteral("<td>([a-z]+)</td><td>[^<]*</td><td><tt>([^<]+)</tt>"));
@@ -162,3 +165,18 @@ TEST_F(SessionTest, AdminsManageUsersInTheStore) {
 }
 
 }  // namespace
+
+// The workstation's store setting may name the control room's server (issue 15): the same
+// first run, login and roles on a log on PostgreSQL.
+class SessionOnServer : public SessionTest {
+ protected:
+  std::string log() override { return vigil::test::PgTestServer::instance().createDatabase(); }
+};
+
+TEST_F(SessionOnServer, ALogOnTheServerGivesTheSameLoginAndRoles) {
+  EXPECT_EQ(passwords.keys(), (QStringList{"admin", "demo", "supervisor", "technician"}));
+  EXPECT_FALSE(logIn("demo", "not the password"));
+  ASSERT_TRUE(logIn("demo", passwords["demo"]));
+  EXPECT_TRUE(recorder.hasSession());
+  EXPECT_EQ(recorder.userName(), QStringLiteral("demo"));
+}
