@@ -49,15 +49,16 @@ PgTestServer::PgTestServer() {
   dir_ = pattern;
   ::chmod(dir_.c_str(), 0755);
   int status = 0;
-  const std::string out = run(std::string("bash ") + VIGIL_PG_TEST_SERVER + " start " + quoted(dir_ + "/server") + " " +
+  // The script's folder is this one: its stop (or its watchdog, after a kill) removes it all.
+  const std::string out = run(std::string("bash ") + VIGIL_PG_TEST_SERVER + " start " + quoted(dir_) + " " +
                                   std::to_string(::getpid()) + " 2>&1",
                               &status);
   if (status != 0) {
-    ::rmdir(dir_.c_str());
+    stop();
     throw std::runtime_error("the PostgreSQL test server did not start: " + out);
   }
   port_ = std::atoi(out.c_str());
-  std::ifstream pw(dir_ + "/server/password");
+  std::ifstream pw(dir_ + "/password");
   std::getline(pw, password_);
 }
 
@@ -66,8 +67,7 @@ PgTestServer::~PgTestServer() { stop(); }
 void PgTestServer::stop() {
   if (dir_.empty()) return;
   int status = 0;
-  run(std::string("bash ") + VIGIL_PG_TEST_SERVER + " stop " + quoted(dir_ + "/server") + " 2>&1", &status);
-  ::rmdir(dir_.c_str());
+  run(std::string("bash ") + VIGIL_PG_TEST_SERVER + " stop " + quoted(dir_) + " 2>&1", &status);
   dir_.clear();
 }
 
