@@ -1024,6 +1024,21 @@
 <context>
     <name>vigil::gui::SessionController</name>
     <message>
+        <source>Offline: the incident server cannot be reached; incidents go to the local spool and are forwarded at the next login with the server back.</source>
+        <translation>Hors ligne : le serveur d’incidents est injoignable ; les incidents vont dans la file locale et lui seront transmis à la prochaine connexion, le serveur revenu.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n incident(s) recorded offline forwarded to the incident server.</source>
+        <translation>
+            <numerusform>%n incident enregistré hors ligne transmis au serveur d’incidents.</numerusform>
+            <numerusform>%n incidents enregistrés hors ligne transmis au serveur d’incidents.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The local spool could not be forwarded: %1</source>
+        <translation>La file locale n’a pas pu être transmise : %1</translation>
+    </message>
+    <message>
         <source>Locked after inactivity.</source>
         <translation>Verrouillé après inactivité.</translation>
     </message>

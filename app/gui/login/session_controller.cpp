@@ -8,12 +8,14 @@
 #include <QMainWindow>
 #include <QMenu>
 #include <QMenuBar>
+#include <QStatusBar>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <exception>
 
 #include "demo_users.h"
 #include "incident_recorder.h"
+#include "vigil/incidents/spool.h"
 #include "login_window.h"
 #include "review_window.h"
 #include "user_admin_window.h"
@@ -73,11 +75,31 @@ QString SessionController::userName() const {
   return actor_ ? QString::fromStdString(actor_->name()) : QString();
 }
 
+QString SessionController::spoolPath() {
+  return QFileInfo(IncidentRecorder::defaultDatabasePath()).dir().filePath(QStringLiteral("incidents-spool.sqlite"));
+}
+
 bool SessionController::start(const QString& databasePath, QString* error) {
+  serverLog_ = IncidentRecorder::isServerLog(databasePath);
+  offline_ = false;
   try {
     const QFileInfo file(databasePath);
-    if (!IncidentRecorder::isServerLog(databasePath)) QDir().mkpath(file.absolutePath());
-    store_ = std::make_shared<incidents::IncidentStore>(databasePath.toStdString());
+    if (!serverLog_) QDir().mkpath(file.absolutePath());
+    try {
+      store_ = std::make_shared<incidents::IncidentStore>(databasePath.toStdString());
+    } catch (const incidents::StoreUnreachableError& e) {
+      if (!serverLog_) throw;
+      // Nothing is lost while the server is away: the session runs on the local spool.
+      QDir().mkpath(QFileInfo(spoolPath()).absolutePath());
+      store_ = std::make_shared<incidents::IncidentStore>(spoolPath().toStdString());
+      offline_ = true;
+      if (!store_->hasUsers())
+        throw incidents::StoreUnreachableError(std::string(e.what()) +
+                                               "; and no login has reached it from this workstation yet");
+      window_.statusBar()->showMessage(
+          tr("Offline: the incident server cannot be reached; incidents go to the local spool and are "
+             "forwarded at the next login with the server back."));
+    }
   } catch (const std::exception& e) {
     if (error) *error = QString::fromUtf8(e.what());
     return false;
@@ -125,6 +147,32 @@ void SessionController::loggedInNow() {
   login_->hide();
   startWith(store_, *actor);
   window_.activateWindow();
+  if (serverLog_ && !offline_) syncSpool(*actor);
+}
+
+void SessionController::syncSpool(const incidents::Actor& actor) {
+  std::shared_ptr<incidents::IncidentStore> store = store_;
+  const std::string spool = spoolPath().toStdString();
+  auto* watcher = new QFutureWatcher<QString>(this);
+  connect(watcher, &QFutureWatcher<QString>::finished, this, [this, watcher] {
+    watcher->deleteLater();
+    const QString message = watcher->result();
+    if (!message.isEmpty()) window_.statusBar()->showMessage(message);
+  });
+  // On the store's thread, like every other use of the log.
+  watcher->setFuture(QtConcurrent::run(recorder_.storeThread(), [store, actor, spool]() -> QString {
+    try {
+      QDir().mkpath(QFileInfo(QString::fromStdString(spool)).absolutePath());
+      incidents::IncidentStore local(spool);
+      incidents::refreshSpoolUsers(*store, local);
+      const incidents::ForwardResult r = incidents::forwardSpool(local, *store, actor);
+      if (r.forwarded + r.already == 0) return {};
+      return SessionController::tr("%n incident(s) recorded offline forwarded to the incident server.", "",
+                                   static_cast<int>(r.forwarded + r.already));
+    } catch (const std::exception& e) {
+      return SessionController::tr("The local spool could not be forwarded: %1").arg(QString::fromUtf8(e.what()));
+    }
+  }));
 }
 
 void SessionController::lock(const QString& reason) {

@@ -9,6 +9,10 @@
 // The store enforces the same rights. After kAutoLockMinutes without keyboard or mouse
 // input (0: never) or on Session ▸ Lock (Ctrl+Shift+L) the session ends and the login
 // comes back; the review and user windows close.
+// A log on a server (postgresql:// URI) that cannot be reached at start: the session runs on
+// the local spool (spoolPath(), an SQLite log with the users copied at the last online
+// login), the status bar says so, and at the next login with the server there the spool is
+// forwarded to it in order (incidents/spool.h).
 
 #include <QObject>
 #include <QPointer>
@@ -55,6 +59,11 @@ class SessionController : public QObject {
   // Technicians and admins: asks for the commissioning screen (commissioningRequested).
   void openCommissioning();
 
+  // The local spool of a server log: incidents-spool.sqlite beside the default log file.
+  static QString spoolPath();
+  // True while the session runs on the spool because the server could not be reached.
+  bool offline() const { return offline_; }
+
   LoginWindow* loginWindow() const { return login_; }
   ReviewWindow* reviewWindow() const { return review_; }
   UserAdminWindow* userAdminWindow() const { return users_; }
@@ -77,6 +86,8 @@ class SessionController : public QObject {
   void loggedInNow();
   void route();
   void closeWindows();
+  // After an online login to a server log: the users into the spool, the spool forwarded.
+  void syncSpool(const incidents::Actor& actor);
 
   QMainWindow& window_;
   IncidentRecorder& recorder_;
@@ -91,6 +102,8 @@ class SessionController : public QObject {
   QAction* lockAction_ = nullptr;
   QAction* commissioningAction_ = nullptr;
   QTimer idle_;
+  bool serverLog_ = false;
+  bool offline_ = false;
 };
 
 }  // namespace vigil::gui

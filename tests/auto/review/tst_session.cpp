@@ -23,6 +23,20 @@
 #include <QSignalSpy>
 #include <QTest>
 #include <QTreeWidget>
+#include <QFile>
+#include <QStatusBar>
+
+#include <opencv2/core.hpp>
+
+namespace vigil::test {
+// One small incident (a grey frame) for the spool.
+incidents::NewIncident smallIncident() {
+  incidents::NewIncident n;
+  n.camera = "cam-1";
+  n.images.push_back({"ambient", cv::Mat(24, 32, CV_8UC3, cv::Scalar(90, 90, 90))});
+  return n;
+}
+}  // namespace vigil::test
 
 namespace {
 
@@ -179,4 +193,70 @@ TEST_F(SessionOnServer, ALogOnTheServerGivesTheSameLoginAndRoles) {
   ASSERT_TRUE(logIn("demo", passwords["demo"]));
   EXPECT_TRUE(recorder.hasSession());
   EXPECT_EQ(recorder.userName(), QStringLiteral("demo"));
+}
+
+// The server away at start (issue 15): the session runs on the local spool with the users an
+// earlier online login copied there, the status bar says so, and the next login with the
+// server back forwards what was recorded offline.
+TEST(SessionOffline, AnUnreachableServerRunsOnTheSpoolAndTheNextLoginForwardsIt) {
+  vigil::test::ensureApplication();
+  using namespace vigil::incidents;
+  auto& server = vigil::test::PgTestServer::instance();
+  const std::string log = server.createDatabase();
+  {
+    IncidentStore store(log);
+    const Actor root = store.bootstrapUser("root", Role::Admin, "admin password");
+    store.addUser(root, "op", Role::Operator, "operator password");
+  }
+  QFile::remove(SessionController::spoolPath());
+  QMainWindow window;
+  window.show();
+  vigil::gui::IncidentRecorder recorder;
+  auto logInAs = [](SessionController& s, const char* user, const char* password) {
+    s.loginWindow()->userEdit()->setText(QString::fromLatin1(user));
+    s.loginWindow()->passwordEdit()->setText(QString::fromLatin1(password));
+    QTest::keyClick(s.loginWindow()->passwordEdit(), Qt::Key_Return);
+    return vigil::test::waitUntil([&] { return s.loggedIn(); }, 20000);
+  };
+  const auto spooledUsers = [] {
+    if (!QFile::exists(SessionController::spoolPath())) return false;
+    IncidentStore spool(SessionController::spoolPath().toStdString());
+    return spool.hasUsers();
+  };
+  QString error;
+  {
+    SessionController online(window, recorder);
+    ASSERT_TRUE(online.start(QString::fromStdString(log), &error)) << error.toStdString();
+    ASSERT_TRUE(logInAs(online, "op", "operator password"));
+    ASSERT_TRUE(vigil::test::waitUntil(spooledUsers, 10000));
+    recorder.storeThread()->waitForDone();
+  }
+  {
+    SessionController offline(window, recorder);
+    ASSERT_TRUE(offline.start(QStringLiteral("postgresql://vigiltest:x@127.0.0.1:1/gone"), &error)) << error.toStdString();
+    EXPECT_TRUE(offline.offline());
+    EXPECT_TRUE(window.statusBar()->currentMessage().contains(QStringLiteral("local spool")));
+    ASSERT_TRUE(logInAs(offline, "op", "operator password"));  // checked against the copied users
+    EXPECT_TRUE(recorder.hasSession());
+    recorder.storeThread()->waitForDone();
+  }
+  {
+    // What the recorder stored meanwhile (on the spool's store, as it does).
+    IncidentStore spool(SessionController::spoolPath().toStdString());
+    spool.insert(spool.login("op", "operator password"), vigil::test::smallIncident());
+  }
+  SessionController back(window, recorder);
+  ASSERT_TRUE(back.start(QString::fromStdString(log), &error)) << error.toStdString();
+  EXPECT_FALSE(back.offline());
+  ASSERT_TRUE(logInAs(back, "op", "operator password"));
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return window.statusBar()->currentMessage().contains(QStringLiteral("forwarded")); },
+                                     10000))
+      << window.statusBar()->currentMessage().toStdString();
+  recorder.storeThread()->waitForDone();
+  IncidentStore store(log);
+  const auto trail = store.audit(store.login("root", "admin password"));
+  bool forwarded = false;
+  for (const auto& row : trail) forwarded = forwarded || row.action == "forwarded";
+  EXPECT_TRUE(forwarded);
+  EXPECT_TRUE(store.verify().ok());
 }
