@@ -454,6 +454,10 @@
 <context>
     <name>vigil::gui::IncidentRecorder</name>
     <message>
+        <source>Offline: the incident server cannot be reached; incident kept as #%1 in the local spool, forwarded at the next login with the server back.</source>
+        <translation>Hors ligne : le serveur d’incidents est injoignable ; incident conservé sous le n° %1 dans la file locale, transmis à la prochaine connexion, le serveur revenu.</translation>
+    </message>
+    <message>
         <source>cannot create the folder %1</source>
         <translation>impossible de créer le dossier %1</translation>
     </message>

@@ -24,6 +24,10 @@ const widgets::SettingsEntry<QString> IncidentRecorder::kDatabasePath(
     QStringLiteral("The incident log: an SQLite file, or a postgresql:// URI (a control room's server, "
                    "multi-host URIs too); empty: incidents.sqlite in the data folder"));
 
+QString IncidentRecorder::spoolPath() {
+  return QFileInfo(defaultDatabasePath()).dir().filePath(QStringLiteral("incidents-spool.sqlite"));
+}
+
 bool IncidentRecorder::isServerLog(const QString& location) {
   return location.startsWith(QLatin1String("postgresql://")) || location.startsWith(QLatin1String("postgres://"));
 }
@@ -115,7 +119,16 @@ void IncidentRecorder::raise(const AnalysisResult& result, const IncidentContext
   watcher_.setFuture(QtConcurrent::run(&pool_, [store, actor, result, context]() -> Outcome {
     Outcome outcome;
     try {
-      outcome.id = store->insert(actor, makeIncident(result, context));
+      const incidents::NewIncident incident = makeIncident(result, context);
+      try {
+        outcome.id = store->insert(actor, incident);
+      } catch (const incidents::StoreUnreachableError&) {
+        if (!store->isPostgres()) throw;
+        // Nothing is lost while the server is away: the local spool keeps it.
+        incidents::IncidentStore spool(spoolPath().toStdString());
+        outcome.id = spool.insert(spool.adoptLogin(actor, store->displayName()), incident);
+        outcome.spooled = true;
+      }
     } catch (const std::exception& e) {
       outcome.error = QString::fromStdString(e.what());
     }
@@ -125,10 +138,12 @@ void IncidentRecorder::raise(const AnalysisResult& result, const IncidentContext
 
 void IncidentRecorder::done() {
   const Outcome outcome = watcher_.result();
-  if (!outcome.error.isEmpty())
+  if (!outcome.error.isEmpty()) {
     emit failed(outcome.error);
-  else
-    emit raised(outcome.id);
+    return;
+  }
+  if (outcome.spooled) emit spooled(outcome.id);
+  emit raised(outcome.id);
 }
 
 }  // namespace vigil::gui

@@ -43,6 +43,9 @@ class IncidentRecorder : public QObject {
   static QString databasePath();
   // A postgresql:// URI rather than a file.
   static bool isServerLog(const QString& location);
+  // The local spool of a server log (incidents-spool.sqlite beside the default log file):
+  // an incident raised while the server is away goes there, forwarded at the next login.
+  static QString spoolPath();
 
   explicit IncidentRecorder(QObject* parent = nullptr);
   ~IncidentRecorder() override;  // waits for a raise in progress
@@ -68,12 +71,15 @@ class IncidentRecorder : public QObject {
 
  signals:
   void raised(qint64 id);
+  // The server was away: the incident is kept as `spoolId` in the local spool.
+  void spooled(qint64 spoolId);
   void failed(const QString& message);
   void sessionChanged();
 
  private:
   struct Outcome {
     qint64 id = 0;
+    bool spooled = false;
     QString error;
   };
   void done();

@@ -64,6 +64,13 @@ void connectIncidents(MainWindow& window, IncidentRecorder& recorder) {
   QObject::connect(&window, &MainWindow::incidentRequested, &recorder, &IncidentRecorder::raise);
   QObject::connect(&recorder, &IncidentRecorder::raised, &window, &MainWindow::showIncidentRaised);
   QObject::connect(&recorder, &IncidentRecorder::failed, &window, &MainWindow::showIncidentFailure);
+  QObject::connect(&recorder, &IncidentRecorder::spooled, &window, [&window](qint64 spoolId) {
+    window.statusBar()->showMessage(
+        IncidentRecorder::tr("Offline: the incident server cannot be reached; incident kept as #%1 in the local "
+                             "spool, forwarded at the next login with the server back.")
+            .arg(spoolId),
+        30000);
+  });
   auto session = [&window, &recorder] {
     window.setIncidentUser(recorder.hasSession() ? recorder.userName() : QString());
   };

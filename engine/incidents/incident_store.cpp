@@ -253,6 +253,23 @@ void IncidentStore::setPassword(const Actor& actor, const std::string& name, con
   t.commit();
 }
 
+Actor IncidentStore::adoptLogin(const Actor& verified, const std::string& serverName) {
+  if (verified.store_ == this || verified.store_ == nullptr)
+    throw PermissionError("only a login on another log (the server) can be adopted");
+  Row r;
+  if (!db_->one("SELECT role, locked, cameras FROM users WHERE name = ?", {verified.name()}, r))
+    throw PermissionError("user \"" + verified.name() + "\" is not in " + displayName() + " (no online login copied it)");
+  if (r.integer(1) != 0) throw PermissionError("user \"" + verified.name() + "\" is locked in " + displayName());
+  if (roleFromString(r.text(0)) != verified.role() || r.text(2) != verified.cameras())
+    throw PermissionError("user \"" + verified.name() + "\" has another role or cameras in " + displayName());
+  Tx t(*db_);
+  appendAudit(verified.name(), "login", std::nullopt,
+              std::string("role ") + toString(verified.role()) + ", spool of " + serverName + " at workstation " +
+                  workstationName());
+  t.commit();
+  return Actor(this, verified.name(), verified.role(), verified.cameras());
+}
+
 std::vector<UserInfo> IncidentStore::users(const Actor& actor) const {
   requireRole(actor, Role::Supervisor, "list users");
   std::vector<UserInfo> out;

@@ -75,9 +75,7 @@ QString SessionController::userName() const {
   return actor_ ? QString::fromStdString(actor_->name()) : QString();
 }
 
-QString SessionController::spoolPath() {
-  return QFileInfo(IncidentRecorder::defaultDatabasePath()).dir().filePath(QStringLiteral("incidents-spool.sqlite"));
-}
+QString SessionController::spoolPath() { return IncidentRecorder::spoolPath(); }
 
 bool SessionController::start(const QString& databasePath, QString* error) {
   serverLog_ = IncidentRecorder::isServerLog(databasePath);

@@ -24,7 +24,7 @@ target_include_directories(tst_gui_analysis_run PRIVATE ${CMAKE_CURRENT_SOURCE_D
 vigil_add_test(gui live_maps SOURCES tst_live_maps.cpp
                DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 180)
 vigil_add_test(gui incident_recorder SOURCES tst_incident_recorder.cpp
-               DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 180)
+               DEPS vigil_gui vigil_qt_test_support vigil_test_pg Qt6::Test QT TIMEOUT 180)
 vigil_add_test(gui scene_overlays SOURCES tst_scene_overlays.cpp
                DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 180)
 vigil_add_test(gui zone_editor SOURCES tst_zone_editor.cpp

@@ -17,10 +17,16 @@
 #include "vigil/vp/vp_detector.h"
 
 #include <QAction>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 
 #include <set>
+
+#include "pg_test_server.h"
+#include "vigil/incidents/spool.h"
 
 namespace {
 
@@ -146,3 +152,37 @@ TEST_F(IncidentRecorderTest, TheWindowOffersItOnceWithAUserAndShowsTheId) {
 }
 
 }  // namespace
+
+// Issue 15: the server goes away mid-session; the incident is kept in the local spool (as the
+// same user, whose login the spool adopts) and nothing is lost. Last in this program: it
+// stops the test server.
+TEST_F(IncidentRecorderTest, AnIncidentRaisedWhileTheServerIsAwayGoesToTheSpool) {
+  const AnalysisResult analysis = knifeAnalysis();
+  ASSERT_TRUE(analysis.error.isEmpty()) << analysis.error.toStdString();
+  const std::string log = vigil::test::PgTestServer::instance().createDatabase();
+  QFile::remove(IncidentRecorder::spoolPath());
+  IncidentRecorder recorder;
+  QString error;
+  ASSERT_TRUE(recorder.useDemoOperator(QString::fromStdString(log), &error)) << error.toStdString();
+  {
+    // What the workstation's online login does: the users into the spool.
+    inc::IncidentStore server(log);
+    QDir().mkpath(QFileInfo(IncidentRecorder::spoolPath()).absolutePath());
+    inc::IncidentStore spool(IncidentRecorder::spoolPath().toStdString());
+    inc::refreshSpoolUsers(server, spool);
+  }
+  QSignalSpy raised(&recorder, &IncidentRecorder::raised);
+  QSignalSpy spooled(&recorder, &IncidentRecorder::spooled);
+  QSignalSpy failed(&recorder, &IncidentRecorder::failed);
+  vigil::test::PgTestServer::instance().stop();  // the server goes away
+  vigil::gui::IncidentContext context;
+  context.camera = QStringLiteral("simulated station");
+  recorder.raise(analysis, context);
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return raised.count() + failed.count() > 0; }, 60000));
+  ASSERT_EQ(failed.count(), 0) << failed.front().at(0).toString().toStdString();
+  ASSERT_EQ(spooled.count(), 1);
+  inc::IncidentStore spool(IncidentRecorder::spoolPath().toStdString());
+  const inc::Actor demo = spool.login("demo", "vigil-demo-operator");
+  EXPECT_EQ(spool.get(demo, spooled.front().at(0).toLongLong(), false).summary.operatorName, "demo");
+  EXPECT_TRUE(spool.verify().ok());
+}

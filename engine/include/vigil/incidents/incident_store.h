@@ -135,6 +135,12 @@ class IncidentStore {
   void setRole(const Actor& actor, const std::string& name, Role role);
   // Own password: any user; someone else's (also unlocks): admin.
   void setPassword(const Actor& actor, const std::string& name, const std::string& password);
+  // A workstation's spool (spool.h): the user `verified`, logged in on the server whose users
+  // this log copied (refreshSpoolUsers), acting here without asking for the password again,
+  // e.g. when the server went away mid-session. PermissionError unless `verified` comes from
+  // another store and this log holds that user, unlocked, with the same role and cameras.
+  // Audited as "login" ("spool of <server>").
+  Actor adoptLogin(const Actor& verified, const std::string& serverName);
   std::vector<UserInfo> users(const Actor& actor) const;
 
   // ---- incidents
