@@ -1150,6 +1150,10 @@
 <context>
     <name>vigil::gui::IncidentRecorder</name>
     <message>
+        <source>Offline: the incident server cannot be reached; incident kept as #%1 in the local spool, forwarded at the next login with the server back.</source>
+        <translation>Hors ligne : le serveur d’incidents est injoignable ; incident conservé sous le n° %1 dans la file locale, transmis à la prochaine connexion, le serveur revenu.</translation>
+    </message>
+    <message>
         <source>cannot create the folder %1</source>
         <translation>impossible de créer le dossier %1</translation>
     </message>
@@ -1766,6 +1770,21 @@
 </context>
 <context>
     <name>vigil::gui::SessionController</name>
+    <message>
+        <source>Offline: the incident server cannot be reached; incidents go to the local spool and are forwarded at the next login with the server back.</source>
+        <translation>Hors ligne : le serveur d’incidents est injoignable ; les incidents vont dans la file locale et lui seront transmis à la prochaine connexion, le serveur revenu.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n incident(s) recorded offline forwarded to the incident server.</source>
+        <translation>
+            <numerusform>%n incident enregistré hors ligne transmis au serveur d’incidents.</numerusform>
+            <numerusform>%n incidents enregistrés hors ligne transmis au serveur d’incidents.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The local spool could not be forwarded: %1</source>
+        <translation>La file locale n’a pas pu être transmise : %1</translation>
+    </message>
     <message>
         <source>Locked after inactivity.</source>
         <translation>Verrouillé après inactivité.</translation>

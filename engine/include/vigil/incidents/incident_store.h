@@ -1,5 +1,5 @@
 #pragma once
-// The incident log on SQLite (SPEC "Incident log", issue 7).
+// The incident log on SQLite or PostgreSQL (SPEC "Incident log", issues 7 and 15).
 //
 // - One database file, created owner-only (mode 600) before SQLite opens it; WAL,
 //   synchronous=FULL, foreign keys on, a busy timeout. Versioned migrations in a
@@ -19,20 +19,28 @@
 // - Passwords: Argon2id (crypto_pwhash_str, interactive limits), 8 to 4096 characters and
 //   not the user's name; an account locks after kMaxFailedLogins consecutive failures until
 //   an admin sets a new password. Logins and failed logins are audited with the workstation.
+// - PostgreSQL (a "postgresql://" URI): the same tables, hashes and behaviour; the server
+//   also enforces roles (database roles vigil_workstation / vigil_supervisor / vigil_admin),
+//   audit appends are serialised by an advisory lock, new incidents are announced with
+//   NOTIFY vigil_incidents.
 
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vigil/incidents/incident.h"
 #include "vigil/incidents/store_errors.h"
 
-struct sqlite3;
-
 namespace vigil::incidents {
+
+namespace detail {
+class Db;
+struct StoreAccess;
+}  // namespace detail
 
 class IncidentStore;
 class StationKey;
@@ -57,6 +65,9 @@ class Actor {
 
 struct StoreOptions {
   int busyTimeoutMs = 5000;
+  // PostgreSQL: the longest one statement may take before the server cancels it (0: the
+  // default, max(30 s, 6 busy timeouts)); a whole-log verify or copy is not bounded.
+  int statementTimeoutMs = 0;
   // Tests only: apply the migrations up to this version (-1: all).
   int migrateUpTo = -1;
   // UTC time source, ISO 8601 with milliseconds and 'Z'. Unset: the system clock.
@@ -90,15 +101,22 @@ class IncidentStore {
   static constexpr int kSchemaVersion = 3;
   static constexpr int kMaxFailedLogins = 5;
 
-  // Opens (creating, mode 600) the database and migrates it. Throws SchemaError for a file
-  // that is not a Vigil database or comes from a newer schema, OutputError when it cannot
-  // be created.
-  explicit IncidentStore(const std::string& path, StoreOptions options = {});
+  // Opens the log and migrates it: a file path (SQLite, created mode 600) or a libpq
+  // connection URI "postgresql://..." (PostgreSQL; multi-host URIs and
+  // target_session_attrs=read-write as libpq has them). Throws SchemaError for a database
+  // that is not a Vigil log or comes from a newer schema, OutputError when it cannot be
+  // created, StoreUnreachableError when the server cannot be reached, AuthError when the
+  // server refuses the login, InputError for a malformed URI.
+  explicit IncidentStore(const std::string& location, StoreOptions options = {});
   ~IncidentStore();
   IncidentStore(const IncidentStore&) = delete;
   IncidentStore& operator=(const IncidentStore&) = delete;
 
+  // The file path or URI as given.
   const std::string& path() const { return path_; }
+  // For messages and reports: the file path, or the URI without its password.
+  std::string displayName() const;
+  bool isPostgres() const;
   int schemaVersion() const;
   // UTC now from the store's clock.
   std::string now() const;
@@ -117,12 +135,25 @@ class IncidentStore {
   void setRole(const Actor& actor, const std::string& name, Role role);
   // Own password: any user; someone else's (also unlocks): admin.
   void setPassword(const Actor& actor, const std::string& name, const std::string& password);
+  // A workstation's spool (spool.h): the user `verified`, logged in on the server whose users
+  // this log copied (refreshSpoolUsers), acting here without asking for the password again,
+  // e.g. when the server went away mid-session. PermissionError unless `verified` comes from
+  // another store and this log holds that user, unlocked, with the same role and cameras.
+  // Audited as "login" ("spool of <server>").
+  Actor adoptLogin(const Actor& verified, const std::string& serverName);
   std::vector<UserInfo> users(const Actor& actor) const;
 
   // ---- incidents
   // Encodes and hashes the evidence, then inserts everything in one transaction. Returns
   // the id once committed.
   std::int64_t insert(const Actor& actor, const NewIncident& incident);
+  // An incident another log recorded (a workstation's offline spool, spool.h), committed here
+  // as it was: its time, operator, fields and evidence bytes, as a new incident of this log
+  // (chained here), followed by the audit row "forwarded" ("forwarded from <station>: ...").
+  // `origin` names the spooled incident uniquely; if this log already holds an incident
+  // forwarded with that origin, nothing is written and its id is returned.
+  std::int64_t forward(const Actor& actor, const Incident& spooled, const std::string& station,
+                       const std::string& origin);
   IncidentPage list(const Actor& actor, const IncidentFilter& filter) const;
   // Audited as "view". Throws InputError for an unknown id (or one the actor may not see).
   Incident get(const Actor& actor, std::int64_t id, bool withBlobData = true);
@@ -159,6 +190,7 @@ class IncidentStore {
   VerifyReport verify() const;
 
   // Page quota of this connection (PRAGMA max_page_count), e.g. to simulate a full disk.
+  // SQLite only (InputError on PostgreSQL).
   void setMaxPageCount(std::int64_t pages);
 
  private:
@@ -167,16 +199,28 @@ class IncidentStore {
   bool maySee(const Actor& actor, const std::string& camera) const;
   void appendAudit(const std::string& actor, const std::string& action,
                    std::optional<std::int64_t> incidentId, const std::string& detail);
-  void rehashRecord(std::int64_t id);
+  // Inserts the record and its encoded evidence in the open transaction; returns the id and
+  // the record hash.
+  std::pair<std::int64_t, std::string> insertRecord(const std::string& operatorName, const std::string& time,
+                                                    const NewIncident& fields, const std::vector<EvidenceBlob>& blobs);
+  // StoreOptions::statementTimeoutMs or its default.
+  int statementBound() const;
+  // Recomputes and stores the record hash of incident id; returns it.
+  std::string rehashRecord(std::int64_t id);
 
+  friend struct detail::StoreAccess;
   std::string path_;
   StoreOptions options_;
-  sqlite3* db_ = nullptr;
+  std::unique_ptr<detail::Db> db_;
 };
 
 // Checks a file given to `incidents verify`: an evidence file (signature, manifest, every
 // hash) or an incident database (as IncidentStore::verify). Opens it read-only; throws
-// SchemaError when it is neither (not SQLite, truncated, another schema).
+// SchemaError when it is neither (not SQLite, truncated, another schema). A
+// "postgresql://" URI is verified as IncidentStore::verify on that server (read only).
 VerifyReport verifyFile(const std::string& path);
+
+// A log's location for messages: a file path as it is, a URI without its password.
+std::string displayLocation(const std::string& location);
 
 }  // namespace vigil::incidents
