@@ -136,6 +136,29 @@
     </message>
 </context>
 <context>
+    <name>vigil::gui</name>
+    <message>
+        <source>Open station</source>
+        <translation>Ouvrir une station</translation>
+    </message>
+    <message>
+        <source>Station files (*.json);;All files (*)</source>
+        <translation>Fichiers de station (*.json);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>Vigil starts again on this station (%n camera(s)): the lights go off and you log in again.</source>
+        <translation>Vigil redémarre sur cette station (%n caméra(s)) : les projecteurs s’éteignent et vous vous reconnectez.</translation>
+    </message>
+    <message>
+        <source>Cameras that cannot run:</source>
+        <translation>Caméras qui ne peuvent pas fonctionner :</translation>
+    </message>
+    <message>
+        <source>Vigil could not start again; the station opens at the next start.</source>
+        <translation>Vigil n’a pas pu redémarrer ; la station s’ouvrira au prochain démarrage.</translation>
+    </message>
+</context>
+<context>
     <name>vigil::gui::AnalysisController</name>
     <message>
         <source>&amp;Illuminate &amp;&amp; analyse</source>
@@ -1560,6 +1583,14 @@
     <message>
         <source>simulated station (platform %1)</source>
         <translation>station simulée (quai %1)</translation>
+    </message>
+    <message>
+        <source>&amp;Open station…</source>
+        <translation>&amp;Ouvrir une station…</translation>
+    </message>
+    <message>
+        <source>Open another station configuration (its cameras, lights and calibration)</source>
+        <translation>Ouvrir une autre configuration de station (ses caméras, projecteurs et calibrage)</translation>
     </message>
 </context>
 <context>

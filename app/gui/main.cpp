@@ -18,6 +18,7 @@
 #include "startup_checks.h"
 #include "station_choice.h"
 #include "station_document.h"
+#include "open_station.h"
 #include "translations.h"
 #include "workstation.h"
 #include "vigil/core/version.h"
@@ -214,6 +215,12 @@ int main(int argc, char** argv) {
       QObject::connect(&session, &vigil::gui::SessionController::sessionStarted, &session,
                        &vigil::gui::SessionController::openUsers);
   }
+  // File > Open station…: checked, remembered, then the workstation starts again on it.
+  QObject::connect(&window, &vigil::gui::MainWindow::openStationRequested, &window, [&window, &options] {
+    QStringList keep;
+    if (!options.language.isEmpty()) keep << QStringLiteral("--lang") << options.language;
+    if (vigil::gui::openStationAndRestart(&window, keep)) window.close();
+  });
   QObject::connect(&app, &QCoreApplication::aboutToQuit, station.get(),
                    &vigil::gui::LiveStation::stop);
   vigil::gui::quitOnTerminationSignals(&app);

@@ -139,6 +139,9 @@ void MainWindow::createDocks() {
 }
 
 void MainWindow::createActions() {
+  openStationAction_ = new QAction(this);
+  openStationAction_->setShortcut(QKeySequence::Open);
+  connect(openStationAction_, &QAction::triggered, this, &MainWindow::openStationRequested);
   saveScreenshotAction_ = new QAction(this);
   saveScreenshotAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
   connect(saveScreenshotAction_, &QAction::triggered, this,
@@ -203,6 +206,7 @@ void MainWindow::createActions() {
 
 void MainWindow::createMenus() {
   fileMenu_ = menuBar()->addMenu(QString());
+  fileMenu_->addAction(openStationAction_);
   fileMenu_->addAction(saveScreenshotAction_);
   fileMenu_->addSeparator();
   fileMenu_->addAction(quitAction_);
@@ -290,6 +294,8 @@ void MainWindow::retranslate() {
   lightsMenu_->setTitle(tr("&Lights"));
   helpMenu_->setTitle(tr("&Help"));
 
+  openStationAction_->setText(tr("&Open station…"));
+  openStationAction_->setStatusTip(tr("Open another station configuration (its cameras, lights and calibration)"));
   saveScreenshotAction_->setText(tr("Save &screenshot…"));
   saveScreenshotAction_->setStatusTip(tr("Save a picture of the whole window"));
   quitAction_->setText(tr("&Quit"));

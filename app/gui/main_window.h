@@ -148,6 +148,8 @@ class MainWindow : public QMainWindow {
                          const vigil::gui::IncidentContext& context);
   void lightToggleRequested(int light, bool on);
   void allLightsOffRequested();
+  // File > Open station… (Ctrl+O): the operator wants another station configuration.
+  void openStationRequested();
   // The operator picked another camera in the strip (not while an analysis runs).
   void cameraSwitchRequested(int camera);
   // showFrame() has handed a frame to the camera view (the worker may send the next one).
@@ -207,6 +209,7 @@ class MainWindow : public QMainWindow {
   QMenu* lightsMenu_ = nullptr;
   QMenu* helpMenu_ = nullptr;
   QAction* saveScreenshotAction_ = nullptr;
+  QAction* openStationAction_ = nullptr;
   QAction* quitAction_ = nullptr;
   QAction* fullScreenAction_ = nullptr;
   QAction* focusCameraAction_ = nullptr;

@@ -1,0 +1,48 @@
+#include "open_station.h"
+
+#include <QCoreApplication>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QProcess>
+
+#include "station_choice.h"
+#include "vigil/hw/station/station_config.h"
+
+namespace vigil::gui {
+
+bool openStationAndRestart(QWidget* parent, const QStringList& extraArguments) {
+  const auto tr = [](const char* text) { return QCoreApplication::translate("vigil::gui::OpenStation", text); };
+  const QString start = rememberedStation().isEmpty() ? QString() : QFileInfo(rememberedStation()).absolutePath();
+  const QString file =
+      QFileDialog::getOpenFileName(parent, tr("Open station"), start, tr("Station files (*.json);;All files (*)"));
+  if (file.isEmpty()) return false;
+  hw::StationConfig config;
+  try {
+    config = hw::loadStationConfig(file.toStdString());
+  } catch (const std::exception& e) {
+    QMessageBox::warning(parent, tr("Open station"), QString::fromStdString(e.what()));
+    return false;
+  }
+  QString question = tr("Vigil starts again on this station (%n camera(s)): the lights go off and you log in again.");
+  question.replace(QStringLiteral("%n"), QString::number(config.cameras.size()));
+  const std::vector<std::string> problems = config.problems();
+  if (!problems.empty())
+    question += QLatin1String("\n\n") + tr("Cameras that cannot run:") + QLatin1Char('\n') +
+                QString::fromStdString(problems.front()) +
+                (problems.size() > 1 ? QStringLiteral(" (+%1)").arg(problems.size() - 1) : QString());
+  if (QMessageBox::question(parent, tr("Open station"), question, QMessageBox::Ok | QMessageBox::Cancel) !=
+      QMessageBox::Ok)
+    return false;
+  rememberStation(file);
+  QStringList arguments = extraArguments;
+  arguments << QStringLiteral("--station") << QFileInfo(file).absoluteFilePath();
+  if (!QProcess::startDetached(QCoreApplication::applicationFilePath(), arguments)) {
+    QMessageBox::warning(parent, tr("Open station"),
+                         tr("Vigil could not start again; the station opens at the next start."));
+    return false;
+  }
+  return true;
+}
+
+}  // namespace vigil::gui
