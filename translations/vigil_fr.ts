@@ -718,14 +718,6 @@
         <translation>inconnue</translation>
     </message>
     <message>
-        <source>Calibrate timing</source>
-        <translation>Étalonner la temporisation</translation>
-    </message>
-    <message>
-        <source>Not in this version yet: it arrives with the timing calibration (each light switched several times, the first frame that shows it found, the settle time set from it)</source>
-        <translation>Pas encore dans cette version : arrive avec l&apos;étalonnage de la temporisation (chaque éclairage commuté plusieurs fois, la première image qui le montre trouvée, le temps de stabilisation réglé d&apos;après elle)</translation>
-    </message>
-    <message>
         <source>No search for relay boards yet.</source>
         <translation>Pas encore de recherche de cartes relais.</translation>
     </message>
@@ -810,6 +802,30 @@
     <message>
         <source>Relay %1 of %2 switched on and off.</source>
         <translation>Relais %1 de %2 allumé puis éteint.</translation>
+    </message>
+    <message>
+        <source>Switching each light several times…</source>
+        <translation>Chaque projecteur est allumé et éteint plusieurs fois…</translation>
+    </message>
+    <message>
+        <source>Calibrate &amp;timing</source>
+        <translation>Étalonner le &amp;délai</translation>
+    </message>
+    <message>
+        <source>Switch each light several times, find the first frame that shows it (cameras and streams deliver late) and set the settle time from that with a margin</source>
+        <translation>Allumer chaque projecteur plusieurs fois, trouver la première image qui le montre (caméras et flux livrent en retard) et en déduire le temps de stabilisation, avec une marge</translation>
+    </message>
+    <message>
+        <source>Calibrate timing failed: %1</source>
+        <translation>Échec de l’étalonnage du délai : %1</translation>
+    </message>
+    <message>
+        <source>Each light shows %1 frame(s) after its switch; settle time set to %2 ms.</source>
+        <translation>Chaque projecteur apparaît %1 image(s) après sa commutation ; temps de stabilisation réglé à %2 ms.</translation>
+    </message>
+    <message>
+        <source>The lights show up to %1 frame(s) after their switch, not always the same; settle time set to %2 ms for the slowest.</source>
+        <translation>Les projecteurs apparaissent jusqu’à %1 image(s) après leur commutation, pas toujours autant ; temps de stabilisation réglé à %2 ms pour le plus lent.</translation>
     </message>
 </context>
 <context>

@@ -6,7 +6,8 @@
 // time the GUI thread was busy. It prints the maximum and the 99th percentile of the gaps,
 // and the click-to-verdict times. It is a measurement (tests/bench), not a test: the printed
 // numbers are the result; it fails only when the run itself did not happen (no analysis, no
-// maps), never on a time.
+// maps), never on a time. VIGIL_PROBE_STATION=FILE runs it on that station file instead of
+// the built-in three cameras.
 #include "analysis_run.h"
 #include "live_station.h"
 #include "main_window.h"
@@ -120,7 +121,12 @@ TEST(LatencyProbe, GuiThreadStallsWithLiveVideoMapsAndTwoAnalyses) {
   MainWindow window;
   window.setSavesSettingsOnClose(false);
   window.resize(1600, 1000);
-  vigil::gui::LiveStation station{vigil::hw::simulatedStation({"station", 1, 3, 640, 480, 15.0, false})};
+  // VIGIL_PROBE_STATION=FILE: a station file of its own (e.g. sixteen cameras, simulated and
+  // RTSP mixed); the first camera is live.
+  const char* stationFile = std::getenv("VIGIL_PROBE_STATION");
+  vigil::gui::LiveStation station{stationFile && *stationFile
+                                      ? vigil::hw::loadStationConfig(stationFile)
+                                      : vigil::hw::simulatedStation({"station", 1, 3, 640, 480, 15.0, false})};
   vigil::gui::AnalysisRun analysis(station.worker());
   vigil::gui::connectWorkstation(window, station, analysis);
   QRect item;

@@ -144,12 +144,15 @@ CameraLightsTab::CameraLightsTab(QWidget* parent) : QWidget(parent) {
   aimDistance_->setDecimals(2);
   calibrateTiming_ = new QPushButton(timingGroup_);
   calibrateTiming_->setObjectName(QStringLiteral("calibrateTiming"));
-  calibrateTiming_->setEnabled(false);  // arrives with the timing calibration
+  timingResult_ = new QLabel(timingGroup_);
+  timingResult_->setObjectName(QStringLiteral("timingResult"));
+  timingResult_->setWordWrap(true);
   auto* timingForm = new QFormLayout(timingGroup_);
   timingForm->addRow(new QLabel(timingGroup_), settle_);
   timingForm->addRow(new QLabel(timingGroup_), watchdog_);
   timingForm->addRow(new QLabel(timingGroup_), aimDistance_);
   timingForm->addRow(calibrateTiming_);
+  timingForm->addRow(timingResult_);
   problems_ = new QLabel(this);
   problems_->setWordWrap(true);
   problems_->setStyleSheet(QStringLiteral("color: #ff6b6b;"));
@@ -226,6 +229,18 @@ CameraLightsTab::CameraLightsTab(QWidget* parent) : QWidget(parent) {
   });
   connect(addLight_, &QPushButton::clicked, this, &CameraLightsTab::addLight);
   connect(removeLight_, &QPushButton::clicked, this, &CameraLightsTab::removeLight);
+  // Calibrate timing: each light switched several times, the first frame that shows it
+  // found; the settle time it gives is set (an undoable edit like any other).
+  connect(calibrateTiming_, &QPushButton::clicked, this, [this] {
+    if (!hasCamera() || timingWatcher_.isRunning()) return;
+    calibrateTiming_->setEnabled(false);
+    timingResult_->setText(tr("Switching each light several times…"));
+    const hw::CameraConfig c = camera();
+    hw::RigDevices devices;
+    devices.usb = usb_;
+    timingWatcher_.setFuture(QtConcurrent::run([c, devices] { return runTimingCalibration(c, devices, std::nullopt); }));
+  });
+  connect(&timingWatcher_, &QFutureWatcher<TimingTest>::finished, this, &CameraLightsTab::timingDone);
   connect(settle_, &QSpinBox::valueChanged, this, [this](int v) {
     edit(tr("settle time"), KeySettle, [v](hw::CameraConfig& c) { c.settleMs = v; });
   });
@@ -243,6 +258,7 @@ CameraLightsTab::~CameraLightsTab() {
   sourceWatcher_.waitForFinished();
   boardsWatcher_.waitForFinished();
   relayWatcher_.waitForFinished();
+  timingWatcher_.waitForFinished();
 }
 
 void CameraLightsTab::retranslate() {
@@ -281,9 +297,9 @@ void CameraLightsTab::retranslate() {
   watchdog_->setSuffix(tr(" ms"));
   aimDistance_->setSuffix(tr(" m"));
   aimDistance_->setSpecialValueText(tr("unknown"));
-  calibrateTiming_->setText(tr("Calibrate timing"));
-  calibrateTiming_->setToolTip(tr("Not in this version yet: it arrives with the timing calibration (each light switched "
-                                  "several times, the first frame that shows it found, the settle time set from it)"));
+  calibrateTiming_->setText(tr("Calibrate &timing"));
+  calibrateTiming_->setToolTip(tr("Switch each light several times, find the first frame that shows it (cameras and "
+                                    "streams deliver late) and set the settle time from that with a margin"));
   rebuildRelayButtons();
   if (boardsText_.isEmpty()) setText(boardsResult_, &boardsText_, tr("No search for relay boards yet."), false);
 }
@@ -304,6 +320,24 @@ void CameraLightsTab::setStation(StationDocument* document, int camera) {
     connect(document_, &StationDocument::reset, this, &CameraLightsTab::refresh);
   }
   refresh();
+}
+
+void CameraLightsTab::timingDone() {
+  calibrateTiming_->setEnabled(true);
+  const TimingTest t = timingWatcher_.result();
+  if (!t.error.empty()) {
+    timingResult_->setText(tr("Calibrate timing failed: %1").arg(QString::fromStdString(t.error)));
+    return;
+  }
+  const QLocale locale;
+  const int settle = static_cast<int>(t.timing.settle.count());
+  timingResult_->setText(
+      (t.timing.consistent ? tr("Each light shows %1 frame(s) after its switch; settle time set to %2 ms.")
+                           : tr("The lights show up to %1 frame(s) after their switch, not always the same; "
+                                "settle time set to %2 ms for the slowest."))
+          .arg(t.timing.delayFrames)
+          .arg(locale.toString(settle)));
+  edit(tr("settle time"), -1, [settle](hw::CameraConfig& c) { c.settleMs = settle; });
 }
 
 void CameraLightsTab::setUsbFactory(UsbFactory usb) {

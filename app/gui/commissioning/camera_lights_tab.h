@@ -111,6 +111,9 @@ class CameraLightsTab : public QWidget {
   QFutureWatcher<SourceTest> sourceWatcher_;
   QFutureWatcher<RelayScan> boardsWatcher_;
   QFutureWatcher<QString> relayWatcher_;
+  QFutureWatcher<TimingTest> timingWatcher_;
+  QLabel* timingResult_ = nullptr;
+  void timingDone();
   std::vector<hw::RelayBoardSummary> found_;
   QString sourceText_, boardsText_, relayText_;
 

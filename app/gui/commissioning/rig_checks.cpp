@@ -81,7 +81,8 @@ SequenceTest runTestSequence(const hw::CameraConfig& camera, const hw::RigDevice
     hw::CaptureOptions o;
     o.lights = rig->lights()->lightCount();
     o.settle = std::chrono::milliseconds(camera.settleMs);
-    const hw::CaptureResult r = hw::runCaptureSequence(rig->camera(), *rig->lights(), o);
+    // Unchecked: the test is there to measure each light's rise, however weak.
+    const hw::CaptureResult r = hw::runTestSequence(rig->camera(), *rig->lights(), o).capture;
     out.ambient = r.ambient;
     out.lit = r.lit;
     out.steps = r.steps;
@@ -91,6 +92,22 @@ SequenceTest runTestSequence(const hw::CameraConfig& camera, const hw::RigDevice
                      ? *region
                      : cv::Rect(size.width / 4, size.height / 4, size.width / 2, size.height / 2);
     out.rises = lightRises(out.ambient, out.lit, out.region);
+  } catch (const std::exception& e) {
+    out.error = e.what();
+  }
+  return out;
+}
+
+TimingTest runTimingCalibration(const hw::CameraConfig& camera, const hw::RigDevices& devices,
+                                const std::optional<cv::Rect>& region) {
+  TimingTest out;
+  try {
+    std::unique_ptr<hw::Rig> rig = hw::openRig(camera, devices);
+    if (!rig->lights()) throw InputError("camera \"" + camera.name + "\" has no lights to time");
+    hw::TimingOptions o;
+    o.lights = rig->lights()->lightCount();
+    if (region) o.region = *region;
+    out.timing = hw::calibrateTiming(rig->camera(), *rig->lights(), o);
   } catch (const std::exception& e) {
     out.error = e.what();
   }

@@ -7,6 +7,7 @@
 
 #include "vigil/hw/camera/camera_probe.h"
 #include "vigil/hw/capture/capture_sequence.h"
+#include "vigil/hw/capture/timing_calibration.h"
 #include "vigil/hw/station/rig.h"
 #include "vigil/hw/usb/relay_board.h"
 #include "vigil/photometric/light_rise.h"
@@ -55,5 +56,14 @@ struct SequenceTest {
 // each light's rise over ambient in `region` (empty: the picture's central half).
 SequenceTest runTestSequence(const hw::CameraConfig& camera, const hw::RigDevices& devices,
                              const std::optional<cv::Rect>& region);
+
+struct TimingTest {
+  std::string error;  // empty: calibrated (every light ends off either way)
+  hw::TimingCalibration timing;
+};
+// Opens the rig of `camera` and runs Calibrate timing (each light switched several times, the
+// first frame that shows it found) in `region` (empty: the whole frame).
+TimingTest runTimingCalibration(const hw::CameraConfig& camera, const hw::RigDevices& devices,
+                                const std::optional<cv::Rect>& region);
 
 }  // namespace vigil::gui

@@ -139,8 +139,19 @@ TEST_F(CameraLightsTabTest, TimingEditsAndTheTestSequenceOnTheSimulatedRig) {
   EXPECT_EQ(doc_.camera(0).settleMs, 150);
   tab_.watchdog()->setValue(2500);
   EXPECT_EQ(doc_.camera(0).watchdogMs, 2500);
-  EXPECT_FALSE(tab_.calibrateTimingButton()->isEnabled());
   EXPECT_FALSE(tab_.calibrateTimingButton()->toolTip().isEmpty());
+  // Calibrate timing on the simulated rig (no delivery delay): it sets the settle time from
+  // what it found, as an undoable edit.
+  ASSERT_TRUE(tab_.calibrateTimingButton()->isEnabled());
+  QTest::mouseClick(tab_.calibrateTimingButton(), Qt::LeftButton);
+  auto* timing = tab_.findChild<QLabel*>(QStringLiteral("timingResult"));
+  ASSERT_NE(timing, nullptr);
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return timing->text().contains(QLatin1String("ms")); }, 60000));
+  EXPECT_TRUE(timing->text().contains(QLatin1String("0 frame(s)"))) << timing->text().toStdString();
+  EXPECT_LT(doc_.camera(0).settleMs, 150);
+  EXPECT_GT(doc_.camera(0).settleMs, 0);
+  doc_.undoStack()->undo();
+  EXPECT_EQ(doc_.camera(0).settleMs, 150);
 
   vigil::gui::SequencePanel* sequence = tab_.sequence();
   QSignalSpy finished(sequence, &vigil::gui::SequencePanel::finished);
