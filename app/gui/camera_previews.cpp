@@ -1,6 +1,5 @@
 #include "camera_previews.h"
 
-#include "vigil/hw/sim/sim_station.h"
 #include "vigil/widgets/camera_health_table.h"
 #include "vigil/widgets/image_conversion.h"
 
@@ -45,16 +44,9 @@ void CameraPreviews::renderNext() {
       devices.lights = false;
       rig = hw::openRig(cameras_[static_cast<std::size_t>(index)], devices);
     }
-    cv::Mat frame;
-    if (const hw::SimStation* sim = rig->simulation()) {
-      const hw::Clock::time_point now = hw::Clock::now();
-      const auto slot = static_cast<std::uint64_t>(
-          std::max(0.0, std::chrono::duration<double>(now - sim->start()).count() * sim->options().fps));
-      frame = sim->render(now, sim->frameSeed(slot));
-    } else if (std::optional<hw::Frame> latest = rig->camera().grab(std::chrono::milliseconds(200))) {
-      frame = latest->image;
-    }
+    const cv::Mat frame = rig->previewFrame(std::chrono::milliseconds(200));
     emit previewReady(index, frame.empty() ? QImage() : widgets::toQImage(frame));
+    // A simulated camera's preview is rendered, not grabbed: it is never offline.
     const widgets::TileHealth tile = widgets::tileHealth(rig->health());
     emit cameraHealth(index, tile.text, tile.healthy || rig->simulation() != nullptr);
   } catch (const std::exception&) {

@@ -2,9 +2,6 @@
 
 #include "vigil/core/progress.h"
 #include "vigil/hw/capture/capture_sequence.h"
-#include "vigil/hw/sim/render_set.h"
-#include "vigil/hw/sim/sim_scene.h"
-#include "vigil/hw/sim/sim_station.h"
 #include "vigil/hw/station/simulated_station.h"
 #include "vigil/hw/camera/camera_probe.h"
 #include "vigil/widgets/camera_health_table.h"
@@ -137,7 +134,7 @@ bool CaptureWorker::openCurrent() {
   cv::Size size;
   if (c.source.kind == hw::SourceKind::Sim) {
     size = cv::Size(c.source.sim.width, c.source.sim.height);
-    streamStart_ = rig_->simulation()->start();
+    streamStart_ = rig_->simulatedClockStart().value_or(hw::Clock::now());
   } else {
     // A real camera tells its size with its first frame; one that does not answer yet is
     // shown offline and reopened on its own (its size comes with its first frame).
@@ -348,12 +345,8 @@ zones::CameraZones CaptureWorker::stationZones() const {
   zones::CameraZones z;
   z.camera = liveConfig().name;
   z.imageSize = frameSize_;
-  const hw::SimStation* sim = rig_ ? rig_->simulation() : nullptr;
-  if (!sim) return z;
-  const std::vector<Eigen::Vector2d> band = sim::bandInImage(sim->world(), 0.0);
-  if (band.empty()) return z;
-  std::vector<cv::Point2d> quad;
-  for (const Eigen::Vector2d& p : band) quad.emplace_back(p.x(), p.y());
+  const std::vector<cv::Point2d> quad = rig_ ? rig_->simulatedDangerBand() : std::vector<cv::Point2d>();
+  if (quad.empty()) return z;
   zones::Zone painted;
   painted.name = "yellow band";  // the name `vigil-cli zones init` gives it
   painted.polygon = zones::clipToImage(quad, z.imageSize);
@@ -448,12 +441,8 @@ void CaptureWorker::runSequence(quint64 id, int settleMs, const QRect& region) {
 
 void CaptureWorker::findHeldItem() {
   QRect box;
-  const hw::SimStation* sim = rig_ ? rig_->simulation() : nullptr;
-  if (sim && !sim->world().items.empty()) {
-    const sim::GeometryBuffers buffers = sim->buffersAt(hw::Clock::now());
-    const cv::Rect r = sim::visibleBox(buffers.objectId, sim->world().items.front().objectId);
-    if (!r.empty()) box = QRect(r.x, r.y, r.width, r.height);
-  }
+  if (const std::optional<cv::Rect> r = rig_ ? rig_->simulatedHeldItem() : std::nullopt)
+    box = QRect(r->x, r->y, r->width, r->height);
   emit heldItemFound(box);
 }
 

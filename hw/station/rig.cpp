@@ -6,6 +6,8 @@
 #include "vigil/hw/camera_sources.h"
 #include "vigil/hw/capture/light_watchdog.h"
 #include "vigil/hw/device_error.h"
+#include "vigil/hw/sim/render_set.h"
+#include "vigil/hw/sim/sim_scene.h"
 #include "vigil/hw/sim/sim_station.h"
 #include "vigil/hw/usb/usb_relay_lights.h"
 #include "vigil/hw/usb/usb_transport.h"
@@ -80,6 +82,37 @@ Rig::~Rig() {
   if (lights_) lights_->allOff();
   lights_.reset();
   if (board_) board_->allOff();
+}
+
+cv::Mat Rig::previewFrame(std::chrono::milliseconds timeout) {
+  if (simulation_) {
+    const Clock::time_point now = Clock::now();
+    const auto slot = static_cast<std::uint64_t>(
+        std::max(0.0, std::chrono::duration<double>(now - simulation_->start()).count() * simulation_->options().fps));
+    return simulation_->render(now, simulation_->frameSeed(slot));
+  }
+  std::optional<Frame> frame = camera_->grab(timeout);
+  return frame ? frame->image : cv::Mat();
+}
+
+std::optional<Clock::time_point> Rig::simulatedClockStart() const {
+  if (!simulation_) return std::nullopt;
+  return simulation_->start();
+}
+
+std::vector<cv::Point2d> Rig::simulatedDangerBand() const {
+  std::vector<cv::Point2d> out;
+  if (!simulation_) return out;
+  for (const Eigen::Vector2d& p : sim::bandInImage(simulation_->world(), 0.0)) out.emplace_back(p.x(), p.y());
+  return out;
+}
+
+std::optional<cv::Rect> Rig::simulatedHeldItem() const {
+  if (!simulation_ || simulation_->world().items.empty()) return std::nullopt;
+  const sim::GeometryBuffers buffers = simulation_->buffersAt(Clock::now());
+  const cv::Rect r = sim::visibleBox(buffers.objectId, simulation_->world().items.front().objectId);
+  if (r.empty()) return std::nullopt;
+  return r;
 }
 
 std::vector<LightSource> Rig::lightSources() const { return lightSourcesOf(config_); }

@@ -5,6 +5,7 @@
 // is one kind of source among the others; its ground truth is reachable only through
 // simulation(), for the demo script and the tests.
 
+#include <opencv2/core.hpp>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -66,6 +67,16 @@ class Rig {
   // The simulated station behind a sim source (null otherwise): the demo finds its held
   // item with it, the tests score against its truth. The analysis never reads it.
   const SimStation* simulation() const { return simulation_.get(); }
+  // A picture for a preview tile: a simulated camera renders this moment (without waiting for
+  // its frame clock), another gives its next frame, waiting at most `timeout`; empty if none.
+  cv::Mat previewFrame(std::chrono::milliseconds timeout);
+  // Simulated cameras only, empty for the others: the yellow band's outline in the image (as
+  // `vigil-cli zones init` paints it), and the held item's visible box now (the demo's
+  // rectangle).
+  std::vector<cv::Point2d> simulatedDangerBand() const;
+  std::optional<cv::Rect> simulatedHeldItem() const;
+  // A simulated camera's frame clock: its frames' exposures count from here.
+  std::optional<Clock::time_point> simulatedClockStart() const;
   std::shared_ptr<SimStation> sharedSimulation() const { return simulation_; }
 
  private:
