@@ -1608,6 +1608,10 @@
         <source>Open another station configuration (its cameras, lights and calibration)</source>
         <translation>Ouvrir une autre configuration de station (ses caméras, projecteurs et calibrage)</translation>
     </message>
+    <message>
+        <source>Camera health</source>
+        <translation>État des caméras</translation>
+    </message>
 </context>
 <context>
     <name>vigil::gui::ReviewWindow</name>

@@ -47,8 +47,10 @@ void CameraPreviews::renderNext() {
     const cv::Mat frame = rig->previewFrame(std::chrono::milliseconds(200));
     emit previewReady(index, frame.empty() ? QImage() : widgets::toQImage(frame));
     // A simulated camera's preview is rendered, not grabbed: it is never offline.
-    const widgets::TileHealth tile = widgets::tileHealth(rig->health());
+    const hw::CameraHealth health = rig->health();
+    const widgets::TileHealth tile = widgets::tileHealth(health);
     emit cameraHealth(index, tile.text, tile.healthy || rig->simulation() != nullptr);
+    if (!rig->simulation()) emit cameraHealthRecord(index, health);
   } catch (const std::exception&) {
     rig.reset();  // tried again at its next turn
     emit previewReady(index, QImage());

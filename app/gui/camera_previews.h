@@ -41,6 +41,8 @@ class CameraPreviews : public QObject {
   void previewReady(int camera, const QImage& image);
   // The previewed camera's health (see CaptureWorker::cameraHealth).
   void cameraHealth(int camera, const QString& text, bool healthy);
+  // A real (not simulated) previewed camera's health record.
+  void cameraHealthRecord(int camera, const vigil::hw::CameraHealth& health);
 
  private:
   void renderNext();

@@ -184,8 +184,10 @@ void CaptureWorker::announce(const cv::Size& size) {
 
 void CaptureWorker::reportHealth() {
   if (!rig_) return;
-  const widgets::TileHealth tile = widgets::tileHealth(rig_->health());
+  const hw::CameraHealth health = rig_->health();
+  const widgets::TileHealth tile = widgets::tileHealth(health);
   emit cameraHealth(current_, tile.text, tile.healthy);
+  emit cameraHealthRecord(current_, health);
 }
 
 void CaptureWorker::closeCurrent() {

@@ -135,6 +135,8 @@ class CaptureWorker : public QObject {
   // About twice a second: camera `index`'s health as its tile shows it ("OK · 15.0 fps",
   // "offline since 12:03:10"); `healthy` false for an offline camera.
   void cameraHealth(int index, const QString& text, bool healthy);
+  // The same as a record, for the Camera health table.
+  void cameraHealthRecord(int index, const vigil::hw::CameraHealth& health);
   // The live camera went offline or came back (`event` "offline" / "online", `atUtc` ISO
   // 8601): for the supervisor's audit trail.
   void cameraEvent(const QString& camera, const QString& event, const QString& atUtc, const QString& detail);
@@ -190,3 +192,4 @@ class CaptureWorker : public QObject {
 }  // namespace vigil::gui
 
 Q_DECLARE_METATYPE(vigil::gui::CapturedSet)
+Q_DECLARE_METATYPE(vigil::hw::CameraHealth)

@@ -15,6 +15,7 @@ LiveStation::LiveStation(const hw::StationConfig& station, QObject* parent)
       previews_(std::make_unique<CameraPreviews>(worker_->station())) {
   qRegisterMetaType<vigil::widgets::StationInfo>();
   qRegisterMetaType<vigil::gui::CapturedSet>();
+  qRegisterMetaType<vigil::hw::CameraHealth>();
   thread_.setObjectName(QStringLiteral("vigil-capture"));
   worker_->moveToThread(&thread_);
   connect(&thread_, &QThread::started, worker_.get(), &CaptureWorker::open);

@@ -125,6 +125,18 @@ void MainWindow::createDocks() {
   // stay in front: the night shift watches the alarms.
   addDockWidget(Qt::LeftDockWidgetArea, cameras_->dock());
   tabifyDockWidget(stationDock_, alarmsDock_);
+  // Every camera's health beside them (a camera going dark can be tampering).
+  healthTable_ = new widgets::CameraHealthTable;
+  healthDock_ = new QDockWidget(this);
+  healthDock_->setObjectName(QStringLiteral("cameraHealthDock"));
+  healthDock_->setWidget(healthTable_);
+  tabifyDockWidget(alarmsDock_, healthDock_);
+  healthRefresh_.setSingleShot(true);
+  healthRefresh_.setInterval(1000);
+  connect(&healthRefresh_, &QTimer::timeout, this, [this] { healthTable_->showHealth(healths_); });
+  connect(healthDock_, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+    if (visible) healthTable_->showHealth(healths_);
+  });
   alarmsDock_->raise();
 
   addDockWidget(Qt::BottomDockWidgetArea, liveNormals_->dock());
@@ -220,6 +232,7 @@ void MainWindow::createMenus() {
   viewMenu_ = menuBar()->addMenu(QString());
   viewMenu_->addAction(lightsDock_->toggleViewAction());
   viewMenu_->addAction(stationDock_->toggleViewAction());
+  viewMenu_->addAction(healthDock_->toggleViewAction());
   viewMenu_->addAction(mapsDock_->toggleViewAction());
   viewMenu_->addAction(verdictDock_->toggleViewAction());
   viewMenu_->addAction(liveNormals_->dock()->toggleViewAction());
@@ -324,6 +337,7 @@ void MainWindow::retranslate() {
 
   lightsDock_->setWindowTitle(tr("Lights"));
   stationDock_->setWindowTitle(tr("Station"));
+  healthDock_->setWindowTitle(tr("Camera health"));
   lightsDock_->toggleViewAction()->setText(tr("&Lights panel"));
   stationDock_->toggleViewAction()->setText(tr("&Station panel"));
   for (int k = 0; k < lightActions_.size(); ++k) lightActions_[k]->setText(tr("Light &%1").arg(k + 1));
@@ -340,6 +354,16 @@ void MainWindow::requestCamera(int camera) { cameras_->requestCamera(camera); }
 void MainWindow::showCameraSwitchRefused(const QString& reason) { cameras_->showSwitchRefused(reason); }
 
 void MainWindow::showPreview(int camera, const QImage& image) { cameras_->showPreview(camera, image); }
+
+void MainWindow::showCameraHealthRecord(int camera, const hw::CameraHealth& health) {
+  if (camera < 0 || camera > 64) return;
+  if (static_cast<int>(healths_.size()) <= camera) healths_.resize(static_cast<std::size_t>(camera) + 1);
+  healths_[static_cast<std::size_t>(camera)] = health;
+  // Shown once a second, and only while the dock is in view: with sixteen cameras the
+  // records arrive thirty times a second, and a table rebuilt for each would cost the GUI
+  // thread a layout every time.
+  if (healthDock_->isVisible() && !healthRefresh_.isActive()) healthRefresh_.start();
+}
 
 void MainWindow::showCameraHealth(int camera, const QString& text, bool healthy) {
   cameras_->showCameraHealth(camera, text, healthy);

@@ -15,10 +15,14 @@
 #include "scene_overlays.h"
 #include "status_fields.h"
 #include "text_size.h"
+#include "vigil/widgets/camera_health_table.h"
 #include "vigil/widgets/station_panel.h"
 
 #include <QImage>
 #include <QMainWindow>
+#include <QTimer>
+
+#include <vector>
 #include <QVector>
 
 class QAction;
@@ -119,6 +123,9 @@ class MainWindow : public QMainWindow {
   void showPreview(int camera, const QImage& image);
   // A camera's health (its tile: "offline since 12:03:10" in red while it is out).
   void showCameraHealth(int camera, const QString& text, bool healthy);
+  // A camera's health record, for the Camera health table (online, fps, dropped frames, the
+  // last frame's age, reconnections, outages).
+  void showCameraHealthRecord(int camera, const vigil::hw::CameraHealth& health);
   void showLightError(const QString& message);
   // Illuminate & analyse, as AnalysisRun reports it.
   void showAnalysisStarted();
@@ -181,6 +188,10 @@ class MainWindow : public QMainWindow {
   widgets::StationPanel* stationPanel_ = nullptr;
   QDockWidget* lightsDock_ = nullptr;
   QDockWidget* stationDock_ = nullptr;
+  QDockWidget* healthDock_ = nullptr;
+  widgets::CameraHealthTable* healthTable_ = nullptr;
+  std::vector<hw::CameraHealth> healths_;  // per camera, as last reported
+  QTimer healthRefresh_;
   widgets::RoiTool* roiTool_ = nullptr;
   widgets::NormalMapView* normalMapView_ = nullptr;
   widgets::VerdictPanel* verdictPanel_ = nullptr;

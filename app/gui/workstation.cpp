@@ -27,6 +27,9 @@ void connectWorkstation(MainWindow& window, LiveStation& station, AnalysisRun& a
   QObject::connect(station.previews(), &CameraPreviews::previewReady, &window, &MainWindow::showPreview);
   QObject::connect(station.previews(), &CameraPreviews::cameraHealth, &window, &MainWindow::showCameraHealth);
   QObject::connect(station.worker(), &CaptureWorker::cameraHealth, &window, &MainWindow::showCameraHealth);
+  QObject::connect(station.worker(), &CaptureWorker::cameraHealthRecord, &window, &MainWindow::showCameraHealthRecord);
+  QObject::connect(station.previews(), &CameraPreviews::cameraHealthRecord, &window,
+                   &MainWindow::showCameraHealthRecord);
   QObject::connect(&window, &MainWindow::cameraSwitchRequested, &station, &LiveStation::switchCamera);
   QObject::connect(&station, &LiveStation::switchRefused, &window, &MainWindow::showCameraSwitchRefused);
   LiveMapsWorker* maps = station.mapsWorker();

@@ -453,3 +453,26 @@ TEST_F(MainWindowTest, TheCameraStripSwitchesTheLiveCamera) {
 }
 
 }  // namespace
+
+namespace {
+
+// The Camera health dock lists what the cameras reported (the live rig and the previews).
+TEST_F(MainWindowTest, CameraHealthRecordsFillTheTable) {
+  MainWindow window;
+  window.show();
+  window.findChild<QDockWidget*>(QStringLiteral("cameraHealthDock"))->raise();
+  QCoreApplication::processEvents();
+  vigil::hw::CameraHealth offline;
+  offline.camera = "IP camera 1";
+  offline.offlineSince = std::chrono::system_clock::now();
+  window.showCameraHealthRecord(1, offline);
+  auto* table = window.findChild<vigil::widgets::CameraHealthTable*>();
+  ASSERT_NE(table, nullptr);
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return table->rowCount() == 2; }, 5000));
+  ASSERT_NE(table->item(1, vigil::widgets::CameraHealthTable::Camera), nullptr);
+  EXPECT_EQ(table->item(1, vigil::widgets::CameraHealthTable::Camera)->text(), QStringLiteral("IP camera 1"));
+  window.showCameraHealthRecord(99, offline);  // beyond any station: ignored
+  EXPECT_EQ(table->rowCount(), 2);
+}
+
+}  // namespace
