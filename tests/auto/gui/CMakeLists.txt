@@ -77,3 +77,13 @@ if(TARGET vigil_engine_planes)
       "QT_QPA_PLATFORM=xcb;XDG_DATA_HOME=${CMAKE_BINARY_DIR}/test-data/gui_depth_tab_xvfb;VIGIL_DEPTH_SCREENSHOT=${CMAKE_CURRENT_BINARY_DIR}/depth_tab.png")
   endif()
 endif()
+
+# An IP camera in the workstation against a real RTSP server (tests/support/rtsp_server.py):
+# its tile goes red when the server dies and the camera comes back on its own.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+vigil_add_test(gui rtsp_station SOURCES tst_rtsp_station.cpp
+               DEPS vigil_gui vigil_qt_test_support vigil_test_support Qt6::Test QT TIMEOUT 120)
+target_include_directories(tst_gui_rtsp_station PRIVATE ${PROJECT_SOURCE_DIR}/tests/auto/hw/camera)
+target_compile_definitions(tst_gui_rtsp_station PRIVATE
+  VIGIL_PYTHON="${Python3_EXECUTABLE}"
+  VIGIL_RTSP_SERVER="${PROJECT_SOURCE_DIR}/tests/support/rtsp_server.py")
