@@ -7,6 +7,8 @@
 #include <map>
 
 #include "command.h"
+#include "vigil/hw/station/rig.h"
+#include "vigil/hw/station/simulated_station.h"
 #include "eval_rate.h"
 #include "lab_bench_eval.h"
 #include "sim_cases.h"
@@ -34,6 +36,9 @@ class ClassifyEvalCommand : public Command {
     app.add_option("--show-failures", showFailures_, "List at most this many failures (default 20)");
     app.add_flag("--json", json_, "Print the scores as JSON");
     app.add_option("--bench", bench_, "sim (the station's renders, default) or lab (analytic two-light bench)");
+    app.add_option("--geometry", geometry_,
+                   "sim: truth (the renderer's lights, default) or commissioned (the lights as a station file "
+                   "records them after commissioning the simulated camera)");
     app.add_option("--recipe", lab_.recipe, "lab: issue (the held-out recipe, default) or varied");
     app.add_option("--half", lab_.half, "lab: tune or held (default held)");
     app.add_flag("!--no-completion", complete_,
@@ -47,6 +52,8 @@ class ClassifyEvalCommand : public Command {
                "--seed must lie in 0..4294967295, got " + std::to_string(seed_));
     checkInput(showFailures_ >= 0, "--show-failures must be >= 0");
     checkInput(bench_ == "sim" || bench_ == "lab", "--bench must be sim or lab, got \"" + bench_ + "\"");
+    checkInput(geometry_ == "truth" || geometry_ == "commissioned",
+               "--geometry must be truth or commissioned, got \"" + geometry_ + "\"");
     if (bench_ == "lab") {
       lab_.seed = static_cast<std::uint32_t>(seed_), lab_.count = count_;
       lab_.showFailures = showFailures_, lab_.json = json_, lab_.completeShadows = complete_;
@@ -71,7 +78,22 @@ class ClassifyEvalCommand : public Command {
     for (const SimCase& c : cases) {
       const sim::RenderedSet set =
           sim::renderSet(sceneOptions(c, width_, height_, lights_, ambient_, noise_));
-      const LightCapture capture{set.lit, set.ambient, set.sim.rig.lights};
+      LightCapture capture{set.lit, set.ambient, set.sim.rig.lights};
+      if (geometry_ == "commissioned") {
+        // The camera commissioned as a technician would (its rig's lights measured, its VPs
+        // checked); the lab rigs' lights are distant, so only their directions count.
+        hw::CameraConfig camera;
+        camera.name = "eval";
+        camera.source.kind = hw::SourceKind::Sim;
+        camera.source.sim.scene = sim::toString(c.kind);
+        camera.source.sim.seed = c.sceneSeed;
+        camera.source.sim.width = width_;
+        camera.source.sim.height = height_;
+        camera.lights.kind = hw::LightsKind::Sim;
+        camera.placements.resize(static_cast<std::size_t>(lights_));
+        hw::commissionSimulatedCamera(camera, false);
+        capture.lights = hw::lightSourcesOf(camera);
+      }
       RegionAnalysisOptions analysis;
       analysis.photometric = PhotometricOptions::policy();
       analysis.photometric.completeShadows = complete_;
@@ -129,7 +151,7 @@ class ClassifyEvalCommand : public Command {
         {"wrong_class_le_0.02", wrong.rate() <= 0.02},
         {"normal_error_le_2deg", meanError >= 0.0 && meanError <= 2.0}};
     const nlohmann::json out = {
-        {"seed", seed_}, {"count", count_}, {"lights", lights_},
+        {"seed", seed_}, {"count", count_}, {"lights", lights_}, {"geometry", geometry_},
         {"size", {width_, height_}}, {"ambient", ambient_}, {"noise", noise_},
         {"shapes", shapeJson},
         {"knife_umbrella_within_45deg", nearJson},
@@ -166,6 +188,7 @@ class ClassifyEvalCommand : public Command {
   double ambient_ = 0.2, noise_ = 2.0;
   bool json_ = false;
   std::string bench_ = "sim";
+  std::string geometry_ = "truth";
   bool complete_ = true;
   LabBenchArgs lab_;
 };
