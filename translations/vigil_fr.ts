@@ -1612,6 +1612,10 @@
         <source>Camera health</source>
         <translation>État des caméras</translation>
     </message>
+    <message>
+        <source>Camera &amp;health panel</source>
+        <translation>Panneau é&amp;tat des caméras</translation>
+    </message>
 </context>
 <context>
     <name>vigil::gui::ReviewWindow</name>

@@ -340,6 +340,7 @@ void MainWindow::retranslate() {
   healthDock_->setWindowTitle(tr("Camera health"));
   lightsDock_->toggleViewAction()->setText(tr("&Lights panel"));
   stationDock_->toggleViewAction()->setText(tr("&Station panel"));
+  healthDock_->toggleViewAction()->setText(tr("Camera &health panel"));
   for (int k = 0; k < lightActions_.size(); ++k) lightActions_[k]->setText(tr("Light &%1").arg(k + 1));
   updateTitle();
 
