@@ -776,8 +776,8 @@
     <message numerus="yes">
         <source>%1 (%n relay(s), at %2)</source>
         <translation>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+            <numerusform>%1 (%n relais, en %2)</numerusform>
+            <numerusform>%1 (%n relais, en %2)</numerusform>
         </translation>
     </message>
     <message>
@@ -787,8 +787,8 @@
     <message numerus="yes">
         <source>%n relay board(s) found.</source>
         <translation>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+            <numerusform>%n carte relais trouvée.</numerusform>
+            <numerusform>%n cartes relais trouvées.</numerusform>
         </translation>
     </message>
     <message>
@@ -1069,8 +1069,8 @@
     <message numerus="yes">
         <source>%n unsaved change(s) to the station.</source>
         <translation>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+            <numerusform>%n modification non enregistrée de la station.</numerusform>
+            <numerusform>%n modifications non enregistrées de la station.</numerusform>
         </translation>
     </message>
     <message>
@@ -1127,15 +1127,15 @@
     <message numerus="yes">
         <source>&lt;b&gt;%n plane(s)&lt;/b&gt; in %1 points:</source>
         <translation>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+            <numerusform>&lt;b&gt;%n plan&lt;/b&gt; dans %1 points :</numerusform>
+            <numerusform>&lt;b&gt;%n plans&lt;/b&gt; dans %1 points :</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>&lt;span style=&quot;color:%1&quot;&gt;■&lt;/span&gt; plane %2: %3 points, %n region(s), %4 m from the depth camera</source>
         <translation>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+            <numerusform>&lt;span style=&quot;color:%1&quot;&gt;■&lt;/span&gt; plan %2 : %3 points, %n région, à %4 m de la caméra de profondeur</numerusform>
+            <numerusform>&lt;span style=&quot;color:%1&quot;&gt;■&lt;/span&gt; plan %2 : %3 points, %n régions, à %4 m de la caméra de profondeur</numerusform>
         </translation>
     </message>
     <message>
@@ -1920,8 +1920,8 @@
     <message numerus="yes">
         <source>The station was saved, but %n change(s) are not in the audit trail yet (%1); they are recorded with the next save.</source>
         <translation>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+            <numerusform>La station est enregistrée, mais %n modification n&apos;est pas encore dans la piste d&apos;audit (%1) ; elle y sera inscrite au prochain enregistrement.</numerusform>
+            <numerusform>La station est enregistrée, mais %n modifications ne sont pas encore dans la piste d&apos;audit (%1) ; elles y seront inscrites au prochain enregistrement.</numerusform>
         </translation>
     </message>
 </context>

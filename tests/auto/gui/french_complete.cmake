@@ -33,3 +33,10 @@ if(count GREATER 0)
                       "`cmake --build --preset release --target update_translations` and translate "
                       "the unfinished entries of translations/vigil_fr.ts")
 endif()
+# An entry marked done but empty (a plural's forms left blank) shows English too.
+string(REGEX MATCHALL "<numerusform></numerusform>|<translation></translation>" empty "${catalogue}")
+list(LENGTH empty emptyCount)
+if(emptyCount GREATER 0)
+  message(FATAL_ERROR "${emptyCount} French translations are empty (plural forms or entries marked done "
+                      "without text) in translations/vigil_fr.ts")
+endif()
