@@ -1081,6 +1081,14 @@
         <source>&amp;Depth</source>
         <translation>&amp;Profondeur</translation>
     </message>
+    <message>
+        <source>This camera has no depth sensor in the station file.</source>
+        <translation>Cette caméra n’a pas de capteur de profondeur dans le fichier de station.</translation>
+    </message>
+    <message>
+        <source>The depth sensor cannot be opened: %1</source>
+        <translation>Le capteur de profondeur ne peut pas être ouvert : %1</translation>
+    </message>
 </context>
 <context>
     <name>vigil::gui::DepthTab</name>

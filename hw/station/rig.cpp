@@ -5,6 +5,7 @@
 #include "vigil/core/error.h"
 #include "vigil/hw/camera_sources.h"
 #include "vigil/hw/capture/light_watchdog.h"
+#include "vigil/hw/depth_source.h"
 #include "vigil/hw/device_error.h"
 #include "vigil/hw/sim/render_set.h"
 #include "vigil/hw/sim/sim_scene.h"
@@ -25,6 +26,7 @@ SimStationOptions simOptions(const CameraConfig& c, int downscale) {
   o.fps = c.source.fps;
   o.cameraName = c.name;
   o.deliveryDelayFrames = c.source.sim.deliveryDelayFrames;
+  o.depthMount = c.source.sim.depthMount;
   o.streamBuffer = c.source.sim.streamBufferFrames;
   return o;
 }
@@ -113,6 +115,32 @@ std::optional<cv::Rect> Rig::simulatedHeldItem() const {
   const cv::Rect r = sim::visibleBox(buffers.objectId, simulation_->world().items.front().objectId);
   if (r.empty()) return std::nullopt;
   return r;
+}
+
+std::unique_ptr<DepthSource> openCameraDepth(const CameraConfig& camera) {
+  checkInput(camera.depth.has_value(), "camera \"" + camera.name + "\" has no depth sensor in the station file");
+  const DepthConfig& d = *camera.depth;
+  DepthSourceSpec spec;
+  spec.kind = d.kind;
+  spec.path = d.path;
+  spec.fps = d.fps;
+  spec.loop = d.loop;
+  if (d.intrinsics) {
+    const auto& k = *d.intrinsics;
+    spec.intrinsics = DepthIntrinsicsPx{k[0], k[1], k[2], k[3], static_cast<int>(k[4]), static_cast<int>(k[5])};
+  }
+  if (d.rotation || d.translation) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    if (d.rotation) pose.linear() = *d.rotation;
+    if (d.translation) pose.translation() = *d.translation;
+    spec.colourFromDepth = pose;
+  }
+  if (d.kind == "sim") {
+    checkInput(camera.source.kind == SourceKind::Sim && camera.source.sim.depthMount,
+               "camera \"" + camera.name + "\": a simulated depth sensor needs a simulated camera hung for it (depth_mount)");
+    spec.station = std::make_shared<SimStation>(simOptions(camera, 1));
+  }
+  return openDepthSource(spec);
 }
 
 std::vector<LightSource> Rig::lightSources() const { return lightSourcesOf(config_); }

@@ -1,11 +1,13 @@
 #include "vigil/hw/station/simulated_station.h"
 
 #include <cmath>
+#include <memory>
 
 #include "vigil/calib/vp_calibration.h"
 #include "vigil/core/error.h"
 #include "vigil/hw/sim/render_set.h"
 #include "vigil/hw/sim/sim_scene.h"
+#include "vigil/hw/sim/sim_station.h"
 #include "vigil/vp/vp_detector.h"
 
 namespace vigil::hw {
@@ -32,9 +34,19 @@ void commissionSimulatedCamera(CameraConfig& camera, bool calibrate) {
   // The picture only when the VPs are to be found in it.
   sim::RenderedSet rendered;
   sim::SimScene built;
-  if (calibrate) rendered = sim::renderSet(o);
-  else built = sim::buildScene(o);
-  const sim::SimScene& world = calibrate ? rendered.sim : built;
+  std::unique_ptr<SimStation> mounted;  // a camera hung for its depth sensor
+  if (camera.source.sim.depthMount) {
+    SimStationOptions so;
+    so.scene = o;
+    so.depthMount = true;
+    mounted = std::make_unique<SimStation>(so);
+    if (calibrate) rendered.ambient = mounted->render(mounted->start(), mounted->frameSeed(0));
+  } else if (calibrate) {
+    rendered = sim::renderSet(o);
+  } else {
+    built = sim::buildScene(o);
+  }
+  const sim::SimScene& world = mounted ? mounted->world() : calibrate ? rendered.sim : built;
   // The lights as mounted, measured with a tape.
   camera.placements.clear();
   for (const LightSource& light : world.rig.lights) {

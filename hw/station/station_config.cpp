@@ -107,7 +107,7 @@ VpLabel vpLabelFrom(const Node& n) {
 
 CameraSourceConfig parseSource(const Node& n) {
   n.requireObject({"kind", "scene", "seed", "width", "height", "delivery_delay_frames", "stream_buffer_frames",
-                   "usb_index", "location", "fps"});
+                   "depth_mount", "usb_index", "location", "fps"});
   CameraSourceConfig s;
   s.kind = sourceKindFrom(n["kind"]);
   if (n.has("fps")) s.fps = n["fps"].number(0.1, 240);
@@ -118,6 +118,10 @@ CameraSourceConfig parseSource(const Node& n) {
     if (n.has("height")) s.sim.height = static_cast<int>(n["height"].integer(48, 4096));
     if (n.has("delivery_delay_frames"))
       s.sim.deliveryDelayFrames = static_cast<int>(n["delivery_delay_frames"].integer(0, 60));
+    if (n.has("depth_mount")) {
+      if (!n["depth_mount"].isBool()) n["depth_mount"].fail("must be true or false");
+      s.sim.depthMount = n["depth_mount"].boolean();
+    }
     if (n.has("stream_buffer_frames"))
       s.sim.streamBufferFrames = static_cast<int>(n["stream_buffer_frames"].integer(0, 600));
   } else if (s.kind == SourceKind::Usb) {
@@ -178,9 +182,43 @@ CameraCalibration parseCalibration(const Node& n) {
   return c;
 }
 
+DepthConfig parseDepth(const Node& n) {
+  n.requireObject({"kind", "path", "fps", "loop", "intrinsics", "rotation", "translation_m"});
+  DepthConfig d;
+  d.kind = n["kind"].text();
+  if (d.kind != "sim" && d.kind != "folder") n["kind"].fail("\"" + d.kind + "\" is not a depth sensor kind (sim, folder)");
+  if (d.kind == "folder") {
+    d.path = n["path"].text();
+    if (d.path.empty()) n["path"].fail("is empty");
+  }
+  if (n.has("fps")) d.fps = n["fps"].number(0.1, 120);
+  if (n.has("loop")) {
+    if (!n["loop"].isBool()) n["loop"].fail("must be true or false");
+    d.loop = n["loop"].boolean();
+  }
+  if (n.has("intrinsics")) {
+    const Node k = n["intrinsics"];
+    k.requireObject({"fx", "fy", "cx", "cy", "width", "height"});
+    d.intrinsics = std::array<double, 6>{k["fx"].number(1, 1e5), k["fy"].number(1, 1e5), k["cx"].number(-1e5, 1e5),
+                                         k["cy"].number(-1e5, 1e5), static_cast<double>(k["width"].integer(1, 16384)),
+                                         static_cast<double>(k["height"].integer(1, 16384))};
+  }
+  if (n.has("rotation")) {
+    const std::vector<Node> rows = n["rotation"].array();
+    if (rows.size() != 3) n["rotation"].fail("must be three rows of three numbers");
+    Eigen::Matrix3d r;
+    for (int i = 0; i < 3; ++i) r.row(i) = rows[static_cast<std::size_t>(i)].vector3(1.000001).transpose();
+    if ((r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-4 || r.determinant() < 0)
+      n["rotation"].fail("is not a rotation (orthonormal, determinant +1)");
+    d.rotation = r;
+  }
+  if (n.has("translation_m")) d.translation = n["translation_m"].vector3(10);
+  return d;
+}
+
 CameraConfig parseCamera(const Node& n) {
   n.requireObject({"name", "source", "lights", "placements", "settle_ms", "watchdog_ms", "min_rise",
-                   "aim_distance_m", "calibration", "zones_file"});
+                   "aim_distance_m", "calibration", "zones_file", "depth"});
   CameraConfig c;
   c.name = n["name"].text();
   if (c.name.empty() || c.name.size() > 80) n["name"].fail("must have 1 to 80 characters");
@@ -208,6 +246,7 @@ CameraConfig parseCamera(const Node& n) {
   if (n.has("aim_distance_m")) c.aimDistanceM = n["aim_distance_m"].number(0, 500);
   if (n.has("calibration")) c.calibration = parseCalibration(n["calibration"]);
   if (n.has("zones_file")) c.zonesFile = n["zones_file"].text();
+  if (n.has("depth")) c.depth = parseDepth(n["depth"]);
   return c;
 }
 
@@ -227,6 +266,7 @@ json cameraJson(const CameraConfig& c) {
       source["height"] = c.source.sim.height;
       if (c.source.sim.deliveryDelayFrames) source["delivery_delay_frames"] = c.source.sim.deliveryDelayFrames;
       if (c.source.sim.streamBufferFrames) source["stream_buffer_frames"] = c.source.sim.streamBufferFrames;
+      if (c.source.sim.depthMount) source["depth_mount"] = true;
       break;
     case SourceKind::Usb: source["usb_index"] = c.source.usbIndex; break;
     default: source["location"] = c.source.location;
@@ -261,6 +301,23 @@ json cameraJson(const CameraConfig& c) {
     out["calibration"] = cal;
   }
   if (!c.zonesFile.empty()) out["zones_file"] = c.zonesFile;
+  if (c.depth) {
+    const DepthConfig& d = *c.depth;
+    json depth = {{"kind", d.kind}, {"fps", d.fps}, {"loop", d.loop}};
+    if (!d.path.empty()) depth["path"] = d.path;
+    if (d.intrinsics) {
+      const auto& k = *d.intrinsics;
+      depth["intrinsics"] = {{"fx", k[0]}, {"fy", k[1]}, {"cx", k[2]}, {"cy", k[3]},
+                             {"width", static_cast<int>(k[4])}, {"height", static_cast<int>(k[5])}};
+    }
+    if (d.rotation) {
+      json rows = json::array();
+      for (int r = 0; r < 3; ++r) rows.push_back(vectorJson(d.rotation->row(r).transpose()));
+      depth["rotation"] = rows;
+    }
+    if (d.translation) depth["translation_m"] = vectorJson(*d.translation);
+    out["depth"] = depth;
+  }
   return out;
 }
 
@@ -338,6 +395,8 @@ std::vector<std::string> StationConfig::cameraProblems(std::size_t index) const 
         out.push_back(who + "relay " + std::to_string(c.lights.relays[k]) + " is given to two lights (light " +
                       std::to_string(k + 1) + " and an earlier one)");
   }
+  if (c.depth && c.depth->kind == "sim" && (c.source.kind != SourceKind::Sim || !c.source.sim.depthMount))
+    out.push_back(who + "a simulated depth sensor needs a simulated camera hung for it (source depth_mount)");
   const int lights = c.lightCount();
   if (lights > 0 && static_cast<int>(c.placements.size()) < lights)
     for (int k = static_cast<int>(c.placements.size()); k < lights; ++k)

@@ -4,6 +4,8 @@
 #include "camera_lights_tab.h"
 #include "station_document.h"
 #include "depth_tab.h"
+#include "vigil/hw/depth_source.h"
+#include "vigil/hw/station/rig.h"
 #include "vp_check.h"
 #include "zone_editor.h"
 
@@ -112,6 +114,19 @@ void CommissioningWindow::setStation(StationDocument* document, int camera) {
   stationError_ = false;
   calibration_->setStation(document, camera);
   cameraLights_->setStation(document, camera);
+  // The camera's depth sensor, from the station file, for the Depth tab.
+  if (document && camera >= 0 && camera < document->cameraCount()) {
+    const hw::CameraConfig& c = document->camera(camera);
+    if (!c.depth) {
+      depth_->setDepthSourceProblem(tr("This camera has no depth sensor in the station file."));
+    } else {
+      try {
+        depth_->setDepthSource(std::shared_ptr<hw::DepthSource>(hw::openCameraDepth(c)));
+      } catch (const std::exception& e) {
+        depth_->setDepthSourceProblem(tr("The depth sensor cannot be opened: %1").arg(QString::fromStdString(e.what())));
+      }
+    }
+  }
   if (document_) {
     auto refresh = [this] { updateStationBar(); };
     connect(document_->undoStack(), &QUndoStack::indexChanged, this, refresh);

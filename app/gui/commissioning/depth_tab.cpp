@@ -121,6 +121,12 @@ void DepthTab::setDepthSource(std::shared_ptr<hw::DepthSource> source) {
   showText();
 }
 
+void DepthTab::setDepthSourceProblem(const QString& problem) {
+  source_.reset();
+  sourceError_ = problem;
+  showText();
+}
+
 void DepthTab::capture() {
   if (busy()) return;
   if (!source_) {

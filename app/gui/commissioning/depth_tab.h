@@ -52,6 +52,8 @@ class DepthTab : public QWidget {
   void setColourCalibration(const Eigen::Matrix3d& K, const std::vector<VanishingPoint>& vps);
   // "Capture depth" grabs a frame from it (the station's depth sensor of this camera).
   void setDepthSource(std::shared_ptr<hw::DepthSource> source);
+  // No source: why (the camera has none, or its sensor could not be opened), shown as it is.
+  void setDepthSourceProblem(const QString& problem);
   // Finds the planes of this frame off the GUI thread; planesReady() when done.
   void showDepthFrame(const hw::DepthFrame& frame);
 

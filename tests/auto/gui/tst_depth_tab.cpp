@@ -11,6 +11,8 @@
 
 #include "commissioning_window.h"
 #include "depth_tab.h"
+#include "station_document.h"
+#include "vigil/hw/station/simulated_station.h"
 #include "qt_test_application.h"
 #include "vigil/hw/depth_source.h"
 #include "vigil/hw/sim/sim_station.h"
@@ -112,6 +114,29 @@ TEST(DepthTab, BadFramesAndNoSensorAreSaidAndNothingStops) {
   tab.showDepthFrame(absurd);
   ASSERT_TRUE(waitForPlanes(tab));
   EXPECT_TRUE(tab.resultText().contains(QStringLiteral("absurd")));
+}
+
+// The station file's depth sensor reaches the Depth tab when the window is given the station:
+// a camera hung for its simulated Kinect-class sensor gives planes; a camera without one says so.
+TEST(DepthTab, TheStationFilesDepthSensorIsUsed) {
+  test::ensureApplication();
+  hw::SimulatedStationRequest r;
+  r.cameras = 2;
+  r.calibrate = false;
+  hw::StationConfig config = hw::simulatedStation(r);
+  config.cameras[0].source.sim.depthMount = true;
+  config.cameras[0].depth = hw::DepthConfig{};
+  gui::StationDocument document;
+  document.setConfig(config);
+  gui::CommissioningWindow window;
+  window.setStation(&document, 1);
+  window.depthTab()->capture();
+  EXPECT_TRUE(window.depthTab()->resultText().contains(QLatin1String("no depth sensor"))) << window.depthTab()->resultText().toStdString();
+  window.setStation(&document, 0);
+  window.depthTab()->capture();
+  ASSERT_TRUE(waitForPlanes(*window.depthTab()));
+  ASSERT_TRUE(window.depthTab()->result().has_value());
+  EXPECT_TRUE(window.depthTab()->result()->error.isEmpty()) << window.depthTab()->result()->error.toStdString();
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "../usb/fake_relay_transport.h"
 #include "temp_dir.h"
 #include "vigil/core/error.h"
+#include "vigil/hw/depth_source.h"
 #include "vigil/hw/device_error.h"
 #include "vigil/hw/sim/sim_scene.h"
 #include "vigil/hw/sim/sim_station.h"
@@ -193,6 +194,39 @@ TEST(SimulatedStation, IsCommissionedFromItsOwnPicturesNotItsTruth) {
   EXPECT_TRUE(rig->camera().grab(std::chrono::milliseconds(2000)).has_value());
   const StationConfig bare = simulatedStation({"station", 3, 1, 640, 480, 15.0, false});
   EXPECT_FALSE(bare.cameras.front().calibration);
+}
+
+}  // namespace
+}  // namespace vigil::hw
+
+namespace vigil::hw {
+namespace {
+
+// A camera's depth sensor in the station file: kept through a round trip, opened on a
+// simulated station of its own (the camera hung for it), refused with its reason otherwise.
+TEST(StationConfig, ADepthSensorIsKeptAndOpened) {
+  StationConfig s = simulatedStation({"station", 2, 1, 640, 480, 15.0, false});
+  CameraConfig& c = s.cameras.front();
+  c.depth = DepthConfig{};
+  EXPECT_EQ(s.cameraProblems(0).size(), 1u);  // a simulated sensor needs the camera hung for it
+  EXPECT_THROW(openCameraDepth(c), InputError);
+  c.source.sim.depthMount = true;
+  EXPECT_TRUE(s.cameraProblems(0).empty());
+  c.depth->translation = Eigen::Vector3d(0.025, 0, 0);
+  const StationConfig back = parseStationConfig(stationConfigJson(s), "t");
+  EXPECT_EQ(stationConfigJson(back), stationConfigJson(s));
+  ASSERT_TRUE(back.cameras.front().depth);
+  EXPECT_TRUE(back.cameras.front().source.sim.depthMount);
+  std::unique_ptr<DepthSource> depth = openCameraDepth(back.cameras.front());
+  std::optional<DepthFrame> frame;
+  for (int k = 0; k < 20 && !frame; ++k) frame = depth->grab(std::chrono::milliseconds(250));
+  ASSERT_TRUE(frame);
+  EXPECT_GT(frame->validCount(), 1000);
+  // A folder sensor without a folder is refused when the file is read.
+  std::string bad = stationConfigJson(s);
+  // Keys are written in name order: the camera's "depth" comes before its lights and source.
+  bad.replace(bad.find("\"kind\": \"sim\""), 13, "\"kind\": \"folder\"");
+  EXPECT_THROW(parseStationConfig(bad, "t"), InputError);
 }
 
 }  // namespace

@@ -89,6 +89,13 @@ class Rig {
   std::unique_ptr<LightController> lights_;  // the watchdog over it
 };
 
+class DepthSource;
+
+// The camera's depth sensor (CameraConfig::depth), opened on its own: a simulated one on a
+// simulated station of its own (the camera's scene, seed and mount). Throws InputError when
+// the camera has none or its settings are bad (kind, folder, intrinsics).
+std::unique_ptr<DepthSource> openCameraDepth(const CameraConfig& camera);
+
 // The lights of a camera as the photometric solve needs them (near lights at the
 // commissioned positions aimed at the commissioned points; distant ones by direction).
 std::vector<LightSource> lightSourcesOf(const CameraConfig& camera);

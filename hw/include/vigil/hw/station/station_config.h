@@ -15,6 +15,7 @@
 // world axis k in the cv camera frame), world z up.
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -36,6 +37,24 @@ struct SimSourceConfig {
   // it queues (0: none, the newest wins), as real cameras and streams do.
   int deliveryDelayFrames = 0;
   int streamBufferFrames = 0;
+  // The station camera hangs where a Kinect-class depth sensor beside it sees the platform
+  // (sim::mountForDepth): for a camera with a simulated depth sensor.
+  bool depthMount = false;
+};
+
+// A camera's depth sensor (issue 16): the simulated station's Kinect-class camera, or a
+// folder played back (16-bit PNGs in millimetres with their intrinsics, or PCD/PLY clouds).
+struct DepthConfig {
+  std::string kind = "sim";  // "sim" or "folder"
+  std::string path;          // folder
+  double fps = 15.0;
+  bool loop = false;
+  // Folder of PNGs: the depth camera's intrinsics (fx, fy, cx, cy, width, height).
+  std::optional<std::array<double, 6>> intrinsics;
+  // The depth camera's pose in the colour camera's Vigil frame (m); unset: the simulated
+  // camera's own baseline, identity for a folder.
+  std::optional<Eigen::Matrix3d> rotation;
+  std::optional<Eigen::Vector3d> translation;
 };
 
 struct CameraSourceConfig {
@@ -97,6 +116,7 @@ struct CameraConfig {
   double aimDistanceM = 0;
   std::optional<CameraCalibration> calibration;
   std::string zonesFile;  // relative paths: to the station file's folder
+  std::optional<DepthConfig> depth;
   // The number of lights (sim and relay boards), 0 for none.
   int lightCount() const;
 };
