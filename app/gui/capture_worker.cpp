@@ -205,8 +205,11 @@ void CaptureWorker::setCameraConfig(int index, const hw::CameraConfig& camera) {
   hw::CameraConfig& old = station_.cameras[static_cast<std::size_t>(index)];
   // What the rig's devices are made from; placements, timing and calibration are read at
   // each sequence.
+  const hw::SimSourceConfig &a = old.source.sim, &b = camera.source.sim;
+  const bool simChanged = a.width != b.width || a.height != b.height || a.deliveryDelayFrames != b.deliveryDelayFrames ||
+                          a.streamBufferFrames != b.streamBufferFrames || a.depthMount != b.depthMount;
   const bool reopen = old.source.describe() != camera.source.describe() || old.source.kind != camera.source.kind ||
-                      old.source.fps != camera.source.fps || old.lights.kind != camera.lights.kind ||
+                      old.source.fps != camera.source.fps || simChanged || old.lights.kind != camera.lights.kind ||
                       old.lights.serial != camera.lights.serial || old.lights.relays != camera.lights.relays ||
                       old.watchdogMs != camera.watchdogMs || old.lightCount() != camera.lightCount();
   old = camera;
