@@ -178,24 +178,7 @@ void CaptureOptions::check(const LightController& controller) const {
 CaptureResult runCaptureSequence(FrameSource& camera, LightController& lights,
                                  const CaptureOptions& options, Progress& progress) {
   options.check(lights);
-  try {
-    Sequence sequence(camera, lights, options, progress);
-    CaptureResult result = sequence.run();
-    lights.allOff();
-    return result;
-  } catch (const CaptureError&) {
-    lights.allOff();
-    throw;
-  } catch (const DeviceUnplugged& e) {
-    lights.allOff();
-    throw CaptureError(CaptureFailure::Unplugged, e.what());
-  } catch (const DeviceError& e) {
-    lights.allOff();
-    throw CaptureError(CaptureFailure::Device, e.what());
-  } catch (...) {
-    lights.allOff();
-    throw;
-  }
+  return withLightsOffAfter(lights, [&] { return Sequence(camera, lights, options, progress).run(); });
 }
 
 }  // namespace vigil::hw

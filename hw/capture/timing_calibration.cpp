@@ -186,23 +186,7 @@ void TimingOptions::check(const LightController& controller) const {
 TimingCalibration calibrateTiming(FrameSource& camera, LightController& lights,
                                   const TimingOptions& options, Progress& progress) {
   options.check(lights);
-  try {
-    TimingCalibration out = Calibrator(camera, lights, options, progress).run();
-    lights.allOff();
-    return out;
-  } catch (const CaptureError&) {
-    lights.allOff();
-    throw;
-  } catch (const DeviceUnplugged& e) {
-    lights.allOff();
-    throw CaptureError(CaptureFailure::Unplugged, e.what());
-  } catch (const DeviceError& e) {
-    lights.allOff();
-    throw CaptureError(CaptureFailure::Device, e.what());
-  } catch (...) {
-    lights.allOff();
-    throw;
-  }
+  return withLightsOffAfter(lights, [&] { return Calibrator(camera, lights, options, progress).run(); });
 }
 
 TestSequenceResult runTestSequence(FrameSource& camera, LightController& lights,

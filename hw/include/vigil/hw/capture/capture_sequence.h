@@ -64,6 +64,29 @@ struct CaptureResult {
   double totalMs = 0;
 };
 
+// Runs `work` (anything that switches the rig's lights) and leaves every light off, whether it
+// returns or throws; device failures come out as CaptureError (Unplugged, Device).
+template <typename Work>
+auto withLightsOffAfter(LightController& lights, Work&& work) -> decltype(work()) {
+  try {
+    auto result = work();
+    lights.allOff();
+    return result;
+  } catch (const CaptureError&) {
+    lights.allOff();
+    throw;
+  } catch (const DeviceUnplugged& e) {
+    lights.allOff();
+    throw CaptureError(CaptureFailure::Unplugged, e.what());
+  } catch (const DeviceError& e) {
+    lights.allOff();
+    throw CaptureError(CaptureFailure::Device, e.what());
+  } catch (...) {
+    lights.allOff();
+    throw;
+  }
+}
+
 // Runs the sequence. Throws CaptureError (all lights off by then) or InputError for bad
 // options; Progress cancellation ends the sequence with CaptureFailure::Cancelled.
 CaptureResult runCaptureSequence(FrameSource& camera, LightController& lights,
