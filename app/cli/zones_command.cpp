@@ -63,7 +63,11 @@ class VideoStream : public Stream {
  public:
   explicit VideoStream(const std::string& path) : path_(path) {
     checkInput(std::filesystem::is_regular_file(path), "cannot read video \"" + path + "\": no such file");
-    capture_.open(path);
+    // FFmpeg only: GStreamer's backend, when installed, floods stderr on a file it cannot decode.
+    try {
+      capture_.open(path, cv::CAP_FFMPEG);
+    } catch (const cv::Exception&) {
+    }
     checkInput(capture_.isOpened(), "cannot read video \"" + path + "\": not a video OpenCV can decode");
     fps_ = capture_.get(cv::CAP_PROP_FPS);
     if (!(fps_ > 0.0 && fps_ <= 1000.0)) fps_ = 15.0;
