@@ -73,7 +73,8 @@ class ClassifyEvalCommand : public Command {
       failures.push_back({{"case", c.index}, {"scene", sim::toString(c.kind)},
                           {"scene_seed", c.sceneSeed}, {"angle", c.angleDeg}, {"truth", truth},
                           {"shape", toString(a.fit.best)}, {"verdict", toString(a.verdict.label)},
-                          {"axis_deg", a.item.axisAngleDeg}, {"reason", a.verdict.reason}});
+                          {"axis_deg", a.item.axisAngleDeg}, {"reason", a.verdict.reason},
+                          {"roi", {a.region.x, a.region.y, a.region.width, a.region.height}}});
     };
     for (const SimCase& c : cases) {
       const sim::RenderedSet set =
@@ -176,7 +177,7 @@ class ClassifyEvalCommand : public Command {
               << ", " << curvedErrors.size() << " items)" << std::endl;
     for (const auto& f : failures)
       std::cout << "  " << f["scene"].get<std::string>() << " seed " << f["scene_seed"] << " angle "
-                << f["angle"] << ": " << f["truth"].get<std::string>() << " -> "
+                << f["angle"] << " rectangle " << f["roi"].dump() << ": " << f["truth"].get<std::string>() << " -> "
                 << f["verdict"].get<std::string>() << "/" << f["shape"].get<std::string>() << " ("
                 << f["reason"].get<std::string>() << ")" << std::endl;
     return 0;

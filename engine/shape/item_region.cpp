@@ -18,7 +18,16 @@ namespace {
 // vertical and band / side-strip statistics come from integral images.
 constexpr int kSmallSize = 64;       // the rectangle's longer side in the reduced image (px)
 constexpr double kAngleStep = 6.0;   // coarse angle step (degrees), then refined by 1° (±3)
-constexpr size_t kScoredPlanes = 3;  // B, G, R: the planes the band's contrast is scored on
+constexpr size_t kScoredPlanes = 4;  // B, G, R, texture: the planes the band's contrast is scored on
+constexpr size_t kTexturePlane = 3;  // its index among the feature planes
+// A band's score is its contrast with its sides over its own variance plus this floor. The
+// floor keeps a near-uniform sliver (the lit middle of a cylinder) from winning on uniformity
+// alone; a larger one let a big, contrasted region that contains the item (the torso behind a
+// held umbrella) beat the uniform item itself.
+constexpr double kVarianceFloor = 0.008;
+// Texture is measured in grey levels (fraction of full scale): below this spread, a patch's
+// texture is noise, and its differences must not be magnified into contrast.
+constexpr double kTextureSpreadFloor = 0.01;
 
 struct Planes {
   std::vector<cv::Mat> f;  // CV_32F features, normalised to unit spread
@@ -82,13 +91,22 @@ double spreadOfByteChannel(const cv::Mat& colour8, int channel, const cv::Mat& p
   return std::max(1.4826 * dev[i].first, 0.02);
 }
 
-// Features per pixel of the patch: colour (BGR of `colour`), albedo relative to the patch's
+// Features per pixel of the patch: colour (BGR of `colour`), texture, albedo relative to the patch's
 // typical albedo, and validity (shadowed or dark pixels are 0), each divided by its spread.
 std::vector<cv::Mat> featurePlanes(const cv::Mat& colour, const NormalMap& normals) {
   std::vector<cv::Mat> planes;
   cv::Mat c;
   colour.convertTo(c, CV_32FC3, 1.0 / 255.0);
   cv::split(c, planes);
+  // Texture: the local detail of the grey level. Clothing and boards are often patterned where
+  // the items (blades, folded umbrellas) are plain, when their colours are alike.
+  cv::Mat grey, smooth, detail;
+  cv::cvtColor(c, grey, cv::COLOR_BGR2GRAY);
+  // A 3×3 neighbourhood, so the measure spreads a pixel beyond an outline at most; the
+  // reduction to the search's grid averages it over each cell.
+  cv::blur(grey, smooth, cv::Size(3, 3));
+  cv::absdiff(grey, smooth, detail);
+  planes.push_back(detail);
   cv::Mat albedo = normals.albedo.clone();
   double hi = 0.0;
   cv::minMaxLoc(albedo, nullptr, &hi);
@@ -102,7 +120,8 @@ std::vector<cv::Mat> featurePlanes(const cv::Mat& colour, const NormalMap& norma
   planes.push_back(valid);
   // Validity is binary: its "spread" is meaningless, it weighs as one unit of contrast.
   for (int k = 0; k < 3; ++k) planes[k] /= spreadOfByteChannel(colour, k, planes[k]);
-  planes[3] /= spread(planes[3]);  // albedo: continuous values
+  planes[3] /= std::max(spread(planes[3]), kTextureSpreadFloor);
+  planes[4] /= spread(planes[4]);  // albedo: continuous values
   return planes;
 }
 
@@ -185,10 +204,12 @@ class BarSearch {
     // margin, 10 %), and at most half the item's length: bars are elongated, and a fat band
     // across a bar would otherwise tie with the bar itself.
     const double maxHalfWidth =
-        std::min(1.0 + chord(roi_.width / 2.0 / 1.2, roi_.height / 2.0 / 1.2, angleDeg + 90.0),
+        std::min(chord(roi_.width / 2.0 / 1.2, roi_.height / 2.0 / 1.2, angleDeg + 90.0),
                  std::max(1.5, 0.5 * chord(hx, hy, angleDeg)));
     const int shiftRange = static_cast<int>(0.1 * std::max(roi_.width, roi_.height));
-    const int maxHw = static_cast<int>(std::ceil(maxHalfWidth));
+    // Rounded down: rounded up, a band could fill the whole rectangle (a region behind the item
+    // that runs out of it, like the torso behind a held umbrella).
+    const int maxHw = std::max(1, static_cast<int>(std::floor(maxHalfWidth)));
     const int c = side_ / 2, gap = 1;
     const int y0 = static_cast<int>(std::round(c - halfLen)), y1 = static_cast<int>(std::round(c + halfLen));
 
@@ -217,9 +238,9 @@ class BarSearch {
         const Sums r = box(bx1 + gap, bx1 + gap + strip, y0, y1);
         const double area = (bx1 - bx0) * double(y1 - y0), stripArea = strip * double(y1 - y0);
         if (in.cov < 0.9 * area || l.cov < 0.5 * stripArea || r.cov < 0.5 * stripArea) continue;
-        // Contrast with the weaker side over the band's own spread. Only colour is scored:
-        // albedo and validity change inside a lit cylinder (attached shadows at its edges) and
-        // made slivers of it win; a band mostly in shadow is rejected outright.
+        // Contrast with the weaker side over the band's own spread. Only colour and texture are
+        // scored: albedo and validity change inside a lit cylinder (attached shadows at its edges)
+        // and made slivers of it win; a band mostly in shadow is rejected outright.
         double vi = 0.0, dl = 0.0, dr = 0.0;
         for (size_t k = 0; k < kScoredPlanes; ++k) {
           const double mi = in.s[k] / in.cov, ml = l.s[k] / l.cov, mr = r.s[k] / r.cov;
@@ -229,7 +250,7 @@ class BarSearch {
         }
         // The item is measured: a band mostly in shadow is a shadow (validity is the last plane).
         if (in.s[n - 1] < 0.6 * in.cov) continue;
-        const double score = std::sqrt(std::min(dl, dr) / (vi + 0.05));
+        const double score = std::sqrt(std::min(dl, dr) / (vi + kVarianceFloor));
         if (score <= best.score) continue;
         best.score = score;
         best.angleDeg = angleDeg;
@@ -409,6 +430,9 @@ ItemRegion findItem(const cv::Mat& colour, const NormalMap& normals, const cv::R
         if (std::abs(d.dot(across) - cross) > half || std::abs(d.dot(along)) > halfLen) continue;
         double di = 0.0, dl = 0.0, dr = 0.0;
         for (size_t k = 0; k < full.size(); ++k) {
+          // Texture is a neighbourhood's measure: at the item's outline it holds the
+          // background's, and would eat the item's edges (a narrow blade by a third).
+          if (k == kTexturePlane) continue;
           const double v = full[k].at<float>(y, x);
           di += (v - bar.inside[k]) * (v - bar.inside[k]);
           dl += (v - bar.left[k]) * (v - bar.left[k]);

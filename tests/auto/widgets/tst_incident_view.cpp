@@ -191,7 +191,9 @@ TEST_F(IncidentViewTest, HostileStoredTextIsShownAsHarmlessPlainText) {
     EXPECT_EQ(label->textFormat(), Qt::PlainText) << t.left(80).toStdString();
     EXPECT_FALSE(t.contains(QChar(0x202E))) << "an RTL override reached a label";
     EXPECT_FALSE(t.contains(QLatin1Char('\x1b')) || t.contains(QLatin1Char('\a'))) << t.left(80).toStdString();
-    if (t.contains(QLatin1String("bell"))) EXPECT_FALSE(t.contains(QLatin1Char('\n')));  // the tags: one line
+    if (t.contains(QLatin1String("bell"))) {
+      EXPECT_FALSE(t.contains(QLatin1Char('\n')));  // the tags: one line
+    }
     EXPECT_LE(t.size(), 700) << "a stored text was shown at full length";
     sawCamera = sawCamera || t.contains(QLatin1String("<b>bold</b>"));
     sawOperator = sawOperator || t.contains(QStringLiteral("invoice \uFFFDgpj.exe"));

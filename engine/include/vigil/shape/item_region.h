@@ -2,9 +2,9 @@
 // The item inside an operator's loose rectangle (10–25 % margin, over clothing or a textured
 // wall): its pixels, principal axis and extent. The items are bars (blades, folded umbrellas,
 // the thesis's shapes): the search scores oriented bands through the rectangle's middle by how
-// homogeneous their colour is and how much it differs from both sides (bands mostly in shadow
-// excluded), keeps the band's pixels that resemble the bar more than either side, and trims
-// the ends (hands, handles) to the slices as wide as the bar.
+// homogeneous their colour and texture are and how much they differ from both sides (bands
+// mostly in shadow excluded), keeps the band's pixels that resemble the bar more than either
+// side, and trims the ends (hands, handles) to the slices as wide as the bar.
 #include <opencv2/core.hpp>
 
 #include "vigil/photometric/normal_map.h"
