@@ -34,7 +34,7 @@ endif()
 # The station configuration and the rigs it builds (every kind of camera and lights).
 vigil_add_library(vigil_hw_station
   SOURCES station/station_config.cpp station/rig.cpp station/simulated_station.cpp
-          station/station_changes.cpp
+          station/station_changes.cpp station/station_zones.cpp
   PUBLIC_DEPS vigil_hw_devices
   PRIVATE_DEPS vigil_hw_libusb nlohmann_json::nlohmann_json)
 

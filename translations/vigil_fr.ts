@@ -1089,6 +1089,10 @@
         <source>The depth sensor cannot be opened: %1</source>
         <translation>Le capteur de profondeur ne peut pas être ouvert : %1</translation>
     </message>
+    <message>
+        <source>The station file now names the zones file %1.</source>
+        <translation>Le fichier de la station nomme désormais le fichier de zones %1.</translation>
+    </message>
 </context>
 <context>
     <name>vigil::gui::DepthTab</name>
@@ -1932,6 +1936,10 @@
             <numerusform>La station est enregistrée, mais %n modifications ne sont pas encore dans la piste d&apos;audit (%1) ; elles y seront inscrites au prochain enregistrement.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>zones file</source>
+        <translation>fichier de zones</translation>
+    </message>
 </context>
 <context>
     <name>vigil::gui::StatusFields</name>
@@ -2445,6 +2453,59 @@
     <message>
         <source>Cluster %1: %2 % of the picture (R %3, G %4, B %5)</source>
         <translation>Groupe %1&#xa0;: %2&#xa0;% de l&apos;image (R %3, V %4, B %5)</translation>
+    </message>
+    <message>
+        <source>The zones file %1 does not exist yet: saving creates it</source>
+        <translation>Le fichier de zones %1 n’existe pas encore&#xa0;: l’enregistrement le crée</translation>
+    </message>
+    <message>
+        <source>The file that was there is kept as %1.</source>
+        <translation>Le fichier qui s’y trouvait est conservé sous %1.</translation>
+    </message>
+    <message>
+        <source>Not saved: the file %1 is in the way and cannot be set aside</source>
+        <translation>Non enregistré&#xa0;: le fichier %1 occupe la place et ne peut pas être mis de côté</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::gui::ZonesFile</name>
+    <message numerus="yes">
+        <source>%n zone(s) of the source itself</source>
+        <translation>
+            <numerusform>%n zone de la source elle-même</numerusform>
+            <numerusform>%n zones de la source elle-même</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>no zones</source>
+        <translation>aucune zone</translation>
+    </message>
+    <message>
+        <source>The station names the zones file %1 for camera %2, but it does not exist: no danger zones are watched on it.</source>
+        <translation>La station nomme le fichier de zones %1 pour la caméra %2, mais il n’existe pas&#xa0;: aucune zone de danger n’y est surveillée.</translation>
+    </message>
+    <message>
+        <source>none: %1 is missing</source>
+        <translation>aucune&#xa0;: %1 est absent</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n zone(s) from %1</source>
+        <translation>
+            <numerusform>%n zone de %1</numerusform>
+            <numerusform>%n zones de %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The zones file %1 of camera %2 cannot be used (%3): no danger zones are watched on it; the file is left as it is.</source>
+        <translation>Le fichier de zones %1 de la caméra %2 est inutilisable (%3)&#xa0;: aucune zone de danger n’y est surveillée&#xa0;; le fichier est laissé tel quel.</translation>
+    </message>
+    <message>
+        <source>none: %1 cannot be used</source>
+        <translation>aucune&#xa0;: %1 est inutilisable</translation>
+    </message>
+    <message>
+        <source>The zones file %1 of camera %2 cannot be used (%3): the file is left as it is.</source>
+        <translation>Le fichier de zones %1 de la caméra %2 est inutilisable (%3)&#xa0;: le fichier est laissé tel quel.</translation>
     </message>
 </context>
 <context>
@@ -3018,6 +3079,10 @@ précédent %3</translation>
     <message>
         <source>focal %1 px, no metric scale</source>
         <translation>focale %1 px, sans échelle métrique</translation>
+    </message>
+    <message>
+        <source>Zones:</source>
+        <translation>Zones&#xa0;:</translation>
     </message>
 </context>
 <context>

@@ -1,7 +1,8 @@
 // vigil-cli station: the station configuration file (issue 14).
 //   station init --sim [--scene S] [--seed N] [--cameras K] [--uncalibrated] --out FILE
 //       writes the built-in simulated station, commissioned from its own pictures;
-//   station check FILE [--json]: loads and validates a file, lists what makes cameras unusable;
+//   station check FILE [--json]: loads and validates a file, lists what makes cameras unusable
+//       and every zones file a camera names that is missing or not a valid zones file;
 //   station calibration-eval [--count N] [--seed S] [--json]: how close the calibration from
 //       the detected and accepted VPs comes to the simulator's truth (focal length, a 1 m
 //       floor distance).
@@ -17,6 +18,7 @@
 #include "vigil/hw/sim/sim_scene.h"
 #include "vigil/hw/station/simulated_station.h"
 #include "vigil/hw/station/station_config.h"
+#include "vigil/hw/station/station_zones.h"
 
 namespace vigil::cli {
 namespace {
@@ -51,7 +53,8 @@ class StationCommand : public Command {
     init_->add_flag("--uncalibrated", uncalibrated_, "Leave the cameras uncalibrated (no VP check done)");
     init_->add_option("--out", out_, "The station file to write (refused if it exists)")->required();
     init_->add_flag("--json", json_, "Print JSON");
-    check_ = app.add_subcommand("check", "Load and validate a station file; list what makes cameras unusable");
+    check_ = app.add_subcommand(
+        "check", "Load and validate a station file; list what makes cameras unusable and zones files that cannot be used");
     check_->add_option("FILE", file_, "The station file")->required();
     check_->add_flag("--json", json_, "Print JSON");
     eval_ = app.add_subcommand("calibration-eval",
@@ -87,21 +90,31 @@ class StationCommand : public Command {
 
   int runCheck() {
     const hw::StationConfig config = hw::loadStationConfig(file_);
-    const std::vector<std::string> problems = config.problems();
+    std::vector<std::string> problems;
     nlohmann::json cams = nlohmann::json::array();
     for (std::size_t k = 0; k < config.cameras.size(); ++k) {
       const auto& c = config.cameras[k];
+      std::vector<std::string> own = config.cameraProblems(k);
+      // A zones file that cannot be used leaves the camera running without zones: a problem all the same.
+      const std::string zones = hw::zonesFileProblem(config, k);
+      if (!zones.empty()) own.push_back(zones);
+      const std::string zonesFile = hw::resolvedZonesFile(config, c);
       cams.push_back({{"name", c.name}, {"source", c.source.describe()}, {"lights", c.lightCount()},
                       {"calibrated", c.calibration.has_value()},
                       {"metric", c.calibration && c.calibration->heightM.has_value()},
-                      {"problems", config.cameraProblems(k)}});
+                      {"zones_file", zonesFile.empty() ? nlohmann::json() : nlohmann::json(zonesFile)},
+                      {"problems", own}});
+      problems.insert(problems.end(), own.begin(), own.end());
     }
     if (json_) {
       printJson({{"file", file_}, {"version", hw::StationConfig::kVersion}, {"cameras", cams}, {"problems", problems}});
     } else {
       for (const auto& c : cams)
         std::cout << c["name"].get<std::string>() << ": " << c["source"].get<std::string>()
-                  << (c["calibrated"].get<bool>() ? ", calibrated" : ", NOT calibrated") << "\n";
+                  << (c["calibrated"].get<bool>() ? ", calibrated" : ", NOT calibrated")
+                  << (c["zones_file"].is_null() ? std::string(", no zones file named")
+                                                : ", zones " + c["zones_file"].get<std::string>())
+                  << "\n";
       for (const auto& p : problems) std::cout << "problem: " << p << "\n";
     }
     return problems.empty() ? 0 : 1;

@@ -16,6 +16,7 @@ LiveStation::LiveStation(const hw::StationConfig& station, QObject* parent)
   qRegisterMetaType<vigil::widgets::StationInfo>();
   qRegisterMetaType<vigil::gui::CapturedSet>();
   qRegisterMetaType<vigil::hw::CameraHealth>();
+  setZonesFiles(station);
   thread_.setObjectName(QStringLiteral("vigil-capture"));
   worker_->moveToThread(&thread_);
   connect(&thread_, &QThread::started, worker_.get(), &CaptureWorker::open);
@@ -57,11 +58,18 @@ LiveStation::LiveStation(const hw::StationConfig& station, QObject* parent)
       Qt::DirectConnection);
   connect(
       worker_.get(), &CaptureWorker::zonesFound, watch,
-      [watch](const zones::CameraZones& z) {
+      [this, watch](const zones::CameraZones& z) {
         // A technician's saved zones for this camera replace the source's own.
-        QString problem;
-        watch->setZones(preferSavedZones(z, &problem));
-        if (!problem.isEmpty()) qWarning("vigil: the saved zones are not used (%s)", qPrintable(problem));
+        ZonesLocation where = defaultZonesLocation(QString::fromStdString(z.camera));
+        {
+          QMutexLocker lock(&zonesFilesMutex_);
+          const auto found = zonesFiles_.find(z.camera);
+          if (found != zonesFiles_.end()) where = found->second;
+        }
+        const LiveZones chosen = chooseLiveZones(z, where);
+        watch->setZones(chosen.zones);
+        if (!chosen.problem.isEmpty()) qWarning("vigil: %s", qPrintable(chosen.problem));
+        emit zonesChosen(QString::fromStdString(z.camera), chosen.summary, chosen.problem);
       },
       Qt::DirectConnection);
 }
@@ -115,6 +123,13 @@ void LiveStation::setLight(int light, bool on) {
 
 void LiveStation::reloadZones() {
   QMetaObject::invokeMethod(worker_.get(), &CaptureWorker::announceZones, Qt::QueuedConnection);
+}
+
+void LiveStation::setZonesFiles(const hw::StationConfig& station) {
+  std::map<std::string, ZonesLocation> files;
+  for (const hw::CameraConfig& c : station.cameras) files[c.name] = zonesLocation(station, c);
+  QMutexLocker lock(&zonesFilesMutex_);
+  zonesFiles_ = std::move(files);
 }
 
 void LiveStation::switchCamera(int index) {

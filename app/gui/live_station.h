@@ -12,10 +12,15 @@
 #include "live_maps.h"
 #include "zone_watch.h"
 
+#include "zones_file.h"
+
+#include <QMutex>
 #include <QObject>
 #include <QThread>
 
+#include <map>
 #include <memory>
+#include <string>
 
 namespace vigil::gui {
 
@@ -47,8 +52,12 @@ class LiveStation : public QObject {
   void setLight(int light, bool on);
   void allOff();
   // The live camera's zones announced again (queued to the worker): a zones file saved
-  // meanwhile is applied (preferSavedZones).
+  // meanwhile is applied (chooseLiveZones).
   void reloadZones();
+  // Thread-safe. Where each camera of `station` keeps its zones from now on (the file its
+  // entry names, else the default file: zonesLocation); applied at the next announcement
+  // (reloadZones, a camera switch).
+  void setZonesFiles(const hw::StationConfig& station);
   // Makes camera `index` live (queued to the worker), unless the camera is locked: then
   // switchRefused() says why.
   void switchCamera(int index);
@@ -59,6 +68,9 @@ class LiveStation : public QObject {
 
  signals:
   void switchRefused(const QString& reason);
+  // The zones the live camera's alarms watch: `summary` for the station panel, `problem`
+  // (empty: none) when its zones file cannot be used (the watch then runs without it).
+  void zonesChosen(const QString& camera, const QString& summary, const QString& problem);
 
  public slots:
   // Live normals inside `roi` (image pixels); an empty roi stops the light cycle.
@@ -82,6 +94,8 @@ class LiveStation : public QObject {
   int liveSettleMs_ = 0;
   bool live_ = false;
   QString lockReason_;
+  QMutex zonesFilesMutex_;
+  std::map<std::string, ZonesLocation> zonesFiles_;  // by camera name
 };
 
 }  // namespace vigil::gui

@@ -354,6 +354,11 @@ void MainWindow::requestCamera(int camera) { cameras_->requestCamera(camera); }
 
 void MainWindow::showCameraSwitchRefused(const QString& reason) { cameras_->showSwitchRefused(reason); }
 
+void MainWindow::showZonesChoice(const QString&, const QString& summary, const QString& problem) {
+  stationPanel_->setZonesText(summary, !problem.isEmpty());
+  if (!problem.isEmpty()) showMessage(problem, 0);
+}
+
 void MainWindow::showPreview(int camera, const QImage& image) { cameras_->showPreview(camera, image); }
 
 void MainWindow::showCameraHealthRecord(int camera, const hw::CameraHealth& health) {

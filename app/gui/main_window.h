@@ -119,6 +119,9 @@ class MainWindow : public QMainWindow {
   void requestCamera(int camera);
   // The live camera stays (the reason is shown).
   void showCameraSwitchRefused(const QString& reason);
+  // Which zones the live camera's alarms watch (station panel); a zones file that cannot be
+  // used is said in the status bar too.
+  void showZonesChoice(const QString& camera, const QString& summary, const QString& problem);
   // A camera that is not live: its tile's picture (null: it could not be made).
   void showPreview(int camera, const QImage& image);
   // A camera's health (its tile: "offline since 12:03:10" in red while it is out).

@@ -32,6 +32,7 @@ void connectWorkstation(MainWindow& window, LiveStation& station, AnalysisRun& a
                    &MainWindow::showCameraHealthRecord);
   QObject::connect(&window, &MainWindow::cameraSwitchRequested, &station, &LiveStation::switchCamera);
   QObject::connect(&station, &LiveStation::switchRefused, &window, &MainWindow::showCameraSwitchRefused);
+  QObject::connect(&station, &LiveStation::zonesChosen, &window, &MainWindow::showZonesChoice);
   LiveMapsWorker* maps = station.mapsWorker();
   QObject::connect(maps, &LiveMapsWorker::mapReady, &window, &MainWindow::showLiveMap);
   QObject::connect(maps, &LiveMapsWorker::failed, &window, &MainWindow::showLiveMapError);

@@ -27,6 +27,8 @@ StationPanel::StationPanel(QWidget* parent) : QWidget(parent) {
   addRow(lightsLabel_, lights_);
   addRow(originLabel_, origin_);
   addRow(calibrationLabel_, calibration_);
+  addRow(zonesLabel_, zones_);
+  zones_->setWordWrap(true);
   refresh();
 }
 
@@ -39,6 +41,14 @@ void StationPanel::setInfo(const StationInfo& info) {
 void StationPanel::clearInfo() {
   info_ = StationInfo();
   connected_ = false;
+  zonesText_.clear();
+  zonesProblem_ = false;
+  refresh();
+}
+
+void StationPanel::setZonesText(const QString& text, bool problem) {
+  zonesText_ = text;
+  zonesProblem_ = problem;
   refresh();
 }
 
@@ -51,6 +61,7 @@ QString StationPanel::fieldText(const QString& key) const {
   if (key == QLatin1String("lights")) return lights_->text();
   if (key == QLatin1String("origin")) return origin_->text();
   if (key == QLatin1String("calibration")) return calibration_->text();
+  if (key == QLatin1String("zones")) return zones_->text();
   return {};
 }
 
@@ -63,6 +74,9 @@ void StationPanel::refresh() {
   lightsLabel_->setText(tr("Lights:"));
   originLabel_->setText(tr("Source:"));
   calibrationLabel_->setText(tr("Calibration:"));
+  zonesLabel_->setText(tr("Zones:"));
+  zones_->setText(zonesText_.isEmpty() ? QStringLiteral("—") : shownLine(zonesText_, 300));
+  zones_->setStyleSheet(zonesProblem_ ? QStringLiteral("color: #ff6b6b;") : QString());
 
   const QString dash = QStringLiteral("—");
   if (!connected_) {

@@ -8,10 +8,12 @@
 #include "vigil/hw/station/rig.h"
 #include "vp_check.h"
 #include "zone_editor.h"
+#include "zones_file.h"
 
 #include "vigil/widgets/line_tool.h"
 
 #include <QEvent>
+#include <QFileInfo>
 
 #include <algorithm>
 #include <QHBoxLayout>
@@ -59,7 +61,7 @@ CommissioningWindow::CommissioningWindow(QWidget* parent) : QWidget(parent, Qt::
     K << *d->focal, 0, (d->width - 1) / 2.0, 0, *d->focal, (d->height - 1) / 2.0, 0, 0, 1;
     depth_->setColourCalibration(K, d->vps);
   });
-  connect(zones_, &ZoneEditor::saved, this, [this](const QString& file) { emit zonesSaved(camera_, file); });
+  connect(zones_, &ZoneEditor::saved, this, &CommissioningWindow::zonesSavedInEditor);
   // The calibration works on the VP check's picture and its detection.
   connect(vps_, &VpCheck::detectionReady, this, [this] {
     if (vps_->detection()) calibration_->setPicture(vps_->picture(), vps_->detection()->vps);
@@ -101,6 +103,7 @@ void CommissioningWindow::changeEvent(QEvent* event) {
 void CommissioningWindow::setCamera(const QString& camera, const QString& zonesFile, const QString& checkLog) {
   if (camera == camera_ && zonesFile.isEmpty() && checkLog.isEmpty()) return;
   camera_ = camera;
+  zonesFileGiven_ = !zonesFile.isEmpty();
   zones_->setCamera(camera, zonesFile);
   vps_->setCamera(camera, checkLog);
   retranslate();
@@ -110,6 +113,7 @@ void CommissioningWindow::setStation(StationDocument* document, int camera) {
   if (document_) disconnect(document_, nullptr, this, nullptr);
   if (document_) disconnect(document_->undoStack(), nullptr, this, nullptr);
   document_ = document;
+  stationCamera_ = document && camera >= 0 && camera < document->cameraCount() ? camera : -1;
   stationMessage_.clear();
   stationError_ = false;
   calibration_->setStation(document, camera);
@@ -137,7 +141,37 @@ void CommissioningWindow::setStation(StationDocument* document, int camera) {
       updateStationBar();
     });
   }
+  useStationZones();
   updateStationBar();
+}
+
+void CommissioningWindow::useStationZones() {
+  if (zonesFileGiven_ || !document_ || stationCamera_ < 0) return;
+  const hw::CameraConfig& c = document_->camera(stationCamera_);
+  const ZonesLocation where = zonesLocation(document_->config(), c);
+  const QString name = QString::fromStdString(c.name);
+  // Opened again on the same camera and file: the zones being edited stay.
+  if (zones_->camera() == name && zones_->filePath() == where.file && zones_->saveFilePath() == where.saveFile) return;
+  camera_ = name;
+  zones_->setCamera(name, where.file, where.saveFile);
+  retranslate();
+}
+
+void CommissioningWindow::zonesSavedInEditor(const QString& file) {
+  if (!zonesFileGiven_ && document_ && stationCamera_ >= 0) {
+    const hw::CameraConfig& c = document_->camera(stationCamera_);
+    const ZonesLocation where = zonesLocation(document_->config(), c);
+    // The first save of a camera that names no zones file: the station file names it now.
+    if (!where.named && !where.toRecord.isEmpty() && QFileInfo(file) == QFileInfo(where.saveFile)) {
+      if (document_->recordZonesFile(stationCamera_, where.toRecord.toStdString())) {
+        stationMessage_ = tr("The station file now names the zones file %1.").arg(where.toRecord);
+        stationError_ = false;
+      }
+      // A failure is in the bar already (saveFailed); the change waits for Save station.
+      updateStationBar();
+    }
+  }
+  emit zonesSaved(camera_, file);
 }
 
 void CommissioningWindow::saveStation() {

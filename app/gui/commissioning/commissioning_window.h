@@ -28,7 +28,9 @@ class CommissioningWindow : public QWidget {
   explicit CommissioningWindow(QWidget* parent = nullptr);
 
   // The camera being commissioned and who does it. Its zones file and check log are the
-  // default ones (application data folder) unless given.
+  // default ones (application data folder) unless given; with a station (setStation) and
+  // no zones file given, the zones file is the one its station entry names (zones_file.h),
+  // and the first save of a camera that names none records it in the station file.
   void setCamera(const QString& camera, const QString& zonesFile = QString(), const QString& checkLog = QString());
   void setTechnician(const QString& name);
   QString camera() const { return camera_; }
@@ -59,8 +61,14 @@ class CommissioningWindow : public QWidget {
   void retranslate();
   void updateStationBar();
   void saveStation();
+  // The zone editor on the station's zones file of camera stationCamera_ (unless a file
+  // was given to setCamera).
+  void useStationZones();
+  void zonesSavedInEditor(const QString& file);
 
   QString camera_;
+  bool zonesFileGiven_ = false;
+  int stationCamera_ = -1;
   QTabWidget* tabs_ = nullptr;
   ZoneEditor* zones_ = nullptr;
   VpCheck* vps_ = nullptr;

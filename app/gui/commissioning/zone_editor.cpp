@@ -12,7 +12,9 @@
 #include "vigil/widgets/zone_overlay.h"
 
 #include <QAction>
+#include <QDateTime>
 #include <QDir>
+#include <QFile>
 #include <QEvent>
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -194,9 +196,11 @@ void ZoneEditor::changeEvent(QEvent* event) {
   QWidget::changeEvent(event);
 }
 
-void ZoneEditor::setCamera(const QString& camera, const QString& file) {
+void ZoneEditor::setCamera(const QString& camera, const QString& file, const QString& saveFile) {
   camera_ = camera;
   file_ = file.isEmpty() ? zonesFilePath(camera) : file;
+  saveFile_ = saveFile.isEmpty() ? file_ : saveFile;
+  keptAside_.clear();
   undo_->clear();
   zones::CameraZones loaded;
   loaded.camera = camera.toStdString();
@@ -210,8 +214,10 @@ void ZoneEditor::setCamera(const QString& camera, const QString& file) {
       loaded.camera = camera.toStdString();
       showStatus(tr("The zones file cannot be used (%1); starting with no zones").arg(QString::fromStdString(e.what())), true);
     }
-  } else {
+  } else if (saveFile_ != file_ || file.isEmpty()) {
     showStatus(tr("No zones yet for this camera"));
+  } else {
+    showStatus(tr("The zones file %1 does not exist yet: saving creates it").arg(QDir::toNativeSeparators(file_)));
   }
   zones_ = savedZones_ = loaded;
   refresh();
@@ -406,18 +412,47 @@ bool ZoneEditor::save() {
     showStatus(tr("Take a picture first: zones are drawn on the camera's picture size"), true);
     return false;
   }
+  QString keptAs;
   try {
-    QDir().mkpath(QFileInfo(file_).absolutePath());
-    zones::saveZones(out, QDir::toNativeSeparators(file_).toStdString());
+    QDir().mkpath(QFileInfo(saveFile_).absolutePath());
+    if (!setAsideIfNeeded(&keptAs)) return false;
+    zones::saveZones(out, QDir::toNativeSeparators(saveFile_).toStdString());
   } catch (const std::exception& e) {
     showStatus(tr("Not saved: %1").arg(QString::fromStdString(e.what())), true);
     return false;
   }
+  file_ = saveFile_;
+  keptAside_ = keptAs;
   savedZones_ = zones_ = out;
   undo_->setClean();
-  showStatus(tr("%n zone(s) saved to %1", nullptr, static_cast<int>(out.zones.size())).arg(QFileInfo(file_).fileName()));
+  QString text = tr("%n zone(s) saved to %1", nullptr, static_cast<int>(out.zones.size())).arg(QFileInfo(file_).fileName());
+  if (!keptAs.isEmpty())
+    text += u' ' + tr("The file that was there is kept as %1.").arg(QDir::toNativeSeparators(keptAs));
+  showStatus(text);
   refresh();
   emit saved(file_);
+  return true;
+}
+
+bool ZoneEditor::setAsideIfNeeded(QString* keptAs) {
+  if (!QFileInfo::exists(saveFile_)) return true;
+  if (saveFile_ == file_) {
+    try {
+      zones::loadZones(QDir::toNativeSeparators(saveFile_).toStdString());
+      return true;  // the zones this editor loaded, saved over as usual
+    } catch (const std::exception&) {
+      // Not a zones file (any more): kept below.
+    }
+  }
+  const QString stamp = QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss"));
+  QString aside = saveFile_ + QStringLiteral(".kept-") + stamp;
+  for (int n = 2; QFileInfo::exists(aside); ++n) aside = saveFile_ + QStringLiteral(".kept-%1-%2").arg(stamp).arg(n);
+  if (!QFile::rename(saveFile_, aside)) {
+    showStatus(tr("Not saved: the file %1 is in the way and cannot be set aside").arg(QDir::toNativeSeparators(saveFile_)),
+               true);
+    return false;
+  }
+  *keptAs = aside;
   return true;
 }
 

@@ -40,10 +40,14 @@ class ZoneEditor : public QWidget {
   ~ZoneEditor() override;
 
   // The camera being commissioned; loads its zones file when there is one (errors shown,
-  // the zones then start empty). `file` empty: zonesFilePath(camera).
-  void setCamera(const QString& camera, const QString& file = QString());
+  // the zones then start empty). `file` empty: zonesFilePath(camera). `saveFile`: where
+  // Save writes (empty: `file`); the file read from then on.
+  void setCamera(const QString& camera, const QString& file = QString(), const QString& saveFile = QString());
   QString camera() const { return camera_; }
   QString filePath() const { return file_; }
+  QString saveFilePath() const { return saveFile_; }
+  // Where the last save set a file in the way aside (empty: none).
+  QString keptAside() const { return keptAside_; }
 
   // The zones as edited (saved or not) and whether they differ from the file.
   const zones::CameraZones& zones() const { return zones_; }
@@ -100,7 +104,11 @@ class ZoneEditor : public QWidget {
   friend class ZonesCommand;
   void apply(const zones::CameraZones& zones);
 
-  QString camera_, file_;
+  // The file in the way of a save, when it may not be overwritten, renamed aside; empty
+  // when there is none. False (status set) when it could not be moved.
+  bool setAsideIfNeeded(QString* keptAs);
+
+  QString camera_, file_, saveFile_, keptAside_;
   zones::CameraZones zones_, savedZones_;
   cv::Mat picture_;
   QImage latestFrame_;

@@ -21,7 +21,12 @@ CommissioningRoute::CommissioningRoute(SessionController& session, LiveStation& 
   document_.setAuditSink([&recorder](const std::string& what, const std::string& before, const std::string& after) {
     recorder.recordStationChange(what, before, after);
   });
+  // A zones file recorded in the station (the commissioning's first save of a camera's
+  // zones) is where the live watch reads that camera's zones from now on.
+  connect(&document_, &StationDocument::zonesFileRecorded, this,
+          [this] { station_.setZonesFiles(document_.savedConfig()); });
   connect(&document_, &StationDocument::saved, this, [this] {
+    station_.setZonesFiles(document_.savedConfig());
     CaptureWorker* worker = station_.worker();
     for (int k = 0; k < document_.cameraCount(); ++k) {
       const hw::CameraConfig camera = document_.camera(k);

@@ -28,6 +28,11 @@ class EditCameraCommand : public QUndoCommand {
         after_(std::move(after)) {}
 
   void undo() override { doc_->applyCamera(index_, before_); }
+  // The zones file was recorded meanwhile: neither side of this edit may take it back.
+  void keepZonesFile(int index, const std::string& zonesFile) {
+    if (index != index_) return;
+    before_.zonesFile = after_.zonesFile = zonesFile;
+  }
   void redo() override { doc_->applyCamera(index_, after_); }
   // Qt merges commands of one id; the id says which field, the index which camera.
   int id() const override { return mergeKey_ < 0 ? -1 : mergeKey_; }
@@ -115,13 +120,7 @@ bool StationDocument::save() {
   }
   const std::vector<hw::StationChange> changes = changesSinceSave();
   hw::StationConfig toWrite = config_;
-  toWrite.path = path_.toStdString();
-  try {
-    // A file the workstation would refuse to load is never written.
-    hw::parseStationConfig(hw::stationConfigJson(toWrite), toWrite.path);
-    hw::saveStationConfig(toWrite, toWrite.path);
-  } catch (const std::exception& e) {
-    error_ = tr("The station was not saved: %1. Your changes are kept.").arg(QString::fromStdString(e.what()));
+  if (!writeFile(toWrite)) {
     emit saveFailed(error_);
     return false;
   }
@@ -135,6 +134,53 @@ bool StationDocument::save() {
     return false;
   }
   emit saved();
+  return true;
+}
+
+bool StationDocument::writeFile(hw::StationConfig& toWrite) {
+  toWrite.path = path_.toStdString();
+  try {
+    // A file the workstation would refuse to load is never written.
+    hw::parseStationConfig(hw::stationConfigJson(toWrite), toWrite.path);
+    hw::saveStationConfig(toWrite, toWrite.path);
+  } catch (const std::exception& e) {
+    error_ = tr("The station was not saved: %1. Your changes are kept.").arg(QString::fromStdString(e.what()));
+    return false;
+  }
+  return true;
+}
+
+bool StationDocument::recordZonesFile(int index, const std::string& zonesFile) {
+  error_.clear();
+  if (index < 0 || index >= cameraCount() || index >= static_cast<int>(saved_.cameras.size())) return false;
+  const auto k = static_cast<std::size_t>(index);
+  if (saved_.cameras[k].zonesFile == zonesFile && config_.cameras[k].zonesFile == zonesFile) return true;
+  hw::StationConfig next = saved_;
+  next.cameras[k].zonesFile = zonesFile;
+  if (path_.isEmpty() || !writeFile(next)) {
+    if (path_.isEmpty()) error_ = tr("The station was not saved: it has no file yet (use Save as)");
+    // Kept as an ordinary edit: the next save of the station records it.
+    hw::CameraConfig edited = config_.cameras[k];
+    edited.zonesFile = zonesFile;
+    editCamera(index, edited, tr("zones file"));
+    emit saveFailed(error_);
+    return false;
+  }
+  const std::vector<hw::StationChange> changes = hw::stationChanges(saved_, next);
+  saved_ = next;
+  config_.path = next.path;
+  config_.cameras[k].zonesFile = zonesFile;
+  // The edits still on the undo stack hold whole cameras: each keeps the recorded file.
+  for (int i = 0; i < undo_.count(); ++i)
+    if (auto* edit = dynamic_cast<EditCameraCommand*>(const_cast<QUndoCommand*>(undo_.command(i))))
+      edit->keepZonesFile(index, zonesFile);
+  unrecorded_.insert(unrecorded_.end(), changes.begin(), changes.end());
+  emit cameraChanged(index);
+  emit zonesFileRecorded(index);
+  if (!recordUnrecorded()) {
+    emit saveFailed(error_);
+    return false;
+  }
   return true;
 }
 

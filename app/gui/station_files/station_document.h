@@ -37,6 +37,8 @@ class StationDocument : public QObject {
   void setConfig(hw::StationConfig config, const QString& path = QString());
 
   const hw::StationConfig& config() const { return config_; }
+  // The configuration as the file holds it (without the unsaved edits).
+  const hw::StationConfig& savedConfig() const { return saved_; }
   QString path() const { return path_; }
   int cameraCount() const { return static_cast<int>(config_.cameras.size()); }
   // Camera `index` (0-based); throws std::out_of_range for another.
@@ -63,6 +65,12 @@ class StationDocument : public QObject {
   // (the file is written; the unrecorded changes are recorded with the next save).
   bool save();
   bool saveAs(const QString& path);
+  // Records at once, in the file and the audit trail, that camera `index` keeps its zones in
+  // `zonesFile` (relative to the station file's folder): the commissioning's first save of
+  // its zones. Only that field is written; other unsaved edits stay unsaved and undoable, and
+  // undoing them never takes the zones file back. False with the reason in lastError() when
+  // the file could not be written: the change then waits, undoable, for the next save.
+  bool recordZonesFile(int index, const std::string& zonesFile);
   QString lastError() const { return error_; }
   // Changes written to the file but not yet in the audit trail.
   const std::vector<hw::StationChange>& unrecorded() const { return unrecorded_; }
@@ -73,11 +81,15 @@ class StationDocument : public QObject {
   void reset();
   void saved();
   void saveFailed(const QString& message);
+  // recordZonesFile wrote the file.
+  void zonesFileRecorded(int index);
 
  private:
   friend class EditCameraCommand;
   void applyCamera(int index, const hw::CameraConfig& camera);
   bool recordUnrecorded();
+  // Checks that `config` would load back, writes it to path_; false with error_ set.
+  bool writeFile(hw::StationConfig& config);
 
   hw::StationConfig config_, saved_;
   QString path_, error_;

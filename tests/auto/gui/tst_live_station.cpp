@@ -227,3 +227,88 @@ TEST(LiveStation, SavedZonesReachTheWatchOnReload) {
 }
 
 }  // namespace
+
+#include <QTemporaryDir>
+
+namespace {
+
+// A camera whose station entry names a zones file: the watch reads that file (relative to
+// the station file's folder), not the default one. Named but corrupt or missing: the watch
+// runs without zones, the station says why, and the file is left as it is.
+TEST(LiveStation, TheZonesFileTheStationNamesIsWatchedAndItsFaultsAreSaid) {
+  vigil::test::ensureApplication();
+  QTemporaryDir dir;
+  vigil::hw::StationConfig config = vigil::test::simStation("station", 1, 320, 240);
+  config.path = dir.filePath(QStringLiteral("station.json")).toStdString();
+  config.cameras[0].zonesFile = "zones/platform.json";
+  const QString file = dir.filePath(QStringLiteral("zones/platform.json"));
+  vigil::zones::CameraZones saved;
+  saved.camera = "simulated station";
+  saved.imageSize = cv::Size(320, 240);
+  vigil::zones::Zone zone;
+  zone.name = "named zone";
+  zone.polygon = {{10, 10}, {200, 10}, {200, 200}, {10, 200}};
+  saved.zones.push_back(zone);
+  ASSERT_TRUE(QDir().mkpath(QFileInfo(file).absolutePath()));
+  vigil::zones::saveZones(saved, file.toStdString());
+
+  LiveStation station(config);
+  QStringList names;
+  bool status = false;
+  QString summary, problem;
+  int chosen = 0;
+  QObject context;
+  QObject::connect(station.zoneWatch(), &vigil::gui::ZoneWatch::statusChanged, &context,
+                   [&](const vigil::gui::ZoneStatus& s) {
+                     names = s.names;
+                     status = true;
+                     station.zoneWatch()->acknowledgeStatus();
+                   });
+  QObject::connect(&station, &LiveStation::zonesChosen, &context, [&](const QString&, const QString& s, const QString& p) {
+    summary = s;
+    problem = p;
+    ++chosen;
+  });
+  station.start();
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return names == QStringList{QStringLiteral("named zone")}; }, 30000))
+      << names.join(u',').toStdString();
+  EXPECT_TRUE(problem.isEmpty()) << problem.toStdString();
+  EXPECT_TRUE(summary.contains(QStringLiteral("1 zone")) && summary.contains(QStringLiteral("platform.json")))
+      << summary.toStdString();
+
+  QFile broken(file);
+  ASSERT_TRUE(broken.open(QIODevice::WriteOnly | QIODevice::Truncate));
+  broken.write("not json");
+  broken.close();
+  status = false;
+  int before = chosen;
+  station.reloadZones();
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return chosen > before && status && names.isEmpty(); }, 30000))
+      << names.join(u',').toStdString();
+  EXPECT_TRUE(problem.contains(QStringLiteral("cannot be used")) && problem.contains(QStringLiteral("platform.json")))
+      << problem.toStdString();
+  QFile again(file);
+  ASSERT_TRUE(again.open(QIODevice::ReadOnly));
+  EXPECT_EQ(again.readAll(), QByteArray("not json"));  // left as it is
+
+  // Missing: no zones either, never the source's own band.
+  ASSERT_TRUE(QFile::remove(file));
+  before = chosen;
+  station.reloadZones();
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return chosen > before; }, 30000));
+  EXPECT_TRUE(problem.contains(QStringLiteral("does not exist"))) << problem.toStdString();
+  EXPECT_TRUE(summary.contains(QStringLiteral("missing"))) << summary.toStdString();
+  vigil::test::waitUntil([] { return false; }, 300);  // the watch's status after the choice
+  EXPECT_FALSE(names.contains(QStringLiteral("yellow band")));
+
+  // The station records another file (the commissioning's save): used from the next announcement.
+  config.cameras[0].zonesFile = "zones/other.json";
+  vigil::zones::saveZones(saved, dir.filePath(QStringLiteral("zones/other.json")).toStdString());
+  station.setZonesFiles(config);
+  station.reloadZones();
+  EXPECT_TRUE(vigil::test::waitUntil([&] { return names == QStringList{QStringLiteral("named zone")}; }, 30000));
+  EXPECT_TRUE(summary.contains(QStringLiteral("other.json"))) << summary.toStdString();
+  station.stop();
+}
+
+}  // namespace

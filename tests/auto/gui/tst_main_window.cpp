@@ -8,6 +8,7 @@
 #include "vigil/widgets/light_panel.h"
 #include "vigil/widgets/normal_map_view.h"
 #include "vigil/widgets/roi_tool.h"
+#include "vigil/widgets/station_panel.h"
 #include "vigil/widgets/verdict_panel.h"
 
 #include <gtest/gtest.h>
@@ -76,6 +77,22 @@ TEST_F(MainWindowTest, AnUncalibratedCameraSaysSo) {
   info.calibrated = true;
   window.showStation(info);
   EXPECT_EQ(window.statusText(QStringLiteral("source")), QStringLiteral("Camera: simulated station"));
+}
+
+// The zones the live camera watches are in the station panel; a zones file that cannot be
+// used is said in the status bar too, and in red in the panel.
+TEST_F(MainWindowTest, TheWatchedZonesAndAZonesFileFaultAreShown) {
+  MainWindow window;
+  window.showStation(stationInfo());
+  window.showZonesChoice(QStringLiteral("simulated station"), QStringLiteral("2 zones from platform.json"), QString());
+  EXPECT_EQ(window.stationPanel()->fieldText(QStringLiteral("zones")), QStringLiteral("2 zones from platform.json"));
+  EXPECT_FALSE(window.stationPanel()->zonesProblem());
+  const QString problem = QStringLiteral("The zones file platform.json of camera simulated station cannot be used");
+  window.showZonesChoice(QStringLiteral("simulated station"), QStringLiteral("none: platform.json cannot be used"),
+                         problem);
+  EXPECT_EQ(window.stationPanel()->fieldText(QStringLiteral("zones")), QStringLiteral("none: platform.json cannot be used"));
+  EXPECT_TRUE(window.stationPanel()->zonesProblem());
+  EXPECT_EQ(window.statusBar()->currentMessage(), problem);
 }
 
 TEST_F(MainWindowTest, DefaultSizeWithoutSettings) {

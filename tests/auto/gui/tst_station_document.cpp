@@ -158,6 +158,54 @@ TEST_F(StationDocumentTest, AnAuditTrailThatRefusesGetsTheChangeWithTheNextSave)
   EXPECT_TRUE(doc_.unrecorded().empty());
 }
 
+// The commissioning's first save of a camera's zones: the file names them at once, audited,
+// while the other unsaved edits stay unsaved and undoable (and undoing them keeps the
+// zones file).
+TEST_F(StationDocumentTest, AZonesFileIsRecordedAloneAndUndoKeepsIt) {
+  moveLight();
+  QSignalSpy recorded(&doc_, &StationDocument::zonesFileRecorded);
+  QSignalSpy saved(&doc_, &StationDocument::saved);
+  ASSERT_TRUE(doc_.recordZonesFile(1, "station.zones/p2.json")) << doc_.lastError().toStdString();
+  EXPECT_EQ(recorded.count(), 1);
+  EXPECT_EQ(saved.count(), 0);  // not a save of the edits
+  const hw::StationConfig reread = hw::loadStationConfig(path_.toStdString());
+  EXPECT_EQ(reread.cameras[1].zonesFile, "station.zones/p2.json");
+  EXPECT_EQ(reread.cameras[1].placements[1].position, doc_.savedConfig().cameras[1].placements[1].position);
+  EXPECT_NE(reread.cameras[1].placements[1].position, doc_.camera(1).placements[1].position);  // still unsaved
+  ASSERT_EQ(audited_.size(), 1u);
+  EXPECT_EQ(audited_[0].what, "cam " + doc_.camera(1).name + ": zones file");
+  EXPECT_EQ(audited_[0].before, "none");
+  EXPECT_EQ(audited_[0].after, "station.zones/p2.json");
+  EXPECT_TRUE(doc_.isModified());
+  EXPECT_EQ(doc_.changesSinceSave().size(), 1u);  // the light only
+  doc_.undoStack()->undo();
+  EXPECT_EQ(doc_.camera(1).zonesFile, "station.zones/p2.json");
+  EXPECT_FALSE(doc_.isModified());
+  doc_.undoStack()->redo();
+  ASSERT_TRUE(doc_.save());
+  EXPECT_EQ(hw::loadStationConfig(path_.toStdString()).cameras[1].zonesFile, "station.zones/p2.json");
+  EXPECT_EQ(audited_.size(), 2u);  // the light; the zones file only once
+}
+
+TEST_F(StationDocumentTest, AZonesFileThatCannotBeRecordedWaitsForTheNextSave) {
+  const QString readOnly = dir_.filePath(QStringLiteral("not-a-folder"));
+  QFile blocker(readOnly);
+  ASSERT_TRUE(blocker.open(QIODevice::WriteOnly));
+  blocker.close();
+  // A station whose file cannot be written (its folder is a file).
+  StationDocument lost;
+  hw::SimulatedStationRequest r;
+  r.cameras = 1;
+  lost.setConfig(hw::simulatedStation(r), dir_.filePath(QStringLiteral("not-a-folder/station.json")));
+  QSignalSpy failed(&lost, &StationDocument::saveFailed);
+  EXPECT_FALSE(lost.recordZonesFile(0, "z.json"));
+  EXPECT_EQ(failed.count(), 1);
+  EXPECT_TRUE(lost.lastError().contains(QStringLiteral("not saved"))) << lost.lastError().toStdString();
+  EXPECT_EQ(lost.camera(0).zonesFile, "z.json");  // an unsaved, undoable edit
+  EXPECT_TRUE(lost.isModified());
+  EXPECT_TRUE(lost.undoStack()->canUndo());
+}
+
 TEST(StationDocumentOpen, ACorruptFileIsRefusedAndNothingChanges) {
   QTemporaryDir dir;
   const QString path = dir.filePath(QStringLiteral("bad.json"));

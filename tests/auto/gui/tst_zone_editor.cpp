@@ -233,3 +233,128 @@ TEST_F(ZoneEditorTest, SavedZonesReplaceTheSourcesOwnForTheLiveAlarms) {
 }
 
 }  // namespace
+
+#include "commissioning_window.h"
+#include "station_document.h"
+#include "vigil/hw/station/simulated_station.h"
+
+#include <QDir>
+#include <QLabel>
+
+namespace {
+
+QByteArray readAll(const QString& path) {
+  QFile f(path);
+  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+void drawEdge(ZoneEditor& editor) {
+  editor.setPicture(platformPicture());
+  vigil::zones::CameraZones mine = editor.zones();
+  vigil::zones::Zone edge;
+  edge.name = "platform edge";
+  edge.polygon = {{0, 150}, {320, 150}, {320, 180}, {0, 180}};
+  mine.zones.push_back(edge);
+  ASSERT_TRUE(editor.change(mine, QStringLiteral("edge")));
+}
+
+// A corrupt file is never overwritten silently: the save sets it aside, says where, and the
+// bytes are all there.
+TEST_F(ZoneEditorTest, SavingOverACorruptFileKeepsItAside) {
+  const QByteArray corrupt("{\"format\": \"vigil-zones\", \"version\": 1, \"zones\": [");
+  QFile f(file("bad.json"));
+  ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+  f.write(corrupt);
+  f.close();
+  ZoneEditor editor;
+  editor.setCamera(QStringLiteral("cam"), file("bad.json"));
+  drawEdge(editor);
+  ASSERT_TRUE(editor.save()) << editor.statusText().toStdString();
+  ASSERT_FALSE(editor.keptAside().isEmpty());
+  EXPECT_TRUE(editor.keptAside().startsWith(file("bad.json") + QStringLiteral(".kept-")));
+  EXPECT_EQ(readAll(editor.keptAside()), corrupt);
+  EXPECT_TRUE(editor.statusText().contains(QDir::toNativeSeparators(editor.keptAside()))) << editor.statusText().toStdString();
+  EXPECT_EQ(vigil::zones::loadZones(file("bad.json").toStdString()).zones.size(), 1u);
+  // Its own good file is saved over as usual.
+  vigil::zones::CameraZones none = editor.zones();
+  none.zones.clear();
+  ASSERT_TRUE(editor.change(none, QStringLiteral("one less")));
+  ASSERT_TRUE(editor.save());
+  EXPECT_TRUE(editor.keptAside().isEmpty());
+  // Saving elsewhere onto a file that is there already (not the one loaded) keeps it too.
+  vigil::zones::saveZones(vigil::zones::loadZones(file("bad.json").toStdString()), file("other.json").toStdString());
+  const QByteArray other = readAll(file("other.json"));
+  editor.setCamera(QStringLiteral("cam"), file("bad.json"), file("other.json"));
+  drawEdge(editor);
+  ASSERT_TRUE(editor.save());
+  EXPECT_EQ(readAll(editor.keptAside()), other);
+  EXPECT_EQ(editor.filePath(), file("other.json"));
+}
+
+// The commissioning window on a station file: a camera that names no zones file reads the
+// default one and its first save goes beside the station file, which names it at once
+// (audited, the other unsaved edits left unsaved); a named file that is missing says so.
+TEST_F(ZoneEditorTest, TheFirstSaveOfACamerasZonesIsRecordedInTheStationFile) {
+  QStandardPaths::setTestModeEnabled(true);
+  vigil::hw::SimulatedStationRequest r;
+  r.cameras = 2;
+  r.calibrate = false;
+  const QString path = file("station.json");
+  vigil::hw::saveStationConfig(vigil::hw::simulatedStation(r), path.toStdString());
+  vigil::gui::StationDocument doc;
+  ASSERT_TRUE(doc.open(path));
+  std::vector<std::string> audited;
+  doc.setAuditSink([&](const std::string& what, const std::string& before, const std::string& after) {
+    audited.push_back(what + ": " + before + " -> " + after);
+  });
+  vigil::hw::CameraConfig settled = doc.camera(0);
+  settled.settleMs += 50;
+  doc.editCamera(0, settled, QStringLiteral("settle time"));  // unsaved
+  const QString name = QString::fromStdString(doc.camera(0).name);
+  QFile::remove(vigil::gui::zonesFilePath(name));
+
+  vigil::gui::CommissioningWindow window;
+  window.setCamera(name);
+  window.setStation(&doc, 0);
+  ZoneEditor* editor = window.zoneEditor();
+  EXPECT_EQ(editor->filePath(), vigil::gui::zonesFilePath(name));
+  const QString beside = editor->saveFilePath();
+  EXPECT_TRUE(beside.startsWith(dir_.path() + QStringLiteral("/station.zones/"))) << beside.toStdString();
+  QSignalSpy saved(&window, &vigil::gui::CommissioningWindow::zonesSaved);
+  drawEdge(*editor);
+  ASSERT_TRUE(editor->save()) << editor->statusText().toStdString();
+  ASSERT_EQ(saved.count(), 1);
+  EXPECT_EQ(saved.at(0).at(1).toString(), beside);
+  const QString recorded = QStringLiteral("station.zones/") + QFileInfo(beside).fileName();
+  const vigil::hw::StationConfig reread = vigil::hw::loadStationConfig(path.toStdString());
+  EXPECT_EQ(reread.cameras[0].zonesFile, recorded.toStdString());
+  EXPECT_EQ(reread.cameras[0].settleMs, settled.settleMs - 50);  // the other edit is not saved by it
+  ASSERT_EQ(audited.size(), 1u);
+  EXPECT_EQ(audited[0], "cam " + doc.camera(0).name + ": zones file: none -> " + recorded.toStdString());
+  EXPECT_TRUE(window.stationStatus()->text().contains(recorded)) << window.stationStatus()->text().toStdString();
+  EXPECT_TRUE(window.stationStatus()->text().contains(QStringLiteral("1 unsaved change")))
+      << window.stationStatus()->text().toStdString();
+  // The second save writes the same file, records nothing more.
+  vigil::zones::CameraZones more = editor->zones();
+  more.zones[0].name = "edge";
+  ASSERT_TRUE(editor->change(more, QStringLiteral("renamed")));
+  ASSERT_TRUE(editor->save());
+  EXPECT_EQ(editor->filePath(), beside);
+  EXPECT_EQ(audited.size(), 1u);
+  EXPECT_FALSE(QFileInfo::exists(vigil::gui::zonesFilePath(name)));  // the default file is not written
+
+  // Camera 2 names a file that is not there: the editor says so and saving creates it.
+  vigil::hw::CameraConfig second = doc.camera(1);
+  second.zonesFile = "zones/p2.json";
+  doc.editCamera(1, second, QStringLiteral("zones file"));
+  window.setStation(&doc, 1);
+  EXPECT_EQ(editor->filePath(), file("zones/p2.json"));
+  EXPECT_EQ(editor->saveFilePath(), file("zones/p2.json"));
+  EXPECT_TRUE(editor->statusText().contains(QStringLiteral("does not exist yet"))) << editor->statusText().toStdString();
+  drawEdge(*editor);
+  ASSERT_TRUE(editor->save());
+  EXPECT_EQ(vigil::zones::loadZones(file("zones/p2.json").toStdString()).zones.size(), 1u);
+  EXPECT_EQ(audited.size(), 1u);  // named already: nothing to record
+}
+
+}  // namespace

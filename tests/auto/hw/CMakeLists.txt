@@ -25,6 +25,7 @@ target_compile_definitions(tst_hw_rtsp_camera PRIVATE
   VIGIL_PYTHON="${Python3_EXECUTABLE}"
   VIGIL_RTSP_SERVER="${PROJECT_SOURCE_DIR}/tests/support/rtsp_server.py")
 vigil_add_test(hw station_changes SOURCES station/tst_station_changes.cpp DEPS vigil_hw)
+vigil_add_test(hw station_zones SOURCES station/tst_station_zones.cpp DEPS vigil_hw)
 if(TARGET vigil_engine_planes)
   vigil_add_test(hw kinect_depth SOURCES sim/tst_kinect_depth.cpp DEPS vigil_hw opencv_imgproc)
   vigil_add_test(hw depth_sources SOURCES camera/tst_depth_sources.cpp DEPS vigil_hw opencv_imgcodecs)

@@ -39,13 +39,17 @@ class StationPanel : public QWidget {
   StationInfo info() const { return info_; }
   bool isConnected() const { return connected_; }
   // The text shown for one of the fields, for tests: "source", "scene", "seed", "size",
-  // "fps", "lights", "origin", "calibration".
+  // "fps", "lights", "origin", "calibration", "zones".
   QString fieldText(const QString& key) const;
 
  public slots:
   void setInfo(const StationInfo& info);
   // Not connected (yet, or any more): every field shows a dash.
   void clearInfo();
+  // Which danger zones the live camera's alarms watch, as the workstation words it (the
+  // file, or why there are none); `problem`: shown as a fault.
+  void setZonesText(const QString& text, bool problem);
+  bool zonesProblem() const { return zonesProblem_; }
 
  protected:
   void changeEvent(QEvent* event) override;
@@ -72,6 +76,10 @@ class StationPanel : public QWidget {
   QLabel* origin_ = nullptr;
   QLabel* calibrationLabel_ = nullptr;
   QLabel* calibration_ = nullptr;
+  QLabel* zonesLabel_ = nullptr;
+  QLabel* zones_ = nullptr;
+  QString zonesText_;
+  bool zonesProblem_ = false;
 };
 
 }  // namespace vigil::widgets
