@@ -49,6 +49,18 @@ std::int64_t Db::scalarInt(const std::string& sql, const Params& params) {
   return r.integer(0);
 }
 
+std::vector<std::vector<Row>> Db::batch(const std::vector<Batched>& statements) {
+  std::vector<std::vector<Row>> out;
+  out.reserve(statements.size());
+  for (const Batched& s : statements) out.push_back(all(s.sql, s.params));
+  return out;
+}
+
+void Db::commitAfter(const std::vector<Batched>& statements) {
+  for (const Batched& s : statements) run(s.sql, s.params);
+  commit();
+}
+
 bool isPostgresUri(const std::string& location) {
   return location.rfind("postgresql://", 0) == 0 || location.rfind("postgres://", 0) == 0;
 }

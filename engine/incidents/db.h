@@ -56,6 +56,12 @@ struct Row {
 using Params = std::vector<Value>;
 using RowHandler = std::function<void(const Row&)>;
 
+// One statement of a batch (Db::batch).
+struct Batched {
+  std::string sql;
+  Params params;
+};
+
 class Db {
  public:
   virtual ~Db() = default;
@@ -73,6 +79,18 @@ class Db {
   // Serialises audit appends until the transaction ends (PostgreSQL: an advisory lock;
   // SQLite: the write lock BEGIN IMMEDIATE already holds).
   virtual void lockAuditChain() = 0;
+  // lockAuditChain as a statement for a batch; none when the transaction's own lock serialises
+  // (SQLite).
+  virtual std::optional<Batched> auditChainLock() const { return std::nullopt; }
+
+  // Runs `statements` in order in the open transaction; the rows of each. PostgreSQL sends
+  // them in one round trip (pipeline mode): each still runs on its own snapshot after the one
+  // before has finished, so a lock taken by one holds for the next. The first failure is
+  // thrown once every answer is read (the rest did not run; the transaction must roll back).
+  virtual std::vector<std::vector<Row>> batch(const std::vector<Batched>& statements);
+  // Runs `statements`, then commits: PostgreSQL in one round trip. A failure: nothing is
+  // committed (the caller's Tx rolls back).
+  virtual void commitAfter(const std::vector<Batched>& statements);
 
   // Helpers over query().
   std::int64_t run(const std::string& sql, const Params& params = {});
@@ -114,6 +132,11 @@ class Tx {
   }
   void commit() {
     db_.commit();
+    done_ = true;
+  }
+  // The last statements and the commit together (Db::commitAfter).
+  void commitAfter(const std::vector<Batched>& statements) {
+    db_.commitAfter(statements);
     done_ = true;
   }
 

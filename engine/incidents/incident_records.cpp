@@ -88,6 +88,44 @@ std::vector<std::string> recordColumnNames(bool withAnalysis) {
   return names;
 }
 
+// The INSERTs of an incident's record and evidence into `writes`, for the open transaction
+// (the id is taken now); returns the id and the record hash, computed here over the values as
+// typed: a workstation never updates its own row (on PostgreSQL it may not).
+std::pair<std::int64_t, std::string> recordWrites(detail::Db& db, const std::string& operatorName,
+                                                  const std::string& time, const NewIncident& incident,
+                                                  const std::vector<EvidenceBlob>& blobs,
+                                                  std::vector<detail::Batched>& writes) {
+  const std::int64_t id = db.nextIncidentId();
+  const bool withAnalysis = db.hasAnalysisColumn();
+  std::vector<Value> values = {Value(id), Value(time), Value(operatorName), Value(incident.camera),
+                               Value(incident.roi.x), Value(incident.roi.y), Value(incident.roi.width),
+                               Value(incident.roi.height), Value(incident.verdict), Value(incident.shape),
+                               Value(incident.confidence), Value(incident.distancesJson), Value(incident.reason),
+                               Value(incident.notes), Value(incident.tags), Value("new"), Value(0),
+                               Value(incident.clustersJson), Value(incident.vpsJson)};
+  if (withAnalysis) values.push_back(Value(incident.analysisJson));
+  const Row record = detail::makeRow(recordColumnNames(withAnalysis), values);
+  const std::string recordHash = detail::rowSha256(record);
+  Params p = values;
+  p.push_back(Value(recordHash));
+  std::string placeholders;
+  for (size_t k = 1; k <= p.size(); ++k) placeholders += (k > 1 ? ", ?" : "?") + std::to_string(k);
+  writes.push_back({"INSERT INTO incidents (" + detail::recordColumns(db) + ", record_sha256) VALUES (" +
+                        placeholders + ")",
+                    std::move(p)});
+  int ord = 0;
+  for (const EvidenceBlob& b : blobs) {
+    Params e = {id, b.name, b.format, b.width, b.height, Value::blob(b.data), b.sha256};
+    if (db.postgres()) e.push_back(ord++);
+    writes.push_back({db.postgres() ? "INSERT INTO evidence (incident_id, name, format, width, height, data, sha256, ord) "
+                                      "VALUES (?, ?, ?, ?, ?, ?, ?, ?)"
+                                    : "INSERT INTO evidence (incident_id, name, format, width, height, data, sha256) "
+                                      "VALUES (?, ?, ?, ?, ?, ?, ?)",
+                      std::move(e)});
+  }
+  return {id, recordHash};
+}
+
 }  // namespace
 
 std::int64_t IncidentStore::insert(const Actor& actor, const NewIncident& incident) {
@@ -110,48 +148,31 @@ std::int64_t IncidentStore::insert(const Actor& actor, const NewIncident& incide
   std::vector<EvidenceBlob> blobs;
   for (auto& f : encoding) blobs.push_back(f.get());
   Tx t(*db_);
-  const auto [id, recordHash] = insertRecord(actor.name(), now(), incident, blobs);
+  // Three round trips on PostgreSQL: the id (with BEGIN); the record, its evidence, the
+  // chain's lock and head (pipelined); the audit row with COMMIT. The lock is held only for
+  // the last two steps, and nothing is computed while it is held but the audit row's hash.
+  std::vector<detail::Batched> writes;
+  const auto [id, recordHash] = recordWrites(*db_, actor.name(), now(), incident, blobs, writes);
   std::string evidenceList;
   for (const EvidenceBlob& b : blobs) evidenceList += (evidenceList.empty() ? "" : ",") + b.name + ":" + b.sha256;
-  appendAudit(actor.name(), "create", id,
-              "record=" + recordHash + " evidence=" + evidenceList + "; camera " + incident.camera +
-                  ", verdict " + incident.verdict);
-  t.commit();
+  const std::string auditDetail = "record=" + recordHash + " evidence=" + evidenceList + "; camera " +
+                                  incident.camera + ", verdict " + incident.verdict;
+  if (const std::optional<detail::Batched> lock = db_->auditChainLock()) writes.push_back(*lock);
+  writes.push_back({detail::kAuditHead, {}});
+  const std::vector<std::vector<Row>> answers = db_->batch(writes);
+  const std::vector<Row>& head = answers.back();
+  t.commitAfter({detail::auditAppend(head.empty() ? nullptr : &head.front(), now(), actor.name(), "create", id,
+                                     auditDetail)});
   return id;
 }
 
 std::pair<std::int64_t, std::string> IncidentStore::insertRecord(const std::string& operatorName, const std::string& time,
                                                                  const NewIncident& incident,
                                                                  const std::vector<EvidenceBlob>& blobs) {
-  const std::int64_t id = db_->nextIncidentId();
-  // The record hash is computed here over the values as typed: a workstation never updates
-  // its own row (on PostgreSQL it may not).
-  const bool withAnalysis = db_->hasAnalysisColumn();
-  std::vector<Value> values = {Value(id), Value(time), Value(operatorName), Value(incident.camera),
-                               Value(incident.roi.x), Value(incident.roi.y), Value(incident.roi.width),
-                               Value(incident.roi.height), Value(incident.verdict), Value(incident.shape),
-                               Value(incident.confidence), Value(incident.distancesJson), Value(incident.reason),
-                               Value(incident.notes), Value(incident.tags), Value("new"), Value(0),
-                               Value(incident.clustersJson), Value(incident.vpsJson)};
-  if (withAnalysis) values.push_back(Value(incident.analysisJson));
-  const Row record = detail::makeRow(recordColumnNames(withAnalysis), values);
-  const std::string recordHash = detail::rowSha256(record);
-  Params p = values;
-  p.push_back(Value(recordHash));
-  std::string placeholders;
-  for (size_t k = 1; k <= p.size(); ++k) placeholders += (k > 1 ? ", ?" : "?") + std::to_string(k);
-  db_->run("INSERT INTO incidents (" + detail::recordColumns(*db_) + ", record_sha256) VALUES (" + placeholders + ")", p);
-  int ord = 0;
-  for (const EvidenceBlob& b : blobs) {
-    Params e = {id, b.name, b.format, b.width, b.height, Value::blob(b.data), b.sha256};
-    if (db_->postgres()) e.push_back(ord++);
-    db_->run(db_->postgres() ? "INSERT INTO evidence (incident_id, name, format, width, height, data, sha256, ord) "
-                               "VALUES (?, ?, ?, ?, ?, ?, ?, ?)"
-                             : "INSERT INTO evidence (incident_id, name, format, width, height, data, sha256) "
-                               "VALUES (?, ?, ?, ?, ?, ?, ?)",
-             e);
-  }
-  return {id, recordHash};
+  std::vector<detail::Batched> writes;
+  const auto result = recordWrites(*db_, operatorName, time, incident, blobs, writes);
+  db_->batch(writes);
+  return result;
 }
 
 std::int64_t IncidentStore::forward(const Actor& actor, const Incident& spooled, const std::string& station,

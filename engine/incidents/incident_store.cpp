@@ -102,6 +102,22 @@ void IncidentStore::requireRole(const Actor& actor, Role minimum, const char* wh
                           ") may not " + what + "; that needs the " + toString(minimum) + " role");
 }
 
+namespace detail {
+
+Batched auditAppend(const Row* head, const std::string& time, const std::string& actor, const std::string& action,
+                      std::optional<std::int64_t> incidentId, const std::string& detail) {
+  const std::int64_t seq = head ? head->integer(0) + 1 : 1;
+  const std::string prev = head ? head->text(1) : kZeroHash;
+  const Row canon = auditRow(seq, time, actor, action, incidentId, detail, prev);
+  Params p = canon.values;
+  p.push_back(Value(rowSha256(canon)));
+  return {"INSERT INTO audit (seq, time, actor, action, incident_id, detail, prev_sha256, sha256) "
+          "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)",
+          std::move(p)};
+}
+
+}  // namespace detail
+
 bool IncidentStore::maySee(const Actor& actor, const std::string& camera) const {
   if (actor.cameras().empty()) return true;
   const auto allowed = detail::splitList(actor.cameras());
@@ -112,24 +128,10 @@ void IncidentStore::appendAudit(const std::string& actor, const std::string& act
                                 std::optional<std::int64_t> incidentId, const std::string& detail) {
   // One chain: the next seq and its predecessor are read under the chain's lock.
   db_->lockAuditChain();
-  std::int64_t seq = 1;
-  std::string prev = kZeroHash;
-  {
-    Row last;
-    if (db_->one("SELECT seq, sha256 FROM audit ORDER BY seq DESC LIMIT 1", {}, last)) {
-      seq = last.integer(0) + 1;
-      prev = last.text(1);
-    }
-  }
-  const std::string time = now();
-  // The hash covers exactly what a later "SELECT <audit columns> FROM audit" returns.
-  const Row canon = detail::auditRow(seq, time, actor, action, incidentId, detail, prev);
-  const std::string hash = detail::rowSha256(canon);
-  Params p = canon.values;
-  p.push_back(Value(hash));
-  db_->run("INSERT INTO audit (seq, time, actor, action, incident_id, detail, prev_sha256, sha256) "
-           "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)",
-           p);
+  Row last;
+  const bool any = db_->one(detail::kAuditHead, {}, last);
+  const detail::Batched append = detail::auditAppend(any ? &last : nullptr, now(), actor, action, incidentId, detail);
+  db_->run(append.sql, append.params);
 }
 
 std::string IncidentStore::rehashRecord(std::int64_t id) {

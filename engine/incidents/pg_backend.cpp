@@ -100,39 +100,11 @@ class PgDb final : public Db {
 
   std::int64_t query(const std::string& sql, const Params& params, const RowHandler& onRow) override {
     if (!inTransaction_) reconnectIfBroken();
+    startIfPending();
     const std::string text = toDollarParams(sql);
-    std::vector<std::string> numbers(params.size());
-    std::vector<const char*> values(params.size());
-    std::vector<int> lengths(params.size()), formats(params.size());
-    std::vector<Oid> types(params.size());
-    for (size_t k = 0; k < params.size(); ++k) {
-      const Value& v = params[k];
-      switch (v.kind) {
-        case Value::Kind::Null: values[k] = nullptr; break;
-        case Value::Kind::Int:
-          numbers[k] = std::to_string(v.i);
-          values[k] = numbers[k].c_str();
-          types[k] = kInt8;
-          break;
-        case Value::Kind::Real: {
-          char buffer[40];
-          std::snprintf(buffer, sizeof buffer, "%.17g", v.r);
-          numbers[k] = buffer;
-          values[k] = numbers[k].c_str();
-          types[k] = kFloat8;
-          break;
-        }
-        case Value::Kind::Text:
-        case Value::Kind::Blob:
-          // Binary format: the bytes as they are, for bytea and text alike.
-          values[k] = v.s.data();
-          lengths[k] = static_cast<int>(v.s.size());
-          formats[k] = 1;
-          break;
-      }
-    }
-    if (!PQsendQueryParams(conn_, text.c_str(), static_cast<int>(params.size()), types.data(), values.data(),
-                           lengths.data(), formats.data(), 0))
+    const Bound b(params);
+    if (!PQsendQueryParams(conn_, text.c_str(), static_cast<int>(params.size()), b.types.data(), b.values.data(),
+                           b.lengths.data(), b.formats.data(), 0))
       throwConnection("sending a query");
     PQsetSingleRowMode(conn_);
     std::int64_t changed = 0;
@@ -148,7 +120,7 @@ class PgDb final : public Db {
           for (int c = 0; c < PQnfields(res); ++c) names->push_back(PQfname(res, c));
         }
         try {
-          onRow(readRow(res, names));
+          onRow(readRow(res, names, 0));
         } catch (...) {
           handlerFailed = true;
           handlerError = std::current_exception();
@@ -173,6 +145,7 @@ class PgDb final : public Db {
 
   void exec(const std::string& sql) override {
     if (!inTransaction_) reconnectIfBroken();
+    startIfPending();
     PGresult* res = PQexec(conn_, sql.c_str());
     const ExecStatusType st = res ? PQresultStatus(res) : PGRES_FATAL_ERROR;
     if (st == PGRES_COMMAND_OK || st == PGRES_TUPLES_OK) {
@@ -189,20 +162,38 @@ class PgDb final : public Db {
     throwTyped(state, message);
   }
 
+  // BEGIN goes with the transaction's first statement (one round trip fewer).
   void begin() override {
     reconnectIfBroken();
-    exec("BEGIN");
     inTransaction_ = true;
+    beginPending_ = true;
   }
   void commit() override {
     inTransaction_ = false;
+    if (beginPending_) {
+      beginPending_ = false;  // nothing was sent: nothing to commit
+      return;
+    }
     exec("COMMIT");
   }
   void rollback() noexcept override {
     inTransaction_ = false;
-    if (PQstatus(conn_) == CONNECTION_OK) PQclear(PQexec(conn_, "ROLLBACK"));
+    if (beginPending_) {
+      beginPending_ = false;
+      return;
+    }
+    if (PQstatus(conn_) != CONNECTION_OK) return;
+    if (PQpipelineStatus(conn_) != PQ_PIPELINE_OFF) PQexitPipelineMode(conn_);
+    PQclear(PQexec(conn_, "ROLLBACK"));
   }
   void lockAuditChain() override { run("SELECT pg_advisory_xact_lock(?)", {kAuditLockKey}); }
+  std::optional<Batched> auditChainLock() const override {
+    return Batched{"SELECT pg_advisory_xact_lock(?)", {kAuditLockKey}};
+  }
+  std::vector<std::vector<Row>> batch(const std::vector<Batched>& statements) override {
+    return pipeline(statements, false);
+  }
+  void commitAfter(const std::vector<Batched>& statements) override { pipeline(statements, true); }
 
   void openSchema(int targetVersion, const std::string& now) override {
     analysis_.reset();
@@ -217,7 +208,12 @@ class PgDb final : public Db {
     return *analysis_;
   }
   std::string integrityCheck() override { return "ok"; }  // the server checks its pages itself
-  std::int64_t nextIncidentId() override { return scalarInt("SELECT nextval('incidents_id_seq')"); }
+  std::int64_t nextIncidentId() override {
+    // In a batch: with the transaction's BEGIN when it is the first statement.
+    const std::vector<std::vector<Row>> answer = batch({{"SELECT nextval('incidents_id_seq')", {}}});
+    if (answer.front().empty()) throw std::runtime_error("no answer to nextval('incidents_id_seq')");
+    return answer.front().front().integer(0);
+  }
   std::int64_t sizeBytes() override {
     return scalarInt("SELECT (pg_total_relation_size('incidents') + pg_total_relation_size('evidence') + "
                      "pg_total_relation_size('audit'))::bigint");
@@ -267,21 +263,136 @@ class PgDb final : public Db {
   }
 
   void reconnectIfBroken() {
-    if (PQstatus(conn_) == CONNECTION_OK) return;
+    if (PQstatus(conn_) == CONNECTION_OK && !mustReset_) return;
+    mustReset_ = false;
+    beginPending_ = false;
     PQreset(conn_);
     if (PQstatus(conn_) != CONNECTION_OK) throwConnection("reconnecting");
     configureSession();
   }
 
-  Row readRow(PGresult* res, const std::shared_ptr<std::vector<std::string>>& names) {
+  // The parameters as libpq takes them: text for numbers, binary for text and bytea.
+  struct Bound {
+    explicit Bound(const Params& params)
+        : numbers(params.size()), values(params.size()), lengths(params.size()), formats(params.size()),
+          types(params.size()) {
+      for (size_t k = 0; k < params.size(); ++k) {
+        const Value& v = params[k];
+        switch (v.kind) {
+          case Value::Kind::Null: values[k] = nullptr; break;
+          case Value::Kind::Int:
+            numbers[k] = std::to_string(v.i);
+            values[k] = numbers[k].c_str();
+            types[k] = kInt8;
+            break;
+          case Value::Kind::Real: {
+            char buffer[40];
+            std::snprintf(buffer, sizeof buffer, "%.17g", v.r);
+            numbers[k] = buffer;
+            values[k] = numbers[k].c_str();
+            types[k] = kFloat8;
+            break;
+          }
+          case Value::Kind::Text:
+          case Value::Kind::Blob:
+            // Binary format: the bytes as they are, for bytea and text alike.
+            values[k] = v.s.data();
+            lengths[k] = static_cast<int>(v.s.size());
+            formats[k] = 1;
+            break;
+        }
+      }
+    }
+    std::vector<std::string> numbers;
+    std::vector<const char*> values;
+    std::vector<int> lengths, formats;
+    std::vector<Oid> types;
+  };
+
+  // A BEGIN not sent yet goes now, on its own (a statement that is not batched).
+  void startIfPending() {
+    if (!beginPending_) return;
+    beginPending_ = false;
+    PGresult* res = PQexec(conn_, "BEGIN");
+    const bool ok = res && PQresultStatus(res) == PGRES_COMMAND_OK;
+    PQclear(res);
+    if (!ok) throwConnection("starting a transaction");
+  }
+
+  // The statements (after a pending BEGIN, before COMMIT when `commit`) in one round trip:
+  // libpq's pipeline mode, one sync at the end. The server runs them in order; after a
+  // failure it skips the rest up to the sync (the transaction is then aborted, for the
+  // caller's rollback).
+  std::vector<std::vector<Row>> pipeline(const std::vector<Batched>& statements, bool commit) {
+    if (!inTransaction_) reconnectIfBroken();
+    if (!PQenterPipelineMode(conn_)) throwConnection("starting a pipeline");
+    std::vector<std::string> texts;
+    texts.reserve(statements.size() + 2);
+    const bool withBegin = beginPending_;
+    beginPending_ = false;
+    if (withBegin) texts.push_back("BEGIN");
+    for (const Batched& st : statements) texts.push_back(toDollarParams(st.sql));
+    if (commit) texts.push_back("COMMIT");
+    const size_t first = withBegin ? 1 : 0;
+    for (size_t k = 0; k < texts.size(); ++k) {
+      const bool own = k >= first && k - first < statements.size();
+      const Params none;
+      const Params& params = own ? statements[k - first].params : none;
+      const Bound b(params);
+      if (!PQsendQueryParams(conn_, texts[k].c_str(), static_cast<int>(params.size()), b.types.data(),
+                             b.values.data(), b.lengths.data(), b.formats.data(), 0))
+        throwPipeline("sending a query");
+    }
+    if (!PQpipelineSync(conn_)) throwPipeline("sending a query");
+    if (commit) inTransaction_ = false;  // ended by the COMMIT, or rolled back by the caller
+    std::vector<std::vector<Row>> out(statements.size());
+    std::string error, state;
+    for (size_t k = 0; k < texts.size(); ++k) {
+      const bool own = k >= first && k - first < statements.size();
+      std::shared_ptr<std::vector<std::string>> names;
+      while (PGresult* res = PQgetResult(conn_)) {
+        const ExecStatusType st = PQresultStatus(res);
+        // Rows at once, or one by one: libpq can still be in the single-row mode that query()
+        // asks for (seen after a forward's queries).
+        if ((st == PGRES_TUPLES_OK || st == PGRES_SINGLE_TUPLE) && own) {
+          if (!names) {
+            names = std::make_shared<std::vector<std::string>>();
+            for (int c = 0; c < PQnfields(res); ++c) names->push_back(PQfname(res, c));
+          }
+          for (int r = 0; r < PQntuples(res); ++r) out[k - first].push_back(readRow(res, names, r));
+        } else if (st == PGRES_FATAL_ERROR && error.empty()) {
+          error = firstLines(PQresultErrorField(res, PG_DIAG_MESSAGE_PRIMARY));
+          if (error.empty()) error = firstLines(PQresultErrorMessage(res));
+          const char* s = PQresultErrorField(res, PG_DIAG_SQLSTATE);
+          state = s ? s : "";
+        }
+        PQclear(res);
+      }
+      if (PQstatus(conn_) == CONNECTION_BAD) throwPipeline("reading an answer");
+    }
+    PGresult* sync = PQgetResult(conn_);
+    const bool synced = sync && PQresultStatus(sync) == PGRES_PIPELINE_SYNC;
+    PQclear(sync);
+    if (!synced || !PQexitPipelineMode(conn_)) throwPipeline("reading an answer");
+    if (!error.empty()) throwTyped(state, error);
+    return out;
+  }
+
+  [[noreturn]] void throwPipeline(const std::string& what) {
+    // A connection that failed mid-pipeline is not used again as it is.
+    mustReset_ = true;
+    throwConnection(what);
+  }
+
+  Row readRow(PGresult* res, const std::shared_ptr<std::vector<std::string>>& names, int r) {
     Row row;
     row.names = names;
     const int n = PQnfields(res);
     row.values.resize(static_cast<size_t>(n));
     for (int c = 0; c < n; ++c) {
-      if (PQgetisnull(res, 0, c)) continue;
-      const char* p = PQgetvalue(res, 0, c);
-      const int len = PQgetlength(res, 0, c);
+      if (PQgetisnull(res, r, c)) continue;
+      const char* p = PQgetvalue(res, r, c);
+      const int len = PQgetlength(res, r, c);
       Value& v = row.values[static_cast<size_t>(c)];
       switch (PQftype(res, c)) {
         case kInt2: case kInt4: case kInt8: case kOid: v = Value(static_cast<std::int64_t>(std::atoll(p))); break;
@@ -326,6 +437,8 @@ class PgDb final : public Db {
   int busyTimeoutMs_;
   int statementTimeoutMs_;
   bool inTransaction_ = false;
+  bool beginPending_ = false;
+  bool mustReset_ = false;
   bool listening_ = false;
   std::optional<bool> analysis_;
 };

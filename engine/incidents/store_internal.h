@@ -36,6 +36,13 @@ inline Row auditRow(std::int64_t seq, const std::string& time, const std::string
                   Value(prev)});
 }
 
+// The audit chain's last row (seq, sha256): read under the chain's lock.
+inline constexpr const char* kAuditHead = "SELECT seq, sha256 FROM audit ORDER BY seq DESC LIMIT 1";
+// The INSERT of the audit row that follows `head` (a row of kAuditHead; null: the chain is
+// empty), its hash covering exactly what a later "SELECT <audit columns> FROM audit" returns.
+Batched auditAppend(const Row* head, const std::string& time, const std::string& actor, const std::string& action,
+                      std::optional<std::int64_t> incidentId, const std::string& detail);
+
 // The store's database below the roles, for moving rows verbatim (migrate, spool users).
 struct StoreAccess {
   static Db& db(IncidentStore& store) { return *store.db_; }
