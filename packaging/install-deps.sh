@@ -20,7 +20,7 @@ packages=(
   # the 3D view (widgets/depth): VTK 9 (its Qt-free modules) and Mesa's software OpenGL under Xvfb
   libvtk9-dev libgl1-mesa-dri
   # devices, storage, crypto
-  libusb-1.0-0-dev libsqlite3-dev sqlite3 libsodium-dev
+  libusb-1.0-0-dev libsqlite3-dev sqlite3 libsodium-dev libssl-dev
   # the incident store's PostgreSQL backend (libpq) and the server its tests start
   libpq-dev postgresql postgresql-client
   # parsing and serialisation
