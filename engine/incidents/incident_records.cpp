@@ -148,16 +148,24 @@ std::int64_t IncidentStore::insert(const Actor& actor, const NewIncident& incide
   std::vector<EvidenceBlob> blobs;
   for (auto& f : encoding) blobs.push_back(f.get());
   Tx t(*db_);
-  // Three round trips on PostgreSQL: the id (with BEGIN); the record, its evidence, the
-  // chain's lock and head (pipelined); the audit row with COMMIT. The lock is held only for
-  // the last two steps, and nothing is computed while it is held but the audit row's hash.
   std::vector<detail::Batched> writes;
   const auto [id, recordHash] = recordWrites(*db_, actor.name(), now(), incident, blobs, writes);
   std::string evidenceList;
   for (const EvidenceBlob& b : blobs) evidenceList += (evidenceList.empty() ? "" : ",") + b.name + ":" + b.sha256;
   const std::string auditDetail = "record=" + recordHash + " evidence=" + evidenceList + "; camera " +
                                   incident.camera + ", verdict " + incident.verdict;
-  if (const std::optional<detail::Batched> lock = db_->auditChainLock()) writes.push_back(*lock);
+  if (const std::optional<detail::Batched> lock = db_->auditChainLock()) {
+    // PostgreSQL, two round trips: the id (with BEGIN); then the record, its evidence, the
+    // chain's lock, the audit row the server chains and hashes, and COMMIT, pipelined. The
+    // lock is held from the server taking it to the commit's flush, never across a round trip.
+    // The row's time is the workstation's clock when it sent it (the clocks of two
+    // workstations were never in step).
+    writes.push_back(*lock);
+    writes.push_back(detail::auditAppendInServer(now(), actor.name(), "create", id, auditDetail));
+    t.commitAfter(writes);
+    return id;
+  }
+  // SQLite: the transaction's write lock serialises; the head is read and the row hashed here.
   writes.push_back({detail::kAuditHead, {}});
   const std::vector<std::vector<Row>> answers = db_->batch(writes);
   const std::vector<Row>& head = answers.back();

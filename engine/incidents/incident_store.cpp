@@ -116,6 +116,24 @@ Batched auditAppend(const Row* head, const std::string& time, const std::string&
           std::move(p)};
 }
 
+Batched auditAppendInServer(const std::string& time, const std::string& actor, const std::string& action,
+                            std::optional<std::int64_t> incidentId, const std::string& detail) {
+  // The canonical text is "seq=...\n" + the fields between, made here + "prev_sha256=...\n":
+  // only the first and the last come from the head.
+  const auto canon = canonicalRow(auditRow(0, time, actor, action, incidentId, detail, kZeroHash));
+  std::string middle;
+  for (size_t c = 1; c + 1 < canon.size(); ++c) middle += canon[c].first + "=" + canon[c].second + "\n";
+  return {"INSERT INTO audit (seq, time, actor, action, incident_id, detail, prev_sha256, sha256) "
+          "SELECT h.seq + 1, ?1::text, ?2::bytea, ?3::bytea, ?4::bigint, ?5::bytea, h.sha256, "
+          "encode(sha256(convert_to('seq=i' || (h.seq + 1)::text || E'\\n', 'UTF8') || ?6::bytea || "
+          "convert_to('prev_sha256=t' || octet_length(h.sha256)::text || ':' || h.sha256 || E'\\n', 'UTF8')), 'hex') "
+          "FROM (SELECT coalesce(l.seq, 0) AS seq, coalesce(l.sha256, '" + kZeroHash + "') AS sha256 "
+          "FROM (VALUES (1)) AS one LEFT JOIN LATERAL "
+          "(SELECT seq, sha256 FROM audit ORDER BY seq DESC LIMIT 1) AS l ON true) AS h",
+          {Value(time), Value(actor), Value(action), Value::optionalInt(incidentId), Value(detail),
+           Value::blob(middle)}};
+}
+
 }  // namespace detail
 
 bool IncidentStore::maySee(const Actor& actor, const std::string& camera) const {

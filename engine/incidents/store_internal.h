@@ -43,6 +43,12 @@ inline constexpr const char* kAuditHead = "SELECT seq, sha256 FROM audit ORDER B
 Batched auditAppend(const Row* head, const std::string& time, const std::string& actor, const std::string& action,
                       std::optional<std::int64_t> incidentId, const std::string& detail);
 
+// PostgreSQL: the same row appended by the server itself, in one statement that reads the
+// chain's head and hashes the row there (sha256() over the same canonical text), for a batch
+// after the chain's lock: the lock is then held for no round trip to the workstation.
+Batched auditAppendInServer(const std::string& time, const std::string& actor, const std::string& action,
+                            std::optional<std::int64_t> incidentId, const std::string& detail);
+
 // The store's database below the roles, for moving rows verbatim (migrate, spool users).
 struct StoreAccess {
   static Db& db(IncidentStore& store) { return *store.db_; }
