@@ -3149,6 +3149,34 @@ précédent %3</translation>
         <source>Uncalibrated: distant lights assumed (commission this camera)</source>
         <translation>Non calibrée : projecteurs supposés lointains (mettez cette caméra en service)</translation>
     </message>
+    <message>
+        <source>the depth sensor gave no frame (unplugged or stopped?)</source>
+        <translation>le capteur de profondeur n&apos;a donné aucune image (débranché ou arrêté ?)</translation>
+    </message>
+    <message>
+        <source>the depth frame is not a 16-bit depth image of the expected size</source>
+        <translation>l&apos;image de profondeur n&apos;est pas une image 16 bits de la taille attendue</translation>
+    </message>
+    <message>
+        <source>the depth sensor&apos;s intrinsics or pose are missing or absurd</source>
+        <translation>les paramètres intrinsèques ou la pose du capteur de profondeur manquent ou sont absurdes</translation>
+    </message>
+    <message>
+        <source>no valid depth on the region</source>
+        <translation>aucune profondeur valide sur la région</translation>
+    </message>
+    <message>
+        <source>the camera is not calibrated, so the depth cannot be registered to it</source>
+        <translation>la caméra n&apos;est pas calibrée : la profondeur ne peut pas y être recalée</translation>
+    </message>
+    <message>
+        <source>Distance from depth: %1 m</source>
+        <translation>Distance donnée par la profondeur : %1 m</translation>
+    </message>
+    <message>
+        <source>Depth not used: %1</source>
+        <translation>Profondeur non utilisée : %1</translation>
+    </message>
 </context>
 <context>
     <name>vigil::widgets::VpOverlay</name>

@@ -1,5 +1,6 @@
 #include "capture_worker.h"
 
+#include "vigil/core/error.h"
 #include "vigil/core/progress.h"
 #include "vigil/hw/capture/capture_sequence.h"
 #include "vigil/hw/station/simulated_station.h"
@@ -77,6 +78,10 @@ RegionAnalysisOptions CapturedSet::analysisOptions(std::optional<cv::Point2d> ho
   if ((o.geometry == GeometrySource::Floor || o.geometry == GeometrySource::LightsAim ||
        o.geometry == GeometrySource::Depth) && focalPx > 0)
     o.metresPerPixel = o.photometric.nearDistance / focalPx;
+  // The depth, when the sensor gave a frame, takes over the distance (analyseRegion).
+  if (depth) o.depth = &*depth;
+  o.depthMissing = depthMissing;
+  o.depthMissingDetail = depthMissingDetail;
   return o;
 }
 
@@ -146,6 +151,7 @@ bool CaptureWorker::openCurrent() {
     } catch (const std::exception&) {
     }
   }
+  openDepth();
   announce(size);
   return true;
 }
@@ -190,7 +196,67 @@ void CaptureWorker::reportHealth() {
   emit cameraHealthRecord(current_, health);
 }
 
+bool CaptureWorker::openDepth() {
+  depth_.reset();
+  depthFailure_ = DepthFallback::None;
+  depthProblem_.clear();
+  const hw::CameraConfig& c = liveConfig();
+  if (!c.depth) return false;
+  try {
+    if (const auto& k = c.depth->intrinsics) {
+      try {
+        hw::checkDepthIntrinsics({(*k)[0], (*k)[1], (*k)[2], (*k)[3], static_cast<int>((*k)[4]), static_cast<int>((*k)[5])},
+                                 "camera \"" + c.name + "\"'s depth sensor");
+      } catch (const std::exception&) {
+        depthFailure_ = DepthFallback::BadIntrinsics;
+        throw;
+      }
+    }
+    depth_ = hw::openCameraDepth(c);
+    return true;
+  } catch (const std::exception& e) {
+    if (depthFailure_ == DepthFallback::None) depthFailure_ = DepthFallback::NoFrame;
+    depthProblem_ = std::string("the depth sensor could not be opened: ") + e.what();
+    return false;
+  }
+}
+
+void CaptureWorker::grabDepth(CapturedSet& set) {
+  if (!liveConfig().depth) return;
+  // A sensor lost at the last sequence (or never opened) is tried again each time.
+  if (!depth_ && !openDepth()) {
+    set.depthMissing = depthFailure_;
+    set.depthMissingDetail = depthProblem_;
+    return;
+  }
+  const auto wait = std::chrono::milliseconds(std::max(300, static_cast<int>(3000.0 / depth_->nominalFps())));
+  try {
+    const std::optional<hw::DepthFrame> f = depth_->grab(wait);
+    if (!f) {
+      set.depthMissing = DepthFallback::NoFrame;
+      set.depthMissingDetail = "the depth sensor " + depth_->name() + " gave no frame within " +
+                               std::to_string(wait.count()) + " ms";
+      return;
+    }
+    DepthImage d;
+    d.depthMm = f->depthMm;
+    d.cloud = f->cloud;
+    d.fx = f->intrinsics.fx, d.fy = f->intrinsics.fy, d.cx = f->intrinsics.cx, d.cy = f->intrinsics.cy;
+    d.colourFromDepth = f->colourFromDepth;
+    set.depth = std::move(d);
+  } catch (const InputError& e) {
+    set.depthMissing = DepthFallback::BadFrame;
+    set.depthMissingDetail = e.what();
+  } catch (const std::exception& e) {
+    // Unplugged, ended or failed: let it go; the next sequence opens it again.
+    depth_.reset();
+    set.depthMissing = DepthFallback::NoFrame;
+    set.depthMissingDetail = e.what();
+  }
+}
+
 void CaptureWorker::closeCurrent() {
+  depth_.reset();
   camera_ = nullptr;
   lights_ = nullptr;
   rig_.reset();
@@ -430,6 +496,7 @@ void CaptureWorker::runSequence(quint64 id, int settleMs, const QRect& region) {
     set.ambient = std::move(result.ambient);
     set.lit = std::move(result.lit);
     describeRig(set);
+    grabDepth(set);
     set.totalMs = result.totalMs;
     reportLights();
     emit sequenceFinished(id, set);

@@ -9,6 +9,7 @@
 
 #include "vigil/classify/region_analysis.h"
 #include "vigil/core/light.h"
+#include "vigil/hw/depth_source.h"
 #include "vigil/hw/frame_source.h"
 #include "vigil/hw/light_controller.h"
 #include "vigil/calib/item_distance.h"
@@ -47,6 +48,12 @@ struct CapturedSet {
   vigil::GeometrySource geometry = vigil::GeometrySource::Given;
   std::optional<vigil::FloorCamera> floor;    // calibrated with a camera height
   double totalMs = 0;
+  // The camera's depth sensor's frame taken right after the light frames (none without a
+  // sensor); when the sensor has one but gave none (unplugged, stopped, a bad frame), why:
+  // the analysis goes on without depth and says so.
+  std::optional<vigil::DepthImage> depth;
+  vigil::DepthFallback depthMissing = vigil::DepthFallback::None;
+  std::string depthMissingDetail;
 
   // The capture with the lights the solve uses under `geometry`: distant ones (the
   // directions at the aim) when it is Uncalibrated, the commissioned ones otherwise.
@@ -55,7 +62,8 @@ struct CapturedSet {
   // The one set of options the analysis and the live maps solve this set with (the solve
   // policy and this rig's geometry), so that both show the same normals. `holderFoot`: the
   // foot point (image pixels) of the person holding the item, when the station sees one;
-  // with a floor it gives the item's distance.
+  // with a floor it gives the item's distance. With a depth frame the depth gives it instead
+  // (the options point into this set: keep it alive while they are used).
   vigil::RegionAnalysisOptions analysisOptions(std::optional<cv::Point2d> holderFoot = std::nullopt) const;
 };
 
@@ -166,6 +174,11 @@ class CaptureWorker : public QObject {
   vigil::zones::CameraZones stationZones() const;
   // The rig's lights and camera as the photometric solve needs them.
   void describeRig(CapturedSet& set) const;
+  // The live camera's depth sensor opened (when its configuration names one); false with
+  // depthProblem_ set when it cannot be.
+  bool openDepth();
+  // A frame of the live camera's depth sensor into `set`, or why there is none.
+  void grabDepth(CapturedSet& set);
   void reportLights();
   void reportHealth();
   // Announces the live camera (opened, zones) for frames of `size`.
@@ -176,6 +189,9 @@ class CaptureWorker : public QObject {
   std::unique_ptr<hw::Rig> rig_;
   hw::FrameSource* camera_ = nullptr;      // the rig's
   hw::LightController* lights_ = nullptr;  // the rig's (null: the camera has no lights)
+  std::unique_ptr<hw::DepthSource> depth_;  // the live camera's depth sensor (null: none or lost)
+  vigil::DepthFallback depthFailure_ = vigil::DepthFallback::None;  // why depth_ could not be opened
+  std::string depthProblem_;
   hw::Clock::time_point streamStart_;      // the live camera's first frame
   cv::Size frameSize_;
   hw::Clock::time_point lastHealth_;

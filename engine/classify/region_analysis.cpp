@@ -33,6 +33,10 @@ cv::Mat itemSearchColour(const std::vector<cv::Mat>& crops, const cv::Mat& ambie
   return colour8;
 }
 
+// Readings a depth median needs over `pixels` colour pixels: 1 % of them, at least 10 (a
+// depth camera coarser than the colour frames puts a reading on every few pixels only).
+int minDepthReadings(int pixels) { return std::max(10, pixels / 100); }
+
 }  // namespace
 
 NormalMap RegionAnalysis::regionNormals() const {
@@ -103,14 +107,65 @@ RegionAnalysis analyseRegion(const LightCapture& capture, const cv::Rect& region
   PhotometricOptions o = options.photometric;
   const cv::Point2d principal = o.principalPoint.value_or(cv::Point2d((whole.width - 1) / 2.0, (whole.height - 1) / 2.0));
   o.principalPoint = principal - cv::Point2d(a.patch.x, a.patch.y);
+  const bool calibrated = o.focalPx > 0.0 && options.geometry != GeometrySource::Uncalibrated;
+  const double colourFocal = o.focalPx;
   if (o.focalPx <= 0.0) o.focalPx = whole.width;
-  const PhotometricStereo solver(capture.lights, o);
+  a.depth.fallback = options.depthMissing;
+  a.depth.problem = options.depthMissingDetail;
+  if (options.depth) {
+    // The region's median depth for the solve; any refusal leaves the given geometry.
+    try {
+      if (!calibrated)
+        throw DepthRefused(DepthFallback::NotCalibrated,
+                           "the colour camera is not calibrated: its focal length is needed to register the depth");
+      a.depth.registered = registerDepth(*options.depth, {colourFocal, principal}, a.patch);
+      cv::Mat inRegion = cv::Mat::zeros(a.patch.size(), CV_8U);
+      inRegion(a.regionInPatch()).setTo(255);
+      a.depth.distanceM = medianDepth(a.depth.registered, inRegion, minDepthReadings(region.area()), &a.depth.readings);
+      a.depth.used = true;
+      a.depth.fallback = DepthFallback::None;
+      a.depth.problem.clear();
+    } catch (const DepthRefused& e) {
+      a.depth.fallback = e.code();
+      a.depth.problem = e.what();
+    }
+  }
+  auto useDepth = [&](double distance) {
+    o.nearDistance = distance;
+    a.depth.distanceM = distance;
+    a.metresPerPixel = distance / colourFocal;
+    a.geometry = GeometrySource::Depth;
+  };
+  if (a.depth.used) useDepth(a.depth.distanceM);
   // Smoothing (the costliest step) only where the item is measured: inside the rectangle. The
   // context around it feeds the item search's reduced (area-averaged) features only.
-  a.normals = solver.solveImages(crops, ambientCrop, a.regionInPatch());
+  auto solve = [&] { a.normals = PhotometricStereo(capture.lights, o).solveImages(crops, ambientCrop, a.regionInPatch()); };
+  solve();
   if (!options.decide) return a;
   stage(0.6, "finding the item");
-  a.item = findItem(itemSearchColour(crops, ambientCrop), a.normals, a.regionInPatch());
+  const cv::Mat searchColour = itemSearchColour(crops, ambientCrop);
+  a.item = findItem(searchColour, a.normals, a.regionInPatch());
+  if (a.depth.used && !a.item.fallback) {
+    // The item's own readings, when enough land on it: the region's median may be the wall
+    // behind a thin item.
+    try {
+      int readings = 0;
+      const double itemDistance =
+          medianDepth(a.depth.registered, a.item.mask, minDepthReadings(a.item.pixels()), &readings);
+      a.depth.overItem = true;
+      a.depth.readings = readings;
+      if (std::abs(itemDistance - a.depth.distanceM) > 0.05 * a.depth.distanceM) {
+        useDepth(itemDistance);
+        solve();
+        a.item = findItem(searchColour, a.normals, a.regionInPatch());
+      } else {
+        a.metresPerPixel = itemDistance / colourFocal;
+        a.depth.distanceM = itemDistance;  // within 5 % of the solve's: the light directions barely move
+      }
+    } catch (const DepthRefused&) {
+      // Too few readings on the item itself: the region's median stands.
+    }
+  }
   stage(0.75, "comparing the shape templates");
   a.fit = fitShapes(a.normals, a.item);
   a.verdict = decide(a.item, a.fit, options.verdict);
@@ -120,7 +175,7 @@ RegionAnalysis analyseRegion(const LightCapture& capture, const cv::Rect& region
                         a.verdict.reasonCode != VerdictReason::NoTemplateFits;
   if (options.classifier && measured) {
     stage(0.9, "classifying the object");
-    a.object = options.classifier->predict(describeObject(a, capture.lit, capture.ambient, options.metresPerPixel));
+    a.object = options.classifier->predict(describeObject(a, capture.lit, capture.ambient, a.metresPerPixel));
   }
   progress.report(1.0, "analysed");
   return a;

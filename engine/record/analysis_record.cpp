@@ -39,6 +39,8 @@ VerdictAccount verdictAccountOf(const RegionAnalysis& a) {
     v.objectConfidence = a.object->confidence;
   }
   v.geometry = a.geometry;
+  if (a.depth.used) v.depthDistanceM = a.depth.distanceM;
+  v.depthFallback = a.depth.fallback;
   return v;
 }
 
@@ -80,6 +82,9 @@ VerdictAccount parseAnalysisJson(const std::string& text) {
       v.objectConfidence = j["object"].at("confidence").get<double>();
     }
     if (j.contains("geometry")) v.geometry = geometrySourceFromString(j.at("geometry").get<std::string>());
+    if (j.contains("depth")) v.depthDistanceM = j["depth"].at("distance_m").get<double>();
+    if (j.contains("depth_fallback"))
+      v.depthFallback = depthFallbackFromString(j["depth_fallback"].at("code").get<std::string>());
     return v;
   } catch (const nlohmann::json::exception& e) {
     throw InputError(std::string("the analysis lacks a field or has one of the wrong type: ") + e.what());
@@ -119,6 +124,12 @@ std::string analysisJson(const RegionAnalysis& a) {
                      {"abnormal_behaviour", f.abnormal},
                      {"functionality_source", f.source}};
   }
+  if (a.depth.used)
+    out["depth"] = {{"distance_m", a.depth.distanceM},
+                    {"readings", a.depth.readings},
+                    {"over", a.depth.overItem ? "item" : "region"}};
+  if (a.depth.fallback != DepthFallback::None)
+    out["depth_fallback"] = {{"code", toString(a.depth.fallback)}, {"detail", a.depth.problem}};
   return out.dump();
 }
 

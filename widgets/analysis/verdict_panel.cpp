@@ -149,7 +149,7 @@ void VerdictPanel::refresh() {
       lines << tr("Confidence: %1 %").arg(locale.toString(verdict_.confidence * 100.0, 'f', 0));
       const QString reason = storedReason_ ? *storedReason_ : verdictReasonText(verdict_);
       if (!reason.isEmpty()) lines << reason;
-      const QString geometry = geometryLine(verdict_.geometry);
+      const QString geometry = geometryLine(verdict_);
       if (!geometry.isEmpty()) lines << geometry;
       detail = lines.join(QLatin1Char('\n'));
       object = objectLine(verdict_);

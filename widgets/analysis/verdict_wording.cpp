@@ -145,4 +145,34 @@ QString geometryLine(GeometrySource source) {
   return QString();
 }
 
+QString depthFallbackText(DepthFallback fallback) {
+  switch (fallback) {
+    case DepthFallback::None: return QString();
+    case DepthFallback::NoFrame: return QCoreApplication::translate("vigil::widgets::VerdictWording",
+                                                 "the depth sensor gave no frame (unplugged or stopped?)");
+    case DepthFallback::BadFrame: return QCoreApplication::translate("vigil::widgets::VerdictWording",
+                                                 "the depth frame is not a 16-bit depth image of the expected size");
+    case DepthFallback::BadIntrinsics: return QCoreApplication::translate("vigil::widgets::VerdictWording",
+                                                 "the depth sensor's intrinsics or pose are missing or absurd");
+    case DepthFallback::NoValidDepth: return QCoreApplication::translate("vigil::widgets::VerdictWording",
+                                                 "no valid depth on the region");
+    case DepthFallback::NotCalibrated: return QCoreApplication::translate("vigil::widgets::VerdictWording",
+                                                 "the camera is not calibrated, so the depth cannot be registered to it");
+  }
+  return QString();
+}
+
+QString geometryLine(const VerdictAccount& account) {
+  if (account.geometry == GeometrySource::Depth && account.depthDistanceM > 0)
+    return QCoreApplication::translate("vigil::widgets::VerdictWording", "Distance from depth: %1 m")
+        .arg(QLocale().toString(account.depthDistanceM, 'f', 2));
+  QString line = geometryLine(account.geometry);
+  const QString why = depthFallbackText(account.depthFallback);
+  if (!why.isEmpty()) {
+    if (!line.isEmpty()) line += QLatin1Char('\n');
+    line += QCoreApplication::translate("vigil::widgets::VerdictWording", "Depth not used: %1").arg(why);
+  }
+  return line;
+}
+
 }  // namespace vigil::widgets

@@ -22,6 +22,8 @@ vigil_add_test(gui analysis_run SOURCES tst_analysis_run.cpp
                DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 180)
 # The mouse helper of the widget tests (clicks in image coordinates).
 target_include_directories(tst_gui_analysis_run PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../widgets/support)
+vigil_add_test(gui depth_analysis SOURCES tst_depth_analysis.cpp
+               DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 180)
 vigil_add_test(gui live_maps SOURCES tst_live_maps.cpp
                DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 180)
 vigil_add_test(gui incident_recorder SOURCES tst_incident_recorder.cpp

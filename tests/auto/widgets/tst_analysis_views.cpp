@@ -120,6 +120,27 @@ TEST_F(AnalysisViewsTest, VerdictPanelNeverFakesAVerdict) {
   EXPECT_TRUE(panel.objectText().contains(QStringLiteral("not classified"))) << panel.objectText().toStdString();
 }
 
+// The verdict says where the item's distance came from: the depth with its distance, or the
+// geometry used instead and why the depth frame was set aside.
+TEST_F(AnalysisViewsTest, VerdictPanelSaysDistanceFromDepthOrWhyNot) {
+  VerdictPanel panel;
+  vigil::VerdictAccount v;
+  v.label = vigil::VerdictLabel::Knife;
+  v.confidence = 0.9;
+  v.reasonCode = vigil::VerdictReason::Decided;
+  v.geometry = vigil::GeometrySource::Depth;
+  v.depthDistanceM = 2.414;
+  panel.showVerdict(v);
+  EXPECT_TRUE(panel.detailText().contains(QStringLiteral("Distance from depth: 2.41 m"))) << panel.detailText().toStdString();
+  v.geometry = vigil::GeometrySource::LightsAim;
+  v.depthDistanceM = 0;
+  v.depthFallback = vigil::DepthFallback::NoValidDepth;
+  panel.showVerdict(v);
+  EXPECT_TRUE(panel.detailText().contains(QStringLiteral("lights' aim"))) << panel.detailText().toStdString();
+  EXPECT_TRUE(panel.detailText().contains(QStringLiteral("Depth not used: no valid depth on the region")));
+  EXPECT_FALSE(panel.detailText().contains(QStringLiteral("Distance from depth")));
+}
+
 // The profile chart draws the measured curve and one dashed curve per template on both charts,
 // and says so when the engine gave no profile.
 TEST_F(AnalysisViewsTest, ProfileChartDrawsMeasuredAndTemplates) {

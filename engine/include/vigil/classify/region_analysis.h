@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "vigil/classify/item_depth.h"
 #include "vigil/classify/object_classifier.h"
 #include "vigil/classify/verdict.h"
 #include "vigil/core/light.h"
@@ -60,6 +61,34 @@ struct RegionAnalysisOptions {
   bool decide = true;
   // Where photometric's geometry came from (kept with the result, said with the verdict).
   GeometrySource geometry = GeometrySource::Given;
+  // A depth camera's frame of the same moment (not owned; null: none). With a calibrated
+  // camera (photometric.focalPx > 0, geometry not Uncalibrated) it gives the item's distance:
+  // the median depth on the region solves the normals; when the median on the item found
+  // there differs by more than 5 %, the region is solved again at the item's. The item's size
+  // in metres (metresPerPixel) then follows from it and geometry becomes Depth. A frame that
+  // cannot be used (wrong type or size, absurd intrinsics, no valid reading on the region)
+  // is set aside with its reason (RegionAnalysis::depth) and the analysis goes on with the
+  // geometry above.
+  const DepthImage* depth = nullptr;
+  // The camera has a depth sensor but the caller has no frame from it (NoFrame: unplugged,
+  // stopped): said with the verdict, the analysis goes on without depth.
+  DepthFallback depthMissing = DepthFallback::None;
+  std::string depthMissingDetail;  // English
+};
+
+// What the depth did for an analysis.
+struct DepthUse {
+  bool used = false;
+  // The item's distance (m): the normals were solved at it, or at the region's median within
+  // 5 % of it.
+  double distanceM = 0.0;
+  int readings = 0;        // registered readings the median was taken over
+  bool overItem = false;   // the item's readings (else the region's)
+  DepthFallback fallback = DepthFallback::None;  // why not used (None: used or no sensor)
+  std::string problem;                           // English, with fallback
+  // The readings registered to the colour camera over the patch: CV_32F metres along its
+  // axis, 0 where none (empty without depth): the 3D view's points.
+  cv::Mat registered;
 };
 
 struct RegionAnalysis {
@@ -72,8 +101,9 @@ struct RegionAnalysis {
   // With a classifier, when the item was measured (not for too few valid pixels or no
   // template near it: the tree's features are the fit's).
   std::optional<ObjectPrediction> object;
-  double metresPerPixel = 0.0;             // as given
-  GeometrySource geometry = GeometrySource::Given;  // as given
+  double metresPerPixel = 0.0;             // as given, or from the depth
+  GeometrySource geometry = GeometrySource::Given;  // as given, or Depth
+  DepthUse depth;
 
   // The normals inside the rectangle (a deep copy, region-sized): what the operator sees.
   NormalMap regionNormals() const;

@@ -31,6 +31,10 @@ struct VerdictAccount {
   // Where the light geometry at the item came from; Given for records written before it was
   // kept.
   GeometrySource geometry = GeometrySource::Given;
+  // The item's distance from depth (m, 0: not from depth), and why a depth sensor's frame
+  // was not used (None: used, or no sensor).
+  double depthDistanceM = 0.0;
+  DepthFallback depthFallback = DepthFallback::None;
 };
 
 VerdictAccount verdictAccountOf(const RegionAnalysis& analysis);
@@ -42,7 +46,9 @@ VerdictAccount parseAnalysisJson(const std::string& json);
 // "covered_fraction","axis_deg","best_distance","curvature","margin","samples","tilt_deg",
 // "untilted_cuboid_distance"},"distances":{template: d},
 // "object":{"class","confidence","function","normal_behaviour","abnormal_behaviour",
-// "functionality_source"} (only with a tree),"metres_per_pixel","geometry"}.
+// "functionality_source"} (only with a tree),"metres_per_pixel","geometry",
+// "depth":{"distance_m","readings","over":"item"|"region"} (only when used),
+// "depth_fallback":{"code","detail"} (only when a depth frame was set aside or missing)}.
 std::string analysisJson(const RegionAnalysis& analysis);
 
 // {"half-cylinder": d, "prism": d, "cuboid": d}.

@@ -29,5 +29,11 @@ QString objectLine(const VerdictAccount& account);
 // under the holder's feet", "Uncalibrated camera: distant lights assumed"...; empty when
 // the caller gave it (files, evaluations, older records).
 QString geometryLine(GeometrySource source);
+// The same with what the depth did: "Distance from depth: 2.41 m", or, when a depth sensor's
+// frame was set aside, the geometry used instead and why ("Depth not used: no valid depth on
+// the region").
+QString geometryLine(const VerdictAccount& account);
+// Why a depth frame was not used (translated); empty for None.
+QString depthFallbackText(DepthFallback fallback);
 
 }  // namespace vigil::widgets
