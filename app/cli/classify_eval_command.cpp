@@ -12,6 +12,7 @@
 #include "eval_rate.h"
 #include "lab_bench_eval.h"
 #include "sim_cases.h"
+#include "station_bench.h"
 #include "vigil/classify/region_analysis.h"
 #include "vigil/core/error.h"
 
@@ -29,16 +30,20 @@ class ClassifyEvalCommand : public Command {
     app.add_option("--count", count_, "Renders of each of board, knife, umbrella (default 20)");
     app.add_option("--seed", seed_, "Seed of the case list, 0..4294967295 (default 1)");
     app.add_option("--lights", lights_, "Lights of the rig, 2..8 (default 2)");
-    app.add_option("--width", width_, "Render width (default 640)");
-    app.add_option("--height", height_, "Render height (default 480)");
+    widthOption_ = app.add_option("--width", width_, "Render width (default 640; station: 1280)");
+    heightOption_ = app.add_option("--height", height_, "Render height (default 480; station: 960)");
     app.add_option("--ambient", ambient_, "Ambient level, fraction of full scale (default 0.2)");
     app.add_option("--noise", noise_, "Sensor noise sigma, grey levels (default 2)");
     app.add_option("--show-failures", showFailures_, "List at most this many failures (default 20)");
     app.add_flag("--json", json_, "Print the scores as JSON");
-    app.add_option("--bench", bench_, "sim (the station's renders, default) or lab (analytic two-light bench)");
+    app.add_option("--bench", bench_,
+                   "sim (the close-up renders, default), station (the simulated station's held items, near lights) "
+                   "or lab (analytic two-light bench)");
     app.add_option("--geometry", geometry_,
-                   "sim: truth (the renderer's lights, default) or commissioned (the lights as a station file "
-                   "records them after commissioning the simulated camera)");
+                   "sim, station: truth (the renderer's lights, default) or commissioned (the lights as a station file "
+                   "records them after commissioning the simulated camera); station also floor (the distance from the "
+                   "calibrated floor under the holder's feet) or depth (from a depth sensor's frame, the floor "
+                   "when it is refused)");
     app.add_option("--recipe", lab_.recipe, "lab: issue (the held-out recipe, default) or varied");
     app.add_option("--half", lab_.half, "lab: tune or held (default held)");
     app.add_flag("!--no-completion", complete_,
@@ -51,9 +56,20 @@ class ClassifyEvalCommand : public Command {
     checkInput(seed_ >= 0 && seed_ <= 4294967295LL,
                "--seed must lie in 0..4294967295, got " + std::to_string(seed_));
     checkInput(showFailures_ >= 0, "--show-failures must be >= 0");
-    checkInput(bench_ == "sim" || bench_ == "lab", "--bench must be sim or lab, got \"" + bench_ + "\"");
-    checkInput(geometry_ == "truth" || geometry_ == "commissioned",
-               "--geometry must be truth or commissioned, got \"" + geometry_ + "\"");
+    checkInput(bench_ == "sim" || bench_ == "station" || bench_ == "lab",
+               "--bench must be sim, station or lab, got \"" + bench_ + "\"");
+    checkInput(bench_ == "station" ? isStationGeometry(geometry_) : geometry_ == "truth" || geometry_ == "commissioned",
+               bench_ == "station" ? "--geometry must be truth, commissioned, floor or depth, got \"" + geometry_ + "\""
+                                   : "--geometry must be truth or commissioned (floor and depth: --bench station; the "
+                                     "close-ups' lights are distant, so no distance changes them), got \"" +
+                                         geometry_ + "\"");
+    if (bench_ == "station") {
+      if (widthOption_->count() == 0) width_ = 1280;
+      if (heightOption_->count() == 0) height_ = 960;
+      checkInput(width_ >= 160 && width_ <= 4096 && height_ >= 120 && height_ <= 4096,
+                 "--width/--height out of range (160..4096 × 120..4096)");
+      return runStation(start);
+    }
     if (bench_ == "lab") {
       lab_.seed = static_cast<std::uint32_t>(seed_), lab_.count = count_;
       lab_.showFailures = showFailures_, lab_.json = json_, lab_.completeShadows = complete_;
@@ -183,6 +199,68 @@ class ClassifyEvalCommand : public Command {
   }
 
  private:
+  // --bench station: the held item of `count_` station cameras (seeds seed_ ...) under one
+  // geometry (station_bench.h).
+  int runStation(long long start) {
+    checkInput(count_ <= 500, "--bench station: --count must lie in 1..500");
+    std::map<std::string, Rate> nearVertical;
+    Rate wrong, uncertain, depthUsed;
+    std::vector<double> distanceErrors;
+    int items = 0, skipped = 0;
+    nlohmann::json failures = nlohmann::json::array();
+    for (int k = 0; k < count_; ++k) {
+      const auto seed = static_cast<std::uint32_t>(seed_ + k);
+      const std::optional<StationBenchCase> c = stationBenchCase(seed, width_, height_);
+      LightCapture capture;
+      RegionAnalysisOptions options;
+      if (!c || !stationGeometry(*c, geometry_, &capture, &options)) {
+        ++skipped;
+        continue;
+      }
+      ++items;
+      options.photometric.completeShadows = complete_;
+      const RegionAnalysis a = analyseRegion(capture, c->roi, options);
+      const bool correct = toString(a.verdict.label) == c->label;
+      const bool isWrong = a.verdict.label != VerdictLabel::Uncertain && !correct;
+      if (c->observable) {
+        nearVertical[c->label].add(correct);
+        nearVertical["all"].add(correct);
+      }
+      wrong.add(isWrong);
+      uncertain.add(a.verdict.label == VerdictLabel::Uncertain);
+      if (options.depth) depthUsed.add(a.depth.used);
+      const double used = a.depth.used ? a.depth.distanceM : options.photometric.nearDistance;
+      distanceErrors.push_back(std::abs(used - c->trueDistance));
+      if ((isWrong || (c->observable && !correct)) && static_cast<int>(failures.size()) < showFailures_)
+        failures.push_back({{"seed", seed}, {"truth", c->label}, {"verdict", toString(a.verdict.label)},
+                            {"reason", a.verdict.reason}, {"geometry", toString(a.geometry)},
+                            {"distance_m", used}, {"true_distance_m", c->trueDistance}});
+    }
+    std::sort(distanceErrors.begin(), distanceErrors.end());
+    const double medianError = distanceErrors.empty() ? 0.0 : distanceErrors[distanceErrors.size() / 2];
+    nlohmann::json nearJson = nlohmann::json::object();
+    for (const auto& [label, r] : nearVertical) nearJson[label] = r.json();
+    nlohmann::json out = {{"bench", "station"}, {"seed", seed_}, {"count", count_}, {"geometry", geometry_},
+                          {"size", {width_, height_}}, {"items", items}, {"skipped", skipped},
+                          {"knife_umbrella_within_45deg", nearJson}, {"wrong_class", wrong.json()},
+                          {"uncertain", uncertain.json()}, {"median_distance_error_m", medianError},
+                          {"failures", failures}, {"ms", millisecondsSince(start)}};
+    if (depthUsed.count > 0) out["depth_used"] = depthUsed.json();
+    if (json_) {
+      printJson(out);
+      return 0;
+    }
+    for (const auto& [label, r] : nearVertical)
+      std::cout << label << " within 45 deg of vertical: " << r.hits << "/" << r.count << " correct" << std::endl;
+    std::cout << "wrong class at any angle: " << wrong.hits << "/" << wrong.count << "; uncertain: " << uncertain.hits
+              << "/" << uncertain.count << "; median distance error " << medianError << " m";
+    if (depthUsed.count > 0) std::cout << "; depth used " << depthUsed.hits << "/" << depthUsed.count;
+    std::cout << " (" << items << " items, " << skipped << " cameras skipped)" << std::endl;
+    return 0;
+  }
+
+  CLI::Option* widthOption_ = nullptr;
+  CLI::Option* heightOption_ = nullptr;
   int count_ = 20, lights_ = 2, width_ = 640, height_ = 480, showFailures_ = 20;
   long long seed_ = 1;
   double ambient_ = 0.2, noise_ = 2.0;

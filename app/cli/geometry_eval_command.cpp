@@ -1,26 +1,16 @@
 // vigil-cli geometry-eval: the verdict on the simulated station's held items with the light
-// geometry taken three ways, side by side (issue 14):
-//   truth         the simulator's camera (focal length, centre) and the item's true distance;
-//   commissioned  the camera's commissioning only: the calibration from its detected and
-//                 accepted VPs (focal length, principal point) and the lights' aim distance;
-//   floor         the same calibration, the distance from the calibrated floor under the
-//                 holder's feet (the true foot point stands in for the zone watch's).
-// The lights' positions are the rig's as mounted, in all three. The truth is read here only to
-// score and for the truth column.
-#include <Eigen/Dense>
+// geometry taken four ways, side by side (issues 14 and 16): truth, commissioned, floor and
+// depth, as station_bench.h describes them.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
-#include <algorithm>
 #include <map>
 
 #include "command.h"
 #include "eval_rate.h"
-#include "vigil/calib/item_distance.h"
+#include "station_bench.h"
 #include "vigil/classify/region_analysis.h"
 #include "vigil/core/error.h"
-#include "vigil/hw/sim/render_set.h"
-#include "vigil/hw/station/rig.h"
-#include "vigil/hw/station/simulated_station.h"
 
 namespace vigil::cli {
 namespace {
@@ -30,13 +20,14 @@ struct Column {
   Rate wrong;                           // any angle
   Rate uncertain;
   std::vector<double> distanceErrors;   // m, |used - true|
+  Rate depthUsed;                       // depth: the depth taken (not refused)
 };
 
 class GeometryEvalCommand : public Command {
  public:
   const char* name() const override { return "geometry-eval"; }
   const char* description() const override {
-    return "The station's verdicts with the light geometry from the truth, the commissioning and the floor";
+    return "The station's verdicts with the light geometry from the truth, the commissioning, the floor and depth";
   }
   void define(CLI::App& app) override {
     app.add_option("--count", count_, "Simulated station cameras (seeds), 1..500 (default 20)");
@@ -50,77 +41,28 @@ class GeometryEvalCommand : public Command {
     checkInput(count_ >= 1 && count_ <= 500, "--count must lie in 1..500");
     checkInput(seed_ >= 0 && seed_ <= 4294967295LL, "seed must lie in 0..4294967295");
     checkInput(width_ >= 160 && width_ <= 4096 && height_ >= 120 && height_ <= 4096, "--width/--height out of range");
-    std::map<std::string, Column> columns{{"truth", {}}, {"commissioned", {}}, {"floor", {}}};
+    std::map<std::string, Column> columns{{"truth", {}}, {"commissioned", {}}, {"floor", {}}, {"depth", {}}};
     int uncalibrated = 0, items = 0;
     for (int k = 0; k < count_; ++k) {
-      const auto seed = static_cast<std::uint32_t>(seed_ + k);
-      sim::SceneOptions o;
-      o.seed = seed;
-      o.width = width_;
-      o.height = height_;
-      const sim::RenderedSet set = sim::renderSet(o);
-      hw::CameraConfig camera;
-      camera.name = "eval";
-      camera.source.kind = hw::SourceKind::Sim;
-      camera.source.sim.seed = seed;
-      camera.source.sim.width = width_;
-      camera.source.sim.height = height_;
-      camera.lights.kind = hw::LightsKind::Sim;
-      hw::commissionSimulatedCamera(camera);
-      if (!camera.calibration) ++uncalibrated;
-      const sim::ItemTruth& truth = set.sim.items.front();  // the held item
-      const cv::Rect box = sim::visibleBox(set.buffers.objectId, truth.objectId);
-      if (box.width < 4 || box.height < 8) continue;
+      const std::optional<StationBenchCase> c = stationBenchCase(static_cast<std::uint32_t>(seed_ + k), width_, height_);
+      if (!c) continue;
       ++items;
-      const cv::Rect roi = operatorRectangle(box, set.ambient.size());
-      const double trueDistance = -truth.centre.z();
-      const bool observable = std::abs(set.sim.options.angleDeg.value_or(truth.angleDeg)) <= 45.0;
-      auto score = [&](const std::string& column, const LightCapture& capture, const RegionAnalysisOptions& options) {
-        const RegionAnalysis a = analyseRegion(capture, roi, options);
-        Column& c = columns[column];
-        const bool correct = toString(a.verdict.label) == truth.label;
-        if (observable) {
-          c.correct[truth.label].add(correct);
-          c.correct["all"].add(correct);
+      if (!c->camera.calibration) ++uncalibrated;
+      for (auto& [name, column] : columns) {
+        LightCapture capture;
+        RegionAnalysisOptions options;
+        if (!stationGeometry(*c, name, &capture, &options)) continue;
+        const RegionAnalysis a = analyseRegion(capture, c->roi, options);
+        const bool correct = toString(a.verdict.label) == c->label;
+        if (c->observable) {
+          column.correct[c->label].add(correct);
+          column.correct["all"].add(correct);
         }
-        c.wrong.add(a.verdict.label != VerdictLabel::Uncertain && !correct);
-        c.uncertain.add(a.verdict.label == VerdictLabel::Uncertain);
-        c.distanceErrors.push_back(std::abs(options.photometric.nearDistance - trueDistance));
-      };
-      // The truth.
-      RegionAnalysisOptions t;
-      t.photometric = PhotometricOptions::policy();
-      t.photometric.focalPx = set.sim.camera.intrinsics().fx;
-      t.photometric.principalPoint = cv::Point2d(set.sim.camera.intrinsics().cx, set.sim.camera.intrinsics().cy);
-      t.photometric.nearDistance = trueDistance;
-      score("truth", {set.lit, set.ambient, set.sim.rig.lights}, t);
-      // The commissioning.
-      LightCapture commissioned{set.lit, set.ambient, hw::lightSourcesOf(camera)};
-      RegionAnalysisOptions c;
-      c.photometric = PhotometricOptions::policy();
-      if (camera.calibration) {
-        const hw::CameraCalibration cal = camera.calibration->scaledTo(width_, height_);
-        c.photometric.focalPx = cal.focalPx;
-        c.photometric.principalPoint = cv::Point2d(cal.cx, cal.cy);
-        c.photometric.nearDistance = camera.aimDistanceM;
-        c.geometry = GeometrySource::LightsAim;
-        score("commissioned", commissioned, c);
-        // The floor under the holder's feet.
-        RegionAnalysisOptions f = c;
-        f.geometry = GeometrySource::Floor;
-        const auto foot = set.sim.camera.project(set.sim.people.front().foot);
-        std::optional<double> depth;
-        if (foot && cal.heightM)
-          depth = floorDepth({cal.focalPx, cal.cx, cal.cy, cal.upCv(), *cal.heightM}, foot->x(), foot->y());
-        if (depth) {
-          f.photometric.nearDistance = *depth;
-          score("floor", commissioned, f);
-        }
-      } else {
-        // Uncalibrated: distant lights, as the workstation does.
-        for (LightSource& l : commissioned.lights) l = LightSource::distant(l.direction, l.intensity);
-        c.geometry = GeometrySource::Uncalibrated;
-        score("commissioned", commissioned, c);
+        column.wrong.add(a.verdict.label != VerdictLabel::Uncertain && !correct);
+        column.uncertain.add(a.verdict.label == VerdictLabel::Uncertain);
+        const double used = a.depth.used ? a.depth.distanceM : options.photometric.nearDistance;
+        column.distanceErrors.push_back(std::abs(used - c->trueDistance));
+        if (options.depth) column.depthUsed.add(a.depth.used);
       }
     }
     nlohmann::json out = {{"cameras", count_}, {"items", items}, {"uncalibrated", uncalibrated}};
@@ -131,6 +73,7 @@ class GeometryEvalCommand : public Command {
       for (const auto& [label, rate] : c.correct) correct[label] = rate.json();
       out[name] = {{"correct_within_45deg", correct}, {"wrong", c.wrong.json()}, {"uncertain", c.uncertain.json()},
                    {"median_distance_error_m", median}};
+      if (c.depthUsed.count > 0) out[name]["depth_used"] = c.depthUsed.json();
     }
     if (json_) {
       printJson(out);
@@ -143,7 +86,10 @@ class GeometryEvalCommand : public Command {
         };
         std::cout << name << ": knife " << shown("knife") << ", umbrella " << shown("umbrella")
                   << " correct within 45 deg; wrong " << c.wrong.hits << "/" << c.wrong.count << "; uncertain "
-                  << c.uncertain.hits << "/" << c.uncertain.count << "\n";
+                  << c.uncertain.hits << "/" << c.uncertain.count << "; median distance error "
+                  << (c.distanceErrors.empty() ? 0.0 : c.distanceErrors[c.distanceErrors.size() / 2]) << " m";
+        if (c.depthUsed.count > 0) std::cout << "; depth used " << c.depthUsed.hits << "/" << c.depthUsed.count;
+        std::cout << "\n";
       }
       std::cout << std::flush;
     }

@@ -88,5 +88,33 @@ class DepthCli(unittest.TestCase):
             self.assertEqual(len(err.strip().splitlines()), 1, err)
 
 
+class StationDepthGeometry(unittest.TestCase):
+    """classify-eval --bench station: the held item's distance from the depth sensor's frame
+    is nearer the truth than the calibrated floor's, and the verdict is the same or better."""
+
+    def eval(self, geometry):
+        code, out, err = run("classify-eval", "--bench", "station", "--geometry", geometry, "--count", "2",
+                             "--seed", "1", "--json", timeout=240)
+        self.assertEqual(code, 0, err)
+        return json.loads(out)
+
+    def test_depth_against_the_floor(self):
+        depth, floor = self.eval("depth"), self.eval("floor")
+        self.assertEqual(depth["geometry"], "depth")
+        self.assertEqual(depth["items"], floor["items"])
+        self.assertEqual(depth["depth_used"]["hits"], depth["items"])
+        self.assertLess(depth["median_distance_error_m"], 0.3)
+        self.assertLess(depth["median_distance_error_m"], floor["median_distance_error_m"])
+        self.assertLessEqual(depth["wrong_class"]["hits"], floor["wrong_class"]["hits"])
+        self.assertGreaterEqual(depth["knife_umbrella_within_45deg"]["all"]["hits"],
+                                floor["knife_umbrella_within_45deg"]["all"]["hits"])
+
+    def test_depth_needs_the_station_bench(self):
+        for args in (["--geometry", "depth"], ["--bench", "station", "--geometry", "sonar"]):
+            code, out, err = run("classify-eval", *args, "--count", "1")
+            self.assertEqual(code, 2, err)
+            self.assertEqual(len(err.strip().splitlines()), 1, err)
+
+
 if __name__ == "__main__":
     unittest.main()
