@@ -159,6 +159,36 @@
     </message>
 </context>
 <context>
+    <name>vigil::gui::AnalysisCloudDock</name>
+    <message>
+        <source>3D view</source>
+        <translation>Vue 3D</translation>
+    </message>
+    <message>
+        <source>&amp;3D view panel</source>
+        <translation>Panneau de vue &amp;3D</translation>
+    </message>
+    <message>
+        <source>Analyse a region (Illuminate and analyse) to see its points and normals in 3D.</source>
+        <translation>Analysez une région (Éclairer et analyser) pour voir ses points et ses normales en 3D.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Points from the depth sensor (%n reading(s), item at %1 m); needles: the photometric normals.</source>
+        <translation>
+            <numerusform>Points du capteur de profondeur (%n mesure, objet à %1&#xa0;m)&#xa0;; aiguilles&#xa0;: les normales photométriques.</numerusform>
+            <numerusform>Points du capteur de profondeur (%n mesures, objet à %1&#xa0;m)&#xa0;; aiguilles&#xa0;: les normales photométriques.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No depth: the region drawn on a plane facing the camera at %1 m (the analysis&apos; distance); needles: the photometric normals.</source>
+        <translation>Sans profondeur&#xa0;: la région dessinée sur un plan face à la caméra à %1&#xa0;m (la distance de l&apos;analyse)&#xa0;; aiguilles&#xa0;: les normales photométriques.</translation>
+    </message>
+    <message>
+        <source>This build has no 3D view (built without VTK).</source>
+        <translation>Cette version n&apos;a pas de vue 3D (compilée sans VTK).</translation>
+    </message>
+</context>
+<context>
     <name>vigil::gui::AnalysisController</name>
     <message>
         <source>&amp;Illuminate &amp;&amp; analyse</source>

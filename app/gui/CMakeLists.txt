@@ -6,8 +6,10 @@ set(CMAKE_AUTOMOC ON)
 
 vigil_add_library(vigil_gui
   SOURCES
+    analysis_cloud_dock.h analysis_cloud_dock.cpp
     analysis_controller.h analysis_controller.cpp
     analysis_run.h analysis_run.cpp
+    analysis_scene.h analysis_scene.cpp
     camera_previews.h camera_previews.cpp
     camera_switcher.h camera_switcher.cpp
     capture_worker.h capture_worker.cpp
@@ -30,6 +32,11 @@ vigil_add_library(vigil_gui
     zone_watch.h zone_watch.cpp
   PUBLIC_DEPS vigil_widgets vigil_widgets_health vigil_hw vigil_engine vigil_gui_station_files vigil_app_common Qt6::Widgets
               Qt6::Concurrent)
+# The operator's 3D dock draws when the VTK view was built (widgets/depth).
+if(TARGET vigil_widgets_cloud3d)
+  target_link_libraries(vigil_gui PUBLIC vigil_widgets_cloud3d)
+  target_compile_definitions(vigil_gui PRIVATE VIGIL_HAVE_CLOUD_VIEW)
+endif()
 # The headers sit beside the sources (no public include/ for an application).
 target_include_directories(vigil_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -141,12 +141,15 @@ void MainWindow::createDocks() {
 
   addDockWidget(Qt::BottomDockWidgetArea, liveNormals_->dock());
   splitDockWidget(liveNormals_->dock(), mapsDock_, Qt::Horizontal);
+  // The analysed region in 3D beside its maps.
+  cloudDock_ = new AnalysisCloudDock(this);
+  splitDockWidget(mapsDock_, cloudDock_->dock(), Qt::Horizontal);
 
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
   resizeDocks({verdictDock_}, {470}, Qt::Horizontal);  // room for the profile legend
   resizeDocks({verdictDock_, lightsDock_, stationDock_}, {560, 120, 200}, Qt::Vertical);
-  resizeDocks({liveNormals_->dock(), mapsDock_}, {500, 500}, Qt::Horizontal);
+  resizeDocks({liveNormals_->dock(), mapsDock_, cloudDock_->dock()}, {420, 420, 360}, Qt::Horizontal);
   resizeDocks({liveNormals_->dock()}, {280}, Qt::Vertical);
 }
 
@@ -234,6 +237,7 @@ void MainWindow::createMenus() {
   viewMenu_->addAction(stationDock_->toggleViewAction());
   viewMenu_->addAction(healthDock_->toggleViewAction());
   viewMenu_->addAction(mapsDock_->toggleViewAction());
+  viewMenu_->addAction(cloudDock_->dock()->toggleViewAction());
   viewMenu_->addAction(verdictDock_->toggleViewAction());
   viewMenu_->addAction(liveNormals_->dock()->toggleViewAction());
   viewMenu_->addAction(alarmsDock_->toggleViewAction());
@@ -346,6 +350,7 @@ void MainWindow::retranslate() {
 
   analysis_->retranslate();
   liveNormals_->retranslate();
+  cloudDock_->retranslate();
   cameras_->retranslate();
   status_->retranslate();
 }
@@ -415,6 +420,7 @@ void MainWindow::showStation(const widgets::StationInfo& info) {
   if (otherCamera) {
     // The region, the live maps and the overlays belong to the camera before.
     roiTool_->clearRoi();
+    cloudDock_->clear();
     sceneOverlays_->forgetScene();
     status_->forgetFrames();
   }
@@ -477,7 +483,10 @@ void MainWindow::showAnalysisProgress(double fraction, const QString& text) {
   analysis_->showProgress(fraction, text);
 }
 
-void MainWindow::showAnalysisResult(const AnalysisResult& result) { analysis_->showResult(result); }
+void MainWindow::showAnalysisResult(const AnalysisResult& result) {
+  analysis_->showResult(result);
+  cloudDock_->showResult(result);
+}
 
 void MainWindow::showAnalysisFailure(const QString& message, bool cancelled) {
   analysis_->showFailure(message, cancelled);

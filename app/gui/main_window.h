@@ -6,6 +6,7 @@
 // (AnalysisController), the live normals (LiveNormalsDock), the cameras' strip
 // (CameraSwitcher) and the status bar's fields (StatusFields).
 
+#include "analysis_cloud_dock.h"
 #include "analysis_controller.h"
 #include "analysis_run.h"
 #include "camera_switcher.h"
@@ -72,6 +73,7 @@ class MainWindow : public QMainWindow {
   widgets::NormalMapView* normalMapView() const { return normalMapView_; }
   widgets::VerdictPanel* verdictPanel() const { return verdictPanel_; }
   QDockWidget* mapsDock() const { return mapsDock_; }
+  AnalysisCloudDock* analysisCloudDock() const { return cloudDock_; }
   // Live normals: the maps of the light cycle inside the region, and their needles.
   widgets::NormalMapView* liveMapView() const { return liveNormals_->mapView(); }
   QDockWidget* liveDock() const { return liveNormals_->dock(); }
@@ -196,6 +198,7 @@ class MainWindow : public QMainWindow {
   widgets::NormalMapView* normalMapView_ = nullptr;
   widgets::VerdictPanel* verdictPanel_ = nullptr;
   QDockWidget* mapsDock_ = nullptr;
+  AnalysisCloudDock* cloudDock_ = nullptr;
   QDockWidget* verdictDock_ = nullptr;
   QMenu* overlaysMenu_ = nullptr;
   SceneOverlays* sceneOverlays_ = nullptr;

@@ -218,6 +218,12 @@ void CloudView3D::setViewpoint(CloudViewpoint viewpoint) {
       camera->SetFocalPoint(centre[0], centre[1], centre[2]);
       camera->SetViewUp(0, 1, 0);
       break;
+    case CloudViewpoint::AlongCamera:  // the sensor's direction (-z), the scene filling the view
+      camera->SetPosition(centre[0], centre[1], centre[2] + 1);
+      camera->SetFocalPoint(centre[0], centre[1], centre[2]);
+      camera->SetViewUp(0, 1, 0);
+      camera->SetViewAngle(30);
+      break;
   }
   if (viewpoint != CloudViewpoint::Camera) v.renderer->ResetCamera(v.bounds);
   v.renderer->ResetCameraClippingRange(v.bounds);

@@ -24,6 +24,16 @@ vigil_add_test(gui analysis_run SOURCES tst_analysis_run.cpp
 target_include_directories(tst_gui_analysis_run PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../widgets/support)
 vigil_add_test(gui depth_analysis SOURCES tst_depth_analysis.cpp
                DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 180)
+# The operator's 3D dock: offscreen (its scene and texts), and under Xvfb with the view drawing.
+vigil_add_test(gui depth_dock SOURCES tst_depth_dock.cpp
+               DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 180)
+find_program(XVFB_RUN xvfb-run)
+if(TARGET vigil_widgets_cloud3d AND XVFB_RUN)
+  add_test(NAME gui/depth_dock_xvfb
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:tst_gui_depth_dock>)
+  set_tests_properties(gui/depth_dock_xvfb PROPERTIES TIMEOUT 180 ENVIRONMENT
+    "QT_QPA_PLATFORM=xcb;XDG_DATA_HOME=${CMAKE_BINARY_DIR}/test-data/gui_depth_dock_xvfb;VIGIL_DEPTH_DOCK_SCREENSHOT=${CMAKE_CURRENT_BINARY_DIR}/depth_dock.png")
+endif()
 vigil_add_test(gui live_maps SOURCES tst_live_maps.cpp
                DEPS vigil_gui vigil_qt_test_support Qt6::Test QT TIMEOUT 180)
 vigil_add_test(gui incident_recorder SOURCES tst_incident_recorder.cpp

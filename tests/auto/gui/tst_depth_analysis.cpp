@@ -3,6 +3,8 @@
 // depth; a depth folder that goes away between two analyses is said and the colour analysis
 // goes on with the lights' aim distance.
 #include "analysis_run.h"
+#include "analysis_scene.h"
+#include "depth_station_fixture.h"
 #include "live_station.h"
 #include "qt_test_application.h"
 
@@ -25,44 +27,6 @@ namespace {
 using gui::AnalysisResult;
 using gui::AnalysisRun;
 using gui::LiveStation;
-
-// A recorded depth sensor beside the simulated station's camera: `frames` 16-bit PNGs of the
-// scene as a Kinect-class sensor 2.5 cm to the left of the camera reads it, its range
-// stretched to 25 m (the station camera looks far down the platform), in `folder`; the
-// camera's depth entry plays them back.
-void recordDepth(hw::CameraConfig& camera, const QString& folder, int frames) {
-  hw::SimStationOptions o;
-  o.scene.seed = camera.source.sim.seed;
-  o.scene.width = camera.source.sim.width;
-  o.scene.height = camera.source.sim.height;
-  const hw::SimStation station(o);
-  sim::KinectModel model;
-  model.rangeStart = 20.0;
-  model.rangeEnd = 25.0;
-  const PinholeCamera depthCamera = sim::depthCameraOf(station.world().camera, model);
-  const cv::Mat z = sim::trueDepth(station.world().scene, &station.world().walkers, depthCamera);
-  ASSERT_TRUE(QDir().mkpath(folder));
-  for (int k = 0; k < frames; ++k)
-    ASSERT_TRUE(cv::imwrite(QDir(folder).filePath(QStringLiteral("d%1.png").arg(k, 3, 10, QLatin1Char('0'))).toStdString(),
-                            sim::kinectReading(z, model, 100 + k)));
-  const Intrinsics k = model.intrinsics();
-  hw::DepthConfig d;
-  d.kind = "folder";
-  d.path = folder.toStdString();
-  d.fps = 30;
-  d.intrinsics = std::array<double, 6>{k.fx, k.fy, k.cx, k.cy, double(k.width), double(k.height)};
-  d.translation = model.baseline;
-  camera.depth = d;
-}
-
-hw::StationConfig commissionedStation() {
-  hw::SimulatedStationRequest r;
-  r.cameras = 1;
-  r.seed = 2;
-  r.width = 1280;  // the held item 11 m away is large enough to analyse
-  r.height = 960;
-  return hw::simulatedStation(r);
-}
 
 // Opens the station, finds the held item and analyses it: the result (or a failure).
 AnalysisResult analyseHeldItem(LiveStation& station, AnalysisRun& analysis, QRect* itemOut = nullptr) {
@@ -91,9 +55,9 @@ AnalysisResult analyseHeldItem(LiveStation& station, AnalysisRun& analysis, QRec
 TEST(DepthAnalysis, TheDepthSensorGivesTheItemsDistance) {
   test::ensureApplication();
   QTemporaryDir dir;
-  hw::StationConfig config = commissionedStation();
+  hw::StationConfig config = test::commissionedStation();
   ASSERT_TRUE(config.cameras[0].calibration.has_value());
-  recordDepth(config.cameras[0], dir.filePath(QStringLiteral("depth")), 2);
+  test::recordDepth(config.cameras[0], dir.filePath(QStringLiteral("depth")), 2);
   LiveStation station(config);
   AnalysisRun analysis(station.worker());
   const AnalysisResult result = analyseHeldItem(station, analysis);
@@ -113,6 +77,25 @@ TEST(DepthAnalysis, TheDepthSensorGivesTheItemsDistance) {
   const double trueDistance = -truth.world().items.front().centre.z();
   EXPECT_NEAR(a.depth.distanceM, trueDistance, 0.05 * trueDistance) << "true " << trueDistance;
   EXPECT_NEAR(a.metresPerPixel, a.depth.distanceM / config.cameras[0].calibration->scaledTo(1280, 960).focalPx, 1e-9);
+
+  // The 3D dock's scene: the depth's points on the region, around the item's distance, with
+  // the normals as unit needles on them.
+  const gui::AnalysisCloud cloud = gui::analysisCloud(result);
+  EXPECT_EQ(cloud.source, gui::AnalysisPointsSource::Depth);
+  ASSERT_GE(cloud.scene.points.size(), 10u);
+  EXPECT_EQ(cloud.scene.points.size(), cloud.scene.colours.size());
+  std::vector<float> depths;
+  for (const auto& p : cloud.scene.points) depths.push_back(-p[2]);
+  std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
+  EXPECT_NEAR(depths[depths.size() / 2], a.depth.distanceM, 0.1 * a.depth.distanceM);
+  ASSERT_GT(cloud.needles, 0);
+  EXPECT_LE(cloud.needles, 200);
+  EXPECT_EQ(static_cast<int>(cloud.scene.arrows.size()), cloud.needles);
+  for (const auto& needle : cloud.scene.arrows) {
+    const auto& d = needle.direction;
+    EXPECT_NEAR(d[0] * d[0] + d[1] * d[1] + d[2] * d[2], 1.0, 1e-4);
+    EXPECT_GT(d[2], 0.0f);  // towards the camera
+  }
 }
 
 TEST(DepthAnalysis, ADepthFolderThatGoesAwayIsSaidAndTheAnalysisGoesOn) {
@@ -120,8 +103,8 @@ TEST(DepthAnalysis, ADepthFolderThatGoesAwayIsSaidAndTheAnalysisGoesOn) {
   QTemporaryDir dir;
   ASSERT_TRUE(dir.isValid());
   const QString folder = dir.filePath(QStringLiteral("depth"));
-  hw::StationConfig config = commissionedStation();
-  recordDepth(config.cameras[0], folder, 1);
+  hw::StationConfig config = test::commissionedStation();
+  test::recordDepth(config.cameras[0], folder, 1);
   // The second frame is half the size the intrinsics say.
   ASSERT_TRUE(cv::imwrite(QDir(folder).filePath(QStringLiteral("d001.png")).toStdString(),
                           cv::Mat(240, 320, CV_16U, cv::Scalar(2000))));
@@ -156,6 +139,14 @@ TEST(DepthAnalysis, ADepthFolderThatGoesAwayIsSaidAndTheAnalysisGoesOn) {
   EXPECT_EQ(third.analysis->geometry, GeometrySource::LightsAim);
   // The verdict says so.
   EXPECT_TRUE(QString::fromStdString(analysisJson(*third.analysis)).contains(QStringLiteral("no-frame")));
+  // Without depth the 3D dock puts the region on a plane facing the camera at the analysis'
+  // distance (here the lights' aim), and says so.
+  const gui::AnalysisCloud cloud = gui::analysisCloud(third);
+  EXPECT_EQ(cloud.source, gui::AnalysisPointsSource::Plane);
+  EXPECT_EQ(static_cast<int>(cloud.scene.points.size()), third.roi.width() * third.roi.height());
+  EXPECT_NEAR(cloud.distanceM, config.cameras[0].aimDistanceM, 1e-6);
+  for (const auto& p : cloud.scene.points) EXPECT_FLOAT_EQ(-p[2], static_cast<float>(cloud.distanceM));
+  EXPECT_GT(cloud.needles, 0);
 }
 
 }  // namespace

@@ -49,6 +49,7 @@ TEST_F(LayoutAndKeysTest, EveryDockAndOverlayComesBackAfterARestart) {
     window.addDockWidget(Qt::LeftDockWidgetArea, window.alarmsDock());
     window.alarmsDock()->show();
     window.mapsDock()->hide();
+    window.analysisCloudDock()->dock()->hide();
     window.sceneOverlays()->clustersAction()->setChecked(true);
     QCoreApplication::processEvents();
     window.close();  // closing writes the application's settings
@@ -61,6 +62,7 @@ TEST_F(LayoutAndKeysTest, EveryDockAndOverlayComesBackAfterARestart) {
   EXPECT_EQ(window.size(), QSize(780, 560));
   EXPECT_TRUE(window.camerasDock()->isHidden());
   EXPECT_TRUE(window.mapsDock()->isHidden());
+  EXPECT_TRUE(window.analysisCloudDock()->dock()->isHidden());
   EXPECT_FALSE(window.alarmsDock()->isHidden());
   EXPECT_EQ(window.dockWidgetArea(window.alarmsDock()), Qt::LeftDockWidgetArea);
   EXPECT_FALSE(window.verdictDock()->isHidden());

@@ -45,7 +45,9 @@ struct CloudScene {
   std::vector<Point> frustum;
 };
 
-enum class CloudViewpoint { Camera, Top, Front };
+// Camera: from the sensor's centre; AlongCamera: in the sensor's direction, moved to fit the
+// scene (a small region far away fills the view).
+enum class CloudViewpoint { Camera, Top, Front, AlongCamera };
 
 class CloudView3D : public QWidget {
   Q_OBJECT
