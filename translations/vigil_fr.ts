@@ -159,6 +159,36 @@
     </message>
 </context>
 <context>
+    <name>vigil::gui::AnalysisCloudDock</name>
+    <message>
+        <source>3D view</source>
+        <translation>Vue 3D</translation>
+    </message>
+    <message>
+        <source>&amp;3D view panel</source>
+        <translation>Panneau de vue &amp;3D</translation>
+    </message>
+    <message>
+        <source>Analyse a region (Illuminate and analyse) to see its points and normals in 3D.</source>
+        <translation>Analysez une région (Éclairer et analyser) pour voir ses points et ses normales en 3D.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Points from the depth sensor (%n reading(s), item at %1 m); needles: the photometric normals.</source>
+        <translation>
+            <numerusform>Points du capteur de profondeur (%n mesure, objet à %1&#xa0;m)&#xa0;; aiguilles&#xa0;: les normales photométriques.</numerusform>
+            <numerusform>Points du capteur de profondeur (%n mesures, objet à %1&#xa0;m)&#xa0;; aiguilles&#xa0;: les normales photométriques.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No depth: the region drawn on a plane facing the camera at %1 m (the analysis&apos; distance); needles: the photometric normals.</source>
+        <translation>Sans profondeur&#xa0;: la région dessinée sur un plan face à la caméra à %1&#xa0;m (la distance de l&apos;analyse)&#xa0;; aiguilles&#xa0;: les normales photométriques.</translation>
+    </message>
+    <message>
+        <source>This build has no 3D view (built without VTK).</source>
+        <translation>Cette version n&apos;a pas de vue 3D (compilée sans VTK).</translation>
+    </message>
+</context>
+<context>
     <name>vigil::gui::AnalysisController</name>
     <message>
         <source>&amp;Illuminate &amp;&amp; analyse</source>
@@ -3213,6 +3243,34 @@ précédent %3</translation>
     <message>
         <source>Uncalibrated: distant lights assumed (commission this camera)</source>
         <translation>Non calibrée : projecteurs supposés lointains (mettez cette caméra en service)</translation>
+    </message>
+    <message>
+        <source>the depth sensor gave no frame (unplugged or stopped?)</source>
+        <translation>le capteur de profondeur n&apos;a donné aucune image (débranché ou arrêté ?)</translation>
+    </message>
+    <message>
+        <source>the depth frame is not a 16-bit depth image of the expected size</source>
+        <translation>l&apos;image de profondeur n&apos;est pas une image 16 bits de la taille attendue</translation>
+    </message>
+    <message>
+        <source>the depth sensor&apos;s intrinsics or pose are missing or absurd</source>
+        <translation>les paramètres intrinsèques ou la pose du capteur de profondeur manquent ou sont absurdes</translation>
+    </message>
+    <message>
+        <source>no valid depth on the region</source>
+        <translation>aucune profondeur valide sur la région</translation>
+    </message>
+    <message>
+        <source>the camera is not calibrated, so the depth cannot be registered to it</source>
+        <translation>la caméra n&apos;est pas calibrée : la profondeur ne peut pas y être recalée</translation>
+    </message>
+    <message>
+        <source>Distance from depth: %1 m</source>
+        <translation>Distance donnée par la profondeur : %1 m</translation>
+    </message>
+    <message>
+        <source>Depth not used: %1</source>
+        <translation>Profondeur non utilisée : %1</translation>
     </message>
 </context>
 <context>
