@@ -26,6 +26,7 @@ class MapPanel : public QWidget {
     setMinimumSize(64, 110);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
     setAccessibleName(title_);
+    setToolTip(title_);
   }
   QString title() const { return title_; }
   QImage image() const { return image_; }
@@ -35,6 +36,7 @@ class MapPanel : public QWidget {
     image_ = std::move(image);
     labels_ = std::move(labels);
     setAccessibleName(title_);
+    setToolTip(title_);
     QWidget::update();
   }
 
@@ -47,7 +49,9 @@ class MapPanel : public QWidget {
     bold.setBold(true);
     p.setFont(bold);
     p.setPen(palette().color(QPalette::WindowText));
-    p.drawText(QRect(0, 0, width(), line), Qt::AlignHCenter | Qt::AlignVCenter, title_);
+    // A narrow dock: the title elided (the whole of it in the tooltip) rather than cut.
+    p.drawText(QRect(0, 0, width(), line), Qt::AlignHCenter | Qt::AlignVCenter,
+               QFontMetrics(bold).elidedText(title_, Qt::ElideRight, width()));
     p.setFont(font());
 
     const int legendH = 12;
@@ -67,9 +71,22 @@ class MapPanel : public QWidget {
     p.setPen(palette().color(QPalette::WindowText));
     const QRect text(bar.x(), bar.bottom() + 2, bar.width(), line);
     if (labels_.size() == 3) {
-      p.drawText(text, Qt::AlignLeft | Qt::AlignTop, labels_[0]);
-      p.drawText(text, Qt::AlignHCenter | Qt::AlignTop, labels_[1]);
-      p.drawText(text, Qt::AlignRight | Qt::AlignTop, labels_[2]);
+      // Labels never overlap: the middle one only where it fits between the ends, the ends
+      // elided when even they do not fit side by side.
+      const int gap = fm.horizontalAdvance(QLatin1Char(' ')) * 2;
+      const int mid = fm.horizontalAdvance(labels_[1]);
+      const int half = (text.width() - gap) / 2;
+      // An end label that does not fit keeps its number ("−1 left" → "−1").
+      auto fitted = [&](const QString& label, int room) {
+        if (fm.horizontalAdvance(label) <= room) return label;
+        const QString number = label.section(QLatin1Char(' '), 0, 0);
+        return fm.horizontalAdvance(number) <= room ? number : fm.elidedText(label, Qt::ElideRight, room);
+      };
+      const QString l = fitted(labels_[0], half), r = fitted(labels_[2], half);
+      p.drawText(text, Qt::AlignLeft | Qt::AlignTop, l);
+      p.drawText(text, Qt::AlignRight | Qt::AlignTop, r);
+      if (std::max(fm.horizontalAdvance(l), fm.horizontalAdvance(r)) + gap + mid / 2 <= text.width() / 2)
+        p.drawText(text, Qt::AlignHCenter | Qt::AlignTop, labels_[1]);
     }
   }
 
