@@ -51,6 +51,14 @@
         <source>--view users with --screenshot needs --demo (a scripted run has nobody to log in)</source>
         <translation>--view users avec --screenshot demande --demo (une exécution scriptée n&apos;a personne pour se connecter)</translation>
     </message>
+    <message>
+        <source>cannot log in as %1: %2</source>
+        <translation>connexion impossible en tant que %1 : %2</translation>
+    </message>
+    <message>
+        <source>no new incident was listed within %1 s</source>
+        <translation>aucun nouvel incident listé en %1 s</translation>
+    </message>
 </context>
 <context>
     <name>vigil::Functionality</name>
@@ -133,29 +141,6 @@
     <message>
         <source>an umbrella is brandished like a weapon</source>
         <translation>un parapluie est brandi comme une arme</translation>
-    </message>
-</context>
-<context>
-    <name>vigil::gui</name>
-    <message>
-        <source>Open station</source>
-        <translation>Ouvrir une station</translation>
-    </message>
-    <message>
-        <source>Station files (*.json);;All files (*)</source>
-        <translation>Fichiers de station (*.json);;Tous les fichiers (*)</translation>
-    </message>
-    <message>
-        <source>Vigil starts again on this station (%n camera(s)): the lights go off and you log in again.</source>
-        <translation>Vigil redémarre sur cette station (%n caméra(s)) : les projecteurs s’éteignent et vous vous reconnectez.</translation>
-    </message>
-    <message>
-        <source>Cameras that cannot run:</source>
-        <translation>Caméras qui ne peuvent pas fonctionner :</translation>
-    </message>
-    <message>
-        <source>Vigil could not start again; the station opens at the next start.</source>
-        <translation>Vigil n’a pas pu redémarrer ; la station s’ouvrira au prochain démarrage.</translation>
     </message>
 </context>
 <context>
@@ -1000,6 +985,34 @@
         <source>--station needs a file</source>
         <translation>--station demande un fichier</translation>
     </message>
+    <message>
+        <source>With --screenshot: log in to the incident log (the setting incidents/database) as NAME, the password in the environment variable VIGIL_PASSWORD.</source>
+        <translation>Avec --screenshot : se connecter au journal des incidents (le réglage incidents/database) en tant que NOM, le mot de passe dans la variable d&apos;environnement VIGIL_PASSWORD.</translation>
+    </message>
+    <message>
+        <source>NAME</source>
+        <translation>NOM</translation>
+    </message>
+    <message>
+        <source>With --demo: raise the analysed item as an incident; with --screenshot, save the window once it is raised.</source>
+        <translation>Avec --demo : signaler l&apos;objet analysé comme incident ; avec --screenshot, enregistrer la fenêtre une fois l&apos;incident signalé.</translation>
+    </message>
+    <message>
+        <source>With --view review --screenshot: save the window once an incident committed after the review opened is listed and shown (the live review of a server log).</source>
+        <translation>Avec --view review --screenshot : enregistrer la fenêtre une fois qu&apos;un incident validé après l&apos;ouverture de la revue est listé et affiché (la revue en direct d&apos;un journal sur serveur).</translation>
+    </message>
+    <message>
+        <source>--user needs a name and --screenshot (a person at the workstation logs in)</source>
+        <translation>--user demande un nom et --screenshot (une personne au poste se connecte)</translation>
+    </message>
+    <message>
+        <source>--raise needs --demo (the demo&apos;s analysis is what is raised)</source>
+        <translation>--raise demande --demo (c&apos;est l&apos;analyse de la démo qui est signalée)</translation>
+    </message>
+    <message>
+        <source>--wait-new needs --view review, --screenshot and --user</source>
+        <translation>--wait-new demande --view review, --screenshot et --user</translation>
+    </message>
 </context>
 <context>
     <name>vigil::gui::CommissioningRoute</name>
@@ -1630,6 +1643,32 @@
     </message>
 </context>
 <context>
+    <name>vigil::gui::OpenStation</name>
+    <message>
+        <source>Open station</source>
+        <translation>Ouvrir une station</translation>
+    </message>
+    <message>
+        <source>Station files (*.json);;All files (*)</source>
+        <translation>Fichiers de station (*.json);;Tous les fichiers (*)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Vigil starts again on this station (%n camera(s)): the lights go off and you log in again.</source>
+        <translation>
+            <numerusform>Vigil redémarre sur cette station (%n caméra) : les projecteurs s’éteignent et vous vous reconnectez.</numerusform>
+            <numerusform>Vigil redémarre sur cette station (%n caméras) : les projecteurs s’éteignent et vous vous reconnectez.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Cameras that cannot run:</source>
+        <translation>Caméras qui ne peuvent pas fonctionner :</translation>
+    </message>
+    <message>
+        <source>Vigil could not start again; the station opens at the next start.</source>
+        <translation>Vigil n’a pas pu redémarrer ; la station s’ouvrira au prochain démarrage.</translation>
+    </message>
+</context>
+<context>
     <name>vigil::gui::ReviewWindow</name>
     <message>
         <source>Cannot read the incident log: %1</source>
@@ -1790,6 +1829,10 @@
     <message>
         <source>the analysis failed (see the screenshot)</source>
         <translation>l&apos;analyse a échoué (voir la capture d&apos;écran)</translation>
+    </message>
+    <message>
+        <source>the incident was not stored in the log (see the screenshot)</source>
+        <translation>l&apos;incident n&apos;a pas été enregistré dans le journal (voir la capture d&apos;écran)</translation>
     </message>
 </context>
 <context>
@@ -2835,6 +2878,10 @@ previous %3</source>
         <translation>%1
 sha256 %2
 précédent %3</translation>
+    </message>
+    <message>
+        <source>The profile across the item is not kept in the incident log; the stored maps show the normals.</source>
+        <translation>Le profil en travers de l&apos;objet n&apos;est pas conservé dans le journal des incidents ; les cartes enregistrées montrent les normales.</translation>
     </message>
 </context>
 <context>

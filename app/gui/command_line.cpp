@@ -42,7 +42,17 @@ CommandLine::CommandLine()
                tr("Open the station configuration FILE (its cameras, lights and calibration). "
                   "Without it: the last station opened, else the built-in simulated station "
                   "(--scene, --seed)."),
-               tr("FILE")) {
+               tr("FILE")),
+      user_(QStringLiteral("user"),
+            tr("With --screenshot: log in to the incident log (the setting incidents/database) as NAME, "
+               "the password in the environment variable VIGIL_PASSWORD."),
+            tr("NAME")),
+      raise_(QStringLiteral("raise"),
+             tr("With --demo: raise the analysed item as an incident; with --screenshot, save the window "
+                "once it is raised.")),
+      waitNew_(QStringLiteral("wait-new"),
+               tr("With --view review --screenshot: save the window once an incident committed after the "
+                  "review opened is listed and shown (the live review of a server log).")) {
   parser_.setApplicationDescription(
       tr("Vigil, the CCTV control room workstation: the live camera, its lights and the "
          "analyses."));
@@ -57,6 +67,9 @@ CommandLine::CommandLine()
   parser_.addOption(demo_);
   parser_.addOption(view_);
   parser_.addOption(station_);
+  parser_.addOption(user_);
+  parser_.addOption(raise_);
+  parser_.addOption(waitNew_);
 }
 
 bool CommandLine::unknownOptionsAreQtOptions() const {
@@ -170,6 +183,22 @@ CommandLine::Action CommandLine::parse(const QStringList& arguments) {
   if (options_.view != QLatin1String("operator") && options_.view != QLatin1String("review") &&
       options_.view != QLatin1String("commissioning") && options_.view != QLatin1String("users")) {
     error_ = tr("unknown view '%1' (operator, review, commissioning or users)").arg(options_.view);
+    return Action::Error;
+  }
+  options_.user = parser_.value(user_);
+  options_.raise = parser_.isSet(raise_);
+  options_.waitNew = parser_.isSet(waitNew_);
+  if (parser_.isSet(user_) && (options_.user.isEmpty() || options_.screenshotPath.isEmpty())) {
+    error_ = tr("--user needs a name and --screenshot (a person at the workstation logs in)");
+    return Action::Error;
+  }
+  if (options_.raise && !options_.demo) {
+    error_ = tr("--raise needs --demo (the demo's analysis is what is raised)");
+    return Action::Error;
+  }
+  if (options_.waitNew && (options_.view != QLatin1String("review") || options_.screenshotPath.isEmpty() ||
+                           options_.user.isEmpty())) {
+    error_ = tr("--wait-new needs --view review, --screenshot and --user");
     return Action::Error;
   }
   return Action::Run;

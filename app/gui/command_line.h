@@ -26,6 +26,14 @@ struct LaunchOptions {
   // the last station opened (File > Open station), else the built-in simulated station.
   QString stationFile;
   bool stationGiven = false;  // --station on the command line (beats the remembered one)
+  // A scripted run (--screenshot) logged in as this user of the incident log (the password
+  // in VIGIL_PASSWORD, as vigil-cli takes it) instead of the demo operator or nobody.
+  QString user;
+  // With --demo: the analysed item raised as an incident; the screenshot waits for it.
+  bool raise = false;
+  // With --view review --screenshot: saved once an incident committed after the review
+  // opened is listed (the live review) and shown.
+  bool waitNew = false;
 };
 
 class CommandLine {
@@ -67,6 +75,9 @@ class CommandLine {
   QCommandLineOption demo_;
   QCommandLineOption view_;
   QCommandLineOption station_;
+  QCommandLineOption user_;
+  QCommandLineOption raise_;
+  QCommandLineOption waitNew_;
   LaunchOptions options_;
   QString error_;
 };

@@ -12,6 +12,7 @@
 #include "main_window.h"
 #include "quit_on_signal.h"
 #include "review_demo.h"
+#include "review_scripted.h"
 #include "screenshot_run.h"
 #include "text_size.h"
 #include "session_controller.h"
@@ -26,6 +27,7 @@
 #include "vigil/widgets/dark_theme.h"
 
 #include <QApplication>
+#include <QDateTime>
 #include <QIcon>
 #include <QSettings>
 #include <QStringList>
@@ -53,6 +55,9 @@ void setApplicationNames() {
   QCoreApplication::setApplicationName(QStringLiteral("vigil"));
   QCoreApplication::setApplicationVersion(QString::fromLatin1(vigil::versionString()));
 }
+
+// The time of a scripted run's events on stdout (UTC, ms): another process compares them.
+QString nowUtc() { return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs); }
 
 QString languageOf(const vigil::gui::LaunchOptions& options) {
   return options.language.isEmpty() ? vigil::gui::CommandLine::systemLanguage() : options.language;
@@ -128,8 +133,13 @@ int main(int argc, char** argv) {
     if (!problem.isEmpty()) return badUsage(problem);
   }
 
+  const QString password = qEnvironmentVariable("VIGIL_PASSWORD");
+  // The review screen of the station's own log, logged in as --user (a scripted run).
+  if (options.view == QLatin1String("review") && !options.user.isEmpty())
+    return vigil::gui::runReviewScripted(vigil::gui::IncidentRecorder::databasePath(), options.user, password,
+                                         options.screenshotPath, options.timeoutSeconds, options.waitNew);
   // The supervisor's review screen on demo incidents: no camera needed. A screenshot run
-  // has nobody to log in, so without --demo it has no review screen to show.
+  // has nobody to log in, so without --demo (or --user) it has no review screen to show.
   if (options.view == QLatin1String("review") && screenshotRun && !options.demo)
     return badUsage(QCoreApplication::translate("main", "--view review with --screenshot needs --demo "
                                                         "(a scripted run has nobody to log in)"));
@@ -196,7 +206,20 @@ int main(int argc, char** argv) {
   vigil::gui::StationDocument stationDocument;
   stationDocument.setConfig(stationChoice.config, stationChoice.file);
   vigil::gui::CommissioningRoute commissioning(session, *station, stationDocument, recorder);
-  if (options.demo) {
+  if (!options.user.isEmpty()) {
+    // A scripted run as a user of the station's log (--user, VIGIL_PASSWORD).
+    try {
+      auto store = std::make_shared<vigil::incidents::IncidentStore>(
+          vigil::gui::IncidentRecorder::databasePath().toStdString());
+      const vigil::incidents::Actor actor = store->login(options.user.toStdString(), password.toStdString());
+      session.startWith(std::move(store), actor);
+    } catch (const std::exception& e) {
+      printLine(stderr, QStringLiteral("vigil: ") +
+                            QCoreApplication::translate("main", "cannot log in as %1: %2")
+                                .arg(options.user, QString::fromUtf8(e.what())));
+      return 2;
+    }
+  } else if (options.demo) {
     // The demo runs as the simulated station's demo operator, without a login.
     QString error;
     if (!recorder.useDemoOperator(vigil::gui::IncidentRecorder::databasePath(), &error))
@@ -232,6 +255,13 @@ int main(int argc, char** argv) {
     QObject::connect(worker, &vigil::gui::CaptureWorker::failed, screenshot.get(),
                      &vigil::gui::ScreenshotRun::sourceFailed);
     screenshot->setDemo(options.demo);
+    screenshot->setWaitForIncident(options.raise);
+    QObject::connect(&recorder, &vigil::gui::IncidentRecorder::raised, screenshot.get(),
+                     [&screenshot](qint64) { screenshot->incidentDone(true); });
+    QObject::connect(&recorder, &vigil::gui::IncidentRecorder::spooled, screenshot.get(),
+                     [&screenshot](qint64) { screenshot->incidentDone(false); });
+    QObject::connect(&recorder, &vigil::gui::IncidentRecorder::failed, screenshot.get(),
+                     [&screenshot](const QString&) { screenshot->incidentDone(false); });
     QObject::connect(screenshot.get(), &vigil::gui::ScreenshotRun::demoRequested, &window,
                      [&window, &station] { vigil::gui::startDemo(window, *station); });
     QObject::connect(&window, &vigil::gui::MainWindow::analysisShown, screenshot.get(),
@@ -240,6 +270,20 @@ int main(int argc, char** argv) {
         screenshot.get(), &vigil::gui::ScreenshotRun::finished, &app,
         [](int code) { QCoreApplication::exit(code); }, Qt::QueuedConnection);
     screenshot->start();
+  }
+
+  if (options.raise) {
+    // --raise: the demo's analysis goes into the log as soon as it is shown; the times on
+    // stdout let another process measure when it appears elsewhere (the live review).
+    QObject::connect(&window, &vigil::gui::MainWindow::analysisShown, &window,
+                     [&window](bool ok) {
+                       if (!ok) return;
+                       printLine(stdout, QStringLiteral("raise asked at %1").arg(nowUtc()));
+                       window.raiseIncident();
+                     }, Qt::SingleShotConnection);
+    QObject::connect(&recorder, &vigil::gui::IncidentRecorder::raised, &window, [](qint64 id) {
+      printLine(stdout, QStringLiteral("incident %1 raised at %2").arg(id).arg(nowUtc()));
+    });
   }
 
   if (options.demo && !screenshotRun) {

@@ -10,6 +10,7 @@
 #include <QImageWriter>
 #include <QScreen>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace vigil::gui {
@@ -60,14 +61,16 @@ void ScreenshotRun::frameShown(quint64 count) {
   if (done_) return;
   timeout_.start();  // the time-out counts from the last frame
   if (count < static_cast<quint64>(framesWanted_)) return;
+  const bool lit = analysisDone_ && isLitFrame();  // every frame counts towards the brightest
   if (!demo_) {
     save();
   } else if (!demoStarted_) {
     demoStarted_ = true;
     emit demoRequested();
-  } else if (analysisDone_ && ++framesAfterAnalysis_ >= kFramesAfterAnalysis &&
+  } else if (analysisDone_ && (!waitIncident_ || incidentDone_ || !analysisOk_) &&
+             ++framesAfterAnalysis_ >= kFramesAfterAnalysis &&
              (window_->liveRegion().isEmpty() ||
-              window_->liveMapsShown() >= kLiveMapsWanted ||
+              (window_->liveMapsShown() >= kLiveMapsWanted && lit) ||
               framesAfterAnalysis_ >= kMaxFramesForLiveMaps)) {
     // A few frames after the result (a frame queued before it may arrive first), with the
     // docks' pending layouts done.
@@ -76,10 +79,33 @@ void ScreenshotRun::frameShown(quint64 count) {
   }
 }
 
+double ScreenshotRun::shownBrightness() const {
+  const QImage image = window_->cameraView()->image();
+  if (image.isNull()) return 0.0;
+  constexpr int kSamples = 48;  // a grid of kSamples² pixels: enough to tell lit from dark
+  double sum = 0.0;
+  for (int j = 0; j < kSamples; ++j)
+    for (int i = 0; i < kSamples; ++i)
+      sum += qGray(image.pixel(i * (image.width() - 1) / (kSamples - 1), j * (image.height() - 1) / (kSamples - 1)));
+  return sum / (kSamples * kSamples);
+}
+
+bool ScreenshotRun::isLitFrame() {
+  const double brightness = shownBrightness();
+  brightest_ = std::max(brightest_, brightness);
+  return brightness >= kLitShare * brightest_;
+}
+
 void ScreenshotRun::analysisShown(bool succeeded) {
   if (!demoStarted_ || analysisDone_) return;
   analysisDone_ = true;
   analysisOk_ = succeeded;
+}
+
+void ScreenshotRun::incidentDone(bool stored) {
+  if (!waitIncident_ || incidentDone_) return;
+  incidentDone_ = true;
+  incidentOk_ = stored;
 }
 
 void ScreenshotRun::timedOut() {
@@ -98,6 +124,10 @@ void ScreenshotRun::save() {
   }
   if (demo_ && !analysisOk_) {
     finish(1, tr("the analysis failed (see the screenshot)"));
+    return;
+  }
+  if (waitIncident_ && !incidentOk_) {
+    finish(1, tr("the incident was not stored in the log (see the screenshot)"));
     return;
   }
   finish(0, {});

@@ -32,11 +32,15 @@ class ScreenshotRun : public QObject {
   // Widens the window if needed and starts watching the camera view and the clock.
   void start();
   void setDemo(bool demo) { demo_ = demo; }
+  // With --raise: the picture waits for the incident too (incidentDone).
+  void setWaitForIncident(bool wait) { waitIncident_ = wait; }
 
  public slots:
   void sourceFailed(const QString& message);
   // The window shows the analysis result (or its failure).
   void analysisShown(bool succeeded);
+  // The raised incident is in the log (or not: the run then ends with exit code 1).
+  void incidentDone(bool stored);
 
  signals:
   void finished(int exitCode);
@@ -46,6 +50,11 @@ class ScreenshotRun : public QObject {
   void frameShown(quint64 count);
   void timedOut();
   void save();
+  // The shown frame's mean grey level (sampled); the live normals' light cycle shows the
+  // ambient frame, much darker, between the lit ones.
+  double shownBrightness() const;
+  // Keeps the brightest so far; true when the shown frame is a lit one.
+  bool isLitFrame();
   void finish(int exitCode, const QString& error);
 
   MainWindow* window_;
@@ -58,12 +67,19 @@ class ScreenshotRun : public QObject {
   bool demoStarted_ = false;
   bool analysisDone_ = false;
   bool analysisOk_ = false;
+  bool waitIncident_ = false;
+  bool incidentDone_ = false;
+  bool incidentOk_ = false;
   int framesAfterAnalysis_ = 0;
   static constexpr int kFramesAfterAnalysis = 3;
   // With live normals on, the picture waits for a few live maps too (at most this many
   // frames: a rig that cannot cycle its lights still gets its screenshot).
   static constexpr quint64 kLiveMapsWanted = 3;
   static constexpr int kMaxFramesForLiveMaps = 90;
+  // With the light cycle on, the picture is of a lit frame: one at least this share as bright
+  // as the brightest of the frames seen after the result.
+  static constexpr double kLitShare = 0.9;
+  double brightest_ = 0.0;
 };
 
 }  // namespace vigil::gui

@@ -78,6 +78,8 @@ void DistanceChart::rebuild() {
   series->setLabelsVisible(true);
   series->setLabelsFormat(QStringLiteral("@value"));
   series->setLabelsPrecision(3);
+  // From the bar's base: a near-zero distance (the best fit) keeps its whole label in view.
+  series->setLabelsPosition(QAbstractBarSeries::LabelsInsideBase);
   c->addSeries(series);
   auto* names = new QBarCategoryAxis;
   names->append(categories);

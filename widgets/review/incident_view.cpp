@@ -269,6 +269,9 @@ void IncidentView::setIncident(const IncidentDetails& d) {
       if (s.verdict == vigil::toString(l)) label = l;
     verdict_->showStoredVerdict(label, s.confidence, shownLine(inc.reason, 400), d.distances);
   }
+  // The log keeps the maps, not the profile drawn from them at the workstation.
+  verdict_->showNoProfile(tr("The profile across the item is not kept in the incident log; the stored maps "
+                             "show the normals."));
 
   tags_->setText(tr("Tags: %1").arg(inc.tags.empty() ? tr("none") : shownLine(inc.tags, 500)));
   notes_->setPlainText(q(inc.notes));

@@ -7,6 +7,7 @@ vigil_add_library(vigil_gui_login
     demo_users.h demo_users.cpp
     login_window.h login_window.cpp
     review_demo.h review_demo.cpp
+    review_scripted.h review_scripted.cpp
     session_controller.h session_controller.cpp
     user_admin_window.h user_admin_window.cpp
   PUBLIC_DEPS vigil_gui vigil_gui_review vigil_gui_commissioning vigil_app_common Qt6::Widgets Qt6::Concurrent)

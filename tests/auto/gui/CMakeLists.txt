@@ -87,3 +87,15 @@ target_include_directories(tst_gui_rtsp_station PRIVATE ${PROJECT_SOURCE_DIR}/te
 target_compile_definitions(tst_gui_rtsp_station PRIVATE
   VIGIL_PYTHON="${Python3_EXECUTABLE}"
   VIGIL_RTSP_SERVER="${PROJECT_SOURCE_DIR}/tests/support/rtsp_server.py")
+
+# Issue 15, what it must show: two workstations and the review screen (three `vigil` under
+# Xvfb) on one PostgreSQL server of its own; the incident raised on workstation 1 is listed
+# by the review (LISTEN/NOTIFY) and every screen's picture is saved. The delay is printed,
+# never asserted (the script's time-out is generous).
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN AND TARGET vigil)
+  add_test(NAME gui/control_room_on_one_server
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/docs/make-control-room-screenshots.py
+                   ${PROJECT_BINARY_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/control-room --timeout 150)
+  set_tests_properties(gui/control_room_on_one_server PROPERTIES TIMEOUT 300)
+endif()

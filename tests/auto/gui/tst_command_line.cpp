@@ -93,6 +93,30 @@ TEST(CommandLine, ViewIsOperatorUnlessReviewIsAsked) {
   EXPECT_TRUE(review.options().demo);
 }
 
+// The scripted runs of a control room (docs/make-control-room-screenshots.py): a user of the
+// log, a raised incident, the live review's next incident.
+TEST(CommandLine, ScriptedRunsAsAUser) {
+  CommandLine cl;
+  ASSERT_EQ(cl.parse(args({"--demo", "--raise", "--user", "op1", "--screenshot", "ws.png"})), CommandLine::Action::Run)
+      << cl.errorText().toStdString();
+  EXPECT_EQ(cl.options().user, QStringLiteral("op1"));
+  EXPECT_TRUE(cl.options().raise);
+  EXPECT_FALSE(cl.options().waitNew);
+  ASSERT_EQ(cl.parse(args({"--view", "review", "--user", "sup", "--screenshot", "r.png", "--wait-new"})),
+            CommandLine::Action::Run)
+      << cl.errorText().toStdString();
+  EXPECT_TRUE(cl.options().waitNew);
+  EXPECT_FALSE(cl.options().raise);
+  // A person at the workstation logs in: --user is for scripted runs only.
+  EXPECT_EQ(cl.parse(args({"--user", "op1"})), CommandLine::Action::Error);
+  EXPECT_TRUE(cl.errorText().contains(QStringLiteral("--screenshot"))) << cl.errorText().toStdString();
+  EXPECT_EQ(cl.parse(args({"--user", "", "--screenshot", "a.png"})), CommandLine::Action::Error);
+  EXPECT_EQ(cl.parse(args({"--raise", "--screenshot", "a.png"})), CommandLine::Action::Error);
+  EXPECT_TRUE(cl.errorText().contains(QStringLiteral("--demo"))) << cl.errorText().toStdString();
+  EXPECT_EQ(cl.parse(args({"--wait-new", "--user", "sup", "--screenshot", "a.png"})), CommandLine::Action::Error);
+  EXPECT_EQ(cl.parse(args({"--view", "review", "--wait-new", "--screenshot", "a.png"})), CommandLine::Action::Error);
+}
+
 TEST(CommandLine, SystemLanguageIsFrOrEn) {
   const QString lang = CommandLine::systemLanguage();
   EXPECT_TRUE(lang == QLatin1String("fr") || lang == QLatin1String("en"));
