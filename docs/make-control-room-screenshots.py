@@ -3,9 +3,10 @@
 supervisor's review screen on one server, an incident raised on the first one appearing in
 the review, measured from the review's side, and a screenshot of each screen.
 
-    docs/make-control-room-screenshots.py [BUILD_DIR] [--out DIR] [--timeout S]
+    docs/make-control-room-screenshots.py [BUILD_DIR] [--out DIR] [--timeout S] [--docs]
 
-BUILD_DIR defaults to build/release, DIR to docs/screenshots (control-room-*.png). Steps:
+BUILD_DIR defaults to build/release, DIR to docs/screenshots (control-room-*.png, full size,
+not committed); --docs also writes README's copies at 2/3 size (docs/control-room/). Steps:
 1. a throw-away server (tests/pg/pg_test_server.sh, as the tests start it: initdb as an
    unprivileged user, socket in a temporary folder, a free port on 127.0.0.1, durable),
    stopped at the end, even on a failure (and by its watchdog after a kill);
@@ -18,30 +19,35 @@ BUILD_DIR defaults to build/release, DIR to docs/screenshots (control-room-*.png
 4. the review screen (`vigil --view review --user sup --wait-new`) is opened; once its list
    is loaded, workstation 1 (`vigil --demo --raise`, the knife scene) and workstation 2
    (`vigil --demo`, the umbrella scene) start, each on a station file of its own
-   (`vigil-cli station init --sim`, named Platform 1 and Platform 2); workstation 1 raises the analysed knife as
-   an incident; the review saves its picture once that incident is listed (LISTEN/NOTIFY)
-   and shown.
+   (`vigil-cli station init --sim`, named Platform 1 and Platform 2); workstation 1 raises
+   the analysed knife as an incident; the review saves its picture once that incident is
+   listed (LISTEN/NOTIFY) and shown.
 Prints when workstation 1 asked to raise it and when its store reported the commit, when
 the review listed it, and the delays between them (the clocks are one machine's), and which
 database roles were connected at the time. Exit 0 when every picture was saved and the
-incident was listed within the time-out, 1 otherwise. Takes about a minute.
+incident was listed within the time-out, 1 otherwise. Takes about 15 s (25 s with --docs).
 """
 import argparse
 import datetime
 import json
+import math
 import os
 import re
 import shutil
 import signal
+import struct
 import subprocess
 import sys
 import tempfile
 import time
+import zlib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 SERVER = os.path.join(ROOT, "tests", "pg", "pg_test_server.sh")
 CHECK_PNG = os.path.join(ROOT, "packaging", "check_png.py")
+sys.path.insert(0, os.path.join(ROOT, "packaging"))
+import check_png  # noqa: E402  (its PNG reader)
 XVFB = ["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24"]
 ADMIN_PW = "root password 1"
 # Vigil users (Argon2id in the log) and the database login roles of each seat.
@@ -59,11 +65,50 @@ def utc(text):
     return datetime.datetime.fromisoformat(text.replace("Z", "+00:00"))
 
 
+def weights(size, scale):
+    """Area averaging along one axis: for each output pixel, (input index, weight) pairs."""
+    out = []
+    for o in range(int(size * scale)):
+        lo, hi = o / scale, (o + 1) / scale
+        out.append([(i, (min(hi, i + 1) - max(lo, i)) * scale) for i in range(int(lo), min(size, math.ceil(hi)))])
+    return out
+
+
+def shrink(src, dst, scale):
+    """SRC scaled by SCALE (< 1, averaging the pixels each output pixel covers) into DST, an
+    8-bit RGB PNG of 64 levels a channel: the docs' copies, small enough to keep in the
+    repository."""
+    width, height, bpp, lines = check_png.rows(src)
+    across, down = weights(width, scale), weights(height, scale)
+    narrow = []
+    for line in lines:
+        row = bytearray()
+        for taps in across:
+            for ch in range(3):
+                row.append(min(255, round(sum(line[i * bpp + ch] * w for i, w in taps))))
+        narrow.append(row)
+    raw = bytearray()
+    for taps in down:
+        raw.append(0)  # filter: none
+        # 64 levels a channel (multiples of 4): no visible change, less than half the bytes.
+        raw += bytes(min(252, 4 * round(sum(narrow[i][x] * w for i, w in taps) / 4)) for x in range(len(narrow[0])))
+
+    def chunk(kind, body):
+        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
+
+    header = struct.pack(">IIBBBBB", len(across), len(down), 8, 2, 0, 0, 0)
+    with open(dst, "wb") as f:
+        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(bytes(raw), 9))
+                + chunk(b"IEND", b""))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("build", nargs="?", default=os.path.join(ROOT, "build", "release"))
     ap.add_argument("--out", default=os.path.join(HERE, "screenshots"))
     ap.add_argument("--timeout", type=int, default=120)
+    ap.add_argument("--docs", action="store_true",
+                    help="also write the README's copies, 2/3 of the size, to docs/control-room/")
     a = ap.parse_args()
     vigil = os.path.join(a.build, "app", "gui", "vigil")
     cli = os.path.join(a.build, "app", "vigil-cli")
@@ -197,6 +242,13 @@ def main():
               % (ms(asked.group(1), listed.group(2)), ms(raised.group(2), listed.group(2))))
         pictures_ok = all(subprocess.run([sys.executable, CHECK_PNG, png]).returncode == 0
                           for png in (ws1_png, ws2_png, review_png))
+        if a.docs and pictures_ok:
+            docs = os.path.join(HERE, "control-room")
+            os.makedirs(docs, exist_ok=True)
+            for png in (ws1_png, ws2_png, review_png):
+                small = os.path.join(docs, os.path.basename(png).replace("control-room-", ""))
+                shrink(png, small, 2 / 3)
+                print("%s: %d kB" % (small, os.path.getsize(small) // 1024))
         return 0 if pictures_ok and all(c == 0 for c in codes.values()) else 1
     finally:
         for p in procs:

@@ -42,12 +42,17 @@ def rows(path):
     return width, height, bpp, out
 
 
-for path in sys.argv[1:]:
-    try:
-        width, height, bpp, lines = rows(path)
-    except (OSError, ValueError, zlib.error, TypeError, struct.error) as e:
-        sys.exit(f"{path}: {e}")
-    colours = {line[i:i + 3] for line in lines[::8] for i in range(0, len(line), bpp * 8)}
-    if width < 320 or height < 240 or len(colours) < 16:
-        sys.exit(f"{path}: {width}x{height} with {len(colours)} colours: nothing drawn")
-    print(f"{path}: {width}x{height} PNG, {len(colours)} colours in a sample")
+def main():
+    for path in sys.argv[1:]:
+        try:
+            width, height, bpp, lines = rows(path)
+        except (OSError, ValueError, zlib.error, TypeError, struct.error) as e:
+            sys.exit(f"{path}: {e}")
+        colours = {line[i:i + 3] for line in lines[::8] for i in range(0, len(line), bpp * 8)}
+        if width < 320 or height < 240 or len(colours) < 16:
+            sys.exit(f"{path}: {width}x{height} with {len(colours)} colours: nothing drawn")
+        print(f"{path}: {width}x{height} PNG, {len(colours)} colours in a sample")
+
+
+if __name__ == "__main__":  # rows() is also used by docs/make-control-room-screenshots.py
+    main()
