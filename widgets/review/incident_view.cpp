@@ -12,11 +12,13 @@
 #include <QPainter>
 #include <QPlainTextEdit>
 #include <QProgressBar>
+#include <QResizeEvent>
 #include <QPushButton>
 #include <QSplitter>
 #include <QTabWidget>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "vigil/widgets/normal_map_view.h"
 #include "vigil/widgets/shown_text.h"
@@ -45,8 +47,8 @@ QString reviewText(ReviewState state) {
   return {};
 }
 
-// The frame scaled for display with the operator's region drawn on it.
-QPixmap frameWithRoi(const QImage& frame, const cv::Rect& roi, int width) {
+// The frame with the operator's region drawn on it, at full resolution.
+QImage frameWithRoi(const QImage& frame, const cv::Rect& roi) {
   if (frame.isNull()) return {};
   QImage shown = frame.convertToFormat(QImage::Format_RGB32);
   if (roi.area() > 0) {
@@ -56,8 +58,42 @@ QPixmap frameWithRoi(const QImage& frame, const cv::Rect& roi, int width) {
     p.setPen(pen);
     p.drawRect(QRect(roi.x, roi.y, roi.width, roi.height));
   }
-  return QPixmap::fromImage(shown.scaledToWidth(width, Qt::SmoothTransformation));
+  return shown;
 }
+
+// A stored frame that shrinks with the window (down to a thumbnail) instead of holding the
+// evidence tab at three full-width pictures: on a 1600-pixel screen those squeezed the
+// incident list to a third of the window.
+class FramePicture : public QLabel {
+ public:
+  FramePicture(QImage image, QWidget* parent) : QLabel(parent), image_(std::move(image)) {
+    setAlignment(Qt::AlignCenter);
+    setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Preferred);
+    rescale(kPreferredWidth);
+  }
+  QSize sizeHint() const override { return sized(kPreferredWidth); }
+  QSize minimumSizeHint() const override { return sized(kSmallestWidth); }
+  // The row is as tall as the pictures at their width, with no band of space around them.
+  bool hasHeightForWidth() const override { return true; }
+  int heightForWidth(int w) const override { return sized(std::clamp(w, kSmallestWidth, kPreferredWidth)).height(); }
+
+ protected:
+  void resizeEvent(QResizeEvent* e) override {
+    QLabel::resizeEvent(e);
+    rescale(std::clamp(width(), kSmallestWidth, kPreferredWidth));
+  }
+
+ private:
+  static constexpr int kPreferredWidth = 300, kSmallestWidth = 120;
+  QSize sized(int w) const {
+    return image_.isNull() ? QSize(w, w * 3 / 4) : QSize(w, w * image_.height() / std::max(1, image_.width()));
+  }
+  void rescale(int w) {
+    if (image_.isNull() || (!pixmap().isNull() && pixmap().width() == w)) return;
+    setPixmap(QPixmap::fromImage(image_.scaledToWidth(w, Qt::SmoothTransformation)));
+  }
+  QImage image_;
+};
 
 QTreeWidget* makeTree(QWidget* parent, int columns) {
   auto* tree = new QTreeWidget(parent);
@@ -245,8 +281,7 @@ void IncidentView::setIncident(const IncidentDetails& d) {
   auto* grid = static_cast<QGridLayout*>(framesBox_->layout());
   for (int i = 0; i < d.frames.size(); ++i) {
     auto* caption = plainLabel(new QLabel(frameTitle(shownLine(d.frames[i].first, 64)), framesBox_));
-    auto* picture = new QLabel(framesBox_);
-    picture->setPixmap(frameWithRoi(d.frames[i].second, inc.roi, 300));
+    auto* picture = new FramePicture(frameWithRoi(d.frames[i].second, inc.roi), framesBox_);
     picture->setToolTip(plainToolTip(frameTitle(d.frames[i].first)));
     grid->addWidget(caption, 0, i);
     grid->addWidget(picture, 1, i);
