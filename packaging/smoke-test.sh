@@ -143,7 +143,9 @@ ls "$conf".corrupt-* >/dev/null || fail "the corrupt settings file was not kept 
 grep "set aside" "$scratch/settings.err"
 touch "$scratch/not-a-folder"
 set +e
-XDG_DATA_HOME="$scratch/not-a-folder" gui "$bin/vigil" --lang en --screenshot "$scratch/third.png" 2>"$scratch/data.err"
+# Offscreen: vigil refuses before it opens a window, and xvfb-run's own exit status (5 when
+# its clean-up of its temporary folder fails, seen once in CI) would hide vigil's.
+XDG_DATA_HOME="$scratch/not-a-folder" QT_QPA_PLATFORM=offscreen "$bin/vigil" --lang en --screenshot "$scratch/third.png" 2>"$scratch/data.err"
 code=$?
 set -e
 [ "$code" -eq 2 ] || fail "no writable data folder: exit $code, want 2"
