@@ -78,15 +78,20 @@ void DistanceChart::rebuild() {
   series->setLabelsVisible(true);
   series->setLabelsFormat(QStringLiteral("@value"));
   series->setLabelsPrecision(3);
-  // From the bar's base: a near-zero distance (the best fit) keeps its whole label in view.
-  series->setLabelsPosition(QAbstractBarSeries::LabelsInsideBase);
+  // Past each bar's end, in the axes' text colour: a near-zero distance (the best fit) keeps
+  // its whole label in view and readable on the chart's background, in either theme (inside
+  // the bar, white on a sliver of cyan spilled onto a light background).
+  series->setLabelsPosition(QAbstractBarSeries::LabelsOutsideEnd);
+  const QColor text = palette().color(QPalette::WindowText);
+  best->setLabelColor(text);
+  others->setLabelColor(text);
   c->addSeries(series);
   auto* names = new QBarCategoryAxis;
   names->append(categories);
   c->addAxis(names, Qt::AlignLeft);
   series->attachAxis(names);
   auto* values = new QValueAxis;
-  values->setRange(0.0, std::max(0.5, top * 1.25));
+  values->setRange(0.0, std::max(0.5, top * 1.5));  // room for the longest bar's label
   values->setLabelFormat(QStringLiteral("%.2f"));
   values->setTickCount(3);
   c->addAxis(values, Qt::AlignBottom);
@@ -96,7 +101,7 @@ void DistanceChart::rebuild() {
 }
 
 void DistanceChart::changeEvent(QEvent* event) {
-  if (event->type() == QEvent::LanguageChange) rebuild();
+  if (event->type() == QEvent::LanguageChange || event->type() == QEvent::PaletteChange) rebuild();
   QChartView::changeEvent(event);
 }
 
