@@ -18,7 +18,7 @@ namespace {
 // vertical and band / side-strip statistics come from integral images.
 constexpr int kSmallSize = 64;       // the rectangle's longer side in the reduced image (px)
 constexpr double kAngleStep = 6.0;   // coarse angle step (degrees), then refined by 1° (±3)
-constexpr size_t kScoredPlanes = 4;  // B, G, R, texture: the planes the band's contrast is scored on
+constexpr size_t kScoredPlanes = 4;  // B, G, R, texture: the planes the contrast is scored on
 constexpr size_t kTexturePlane = 3;  // its index among the feature planes
 // A band's score is its contrast with its sides over its own variance plus this floor. The
 // floor keeps a near-uniform sliver (the lit middle of a cylinder) from winning on uniformity
@@ -91,8 +91,9 @@ double spreadOfByteChannel(const cv::Mat& colour8, int channel, const cv::Mat& p
   return std::max(1.4826 * dev[i].first, 0.02);
 }
 
-// Features per pixel of the patch: colour (BGR of `colour`), texture, albedo relative to the patch's
-// typical albedo, and validity (shadowed or dark pixels are 0), each divided by its spread.
+// Features per pixel of the patch: colour (BGR of `colour`), texture, albedo relative to the
+// patch's typical albedo, and validity (shadowed or dark pixels are 0), each divided by its
+// spread.
 std::vector<cv::Mat> featurePlanes(const cv::Mat& colour, const NormalMap& normals) {
   std::vector<cv::Mat> planes;
   cv::Mat c;
