@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "vigil/core/error.h"
+#include "vigil/geometry/pinhole_camera.h"
 
 namespace vigil {
 
@@ -40,12 +41,7 @@ void checkDepthImage(const DepthImage& d) {
                                                     cv::typeToString(m.type()) + ")");
   if (m.cols < 16 || m.rows < 16)
     throw DepthRefused(DepthFallback::BadFrame, "the depth frame is " + sizeToString(m.cols, m.rows) + ": at least 16×16 needed");
-  const double w = m.cols;
-  const bool focalOk = std::isfinite(d.fx) && std::isfinite(d.fy) && d.fx >= 0.2 * w && d.fx <= 20.0 * w &&
-                       d.fy >= 0.2 * w && d.fy <= 20.0 * w;
-  const bool centreOk = std::isfinite(d.cx) && std::isfinite(d.cy) && d.cx >= 0 && d.cx <= m.cols - 1 && d.cy >= 0 &&
-                        d.cy <= m.rows - 1;
-  if (!focalOk || !centreOk)
+  if (!plausibleDepthFocal(d.fx, d.fy, m.cols) || !principalPointInside(d.cx, d.cy, m.cols, m.rows))
     throw DepthRefused(DepthFallback::BadIntrinsics,
                        "the depth camera's intrinsics (fx " + std::to_string(d.fx) + ", fy " + std::to_string(d.fy) +
                            ", cx " + std::to_string(d.cx) + ", cy " + std::to_string(d.cy) + ") are absurd for a " +
@@ -82,8 +78,7 @@ cv::Mat registerDepth(const DepthImage& d, const ColourPinhole& colour, const cv
     const auto* row = d.depthMm.ptr<std::uint16_t>(v);
     for (int u = 0; u < d.depthMm.cols; ++u) {
       if (row[u] == 0) continue;
-      const float z = row[u] * 0.001f;
-      land(Eigen::Vector3f((u - cx) * z / fx, -(v - cy) * z / fy, -z));
+      land(depthPixelToPoint(u, v, row[u] * 0.001f, fx, fy, cx, cy));
     }
   }
   return out;

@@ -6,6 +6,16 @@
 #include "vigil/core/error.h"
 
 namespace vigil {
+
+bool plausibleDepthFocal(double fx, double fy, int width) {
+  const double w = width;
+  return std::isfinite(fx) && std::isfinite(fy) && fx >= 0.2 * w && fx <= 20.0 * w && fy >= 0.2 * w &&
+         fy <= 20.0 * w;
+}
+
+bool principalPointInside(double cx, double cy, int width, int height) {
+  return std::isfinite(cx) && std::isfinite(cy) && cx >= 0 && cx <= width - 1 && cy >= 0 && cy <= height - 1;
+}
 namespace {
 // cv -> vigil: flip y and z.
 const Eigen::Matrix3d kVigilFromCv = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();

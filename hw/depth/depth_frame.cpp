@@ -2,19 +2,16 @@
 #include <limits>
 
 #include "vigil/core/error.h"
+#include "vigil/geometry/pinhole_camera.h"
 #include "vigil/hw/depth_source.h"
 
 namespace vigil::hw {
 
 void checkDepthIntrinsics(const DepthIntrinsicsPx& k, const std::string& who) {
   checkInput(k.width > 0 && k.height > 0, who + ": the depth intrinsics need the image size");
-  const bool focal = std::isfinite(k.fx) && std::isfinite(k.fy) && k.fx >= 0.2 * k.width && k.fx <= 20.0 * k.width &&
-                     k.fy >= 0.2 * k.width && k.fy <= 20.0 * k.width;
-  checkInput(focal, who + ": depth focal lengths " + std::to_string(k.fx) + ", " + std::to_string(k.fy) +
+  checkInput(plausibleDepthFocal(k.fx, k.fy, k.width), who + ": depth focal lengths " + std::to_string(k.fx) + ", " + std::to_string(k.fy) +
                         " px are absurd for a " + std::to_string(k.width) + " px wide image");
-  const bool centre = std::isfinite(k.cx) && std::isfinite(k.cy) && k.cx >= 0 && k.cx <= k.width - 1 && k.cy >= 0 &&
-                      k.cy <= k.height - 1;
-  checkInput(centre, who + ": the depth principal point (" + std::to_string(k.cx) + ", " + std::to_string(k.cy) +
+  checkInput(principalPointInside(k.cx, k.cy, k.width, k.height), who + ": the depth principal point (" + std::to_string(k.cx) + ", " + std::to_string(k.cy) +
                          ") lies outside the image");
 }
 
@@ -52,8 +49,7 @@ std::vector<Eigen::Vector3f> DepthFrame::organisedPoints() const {
     const auto* row = depthMm.ptr<std::uint16_t>(v);
     for (int u = 0; u < depthMm.cols; ++u) {
       if (row[u] == 0) continue;
-      const float z = row[u] * 0.001f;
-      out[static_cast<std::size_t>(v) * depthMm.cols + u] = Eigen::Vector3f((u - cx) * z / fx, -(v - cy) * z / fy, -z);
+      out[static_cast<std::size_t>(v) * depthMm.cols + u] = depthPixelToPoint(u, v, row[u] * 0.001f, fx, fy, cx, cy);
     }
   }
   return out;

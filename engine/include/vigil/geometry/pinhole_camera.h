@@ -24,6 +24,15 @@ struct Intrinsics {
   static Intrinsics centred(int width, int height, double focal);
 };
 
+// Depth cameras (the hw sources and the analysis' registration share these): focal lengths
+// within 0.2–20 × the image width, and the principal point inside the image.
+bool plausibleDepthFocal(double fx, double fy, int width);
+bool principalPointInside(double cx, double cy, int width, int height);
+// A depth reading of z metres at pixel (u, v), as a point in the depth camera's Vigil frame.
+inline Eigen::Vector3f depthPixelToPoint(int u, int v, float z, float fx, float fy, float cx, float cy) {
+  return Eigen::Vector3f((u - cx) * z / fx, -(v - cy) * z / fy, -z);
+}
+
 class PinholeCamera {
  public:
   // Identity pose at the world origin with default intrinsics.
