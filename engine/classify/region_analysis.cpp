@@ -5,6 +5,7 @@
 
 #include "any_to_bgr8.h"
 #include "vigil/core/error.h"
+#include "vigil/core/parallel_tasks.h"
 
 namespace vigil {
 namespace {
@@ -140,11 +141,21 @@ RegionAnalysis analyseRegion(const LightCapture& capture, const cv::Rect& region
   // Smoothing (the costliest step) only where the item is measured: inside the rectangle. The
   // context around it feeds the item search's reduced (area-averaged) features only.
   auto solve = [&] { a.normals = PhotometricStereo(capture.lights, o).solveImages(crops, ambientCrop, a.regionInPatch()); };
-  solve();
-  if (!options.decide) return a;
+  if (!options.decide) {
+    solve();
+    return a;
+  }
+  // The item search's colour features need no normals: computed while they are solved.
+  ItemColour searchColour;
+  runTasks(2, [&](int task) {
+    if (task == 0) {
+      solve();
+    } else {
+      searchColour = itemColour(itemSearchColour(crops, ambientCrop), a.regionInPatch());
+    }
+  });
   stage(0.6, "finding the item");
-  const cv::Mat searchColour = itemSearchColour(crops, ambientCrop);
-  a.item = findItem(searchColour, a.normals, a.regionInPatch());
+  a.item = findItem(searchColour, a.normals);
   if (a.depth.used && !a.item.fallback) {
     // The item's own readings, when enough land on it: the region's median may be the wall
     // behind a thin item.
@@ -157,7 +168,7 @@ RegionAnalysis analyseRegion(const LightCapture& capture, const cv::Rect& region
       if (std::abs(itemDistance - a.depth.distanceM) > 0.05 * a.depth.distanceM) {
         useDepth(itemDistance);
         solve();
-        a.item = findItem(searchColour, a.normals, a.regionInPatch());
+        a.item = findItem(searchColour, a.normals);
       } else {
         a.metresPerPixel = itemDistance / colourFocal;
         a.depth.distanceM = itemDistance;  // within 5 % of the solve's: the light directions barely move

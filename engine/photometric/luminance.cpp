@@ -1,7 +1,9 @@
 #include "vigil/photometric/luminance.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
+#include <type_traits>
 #include <opencv2/imgproc.hpp>
 
 #include "vigil/core/error.h"
@@ -33,11 +35,51 @@ void luminanceRows(const cv::Mat& image, float scale, float sat, cv::Mat& grey) 
   }
 }
 
+// 8-bit: every channel value's weighted share and whether it saturates, from tables of 256
+// entries made with the same float operations as luminanceRows, so the result is the same to
+// the bit (no multiply per pixel; a rectangle's three images took a tenth of its analysis).
+template <int Cn>
+void luminanceRowsByte(const cv::Mat& image, float scale, float sat, cv::Mat& grey) {
+  const float wb = 0.114f, wg = 0.587f, wr = 0.299f;
+  std::array<float, 256> tb{}, tg{}, tr{}, t1{};
+  std::array<bool, 256> saturates{};
+  for (int k = 0; k < 256; ++k) {
+    const float v = static_cast<float>(k) * scale;
+    t1[k] = v;
+    tb[k] = 0.0f + v * wb;
+    tg[k] = v * wg;
+    tr[k] = v * wr;
+    saturates[k] = v >= sat;
+  }
+  for (int y = 0; y < image.rows; ++y) {
+    const std::uint8_t* __restrict p = image.ptr<std::uint8_t>(y);
+    float* __restrict g = grey.ptr<float>(y);
+    for (int x = 0; x < image.cols; ++x) {
+      const std::uint8_t* q = p + Cn * x;
+      if constexpr (Cn == 1) {
+        g[x] = saturates[q[0]] ? 1.0f : t1[q[0]];
+      } else {
+        // A channel saturates when the brightest one does (the tables grow with the value).
+        const std::uint8_t top = std::max(std::max(q[0], q[1]), q[2]);
+        g[x] = saturates[top] ? 1.0f : (tb[q[0]] + tg[q[1]]) + tr[q[2]];
+      }
+    }
+  }
+}
+
 template <typename T>
 cv::Mat luminanceOnePass(const cv::Mat& image, double saturationLevel, double fullScale) {
   const float scale = static_cast<float>(1.0 / fullScale);
   const float sat = static_cast<float>(saturationLevel);
   cv::Mat grey(image.size(), CV_32F);
+  if constexpr (std::is_same_v<T, std::uint8_t>) {
+    switch (image.channels()) {
+      case 1: luminanceRowsByte<1>(image, scale, sat, grey); break;
+      case 3: luminanceRowsByte<3>(image, scale, sat, grey); break;
+      default: luminanceRowsByte<4>(image, scale, sat, grey); break;
+    }
+    return grey;
+  }
   switch (image.channels()) {
     case 1: luminanceRows<T, 1>(image, scale, sat, grey); break;
     case 3: luminanceRows<T, 3>(image, scale, sat, grey); break;

@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vigil/core/error.h"
+#include "vigil/core/parallel_tasks.h"
 #include "vigil/photometric/luminance.h"
 
 namespace vigil {
@@ -143,37 +144,47 @@ NormalMap PhotometricStereo::solveImages(const std::vector<cv::Mat>& images, con
              std::to_string(images.size()) + " images for " + std::to_string(lights_.size()) +
                  " lights: give one image per light");
   checkSameSize(images, ambient);
-  const double sigma = options_.smoothSigma;
-  const cv::Rect region = smoothRegion & cv::Rect(0, 0, images[0].cols, images[0].rows);
-  auto prepare = [&](const cv::Mat& im) {
-    cv::Mat f = toLuminance(im, options_.saturationLevel);
-    if (sigma > 0.0 && !region.empty()) {
-      // Saturated pixels stay saturated (1.0) after smoothing: smooth, then put them back.
-      // The filter reads `radius` pixels around the rectangle, so the smoothed values match
-      // the whole-image filter there (to rounding). Those pixels go to it inside a matrix of
-      // their own (the rectangle grown by the radius, clipped to the image), not as an ROI's
-      // outside: OpenCV 4.6's float bilateral filter sizes its weight table from the value
-      // range of the matrix it is given and read past the table (freed memory: valgrind, and
-      // features that changed from run to run) where the pixels around an ROI lay outside it.
-      const int radius = static_cast<int>(std::ceil(2.0 * sigma));
-      const cv::Rect whole(0, 0, f.cols, f.rows);
-      const cv::Rect grown =
-          cv::Rect(region.x - radius, region.y - radius, region.width + 2 * radius, region.height + 2 * radius) & whole;
-      const cv::Mat around = grown == whole ? f : f(grown).clone();
-      cv::Mat smooth;
-      cv::bilateralFilter(around, smooth, 2 * radius + 1, options_.smoothRange, sigma, cv::BORDER_REPLICATE);
-      cv::Mat part = f(region);
-      const cv::Mat saturated = part >= static_cast<float>(options_.saturationLevel);
-      cv::Mat inner = smooth(region - grown.tl());
-      inner.setTo(1.0f, saturated);
-      inner.copyTo(part);
+  // The images are independent: prepared at once (each one's smoothing is too small for
+  // OpenCV to split it across threads). The ambient image is the last task.
+  std::vector<cv::Mat> frames(images.size());
+  cv::Mat amb;
+  const int tasks = static_cast<int>(images.size()) + (ambient.empty() ? 0 : 1);
+  runTasks(tasks, [&](int k) {
+    if (k < static_cast<int>(images.size())) {
+      frames[static_cast<size_t>(k)] = prepareImage(images[static_cast<size_t>(k)], smoothRegion);
+    } else {
+      amb = prepareImage(ambient, smoothRegion);
     }
-    return f;
-  };
-  std::vector<cv::Mat> frames;
-  for (const cv::Mat& im : images) frames.push_back(prepare(im));
-  const cv::Mat amb = ambient.empty() ? cv::Mat() : prepare(ambient);
+  });
   return solve(frames, amb);
+}
+
+cv::Mat PhotometricStereo::prepareImage(const cv::Mat& image, const cv::Rect& smoothRegion) const {
+  cv::Mat f = toLuminance(image, options_.saturationLevel);
+  const double sigma = options_.smoothSigma;
+  const cv::Rect region = smoothRegion & cv::Rect(0, 0, f.cols, f.rows);
+  if (sigma > 0.0 && !region.empty()) {
+    // Saturated pixels stay saturated (1.0) after smoothing: smooth, then put them back.
+    // The filter reads `radius` pixels around the rectangle, so the smoothed values match
+    // the whole-image filter there (to rounding). Those pixels go to it inside a matrix of
+    // their own (the rectangle grown by the radius, clipped to the image), not as an ROI's
+    // outside: OpenCV 4.6's float bilateral filter sizes its weight table from the value
+    // range of the matrix it is given and read past the table (freed memory: valgrind, and
+    // features that changed from run to run) where the pixels around an ROI lay outside it.
+    const int radius = static_cast<int>(std::ceil(2.0 * sigma));
+    const cv::Rect whole(0, 0, f.cols, f.rows);
+    const cv::Rect grown =
+        cv::Rect(region.x - radius, region.y - radius, region.width + 2 * radius, region.height + 2 * radius) & whole;
+    const cv::Mat around = grown == whole ? f : f(grown).clone();
+    cv::Mat smooth;
+    cv::bilateralFilter(around, smooth, 2 * radius + 1, options_.smoothRange, sigma, cv::BORDER_REPLICATE);
+    cv::Mat part = f(region);
+    const cv::Mat saturated = part >= static_cast<float>(options_.saturationLevel);
+    cv::Mat inner = smooth(region - grown.tl());
+    inner.setTo(1.0f, saturated);
+    inner.copyTo(part);
+  }
+  return f;
 }
 
 NormalMap PhotometricStereo::solve(const std::vector<cv::Mat>& frames, const cv::Mat& ambient) const {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "vigil/core/error.h"
+#include "vigil/core/parallel_tasks.h"
 
 namespace vigil {
 namespace {
@@ -91,10 +92,10 @@ double spreadOfByteChannel(const cv::Mat& colour8, int channel, const cv::Mat& p
   return std::max(1.4826 * dev[i].first, 0.02);
 }
 
-// Features per pixel of the patch: colour (BGR of `colour`), texture, albedo relative to the
-// patch's typical albedo, and validity (shadowed or dark pixels are 0), each divided by its
-// spread.
-std::vector<cv::Mat> featurePlanes(const cv::Mat& colour, const NormalMap& normals) {
+// The colour features per pixel of the patch: colour (BGR of `colour`) and texture, each
+// divided by its spread. They need no normals: a caller computes them while the normals are
+// solved.
+std::vector<cv::Mat> colourPlanes(const cv::Mat& colour) {
   std::vector<cv::Mat> planes;
   cv::Mat c;
   colour.convertTo(c, CV_32FC3, 1.0 / 255.0);
@@ -108,22 +109,45 @@ std::vector<cv::Mat> featurePlanes(const cv::Mat& colour, const NormalMap& norma
   cv::blur(grey, smooth, cv::Size(3, 3));
   cv::absdiff(grey, smooth, detail);
   planes.push_back(detail);
+  for (int k = 0; k < 3; ++k) planes[k] /= spreadOfByteChannel(colour, k, planes[k]);
+  planes[3] /= std::max(spread(planes[3]), kTextureSpreadFloor);
+  return planes;
+}
+
+// The features the normals give: albedo relative to the patch's typical albedo (divided by
+// its spread) and validity (shadowed or dark pixels are 0).
+std::vector<cv::Mat> normalPlanes(const NormalMap& normals) {
   cv::Mat albedo = normals.albedo.clone();
   double hi = 0.0;
   cv::minMaxLoc(albedo, nullptr, &hi);
   if (hi > 0.0) albedo /= hi;
-  planes.push_back(albedo);
+  albedo /= spread(albedo);  // continuous values
   // Pixels in one light's attached shadow carry the item (a prism's facet turned away from a
   // light, a cylinder's edges): they count as valid, as the solver completed them.
+  // Validity is binary: its "spread" is meaningless, it weighs as one unit of contrast.
   cv::Mat valid;
   const cv::Mat covered = normals.completed.empty() ? normals.mask : (normals.mask | normals.completed);
   covered.convertTo(valid, CV_32F, 1.0 / 255.0);
-  planes.push_back(valid);
-  // Validity is binary: its "spread" is meaningless, it weighs as one unit of contrast.
-  for (int k = 0; k < 3; ++k) planes[k] /= spreadOfByteChannel(colour, k, planes[k]);
-  planes[3] /= std::max(spread(planes[3]), kTextureSpreadFloor);
-  planes[4] /= spread(planes[4]);  // albedo: continuous values
-  return planes;
+  return {albedo, valid};
+}
+
+// The size of the reduced image the bar search runs on, and its scale.
+double searchScale(const cv::Rect& roi) {
+  return std::min(1.0, kSmallSize / static_cast<double>(std::max(roi.width, roi.height)));
+}
+
+cv::Size searchSize(const cv::Size& patch, double scale) {
+  return {std::max(1, cvRound(patch.width * scale)), std::max(1, cvRound(patch.height * scale))};
+}
+
+std::vector<cv::Mat> reduced(const std::vector<cv::Mat>& full, const cv::Size& small) {
+  std::vector<cv::Mat> out;
+  for (const cv::Mat& p : full) {
+    cv::Mat r;
+    cv::resize(p, r, small, 0, 0, cv::INTER_AREA);
+    out.push_back(r);
+  }
+  return out;
 }
 
 // Chord half-length of a line through the centre of a box of half sizes (hx, hy) at angle θ
@@ -159,12 +183,13 @@ class BarSearch {
     n_ = planes.f.size();
   }
 
-  Bar search() {
-    Bar best;
-    for (double a = -90.0; a < 90.0; a += kAngleStep) consider(a, best);
-    const double coarse = best.angleDeg;
-    for (double d : {-3.0, -2.0, -1.0, 1.0, 2.0, 3.0}) consider(coarse + d, best);
-    return best;
+  Bar search() const {
+    std::vector<double> coarse;
+    for (double a = -90.0; a < 90.0; a += kAngleStep) coarse.push_back(a);
+    const Bar best = bestOf(coarse, Bar());
+    std::vector<double> fine;
+    for (double d : {-3.0, -2.0, -1.0, 1.0, 2.0, 3.0}) fine.push_back(best.angleDeg + d);
+    return bestOf(fine, best);
   }
 
  private:
@@ -174,18 +199,35 @@ class BarSearch {
     std::array<double, kMaxPlanes> s{}, q{};
   };
 
+  // One angle's rotated window and its integral images.
+  struct Window {
+    cv::Rect rect;  // in the rotated square
+    cv::Mat warped, sum, sq;
+  };
+
+  // The best band over `angles`, better than `best`: each angle is scored on its own (at once,
+  // in parallel), then taken in order, so the choice is one pass's (the first of equal scores).
+  Bar bestOf(const std::vector<double>& angles, Bar best) const {
+    std::vector<Bar> perAngle(angles.size());
+    const int n = static_cast<int>(angles.size());
+    runTasks(n, [&](int i) { perAngle[static_cast<size_t>(i)] = bestAt(angles[static_cast<size_t>(i)]); });
+    for (Bar& b : perAngle)
+      if (b.score > best.score) best = std::move(b);
+    return best;
+  }
+
   // Sums over [x0, x1) × [y0, y1) of the rotated square (clamped to it), read from the
   // integral images of the window that was warped.
-  Sums box(int x0, int x1, int y0, int y1) const {
+  Sums box(const Window& w, int x0, int x1, int y0, int y1) const {
     Sums r;
-    x0 = std::clamp(x0, 0, side_) - win_.x, x1 = std::clamp(x1, 0, side_) - win_.x;
-    y0 = std::clamp(y0, 0, side_) - win_.y, y1 = std::clamp(y1, 0, side_) - win_.y;
+    x0 = std::clamp(x0, 0, side_) - w.rect.x, x1 = std::clamp(x1, 0, side_) - w.rect.x;
+    y0 = std::clamp(y0, 0, side_) - w.rect.y, y1 = std::clamp(y1, 0, side_) - w.rect.y;
     if (x1 <= x0 || y1 <= y0) return r;
     const int cn = static_cast<int>(n_) + 1;
-    const double* s0 = sum_.ptr<double>(y0);
-    const double* s1 = sum_.ptr<double>(y1);
-    const double* q0 = sq_.ptr<double>(y0);
-    const double* q1 = sq_.ptr<double>(y1);
+    const double* s0 = w.sum.ptr<double>(y0);
+    const double* s1 = w.sum.ptr<double>(y1);
+    const double* q0 = w.sq.ptr<double>(y0);
+    const double* q1 = w.sq.ptr<double>(y1);
     auto at = [&](const double* a, const double* b, int k) {
       return b[x1 * cn + k] - a[x1 * cn + k] - b[x0 * cn + k] + a[x0 * cn + k];
     };
@@ -195,7 +237,10 @@ class BarSearch {
     return r;
   }
 
-  void consider(double angleDeg, Bar& best) {
+  // The best band at one angle (score -1: none).
+  Bar bestAt(double angleDeg) const {
+    Bar best;
+    Window w;
     // The item's bounding box is the rectangle less its margin (10–25 % a side): its chord
     // along the axis bounds the band's length; the middle 70 % of it is scored, away from
     // handles and hands at the ends.
@@ -219,24 +264,24 @@ class BarSearch {
     const int reach = shiftRange + maxHw + gap + std::max(2, maxHw / 2 + 1);
     const int wx0 = std::clamp(c - reach, 0, side_), wx1 = std::clamp(c + reach, 0, side_);
     const int wy0 = std::clamp(y0, 0, side_), wy1 = std::clamp(y1, 0, side_);
-    if (wx1 <= wx0 || wy1 <= wy0) return;
-    win_ = cv::Rect(wx0, wy0, wx1 - wx0, wy1 - wy0);
+    if (wx1 <= wx0 || wy1 <= wy0) return best;
+    w.rect = cv::Rect(wx0, wy0, wx1 - wx0, wy1 - wy0);
     cv::Mat map = rotationMap(angleDeg, centre_, side_);
     // Destination (u, v) of the window is (u + wx0, v + wy0) of the square.
     map.at<double>(0, 2) += map.at<double>(0, 0) * wx0 + map.at<double>(0, 1) * wy0;
     map.at<double>(1, 2) += map.at<double>(1, 0) * wx0 + map.at<double>(1, 1) * wy0;
-    cv::warpAffine(merged_, warped_, map, win_.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+    cv::warpAffine(merged_, w.warped, map, w.rect.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
                    cv::BORDER_CONSTANT, 0.0);
-    cv::integral(warped_, sum_, sq_, CV_64F, CV_64F);
+    cv::integral(w.warped, w.sum, w.sq, CV_64F, CV_64F);
 
     const size_t n = n_;
     for (int shift = -shiftRange; shift <= shiftRange; ++shift) {
       for (int hw = 1; hw <= maxHw; ++hw) {
         const int bx0 = c + shift - hw, bx1 = c + shift + hw;
         const int strip = std::max(2, hw / 2 + 1);
-        const Sums in = box(bx0, bx1, y0, y1);
-        const Sums l = box(bx0 - gap - strip, bx0 - gap, y0, y1);
-        const Sums r = box(bx1 + gap, bx1 + gap + strip, y0, y1);
+        const Sums in = box(w, bx0, bx1, y0, y1);
+        const Sums l = box(w, bx0 - gap - strip, bx0 - gap, y0, y1);
+        const Sums r = box(w, bx1 + gap, bx1 + gap + strip, y0, y1);
         const double area = (bx1 - bx0) * double(y1 - y0), stripArea = strip * double(y1 - y0);
         if (in.cov < 0.9 * area || l.cov < 0.5 * stripArea || r.cov < 0.5 * stripArea) continue;
         // Contrast with the weaker side over the band's own spread. Only colour and texture are
@@ -265,6 +310,7 @@ class BarSearch {
         }
       }
     }
+    return best;
   }
 
   cv::Rect2d roi_;
@@ -272,8 +318,6 @@ class BarSearch {
   cv::Point2d centre_;
   cv::Mat merged_;  // CV_32FC(1 + planes): coverage, then the features
   size_t n_ = 0;
-  cv::Rect win_;
-  cv::Mat warped_, sum_, sq_;
 };
 
 // The connected component of mask with the most pixels near `centre`.
@@ -393,25 +437,41 @@ SliceExtent sliceExtent(const cv::Mat& mask, const cv::Point2d& centre, double t
 
 }  // namespace
 
-ItemRegion findItem(const cv::Mat& colour, const NormalMap& normals, const cv::Rect& roi) {
+ItemColour itemColour(const cv::Mat& colour, const cv::Rect& roi) {
   checkInput(!colour.empty() && colour.type() == CV_8UC3, "item search needs an 8-bit BGR patch");
-  checkInput(normals.mask.size() == colour.size(), "normal map and colour patch differ in size");
   const cv::Rect patch(0, 0, colour.cols, colour.rows);
   checkInput(roi.width >= 8 && roi.height >= 8 && (roi & patch) == roi,
              "the rectangle must lie inside the patch and be at least 8×8");
+  ItemColour c;
+  c.colour = colour;
+  c.roi = roi;
+  c.planes = colourPlanes(colour);
+  c.reduced = reduced(c.planes, searchSize(colour.size(), searchScale(roi)));
+  return c;
+}
+
+ItemRegion findItem(const cv::Mat& colour, const NormalMap& normals, const cv::Rect& roi) {
+  return findItem(itemColour(colour, roi), normals);
+}
+
+ItemRegion findItem(const ItemColour& found, const NormalMap& normals) {
+  const cv::Mat& colour = found.colour;
+  const cv::Rect& roi = found.roi;
+  checkInput(!colour.empty() && found.planes.size() == kScoredPlanes,
+             "item search needs the colour features of a patch (itemColour)");
+  checkInput(normals.mask.size() == colour.size(), "normal map and colour patch differ in size");
   ItemRegion item;
   item.roi = roi;
 
-  // The bar search on the reduced features.
-  const double scale = std::min(1.0, kSmallSize / static_cast<double>(std::max(roi.width, roi.height)));
-  const cv::Size small(std::max(1, cvRound(colour.cols * scale)), std::max(1, cvRound(colour.rows * scale)));
-  const std::vector<cv::Mat> full = featurePlanes(colour, normals);
+  // The bar search on the reduced features: colour, texture, then the normals' planes.
+  const double scale = searchScale(roi);
+  const cv::Size small = searchSize(colour.size(), scale);
+  std::vector<cv::Mat> full = found.planes;
+  const std::vector<cv::Mat> fromNormals = normalPlanes(normals);
+  full.insert(full.end(), fromNormals.begin(), fromNormals.end());
   Planes planes;
-  for (const cv::Mat& p : full) {
-    cv::Mat r;
-    cv::resize(p, r, small, 0, 0, cv::INTER_AREA);
-    planes.f.push_back(r);
-  }
+  planes.f = found.reduced;
+  for (const cv::Mat& p : reduced(fromNormals, small)) planes.f.push_back(p);
   planes.coverage = cv::Mat::ones(small, CV_32F);
   const cv::Rect2d smallRoi(roi.x * scale, roi.y * scale, roi.width * scale, roi.height * scale);
   const Bar bar = BarSearch(planes, smallRoi).search();

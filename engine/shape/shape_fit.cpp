@@ -30,7 +30,7 @@ cv::Vec3d templateNormalCS(ShapeKind kind, double t, double cosTh, double sinTh,
   cv::Vec3d n(s * cosTh, s * sinTh, c);
   if (!full3d) {
     n[1] = 0.0;
-    const double len = std::hypot(n[0], n[2]);
+    const double len = std::sqrt(n[0] * n[0] + n[2] * n[2]);  // both in [-1, 1]: no overflow
     n = len > 0.0 ? n / len : cv::Vec3d(0, 0, 1);
   }
   return n;
@@ -159,17 +159,28 @@ ShapeFit fitShapes(const NormalMap& normals, const ItemRegion& item) {
   fit.tiltDeg = d3 ? 0.0 : tiltAboutAxisDeg(samples);
   const double ct = std::cos(fit.tiltDeg * M_PI / 180.0), st = std::sin(fit.tiltDeg * M_PI / 180.0);
   const bool tilted = fit.tiltDeg != 0.0;
+  // Only the cylinder's template changes along t; the prism's has one normal a side and the
+  // cuboid's one for all: those are made once, turned by the tilt once.
+  auto turned = [&](const cv::Vec3d& g0) { return cv::Vec3d(g0[0] * ct + g0[2] * st, 0.0, g0[2] * ct - g0[0] * st); };
+  const cv::Vec3d prismLeft = templateNormalCS(ShapeKind::Prism, -1.0, cosTh, sinTh, d3),
+                  prismRight = templateNormalCS(ShapeKind::Prism, 1.0, cosTh, sinTh, d3),
+                  cuboid = templateNormalCS(ShapeKind::Cuboid, 0.0, cosTh, sinTh, d3);
+  const cv::Vec3d prismLeftTurned = turned(prismLeft), prismRightTurned = turned(prismRight),
+                  cuboidTurned = turned(cuboid);
   for (const Sample& p : samples) {
     // A completed normal is the dark light's terminator (x–z plane): the dark light is the
     // perpendicular to it on the other side, pointing towards the camera.
     const cv::Vec3d& n = p.n;
     const cv::Vec3d dark = n[0] < 0.0 ? cv::Vec3d(n[2], 0.0, -n[0]) : cv::Vec3d(-n[2], 0.0, n[0]);
+    const bool right = std::clamp(p.t, -1.0, 1.0) >= 0.0;
+    const cv::Vec3d cylinder = templateNormalCS(ShapeKind::HalfCylinder, p.t, cosTh, sinTh, d3);
+    const cv::Vec3d* untiltedTemplates[3] = {&cylinder, right ? &prismRight : &prismLeft, &cuboid};
     for (int k = 0; k < 3; ++k) {
-      const cv::Vec3d g0 = templateNormalCS(kinds[k], p.t, cosTh, sinTh, d3);
+      const cv::Vec3d& g0 = *untiltedTemplates[k];
       // A template that predicts this shadow pays nothing for it.
       if (!(p.bound && g0.dot(dark) <= 0.0)) sumUntilted[k] += cv::norm(n - g0);
       if (!tilted) continue;
-      const cv::Vec3d g(g0[0] * ct + g0[2] * st, 0.0, g0[2] * ct - g0[0] * st);
+      const cv::Vec3d g = k == 0 ? turned(g0) : k == 1 ? (right ? prismRightTurned : prismLeftTurned) : cuboidTurned;
       if (!(p.bound && g.dot(dark) <= 0.0)) sum[k] += cv::norm(n - g);
     }
   }

@@ -104,6 +104,10 @@ class PhotometricStereo {
   // around it pays the smoothing for the rectangle alone.
   NormalMap solveImages(const std::vector<cv::Mat>& images, const cv::Mat& ambient,
                         const cv::Rect& smoothRegion) const;
+  // One image as solveImages prepares it: its luminance (toLuminance), smoothed inside
+  // smoothRegion. For a caller that prepares its frames alongside other work and then calls
+  // solve(); the images of one set are independent, and solveImages prepares them in parallel.
+  cv::Mat prepareImage(const cv::Mat& image, const cv::Rect& smoothRegion) const;
 
  private:
   void checkFrames(const std::vector<cv::Mat>& frames, const cv::Mat& ambient) const;

@@ -6,6 +6,7 @@
 // mostly in shadow excluded), keeps the band's pixels that resemble the bar more than either
 // side, and trims the ends (hands, handles) to the slices as wide as the bar.
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "vigil/photometric/normal_map.h"
 
@@ -28,5 +29,18 @@ struct ItemRegion {
 // around it; normals: the same patch's normal map. Throws InputError on an empty or outside
 // roi.
 ItemRegion findItem(const cv::Mat& colour, const NormalMap& normals, const cv::Rect& roi);
+
+// The same in two steps: what the search takes from the colour alone (its colour and texture
+// features, full size and reduced), which needs no normals and so can be computed while they
+// are solved; then the search with the normals. findItem(colour, normals, roi) is
+// findItem(itemColour(colour, roi), normals).
+struct ItemColour {
+  cv::Mat colour;                  // the patch (shared, not copied)
+  cv::Rect roi;
+  std::vector<cv::Mat> planes;     // CV_32F B, G, R, texture, each over its spread
+  std::vector<cv::Mat> reduced;    // the same on the search's reduced grid
+};
+ItemColour itemColour(const cv::Mat& colour, const cv::Rect& roi);
+ItemRegion findItem(const ItemColour& colour, const NormalMap& normals);
 
 }  // namespace vigil

@@ -239,6 +239,37 @@ TEST(Photometric, SixteenBitAndColourInputsMatchGrey) {
   EXPECT_EQ(toLuminance(red).at<float>(24, 32), 1.0f);
 }
 
+// The 8-bit luminance (tables per channel value) is the per-pixel formula to the bit: grey,
+// BGR and BGRA, every byte value, below and at the saturation level.
+TEST(Photometric, ByteLuminanceIsThePixelFormula) {
+  cv::RNG rng(17);
+  for (int channels : {1, 3, 4}) {
+    cv::Mat image(37, 41, CV_8UC(channels));
+    rng.fill(image, cv::RNG::UNIFORM, 0, 256);
+    for (int k = 0; k < 256; ++k) image.ptr<std::uint8_t>(0)[k % (41 * channels)] = static_cast<std::uint8_t>(k);
+    for (double sat : {0.98, 0.5}) {
+      const cv::Mat grey = toLuminance(image, sat);
+      ASSERT_EQ(grey.type(), CV_32F);
+      const float scale = static_cast<float>(1.0 / 255.0), level = static_cast<float>(sat);
+      for (int y = 0; y < image.rows; ++y) {
+        for (int x = 0; x < image.cols; ++x) {
+          const std::uint8_t* q = image.ptr<std::uint8_t>(y) + channels * x;
+          float expected = 0.0f;
+          if (channels == 1) {
+            const float v = q[0] * scale;
+            expected = v >= level ? 1.0f : v;
+          } else {
+            const float b = q[0] * scale, g = q[1] * scale, r = q[2] * scale;
+            const float v = ((0.0f + b * 0.114f) + g * 0.587f) + r * 0.299f;
+            expected = std::max(std::max(b, g), r) >= level ? 1.0f : v;
+          }
+          ASSERT_EQ(grey.at<float>(y, x), expected) << channels << " channels at " << x << "," << y;
+        }
+      }
+    }
+  }
+}
+
 template <typename F>
 std::string inputErrorOf(F&& f) {
   try {
