@@ -140,13 +140,14 @@ cv::Size searchSize(const cv::Size& patch, double scale) {
   return {std::max(1, cvRound(patch.width * scale)), std::max(1, cvRound(patch.height * scale))};
 }
 
+// The planes area-averaged to the search's grid, in one pass (as one multi-channel image: the
+// same sums per channel as a resize of each plane, a third of the time).
 std::vector<cv::Mat> reduced(const std::vector<cv::Mat>& full, const cv::Size& small) {
+  cv::Mat merged, r;
+  cv::merge(full, merged);
+  cv::resize(merged, r, small, 0, 0, cv::INTER_AREA);
   std::vector<cv::Mat> out;
-  for (const cv::Mat& p : full) {
-    cv::Mat r;
-    cv::resize(p, r, small, 0, 0, cv::INTER_AREA);
-    out.push_back(r);
-  }
+  cv::split(r, out);
   return out;
 }
 
@@ -369,8 +370,9 @@ SliceExtent sliceExtent(const cv::Mat& mask, const cv::Point2d& centre, double t
   std::vector<double> lo(2 * reach + 1, 1e300), hi(2 * reach + 1, -1e300);
   std::vector<cv::Point> pts;
   std::vector<int> bins;
-  for (int y = 0; y < mask.rows; ++y)
-    for (int x = 0; x < mask.cols; ++x)
+  const cv::Rect bounds = cv::boundingRect(mask);  // the mask's pixels, in the same order
+  for (int y = bounds.y; y < bounds.br().y; ++y)
+    for (int x = bounds.x; x < bounds.br().x; ++x)
       if (mask.at<std::uint8_t>(y, x)) {
         const cv::Point2d d(x - centre.x, y - centre.y);
         const int b = std::clamp(static_cast<int>(std::lround(d.dot(along))), -reach, reach) + reach;
@@ -460,6 +462,7 @@ ItemRegion findItem(const ItemColour& found, const NormalMap& normals) {
   checkInput(!colour.empty() && found.planes.size() == kScoredPlanes,
              "item search needs the colour features of a patch (itemColour)");
   checkInput(normals.mask.size() == colour.size(), "normal map and colour patch differ in size");
+  const cv::Rect patch(0, 0, colour.cols, colour.rows);
   ItemRegion item;
   item.roi = roi;
 
@@ -502,10 +505,16 @@ ItemRegion findItem(const ItemColour& found, const NormalMap& normals) {
         if (di < dl && di < dr) fg.at<std::uint8_t>(y, x) = 255;
       }
     }
-    cv::morphologyEx(fg, fg, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
-    cv::morphologyEx(fg, fg, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {5, 5}));
-    const cv::Point2d barCentre = roiCentre + across * cross;
-    if (cv::countNonZero(fg) > 0) fg = centralComponent(fg, barCentre, std::hypot(roi.width, roi.height));
+    // The band's pixels lie inside the rectangle, and the opening and closing reach at most 3 px
+    // beyond what they are given: they and the component search run on the rectangle grown by
+    // 4 px, with the same result as on the whole patch.
+    const cv::Rect work = cv::Rect(roi.x - 4, roi.y - 4, roi.width + 8, roi.height + 8) & patch;
+    cv::Mat band = fg(work).clone();
+    cv::morphologyEx(band, band, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
+    cv::morphologyEx(band, band, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {5, 5}));
+    const cv::Point2d barCentre = roiCentre + across * cross - cv::Point2d(work.tl());
+    if (cv::countNonZero(band) > 0) band = centralComponent(band, barCentre, std::hypot(roi.width, roi.height));
+    band.copyTo(fg(work));
     item.axisAngleDeg = bar.angleDeg;
   }
   const double roiArea = roi.area();
