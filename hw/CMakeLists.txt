@@ -2,7 +2,7 @@
 # widgets; libusb lives only here. Qt-free, so vigil-cli needs no display.
 
 vigil_add_library(vigil_hw_sim
-  SOURCES sim/primitives.cpp sim/material.cpp sim/scene.cpp sim/renderer.cpp sim/sim_scene.cpp
+  SOURCES sim/primitives.cpp sim/material.cpp sim/scene.cpp sim/renderer.cpp sim/sim_scene.cpp sim/sim_people.cpp
           sim/sim_furniture.cpp
           sim/render_set.cpp sim/lab_cases.cpp sim/kinect_model.cpp
   PUBLIC_DEPS vigil_engine nlohmann_json::nlohmann_json opencv_core

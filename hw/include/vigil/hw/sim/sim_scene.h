@@ -115,7 +115,7 @@ bool onYellowBand(const Eigen::Vector3d& foot);
 // Station: every visit of a walking person to the yellow band over frames k = 0 ..
 // floor(seconds * fps) exposed at t = k / fps, in order of entry; empty for other scenes.
 // Walkers 0 and 1 step onto the band near the camera every 24 s from t = 22 s and 34 s on
-// (sim_scene.cpp); the others never do.
+// (sim_people.cpp); the others never do.
 // Station: the yellow band (widened by `margin` m on both long sides) as seen by the
 // camera, from 1 m in front of it to its far end: four image points (pixels, convex, not
 // clipped to the image). Empty for other scenes.
