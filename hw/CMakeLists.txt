@@ -15,7 +15,7 @@ vigil_add_library(vigil_hw_usb
   PUBLIC_DEPS vigil_engine_core Threads::Threads)
 
 vigil_add_library(vigil_hw_devices
-  SOURCES sim/sim_station.cpp
+  SOURCES sim/sim_station.cpp sim/sim_clock.cpp
           capture/capture_sequence.cpp capture/frame_check.cpp capture/timing_calibration.cpp
           capture/light_watchdog.cpp capture/emergency_off.cpp
           camera/frame_source.cpp camera/opencv_source.cpp camera/folder_source.cpp

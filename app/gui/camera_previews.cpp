@@ -8,8 +8,11 @@
 
 namespace vigil::gui {
 
-CameraPreviews::CameraPreviews(const hw::StationConfig& station, QObject* parent)
-    : QObject(parent), cameras_(station.cameras), rigs_(station.cameras.size()) {}
+CameraPreviews::CameraPreviews(const hw::StationConfig& station, hw::RigDevices devices, QObject* parent)
+    : QObject(parent), cameras_(station.cameras), rigs_(station.cameras.size()), devices_(std::move(devices)) {
+  devices_.simDownscale = 2;  // a preview tile is 160 pixels wide
+  devices_.lights = false;
+}
 
 void CameraPreviews::start() {
   if (cameras_.size() < 2 || timer_) return;
@@ -39,10 +42,7 @@ void CameraPreviews::renderNext() {
   std::unique_ptr<hw::Rig>& rig = rigs_[static_cast<std::size_t>(index)];
   try {
     if (!rig) {
-      hw::RigDevices devices;
-      devices.simDownscale = 2;  // a preview tile is 160 pixels wide
-      devices.lights = false;
-      rig = hw::openRig(cameras_[static_cast<std::size_t>(index)], devices);
+      rig = hw::openRig(cameras_[static_cast<std::size_t>(index)], devices_);
     }
     const cv::Mat frame = rig->previewFrame(std::chrono::milliseconds(200));
     emit previewReady(index, frame.empty() ? QImage() : widgets::toQImage(frame));

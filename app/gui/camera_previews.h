@@ -26,7 +26,9 @@ class CameraPreviews : public QObject {
  public:
   static constexpr std::chrono::milliseconds kPeriod{500};
 
-  explicit CameraPreviews(const hw::StationConfig& station, QObject* parent = nullptr);
+  // `devices`: as the live rig's (a preview camera never gets lights).
+  explicit CameraPreviews(const hw::StationConfig& station, hw::RigDevices devices = {},
+                          QObject* parent = nullptr);
 
   // The live camera gets no preview (thread-safe).
   void setLiveCamera(int index) { live_.store(index); }
@@ -49,6 +51,7 @@ class CameraPreviews : public QObject {
 
   std::vector<hw::CameraConfig> cameras_;
   std::vector<std::unique_ptr<hw::Rig>> rigs_;  // per camera, opened when first needed
+  hw::RigDevices devices_;
   std::atomic<int> live_{0};
   int next_ = 0;
   QTimer* timer_ = nullptr;

@@ -92,8 +92,8 @@ LightCapture CapturedSet::lightCapture(GeometrySource used) const {
   return capture;
 }
 
-CaptureWorker::CaptureWorker(hw::StationConfig station, QObject* parent)
-    : QObject(parent), station_(std::move(station)) {
+CaptureWorker::CaptureWorker(hw::StationConfig station, hw::RigDevices devices, QObject* parent)
+    : QObject(parent), station_(std::move(station)), devices_(std::move(devices)) {
   if (station_.cameras.empty()) station_ = hw::simulatedStation({});
 }
 
@@ -122,7 +122,7 @@ void CaptureWorker::open() {
 
 bool CaptureWorker::openCurrent() {
   try {
-    rig_ = hw::openRig(liveConfig());
+    rig_ = hw::openRig(liveConfig(), devices_);
     camera_ = &rig_->camera();
     lights_ = rig_->lights();
     if (lights_) lights_->allOff();
@@ -212,7 +212,7 @@ bool CaptureWorker::openDepth() {
         throw;
       }
     }
-    depth_ = hw::openCameraDepth(c);
+    depth_ = hw::openCameraDepth(c, devices_.simClock);
     return true;
   } catch (const std::exception& e) {
     if (depthFailure_ == DepthFallback::None) depthFailure_ = DepthFallback::NoFrame;

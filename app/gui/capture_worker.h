@@ -72,8 +72,9 @@ class CaptureWorker : public QObject {
 
  public:
   // The station's cameras; the first is live at start. A station with no camera gets the
-  // built-in simulated one.
-  explicit CaptureWorker(hw::StationConfig station, QObject* parent = nullptr);
+  // built-in simulated one. `devices`: where the rigs' devices come from (tests: a stepped
+  // simulated clock, a fake USB transport).
+  explicit CaptureWorker(hw::StationConfig station, hw::RigDevices devices = {}, QObject* parent = nullptr);
   const hw::StationConfig& station() const { return station_; }
 
   ~CaptureWorker() override;
@@ -185,6 +186,7 @@ class CaptureWorker : public QObject {
   void announce(const cv::Size& size);
 
   hw::StationConfig station_;
+  hw::RigDevices devices_;
   int current_ = 0;
   std::unique_ptr<hw::Rig> rig_;
   hw::FrameSource* camera_ = nullptr;      // the rig's

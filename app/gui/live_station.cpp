@@ -7,12 +7,15 @@
 namespace vigil::gui {
 
 LiveStation::LiveStation(const hw::StationConfig& station, QObject* parent)
+    : LiveStation(station, hw::RigDevices{}, parent) {}
+
+LiveStation::LiveStation(const hw::StationConfig& station, const hw::RigDevices& devices, QObject* parent)
     : QObject(parent),
-      worker_(std::make_unique<CaptureWorker>(station)),
+      worker_(std::make_unique<CaptureWorker>(station, devices)),
       maps_(std::make_unique<LiveMapsWorker>()),
       zones_(std::make_unique<ZoneWatch>()),
       studies_(std::make_unique<FrameStudies>()),
-      previews_(std::make_unique<CameraPreviews>(worker_->station())) {
+      previews_(std::make_unique<CameraPreviews>(worker_->station(), devices)) {
   qRegisterMetaType<vigil::widgets::StationInfo>();
   qRegisterMetaType<vigil::gui::CapturedSet>();
   qRegisterMetaType<vigil::hw::CameraHealth>();

@@ -30,6 +30,8 @@ class LiveStation : public QObject {
  public:
   // The station's cameras, from its configuration; the first is live at start.
   explicit LiveStation(const hw::StationConfig& station, QObject* parent = nullptr);
+  // With the rigs' devices (tests: a stepped simulated clock, a fake USB transport).
+  LiveStation(const hw::StationConfig& station, const hw::RigDevices& devices, QObject* parent = nullptr);
   // The built-in simulated station's camera count.
   static constexpr int kCameras = 3;
   ~LiveStation() override;  // stop()

@@ -21,7 +21,9 @@ sim::SimScene buildWorld(const SimStationOptions& options) {
 }  // namespace
 
 SimStation::SimStation(const SimStationOptions& options)
-    : options_(options), world_(buildWorld(options)) {
+    : options_(options),
+      clock_(options.clock ? options.clock : std::make_shared<const SteadySimClock>()),
+      world_(buildWorld(options)) {
   checkInput(options.fps > 0.0 && options.fps <= 120.0, "frame rate must lie in (0, 120] fps");
   checkInput(!options.cameraName.empty(), "the simulated camera needs a name");
   checkInput(options.deliveryDelayFrames >= 0 && options.deliveryDelayFrames <= 60,
@@ -63,8 +65,10 @@ std::vector<bool> SimStation::lightsNow() const {
   return history_.back().states;
 }
 
+double SimStation::worldSeconds(Clock::time_point t) const { return clock_->worldSeconds(t, start_); }
+
 sim::GeometryBuffers SimStation::buffersAt(Clock::time_point t) const {
-  const double s = std::max(0.0, seconds(t - start_));
+  const double s = worldSeconds(t);
   const sim::Scene walkers = sim::buildWalkers(options_.scene, s, nullptr);
   if (walkers.size() == 0) return staticBuffers_;
   return sim::renderWithDynamic(world_.scene, staticBuffers_, walkers, world_.camera, world_.rig);
@@ -72,7 +76,7 @@ sim::GeometryBuffers SimStation::buffersAt(Clock::time_point t) const {
 
 cv::Mat SimStation::render(Clock::time_point t, std::uint64_t noiseSeed,
                            std::vector<bool>* lightsUsed) const {
-  const double s = std::max(0.0, seconds(t - start_));
+  const double s = worldSeconds(t);
   const sim::Scene walkers = sim::buildWalkers(options_.scene, s, nullptr);
   const std::vector<bool> lights = lightsAt(t);
   if (lightsUsed) *lightsUsed = lights;

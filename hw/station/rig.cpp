@@ -16,8 +16,9 @@
 namespace vigil::hw {
 namespace {
 
-SimStationOptions simOptions(const CameraConfig& c, int downscale) {
+SimStationOptions simOptions(const CameraConfig& c, int downscale, std::shared_ptr<const SimClock> clock) {
   SimStationOptions o;
+  o.clock = std::move(clock);
   o.scene.kind = sim::sceneKindFromString(c.source.sim.scene);
   o.scene.seed = c.source.sim.seed;
   o.scene.width = std::max(64, c.source.sim.width / std::max(1, downscale));
@@ -117,7 +118,7 @@ std::optional<cv::Rect> Rig::simulatedHeldItem() const {
   return r;
 }
 
-std::unique_ptr<DepthSource> openCameraDepth(const CameraConfig& camera) {
+std::unique_ptr<DepthSource> openCameraDepth(const CameraConfig& camera, std::shared_ptr<const SimClock> simClock) {
   checkInput(camera.depth.has_value(), "camera \"" + camera.name + "\" has no depth sensor in the station file");
   const DepthConfig& d = *camera.depth;
   DepthSourceSpec spec;
@@ -138,7 +139,7 @@ std::unique_ptr<DepthSource> openCameraDepth(const CameraConfig& camera) {
   if (d.kind == "sim") {
     checkInput(camera.source.kind == SourceKind::Sim && camera.source.sim.depthMount,
                "camera \"" + camera.name + "\": a simulated depth sensor needs a simulated camera hung for it (depth_mount)");
-    spec.station = std::make_shared<SimStation>(simOptions(camera, 1));
+    spec.station = std::make_shared<SimStation>(simOptions(camera, 1, std::move(simClock)));
   }
   return openDepthSource(spec);
 }
@@ -166,7 +167,7 @@ std::unique_ptr<Rig> openRig(const CameraConfig& camera, const RigDevices& devic
   rig->config_ = camera;
   try {
     if (simSource) {
-      rig->simulation_ = std::make_shared<SimStation>(simOptions(camera, devices.simDownscale));
+      rig->simulation_ = std::make_shared<SimStation>(simOptions(camera, devices.simDownscale, devices.simClock));
       rig->camera_ = std::make_unique<MonitoredCamera>(camera.name, std::make_unique<SimCamera>(rig->simulation_),
                                                        nullptr);
       if (camera.lights.kind == LightsKind::Sim && devices.lights) rig->board_ = std::make_unique<SimLights>(rig->simulation_);

@@ -1,8 +1,9 @@
 // The scene overlays of the main window: each is toggled from View > Overlays (action,
 // shortcut, overlay shown or hidden) and its state survives a restart through the settings;
 // then through the real threads on the simulated station: the zone watch learns the empty
-// platform, the walkers step onto the yellow band (from t = 22 s) and the alarm reaches the
-// window (list, status line, red zone), and the VPs and clusters come back when asked.
+// platform, the walkers step onto the yellow band (from t = 22 s: the test steps the
+// simulated world's clock there instead of waiting for it) and the alarm reaches the window
+// (list, status line, red zone), and the VPs and clusters come back when asked.
 #include "analysis_run.h"
 #include "live_station.h"
 #include "main_window.h"
@@ -19,6 +20,8 @@
 
 #include <gtest/gtest.h>
 
+#include "vigil/hw/sim/sim_clock.h"
+#include "vigil/hw/sim/sim_scene.h"
 #include "vigil/record/scene_evidence.h"
 
 #include <QAction>
@@ -28,6 +31,9 @@
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <algorithm>
+#include <atomic>
 
 namespace {
 
@@ -120,7 +126,14 @@ TEST_F(SceneOverlaysTest, OverlayStatesSurviveARestart) {
 TEST_F(SceneOverlaysTest, AZoneAlarmReachesTheWindowInASimulatedRun) {
   MainWindow window;
   window.setSavesSettingsOnClose(false);
-  vigil::gui::LiveStation station{vigil::test::simStation("station", 1, 640, 480, 15.0, 3)};  // the station scene
+  auto clock = std::make_shared<vigil::hw::SteppedSimClock>();
+  vigil::hw::RigDevices devices;
+  devices.simClock = clock;
+  vigil::gui::LiveStation station{vigil::test::simStation("station", 1, 640, 480, 15.0, 3), devices};  // the station scene
+  // The live stream's time (s since its start, without the clock's steps), from the capture thread.
+  std::atomic<double> streamSeconds{0.0};
+  QObject::connect(station.worker(), &vigil::gui::CaptureWorker::sceneFrame,
+                   [&](const cv::Mat&, double seconds) { streamSeconds.store(seconds); });
   vigil::gui::AnalysisRun analysis(station.worker());
   vigil::gui::connectWorkstation(window, station, analysis);
   SceneOverlays* o = window.sceneOverlays();
@@ -141,6 +154,15 @@ TEST_F(SceneOverlaysTest, AZoneAlarmReachesTheWindowInASimulatedRun) {
   EXPECT_EQ(o->zoneOverlay()->drawing().names, QStringList{QStringLiteral("yellow band")});
   EXPECT_EQ(o->alarmsShown(), 0u) << "no alarm while the band is empty";
   EXPECT_EQ(o->zoneStatusLabel()->text(), QStringLiteral("Zones: clear"));
+
+  // The world steps to 2 s before walker 0's first visit of the band (the simulator's truth
+  // for this scene and seed): the watch sees it walk there and step on.
+  vigil::sim::SceneOptions scene;
+  scene.kind = vigil::sim::SceneKind::Station;
+  scene.seed = 1;
+  const std::vector<vigil::sim::BandVisit> visits = vigil::sim::bandVisits(scene, 60.0, 15.0);
+  ASSERT_FALSE(visits.empty());
+  clock->step(std::max(0.0, visits.front().enter - 2.0 - (streamSeconds.load() + clock->stepped())));
 
   // Meanwhile the VPs and clusters, asked for by switching their overlays on (their thread
   // runs at idle priority: on a loaded machine it waits for a free core).

@@ -1,8 +1,9 @@
 // The simulated station as a device: frame timing slots, light switching seen only by
-// frames exposed after the switch, walking people.
+// frames exposed after the switch, walking people and the clock they walk by.
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
+#include <cmath>
 #include <thread>
 
 #include "vigil/core/error.h"
@@ -11,8 +12,10 @@
 namespace vigil::hw {
 namespace {
 
-std::shared_ptr<SimStation> station(sim::SceneKind kind = sim::SceneKind::Knife) {
+std::shared_ptr<SimStation> station(sim::SceneKind kind = sim::SceneKind::Knife,
+                                    std::shared_ptr<const SimClock> clock = nullptr) {
   SimStationOptions o;
+  o.clock = std::move(clock);
   o.scene.kind = kind;
   o.scene.width = 160;
   o.scene.height = 120;
@@ -79,6 +82,38 @@ TEST(SimStation, PeopleWalk) {
   // Deterministic in time.
   const auto a2 = s->buffersAt(s->start() + std::chrono::seconds(1));
   EXPECT_EQ(cv::countNonZero(a.objectId != a2.objectId), 0);
+}
+
+TEST(SimStation, TheWorldFollowsTheSteadyClockUnlessAClockIsGiven) {
+  auto s = station(sim::SceneKind::Station);
+  EXPECT_DOUBLE_EQ(s->worldSeconds(s->start() + std::chrono::seconds(3)), 3.0);
+  EXPECT_DOUBLE_EQ(s->worldSeconds(s->start() - std::chrono::seconds(3)), 0.0);
+}
+
+TEST(SimStation, ASteppedClockMovesThePeopleOnlyInFramesExposedAfterTheStep) {
+  auto clock = std::make_shared<SteppedSimClock>();
+  auto s = station(sim::SceneKind::Station, clock);
+  const auto atStart = s->buffersAt(s->start());
+  const auto later = s->buffersAt(s->start() + std::chrono::seconds(25));  // no step yet
+  clock->step(15.0);
+  clock->step(5.0);
+  EXPECT_DOUBLE_EQ(clock->stepped(), 20.0);
+  // Exposed before the steps: as it was.
+  EXPECT_DOUBLE_EQ(s->worldSeconds(s->start()), 0.0);
+  EXPECT_EQ(cv::countNonZero(s->buffersAt(s->start()).objectId != atStart.objectId), 0);
+  // After them: 20 s further on, people where they would have walked by then.
+  // (5 s after the start: well after the steps, however slow the machine.)
+  EXPECT_DOUBLE_EQ(s->worldSeconds(s->start() + std::chrono::seconds(5)), 25.0);
+  EXPECT_EQ(cv::countNonZero(s->buffersAt(s->start() + std::chrono::seconds(5)).objectId != later.objectId), 0);
+  EXPECT_GT(cv::countNonZero(later.objectId != atStart.objectId), 20);
+}
+
+TEST(SteppedSimClock, RefusesStepsBackOrOutOfRange) {
+  SteppedSimClock clock;
+  EXPECT_THROW(clock.step(-1.0), InputError);
+  EXPECT_THROW(clock.step(std::nan("")), InputError);
+  EXPECT_THROW(clock.step(4000.0), InputError);
+  EXPECT_DOUBLE_EQ(clock.stepped(), 0.0);
 }
 
 TEST(SimStation, TimesOutInsteadOfHanging) {

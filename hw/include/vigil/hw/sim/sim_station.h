@@ -13,6 +13,7 @@
 
 #include "vigil/hw/frame_source.h"
 #include "vigil/hw/light_controller.h"
+#include "vigil/hw/sim/sim_clock.h"
 #include "vigil/hw/sim/sim_scene.h"
 
 namespace vigil::hw {
@@ -32,6 +33,9 @@ struct SimStationOptions {
   // Station only: the camera hangs where a Kinect-class depth sensor beside it sees the
   // platform and the back wall within its 4 m (sim::mountForDepth), for a depth source.
   bool depthMount = false;
+  // Where the walking people are in a frame exposed at a given time (null: the steady
+  // clock); tests step the world forward with a SteppedSimClock.
+  std::shared_ptr<const SimClock> clock;
   SimStationOptions() {
     scene.width = 640;
     scene.height = 480;
@@ -45,6 +49,8 @@ class SimStation {
   const sim::SimScene& world() const { return world_; }
   const SimStationOptions& options() const { return options_; }
   Clock::time_point start() const { return start_; }
+  // The world's time (s since the start, on the station's SimClock) of a frame exposed at t.
+  double worldSeconds(Clock::time_point t) const;
 
   // Light switching (thread-safe). Records the time of the switch.
   void setLight(int index0, bool on);
@@ -62,6 +68,7 @@ class SimStation {
 
  private:
   SimStationOptions options_;
+  std::shared_ptr<const SimClock> clock_;
   sim::SimScene world_;
   sim::GeometryBuffers staticBuffers_;
   Clock::time_point start_;

@@ -20,6 +20,7 @@
 
 namespace vigil::hw {
 
+class SimClock;
 class SimStation;
 class UsbTransport;
 
@@ -30,6 +31,8 @@ struct RigDevices {
   int simDownscale = 1;
   // False: the camera only (previews): the lights are left to the live rig.
   bool lights = true;
+  // The simulated cameras' world time (null: the steady clock); tests step it.
+  std::shared_ptr<const SimClock> simClock;
 };
 
 // Light k (1-based) of the rig is relay relays[k-1] of the board.
@@ -93,8 +96,10 @@ class DepthSource;
 
 // The camera's depth sensor (CameraConfig::depth), opened on its own: a simulated one on a
 // simulated station of its own (the camera's scene, seed and mount). Throws InputError when
-// the camera has none or its settings are bad (kind, folder, intrinsics).
-std::unique_ptr<DepthSource> openCameraDepth(const CameraConfig& camera);
+// the camera has none or its settings are bad (kind, folder, intrinsics). `simClock`: the
+// simulated sensor's world time (null: the steady clock), as RigDevices::simClock.
+std::unique_ptr<DepthSource> openCameraDepth(const CameraConfig& camera,
+                                             std::shared_ptr<const SimClock> simClock = nullptr);
 
 // The lights of a camera as the photometric solve needs them (near lights at the
 // commissioned positions aimed at the commissioned points; distant ones by direction).
