@@ -46,17 +46,23 @@ class ShownCamera : public hw::FrameSource {
  public:
   ShownCamera(hw::FrameSource& camera, std::function<void(const hw::Frame&)> show)
       : camera_(camera), show_(std::move(show)) {}
+  // When the last frame came from the camera (before it was shown).
+  hw::Clock::time_point lastFrameAt() const { return lastFrameAt_; }
   std::string name() const override { return camera_.name(); }
   double nominalFps() const override { return camera_.nominalFps(); }
   std::optional<hw::Frame> grab(std::chrono::milliseconds timeout) override {
     std::optional<hw::Frame> frame = camera_.grab(timeout);
-    if (frame) show_(*frame);
+    if (frame) {
+      lastFrameAt_ = hw::Clock::now();
+      show_(*frame);
+    }
     return frame;
   }
 
  private:
   hw::FrameSource& camera_;
   std::function<void(const hw::Frame&)> show_;
+  hw::Clock::time_point lastFrameAt_{};
 };
 
 }  // namespace
@@ -498,6 +504,7 @@ void CaptureWorker::runSequence(quint64 id, int settleMs, const QRect& region) {
     describeRig(set);
     grabDepth(set);
     set.totalMs = result.totalMs;
+    set.lastFrameAt = shown.lastFrameAt();
     reportLights();
     emit sequenceFinished(id, set);
   } catch (const hw::CaptureError& e) {

@@ -48,6 +48,9 @@ struct CapturedSet {
   vigil::GeometrySource geometry = vigil::GeometrySource::Given;
   std::optional<vigil::FloorCamera> floor;    // calibrated with a camera height
   double totalMs = 0;
+  // When the capture worker received the sequence's last frame (the last light's), on the
+  // steady clock: where the analysis after the capture starts (tests/bench measures from it).
+  hw::Clock::time_point lastFrameAt{};
   // The camera's depth sensor's frame taken right after the light frames (none without a
   // sensor); when the sensor has one but gave none (unplugged, stopped, a bad frame), why:
   // the analysis goes on without depth and says so.

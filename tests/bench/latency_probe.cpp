@@ -8,12 +8,18 @@
 // numbers are the result; it fails only when the run itself did not happen (no analysis, no
 // maps), never on a time. VIGIL_PROBE_STATION=FILE runs it on that station file instead of
 // the built-in three cameras.
+// LatencyProbe.AnalysisAfterTheCapture (issue 13's speed number): VIGIL_PROBE_ANALYSES
+// (default 20) Illuminate & analyse runs on the default station, each timed from the moment
+// the capture worker received the last light frame to the verdict painted on screen; it
+// prints the median and p95 of that and of each stage, and the engine's share. Run only it:
+//   QT_QPA_PLATFORM=offscreen vigil_latency_probe --gtest_filter='*AnalysisAfterTheCapture'
 #include "analysis_run.h"
 #include "live_station.h"
 #include "main_window.h"
 #include "scene_overlays.h"
 #include "workstation.h"
 #include "qt_test_application.h"
+#include "vigil/classify/region_analysis.h"
 #include "vigil/hw/station/simulated_station.h"
 #include "vigil/widgets/camera_view.h"
 #include "vigil/widgets/roi_tool.h"
@@ -32,6 +38,7 @@
 #include <QToolBar>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -54,6 +61,7 @@ class TimedApplication : public QApplication {
     std::string what;
   };
   bool notify(QObject* receiver, QEvent* event) override {
+    if (logging && QThread::currentThread() == thread()) return logged(receiver, event);
     if (!recording || QThread::currentThread() != thread()) return QApplication::notify(receiver, event);
     QElapsedTimer t;
     t.start();
@@ -83,6 +91,32 @@ class TimedApplication : public QApplication {
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
   }
+  // Every outermost event the GUI thread delivers while `logging`: when, how long, what.
+  struct Logged {
+    std::chrono::steady_clock::time_point start, end;
+    double cpuMs = 0;
+    std::string what;
+  };
+  bool logged(QObject* receiver, QEvent* event) {
+    if (depth_++ > 0) {
+      const bool result = QApplication::notify(receiver, event);
+      --depth_;
+      return result;
+    }
+    Logged l;
+    l.what = std::string(receiver->metaObject()->className()) + " event " + std::to_string(event->type());
+    const double cpu0 = threadCpuMs();
+    l.start = std::chrono::steady_clock::now();
+    const bool result = QApplication::notify(receiver, event);
+    l.end = std::chrono::steady_clock::now();
+    l.cpuMs = threadCpuMs() - cpu0;
+    --depth_;
+    log.push_back(std::move(l));
+    return result;
+  }
+  bool logging = false;
+  std::vector<Logged> log;
+  int depth_ = 0;
   bool recording = false;
   double cpuOfSlow = 0, wallOfSlow = 0;
   std::map<std::string, Slow> slowest;
@@ -231,6 +265,186 @@ TEST(LatencyProbe, GuiThreadStallsWithLiveVideoMapsAndTwoAnalyses) {
   EXPECT_EQ(clickToVerdictMs.size(), 2u);
   EXPECT_GT(gapsMs.size(), static_cast<std::size_t>(seconds) * 20) << "the probe barely ran";
   EXPECT_GT(window.liveMapsShown(), 0u);
+}
+
+// The time between the engine's stage announcements in analyseRegion.
+class StageTimes : public vigil::Progress {
+ public:
+  void report(double, const std::string& step) override {
+    const auto now = std::chrono::steady_clock::now();
+    if (!current_.empty()) ms[current_] += std::chrono::duration<double, std::milli>(now - since_).count();
+    current_ = step;
+    since_ = now;
+  }
+  std::map<std::string, double> ms;
+
+ private:
+  std::string current_;
+  std::chrono::steady_clock::time_point since_;
+};
+
+double msBetween(vigil::hw::Clock::time_point a, vigil::hw::Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+TEST(LatencyProbe, AnalysisAfterTheCapture) {
+  TimedApplication& app = timedApplication();
+  vigil::test::ensureApplication();
+  const char* env = std::getenv("VIGIL_PROBE_ANALYSES");
+  const int runs = std::clamp(env ? std::atoi(env) : 20, 3, 500);
+
+  MainWindow window;
+  window.setSavesSettingsOnClose(false);
+  window.resize(1600, 1000);
+  // The default station: what `vigil` opens without a station file (three simulated
+  // platforms, commissioned from their own pictures).
+  vigil::gui::LiveStation station{vigil::hw::simulatedStation({})};
+  vigil::gui::AnalysisRun analysis(station.worker());
+  // Stamped before the window shows the result (connected before the workstation's wiring)...
+  vigil::hw::Clock::time_point resultArrived;
+  double resultArrivedCpu = 0;
+  QObject::connect(&analysis, &vigil::gui::AnalysisRun::finished, &window, [&] {
+    resultArrived = vigil::hw::Clock::now();
+    resultArrivedCpu = TimedApplication::threadCpuMs();
+  });
+  vigil::gui::connectWorkstation(window, station, analysis);
+  // ... and after (the capture handed to the solve; the widgets set, then painted).
+  vigil::hw::Clock::time_point captureArrived;
+  QObject::connect(station.worker(), &vigil::gui::CaptureWorker::sequenceFinished, &window,
+                   [&] { captureArrived = vigil::hw::Clock::now(); });
+  struct Run {
+    double toSolve, solve, solveToGui, show, paint, total;
+    double showCpu, paintCpu;  // the GUI thread's CPU time
+    vigil::hw::Clock::time_point from, to;
+  };
+  std::vector<Run> done;
+  std::vector<vigil::gui::AnalysisResult> results;
+  int failures = 0;
+  QObject::connect(&analysis, &vigil::gui::AnalysisRun::finished, &window,
+                   [&](const vigil::gui::AnalysisResult& r) {
+                     const vigil::hw::Clock::time_point shown = vigil::hw::Clock::now();
+                     const double shownCpu = TimedApplication::threadCpuMs();
+                     QCoreApplication::sendPostedEvents(nullptr, QEvent::UpdateRequest);
+                     const vigil::hw::Clock::time_point painted = vigil::hw::Clock::now();
+                     const double paintedCpu = TimedApplication::threadCpuMs();
+                     const vigil::hw::Clock::time_point last = r.capture.lastFrameAt;
+                     done.push_back({msBetween(last, captureArrived), r.solveMs,
+                                     msBetween(captureArrived, resultArrived) - r.solveMs,
+                                     msBetween(resultArrived, shown), msBetween(shown, painted),
+                                     msBetween(last, painted), shownCpu - resultArrivedCpu, paintedCpu - shownCpu,
+                                     last, painted});
+                     results.push_back(r);
+                   });
+  // A capture that fails (a light not seen in its frame on a loaded machine) is no analysis:
+  // it is counted and said, and another run takes its place (up to `runs` more).
+  QObject::connect(&analysis, &vigil::gui::AnalysisRun::failed, &window, [&](const QString& message, bool) {
+    ++failures;
+    std::printf("analysis after the capture: a run failed: %s\n", qPrintable(message));
+  });
+  QRect item;
+  QObject::connect(station.worker(), &vigil::gui::CaptureWorker::heldItemFound, &window,
+                   [&](const QRect& box) { item = box; });
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  station.start();
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return window.cameraView()->hasSignal(); }, 60000));
+  QMetaObject::invokeMethod(station.worker(), &vigil::gui::CaptureWorker::findHeldItem, Qt::QueuedConnection);
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return !item.isNull(); }, 10000));
+  ASSERT_FALSE(item.isEmpty());
+  // The demo's rectangle: the item with a fifth of its size around it.
+  const cv::Rect r = vigil::operatorRectangle(cv::Rect(item.x(), item.y(), item.width(), item.height()),
+                                              cv::Size(640, 480));
+  window.roiTool()->setRoi(QRect(r.x, r.y, r.width, r.height));
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return window.analyseAction()->isEnabled(); }, 10000));
+
+  app.log.clear();
+  app.logging = true;
+  while (static_cast<int>(done.size()) < runs && failures < runs) {
+    const std::size_t before = done.size() + static_cast<std::size_t>(failures);
+    window.analyseAction()->trigger();
+    ASSERT_TRUE(vigil::test::waitUntil(
+        [&] { return done.size() + static_cast<std::size_t>(failures) > before; }, 30000));
+    // The next one once the window is idle again (as an operator would click).
+    ASSERT_TRUE(vigil::test::waitUntil([&] { return window.analyseAction()->isEnabled(); }, 10000));
+  }
+  app.logging = false;
+  station.stop();
+  ASSERT_EQ(done.size(), static_cast<std::size_t>(runs)) << failures << " runs failed";
+  // What the GUI thread did between each run's last light frame and its verdict painted.
+  struct Spent {
+    double wall = 0, cpu = 0;
+  };
+  std::map<std::string, Spent> spent;
+  double guiBusy = 0, guiCpu = 0;
+  for (const Run& run : done)
+    for (const TimedApplication::Logged& e : app.log) {
+      const auto from = std::max(e.start, run.from), to = std::min(e.end, run.to);
+      if (to <= from) continue;
+      const double wall = msBetween(from, to), whole = msBetween(e.start, e.end);
+      const double cpu = whole > 0 ? e.cpuMs * wall / whole : 0;
+      spent[e.what].wall += wall / runs;
+      spent[e.what].cpu += cpu / runs;
+      guiBusy += wall / runs;
+      guiCpu += cpu / runs;
+    }
+
+  // The engine's stages, timed again on the same captures (outside the window's run).
+  std::map<std::string, std::vector<double>> stages;
+  int sameVerdict = 0;
+  QString treeProblem;
+  const std::shared_ptr<const vigil::ObjectClassifier> tree = vigil::gui::loadObjectTree(&treeProblem);
+  for (const vigil::gui::AnalysisResult& res : results) {
+    vigil::RegionAnalysisOptions o = res.capture.analysisOptions();
+    o.geometry = res.analysis->geometry;
+    o.metresPerPixel = res.analysis->metresPerPixel;
+    if (o.metresPerPixel > 0 && res.capture.focalPx > 0)
+      o.photometric.nearDistance = o.metresPerPixel * res.capture.focalPx;
+    o.classifier = tree.get();
+    StageTimes times;
+    const cv::Rect roi(res.roi.x(), res.roi.y(), res.roi.width(), res.roi.height());
+    const vigil::RegionAnalysis again = vigil::analyseRegion(res.capture.lightCapture(o.geometry), roi, o, times);
+    times.report(1.0, "");
+    sameVerdict += again.verdict.label == res.analysis->verdict.label ? 1 : 0;
+    for (const auto& [step, ms] : times.ms) stages[step].push_back(ms);
+  }
+
+  auto column = [&](double Run::*field) {
+    std::vector<double> v;
+    for (const Run& run : done) v.push_back(run.*field);
+    return v;
+  };
+  auto line = [&](const char* what, const std::vector<double>& v) {
+    std::printf("analysis after the capture: %-44s median %6.1f ms, p95 %6.1f ms\n", what, percentile(v, 0.5),
+                percentile(v, 0.95));
+  };
+  std::printf("analysis after the capture: %d runs on the default station (%d failed captures), region %d x %d; "
+              "verdict %s\n",
+              runs, failures, r.width, r.height, vigil::toString(results.back().analysis->verdict.label));
+  line("last light frame -> verdict painted (total)", column(&Run::total));
+  line("last light frame -> capture handed to the solve", column(&Run::toSolve));
+  line("solve (analyseRegion on the worker)", column(&Run::solve));
+  line("to the pool and back (total - solve - rest)", column(&Run::solveToGui));
+  line("result shown (widgets set)", column(&Run::show));
+  line("painted", column(&Run::paint));
+  line("result shown: the GUI thread's CPU", column(&Run::showCpu));
+  line("painted: the GUI thread's CPU", column(&Run::paintCpu));
+  std::printf("analysis after the capture: the GUI thread in that time, per run: busy %.1f ms (CPU %.1f ms) in "
+              "events:\n",
+              guiBusy, guiCpu);
+  std::vector<std::pair<std::string, Spent>> byWall(spent.begin(), spent.end());
+  std::sort(byWall.begin(), byWall.end(), [](const auto& a, const auto& b) { return a.second.wall > b.second.wall; });
+  for (std::size_t i = 0; i < byWall.size() && i < 8; ++i)
+    std::printf("analysis after the capture:   %6.1f ms (CPU %5.1f ms) %s\n", byWall[i].second.wall,
+                byWall[i].second.cpu, byWall[i].first.c_str());
+  for (const auto& [step, ms] : stages) line(("engine stage: " + step).c_str(), ms);
+  std::printf("analysis after the capture: the engine's stages timed again on the same captures "
+              "(%d of %d with the same verdict)\n",
+              sameVerdict, runs);
+  std::string load;
+  std::getline(std::ifstream("/proc/loadavg"), load);
+  std::printf("analysis after the capture: load average %s\n", load.c_str());
+  std::fflush(stdout);
+  EXPECT_EQ(sameVerdict, runs);
 }
 
 }  // namespace
