@@ -2,7 +2,7 @@
 # widgets; libusb lives only here. Qt-free, so vigil-cli needs no display.
 
 vigil_add_library(vigil_hw_sim
-  SOURCES sim/primitives.cpp sim/material.cpp sim/scene.cpp sim/renderer.cpp sim/sim_scene.cpp
+  SOURCES sim/primitives.cpp sim/material.cpp sim/scene.cpp sim/renderer.cpp sim/sim_scene.cpp sim/sim_people.cpp
           sim/sim_furniture.cpp
           sim/render_set.cpp sim/lab_cases.cpp sim/kinect_model.cpp
   PUBLIC_DEPS vigil_engine nlohmann_json::nlohmann_json opencv_core
@@ -15,7 +15,7 @@ vigil_add_library(vigil_hw_usb
   PUBLIC_DEPS vigil_engine_core Threads::Threads)
 
 vigil_add_library(vigil_hw_devices
-  SOURCES sim/sim_station.cpp
+  SOURCES sim/sim_station.cpp sim/sim_clock.cpp
           capture/capture_sequence.cpp capture/frame_check.cpp capture/timing_calibration.cpp
           capture/light_watchdog.cpp capture/emergency_off.cpp
           camera/frame_source.cpp camera/opencv_source.cpp camera/folder_source.cpp

@@ -48,6 +48,9 @@ struct CapturedSet {
   vigil::GeometrySource geometry = vigil::GeometrySource::Given;
   std::optional<vigil::FloorCamera> floor;    // calibrated with a camera height
   double totalMs = 0;
+  // When the capture worker received the sequence's last frame (the last light's), on the
+  // steady clock: where the analysis after the capture starts (tests/bench measures from it).
+  hw::Clock::time_point lastFrameAt{};
   // The camera's depth sensor's frame taken right after the light frames (none without a
   // sensor); when the sensor has one but gave none (unplugged, stopped, a bad frame), why:
   // the analysis goes on without depth and says so.
@@ -72,8 +75,9 @@ class CaptureWorker : public QObject {
 
  public:
   // The station's cameras; the first is live at start. A station with no camera gets the
-  // built-in simulated one.
-  explicit CaptureWorker(hw::StationConfig station, QObject* parent = nullptr);
+  // built-in simulated one. `devices`: where the rigs' devices come from (tests: a stepped
+  // simulated clock, a fake USB transport).
+  explicit CaptureWorker(hw::StationConfig station, hw::RigDevices devices = {}, QObject* parent = nullptr);
   const hw::StationConfig& station() const { return station_; }
 
   ~CaptureWorker() override;
@@ -185,6 +189,7 @@ class CaptureWorker : public QObject {
   void announce(const cv::Size& size);
 
   hw::StationConfig station_;
+  hw::RigDevices devices_;
   int current_ = 0;
   std::unique_ptr<hw::Rig> rig_;
   hw::FrameSource* camera_ = nullptr;      // the rig's
