@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 namespace vigil {
 
@@ -126,8 +127,9 @@ ShapeFit fitShapes(const NormalMap& normals, const ItemRegion& item) {
   samples.reserve(static_cast<size_t>(cv::countNonZero(item.mask)));
   constexpr int bins = CrossProfile::kBins;
   std::vector<std::vector<float>> binNx(bins), binNz(bins);
-  for (int y = 0; y < item.mask.rows; ++y) {
-    for (int x = 0; x < item.mask.cols; ++x) {
+  const cv::Rect bounds = item.mask.empty() ? cv::Rect() : cv::boundingRect(item.mask);  // same pixels, same order
+  for (int y = bounds.y; y < bounds.br().y; ++y) {
+    for (int x = bounds.x; x < bounds.br().x; ++x) {
       if (!item.mask.at<std::uint8_t>(y, x)) continue;
       ++itemPixels;
       const bool isMeasured = normals.mask.at<std::uint8_t>(y, x) != 0;

@@ -170,6 +170,34 @@ void BM_Classify200(benchmark::State& state) {
 }
 BENCHMARK(BM_Classify200)->Unit(benchmark::kMillisecond);
 
+// The same on every core, as vigil-cli and the workstation run it (this file's other figures
+// are on one core, for like-with-like ratios): the rectangle's images, the colour features and
+// the bar search's angles are independent pieces (engine runTasks).
+void BM_Classify200AllCores(benchmark::State& state) {
+  const ClassifyFixture& f = ClassifyFixture::get();
+  const vigil::LightCapture capture{f.set.lit, f.set.ambient, f.set.sim.rig.lights};
+  vigil::RegionAnalysisOptions options;
+  options.photometric = vigil::PhotometricOptions::policy();
+  const int threads = cv::getNumThreads();
+  cv::setNumThreads(cv::getNumberOfCPUs());
+  const vigil::RegionAnalysis oneCore = [&] {
+    cv::setNumThreads(1);
+    vigil::RegionAnalysis a = vigil::analyseRegion(capture, f.roi, options);
+    cv::setNumThreads(cv::getNumberOfCPUs());
+    return a;
+  }();
+  for (auto _ : state) {
+    const vigil::RegionAnalysis a = vigil::analyseRegion(capture, f.roi, options);
+    benchmark::DoNotOptimize(a.verdict.confidence);
+    // The pieces are taken in a fixed order: the answer is the one-core answer.
+    if (a.verdict.confidence != oneCore.verdict.confidence || a.item.pixels() != oneCore.item.pixels())
+      state.SkipWithError("the verdict on every core differs from the one on one core");
+  }
+  cv::setNumThreads(threads);
+  state.counters["cores"] = cv::getNumberOfCPUs();
+}
+BENCHMARK(BM_Classify200AllCores)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // The same without completion (the bare solver): what the policy costs.
 void BM_Classify200BareSolve(benchmark::State& state) {
   const ClassifyFixture& f = ClassifyFixture::get();
