@@ -30,7 +30,9 @@ vigil_add_library(vigil_gui
     translations.h translations.cpp
     workstation.h workstation.cpp
     zone_watch.h zone_watch.cpp
-  PUBLIC_DEPS vigil_widgets vigil_widgets_health vigil_hw vigil_engine vigil_gui_station_files vigil_app_common Qt6::Widgets
+  PUBLIC_DEPS vigil_widgets_common vigil_widgets_camera vigil_widgets_tools vigil_widgets_overlays
+              vigil_widgets_alarms vigil_widgets_analysis vigil_widgets_station vigil_widgets_health
+              vigil_widgets_cloud_scene vigil_hw vigil_engine vigil_gui_station_files vigil_app_common Qt6::Widgets
               Qt6::Concurrent)
 # The operator's 3D dock draws when the VTK view was built (widgets/depth).
 if(TARGET vigil_widgets_cloud3d)
@@ -46,7 +48,7 @@ vigil_warnings(vigil)
 
 # The French catalogue, compiled by lrelease and embedded as :/i18n/vigil_fr.qm.
 # `cmake --build . --target update_translations` refreshes the .ts from the sources of
-# vigil_gui and vigil_widgets (lupdate); fill in the French by hand afterwards.
+# vigil_gui and widgets/ (lupdate); fill in the French by hand afterwards.
 file(GLOB_RECURSE vigil_translated_sources CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/widgets/*.h ${PROJECT_SOURCE_DIR}/widgets/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/*.h ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -1,6 +1,8 @@
 #include "analysis_cloud_dock.h"
 
-#include "vigil/widgets/cloud_view_3d.h"
+#ifdef VIGIL_HAVE_CLOUD_VIEW
+#include "vigil/widgets/depth/cloud_view_3d.h"
+#endif
 
 #include <QDockWidget>
 #include <QLabel>
@@ -34,6 +36,7 @@ QString AnalysisCloudDock::sourceText() const { return source_->text(); }
 
 void AnalysisCloudDock::showResult(const AnalysisResult& result) {
   cloud_ = analysisCloud(result);
+#ifdef VIGIL_HAVE_CLOUD_VIEW
   if (view_) {
     view_->setScene(cloud_.scene);
     // As the camera sees the region, turned a little so that the needles (towards the camera)
@@ -41,12 +44,15 @@ void AnalysisCloudDock::showResult(const AnalysisResult& result) {
     view_->setViewpoint(widgets::CloudViewpoint::AlongCamera);
     view_->rotate(30.0, 20.0);
   }
+#endif
   updateText();
 }
 
 void AnalysisCloudDock::clear() {
   cloud_ = AnalysisCloud{};
+#ifdef VIGIL_HAVE_CLOUD_VIEW
   if (view_) view_->setScene(cloud_.scene);
+#endif
   updateText();
 }
 

@@ -3,10 +3,10 @@
 #include "camera_switcher.h"
 #include "status_fields.h"
 #include "vigil/record/analysis_record.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/normal_map_view.h"
-#include "vigil/widgets/roi_tool.h"
-#include "vigil/widgets/verdict_panel.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/analysis/normal_map_view.h"
+#include "vigil/widgets/tools/roi_tool.h"
+#include "vigil/widgets/analysis/verdict_panel.h"
 
 #include <QAction>
 #include <QKeySequence>

@@ -8,7 +8,7 @@
 #include "vigil/classify/region_analysis.h"
 #include "vigil/core/progress.h"
 #include "vigil/photometric/normal_map.h"
-#include "vigil/widgets/profile_chart.h"
+#include "vigil/widgets/analysis/profile_chart.h"
 
 #include <QFutureWatcher>
 #include <QMap>

@@ -10,7 +10,7 @@
 //     normals' shape is then shown by the needles alone.
 
 #include "analysis_run.h"
-#include "vigil/widgets/cloud_view_3d.h"
+#include "vigil/widgets/depth/cloud_scene.h"
 
 namespace vigil::gui {
 

@@ -1,7 +1,7 @@
 #include "camera_previews.h"
 
-#include "vigil/widgets/camera_health_table.h"
-#include "vigil/widgets/image_conversion.h"
+#include "vigil/widgets/health/camera_health_table.h"
+#include "vigil/widgets/common/image_conversion.h"
 
 #include <algorithm>
 #include <exception>

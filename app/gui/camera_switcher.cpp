@@ -3,7 +3,7 @@
 #include "analysis_controller.h"
 #include "display_name.h"
 #include "status_fields.h"
-#include "vigil/widgets/camera_strip.h"
+#include "vigil/widgets/camera/camera_strip.h"
 
 #include <QAction>
 #include <QDockWidget>

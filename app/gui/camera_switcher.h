@@ -5,7 +5,7 @@
 // reports the new one (or the station refuses). No switch is asked for while an analysis
 // runs: its frames would come from two cameras.
 
-#include "vigil/widgets/station_panel.h"
+#include "vigil/widgets/station/station_panel.h"
 
 #include <QElapsedTimer>
 #include <QImage>

@@ -5,8 +5,8 @@
 #include "vigil/hw/capture/capture_sequence.h"
 #include "vigil/hw/station/simulated_station.h"
 #include "vigil/hw/camera/camera_probe.h"
-#include "vigil/widgets/camera_health_table.h"
-#include "vigil/widgets/image_conversion.h"
+#include "vigil/widgets/health/camera_health_table.h"
+#include "vigil/widgets/common/image_conversion.h"
 
 #include <QMetaObject>
 

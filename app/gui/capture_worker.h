@@ -15,7 +15,7 @@
 #include "vigil/calib/item_distance.h"
 #include "vigil/hw/station/rig.h"
 #include "vigil/hw/station/station_config.h"
-#include "vigil/widgets/station_panel.h"
+#include "vigil/widgets/station/station_panel.h"
 #include "vigil/zones/zone.h"
 
 #include <QImage>

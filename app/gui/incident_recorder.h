@@ -8,7 +8,7 @@
 
 #include "analysis_run.h"
 #include "vigil/incidents/incident_store.h"
-#include "vigil/widgets/settings_entry.h"
+#include "vigil/widgets/common/settings_entry.h"
 
 #include <QFutureWatcher>
 #include <QObject>

@@ -1,8 +1,8 @@
 #include "live_normals_dock.h"
 
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/needle_overlay.h"
-#include "vigil/widgets/normal_map_view.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/overlays/needle_overlay.h"
+#include "vigil/widgets/analysis/normal_map_view.h"
 
 #include <QAction>
 #include <QDockWidget>

@@ -5,7 +5,7 @@
 // and shows what the maps worker sends.
 
 #include "live_maps.h"
-#include "vigil/widgets/frame_rate_meter.h"
+#include "vigil/widgets/common/frame_rate_meter.h"
 
 #include <QElapsedTimer>
 #include <QObject>

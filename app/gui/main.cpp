@@ -23,8 +23,8 @@
 #include "translations.h"
 #include "workstation.h"
 #include "vigil/core/version.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/dark_theme.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/common/dark_theme.h"
 
 #include <QApplication>
 #include <QDateTime>

@@ -2,13 +2,13 @@
 
 #include "display_name.h"
 #include "vigil/core/version.h"
-#include "vigil/widgets/camera_strip.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/light_panel.h"
-#include "vigil/widgets/normal_map_view.h"
-#include "vigil/widgets/roi_tool.h"
-#include "vigil/widgets/verdict_panel.h"
-#include "vigil/widgets/zone_alarm_list.h"
+#include "vigil/widgets/camera/camera_strip.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/station/light_panel.h"
+#include "vigil/widgets/analysis/normal_map_view.h"
+#include "vigil/widgets/tools/roi_tool.h"
+#include "vigil/widgets/analysis/verdict_panel.h"
+#include "vigil/widgets/alarms/zone_alarm_list.h"
 
 #include <QAction>
 #include <QApplication>

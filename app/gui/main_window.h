@@ -16,8 +16,8 @@
 #include "scene_overlays.h"
 #include "status_fields.h"
 #include "text_size.h"
-#include "vigil/widgets/camera_health_table.h"
-#include "vigil/widgets/station_panel.h"
+#include "vigil/widgets/health/camera_health_table.h"
+#include "vigil/widgets/station/station_panel.h"
 
 #include <QImage>
 #include <QMainWindow>

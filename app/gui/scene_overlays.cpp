@@ -1,10 +1,10 @@
 #include "scene_overlays.h"
 
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/cluster_overlay.h"
-#include "vigil/widgets/vp_overlay.h"
-#include "vigil/widgets/zone_alarm_list.h"
-#include "vigil/widgets/zone_overlay.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/overlays/cluster_overlay.h"
+#include "vigil/widgets/overlays/vp_overlay.h"
+#include "vigil/widgets/alarms/zone_alarm_list.h"
+#include "vigil/widgets/overlays/zone_overlay.h"
 
 #include <QAction>
 #include <QApplication>

@@ -1,7 +1,7 @@
 #include "screenshot_run.h"
 
 #include "main_window.h"
-#include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/camera/camera_view.h"
 
 #include <QCoreApplication>
 #include <QDir>

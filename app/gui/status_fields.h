@@ -4,7 +4,7 @@
 // or failed, the frame meter) and writes the frame's texts at most 4 times a second: each
 // change lays the status bar out again.
 
-#include "vigil/widgets/frame_rate_meter.h"
+#include "vigil/widgets/common/frame_rate_meter.h"
 
 #include <QElapsedTimer>
 #include <QObject>

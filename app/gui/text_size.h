@@ -5,7 +5,7 @@
 // at start, before any window exists. A change applies at once: headline type (the verdict,
 // the zone status: widgets::HeadlineLabel) and the camera's messages follow it too.
 
-#include "vigil/widgets/settings_entry.h"
+#include "vigil/widgets/common/settings_entry.h"
 
 #include <QObject>
 

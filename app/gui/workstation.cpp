@@ -5,8 +5,8 @@
 #include "live_station.h"
 #include "main_window.h"
 #include "vigil/classify/region_analysis.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/roi_tool.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/tools/roi_tool.h"
 
 #include <QMetaObject>
 #include <QStatusBar>

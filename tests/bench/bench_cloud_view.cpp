@@ -8,7 +8,7 @@
 #include <QApplication>
 #include <random>
 
-#include "vigil/widgets/cloud_view_3d.h"
+#include "vigil/widgets/depth/cloud_view_3d.h"
 
 namespace {
 

@@ -15,8 +15,8 @@
 #include "workstation.h"
 #include "qt_test_application.h"
 #include "vigil/hw/station/simulated_station.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/roi_tool.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/tools/roi_tool.h"
 
 #include <gtest/gtest.h>
 

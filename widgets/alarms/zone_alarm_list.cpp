@@ -1,10 +1,10 @@
-#include "vigil/widgets/zone_alarm_list.h"
-#include "vigil/widgets/headline_label.h"
+#include "vigil/widgets/alarms/zone_alarm_list.h"
+#include "vigil/widgets/common/headline_label.h"
 
 #include <QEvent>
 #include <QLabel>
 
-#include "vigil/widgets/shown_text.h"
+#include "vigil/widgets/common/shown_text.h"
 #include <QListWidget>
 #include <QLocale>
 #include <QVBoxLayout>

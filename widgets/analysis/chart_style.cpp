@@ -1,4 +1,4 @@
-#include "vigil/widgets/chart_style.h"
+#include "vigil/widgets/analysis/chart_style.h"
 
 #include <QAbstractAxis>
 #include <QGraphicsLayout>

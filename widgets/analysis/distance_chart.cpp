@@ -1,6 +1,6 @@
-#include "vigil/widgets/distance_chart.h"
+#include "vigil/widgets/analysis/distance_chart.h"
 
-#include "vigil/widgets/chart_style.h"
+#include "vigil/widgets/analysis/chart_style.h"
 
 #include <QBarCategoryAxis>
 #include <QBarSet>

@@ -1,6 +1,6 @@
-#include "vigil/widgets/normal_map_view.h"
+#include "vigil/widgets/analysis/normal_map_view.h"
 
-#include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/camera/camera_view.h"
 
 #include <QEvent>
 #include <QHBoxLayout>

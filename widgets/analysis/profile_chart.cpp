@@ -1,7 +1,7 @@
-#include "vigil/widgets/profile_chart.h"
+#include "vigil/widgets/analysis/profile_chart.h"
 
-#include "vigil/widgets/chart_style.h"
-#include "vigil/widgets/distance_chart.h"
+#include "vigil/widgets/analysis/chart_style.h"
+#include "vigil/widgets/analysis/distance_chart.h"
 
 #include <QChartView>
 #include <QEvent>

@@ -1,8 +1,8 @@
-#include "vigil/widgets/verdict_panel.h"
-#include "vigil/widgets/headline_label.h"
+#include "vigil/widgets/analysis/verdict_panel.h"
+#include "vigil/widgets/common/headline_label.h"
 
-#include "vigil/widgets/distance_chart.h"
-#include "vigil/widgets/verdict_wording.h"
+#include "vigil/widgets/analysis/distance_chart.h"
+#include "vigil/widgets/analysis/verdict_wording.h"
 
 #include <QAction>
 #include <QEvent>

@@ -1,6 +1,6 @@
-#include "vigil/widgets/verdict_wording.h"
+#include "vigil/widgets/analysis/verdict_wording.h"
 
-#include "vigil/widgets/distance_chart.h"
+#include "vigil/widgets/analysis/distance_chart.h"
 
 #include <QCoreApplication>
 #include <QLocale>

@@ -1,10 +1,10 @@
-#include "vigil/widgets/camera_strip.h"
+#include "vigil/widgets/camera/camera_strip.h"
 
 #include <QHBoxLayout>
 #include <QPixmap>
 #include <QToolButton>
 
-#include "vigil/widgets/shown_text.h"
+#include "vigil/widgets/common/shown_text.h"
 
 namespace vigil::widgets {
 

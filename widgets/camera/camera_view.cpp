@@ -1,6 +1,6 @@
-#include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/camera/camera_view.h"
 
-#include "vigil/widgets/camera_tool.h"
+#include "vigil/widgets/camera/camera_tool.h"
 
 #include <QEvent>
 #include <QKeyEvent>

@@ -3,8 +3,8 @@
 # collect what the technician draws; the engine checks and stores the zones.
 vigil_add_library(vigil_widgets_commissioning
   SOURCES
-    ../include/vigil/widgets/polygon_tool.h polygon_tool.cpp
-    ../include/vigil/widgets/line_tool.h line_tool.cpp
-    ../include/vigil/widgets/ruler_tool.h ruler_tool.cpp
-  PUBLIC_DEPS vigil_widgets)
+    include/vigil/widgets/commissioning/polygon_tool.h polygon_tool.cpp
+    include/vigil/widgets/commissioning/line_tool.h line_tool.cpp
+    include/vigil/widgets/commissioning/ruler_tool.h ruler_tool.cpp
+  PUBLIC_DEPS vigil_widgets_camera)
 set_target_properties(vigil_widgets_commissioning PROPERTIES AUTOMOC ON)

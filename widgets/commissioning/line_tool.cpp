@@ -1,6 +1,6 @@
-#include "vigil/widgets/line_tool.h"
+#include "vigil/widgets/commissioning/line_tool.h"
 
-#include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/camera/camera_view.h"
 
 #include <QKeyEvent>
 #include <QPainter>

@@ -1,6 +1,6 @@
-#include "vigil/widgets/polygon_tool.h"
+#include "vigil/widgets/commissioning/polygon_tool.h"
 
-#include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/camera/camera_view.h"
 
 #include <QKeyEvent>
 #include <QPainter>

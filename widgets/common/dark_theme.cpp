@@ -1,4 +1,4 @@
-#include "vigil/widgets/dark_theme.h"
+#include "vigil/widgets/common/dark_theme.h"
 
 #include <QApplication>
 #include <QStyleFactory>

@@ -1,4 +1,4 @@
-#include "vigil/widgets/false_colour.h"
+#include "vigil/widgets/common/false_colour.h"
 
 #include <algorithm>
 #include <array>

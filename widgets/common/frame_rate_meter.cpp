@@ -1,4 +1,4 @@
-#include "vigil/widgets/frame_rate_meter.h"
+#include "vigil/widgets/common/frame_rate_meter.h"
 
 namespace vigil::widgets {
 

@@ -1,4 +1,4 @@
-#include "vigil/widgets/headline_label.h"
+#include "vigil/widgets/common/headline_label.h"
 
 #include <QApplication>
 

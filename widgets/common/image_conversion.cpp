@@ -1,4 +1,4 @@
-#include "vigil/widgets/image_conversion.h"
+#include "vigil/widgets/common/image_conversion.h"
 
 #include "vigil/core/error.h"
 

@@ -1,4 +1,4 @@
-#include "vigil/widgets/shown_text.h"
+#include "vigil/widgets/common/shown_text.h"
 
 #include <QLabel>
 #include <QStringList>

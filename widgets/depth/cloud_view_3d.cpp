@@ -1,6 +1,6 @@
 // The one translation unit that includes VTK (its headers are many and Qt 5 leaks in through
 // its Qt module, which is never used here).
-#include "vigil/widgets/cloud_view_3d.h"
+#include "vigil/widgets/depth/cloud_view_3d.h"
 
 #include <vtkActor.h>
 #include <vtkArrowSource.h>

@@ -2,6 +2,6 @@
 # health line. Its own library: only it needs the devices' headers.
 vigil_add_library(vigil_widgets_health
   SOURCES
-    ../include/vigil/widgets/camera_health_table.h camera_health_table.cpp
-  PUBLIC_DEPS vigil_widgets vigil_hw_devices Qt6::Widgets)
+    include/vigil/widgets/health/camera_health_table.h camera_health_table.cpp
+  PUBLIC_DEPS vigil_hw_devices Qt6::Widgets)
 set_target_properties(vigil_widgets_health PROPERTIES AUTOMOC ON)

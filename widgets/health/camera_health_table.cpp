@@ -1,4 +1,4 @@
-#include "vigil/widgets/camera_health_table.h"
+#include "vigil/widgets/health/camera_health_table.h"
 
 #include <QDateTime>
 #include <QHeaderView>

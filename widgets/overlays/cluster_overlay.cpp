@@ -1,6 +1,6 @@
-#include "vigil/widgets/cluster_overlay.h"
+#include "vigil/widgets/overlays/cluster_overlay.h"
 
-#include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/camera/camera_view.h"
 
 #include <QLocale>
 #include <QPainter>

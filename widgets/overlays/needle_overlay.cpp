@@ -1,6 +1,6 @@
-#include "vigil/widgets/needle_overlay.h"
+#include "vigil/widgets/overlays/needle_overlay.h"
 
-#include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/camera/camera_view.h"
 
 #include <QPainter>
 #include <QPen>

@@ -1,7 +1,7 @@
-#include "vigil/widgets/zone_overlay.h"
+#include "vigil/widgets/overlays/zone_overlay.h"
 
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/shown_text.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/common/shown_text.h"
 
 #include <QPainter>
 #include <QPainterPath>

@@ -2,7 +2,7 @@
 # the app read from the incident log; they never open it themselves.
 vigil_add_library(vigil_widgets_review
   SOURCES
-    ../include/vigil/widgets/incident_filter_bar.h incident_filter_bar.cpp
-    ../include/vigil/widgets/incident_view.h incident_view.cpp
-  PUBLIC_DEPS vigil_widgets vigil_engine_incidents)
+    include/vigil/widgets/review/incident_filter_bar.h incident_filter_bar.cpp
+    include/vigil/widgets/review/incident_view.h incident_view.cpp
+  PUBLIC_DEPS vigil_widgets_analysis vigil_widgets_common vigil_engine_incidents)
 set_target_properties(vigil_widgets_review PROPERTIES AUTOMOC ON)

@@ -1,4 +1,4 @@
-#include "vigil/widgets/incident_filter_bar.h"
+#include "vigil/widgets/review/incident_filter_bar.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -8,7 +8,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 
-#include "vigil/widgets/shown_text.h"
+#include "vigil/widgets/common/shown_text.h"
 #include <QLineEdit>
 #include <QToolButton>
 

@@ -1,5 +1,5 @@
-#include "vigil/widgets/incident_view.h"
-#include "vigil/widgets/headline_label.h"
+#include "vigil/widgets/review/incident_view.h"
+#include "vigil/widgets/common/headline_label.h"
 
 #include <QEvent>
 #include <QFontDatabase>
@@ -20,9 +20,9 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
-#include "vigil/widgets/normal_map_view.h"
-#include "vigil/widgets/shown_text.h"
-#include "vigil/widgets/verdict_panel.h"
+#include "vigil/widgets/analysis/normal_map_view.h"
+#include "vigil/widgets/common/shown_text.h"
+#include "vigil/widgets/analysis/verdict_panel.h"
 
 namespace vigil::widgets {
 

@@ -1,4 +1,4 @@
-#include "vigil/widgets/light_panel.h"
+#include "vigil/widgets/station/light_panel.h"
 
 #include <QEvent>
 #include <QHBoxLayout>

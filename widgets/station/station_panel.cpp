@@ -1,10 +1,10 @@
-#include "vigil/widgets/station_panel.h"
+#include "vigil/widgets/station/station_panel.h"
 
 #include <QEvent>
 #include <QFormLayout>
 #include <QLabel>
 
-#include "vigil/widgets/shown_text.h"
+#include "vigil/widgets/common/shown_text.h"
 #include <QLocale>
 
 namespace vigil::widgets {

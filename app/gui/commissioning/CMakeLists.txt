@@ -13,7 +13,8 @@ vigil_add_library(vigil_gui_commissioning
     commissioning_demo.h commissioning_demo.cpp
     depth_tab.h depth_tab.cpp
     depth_scene.h depth_scene.cpp
-  PUBLIC_DEPS vigil_gui_station_files vigil_widgets_commissioning vigil_widgets vigil_engine Qt6::Widgets
+  PUBLIC_DEPS vigil_gui_station_files vigil_widgets_commissioning vigil_widgets_camera vigil_widgets_common
+              vigil_widgets_overlays vigil_widgets_tools vigil_widgets_cloud_scene vigil_engine Qt6::Widgets
               Qt6::Concurrent
   PRIVATE_DEPS vigil_hw)
 target_include_directories(vigil_gui_commissioning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -22,6 +23,4 @@ set_target_properties(vigil_gui_commissioning PROPERTIES AUTOMOC ON)
 if(TARGET vigil_widgets_cloud3d)
   target_link_libraries(vigil_gui_commissioning PUBLIC vigil_widgets_cloud3d)
   target_compile_definitions(vigil_gui_commissioning PRIVATE VIGIL_HAVE_CLOUD_VIEW)
-else()
-  target_include_directories(vigil_gui_commissioning PRIVATE ${PROJECT_SOURCE_DIR}/widgets/include)
 endif()

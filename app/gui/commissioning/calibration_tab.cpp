@@ -5,8 +5,8 @@
 
 #include "vigil/calib/vp_calibration.h"
 #include "vigil/core/error.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/image_conversion.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/common/image_conversion.h"
 
 #include <QButtonGroup>
 #include <QComboBox>

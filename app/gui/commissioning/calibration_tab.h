@@ -10,7 +10,7 @@
 
 #include "vigil/calib/floor_model.h"
 #include "vigil/core/vanishing_point.h"
-#include "vigil/widgets/ruler_tool.h"
+#include "vigil/widgets/commissioning/ruler_tool.h"
 
 #include <QImage>
 #include <QPointer>

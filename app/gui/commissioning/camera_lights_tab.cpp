@@ -3,8 +3,8 @@
 #include "sequence_panel.h"
 #include "station_document.h"
 
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/image_conversion.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/common/image_conversion.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>

@@ -5,8 +5,8 @@
 #include "zone_editor.h"
 #include "vigil/hw/sim/render_set.h"
 #include "vigil/zones/zone.h"
-#include "vigil/widgets/line_tool.h"
-#include "vigil/widgets/polygon_tool.h"
+#include "vigil/widgets/commissioning/line_tool.h"
+#include "vigil/widgets/commissioning/polygon_tool.h"
 
 #include <QApplication>
 #include <QListWidget>

@@ -10,7 +10,7 @@
 #include "zone_editor.h"
 #include "zones_file.h"
 
-#include "vigil/widgets/line_tool.h"
+#include "vigil/widgets/commissioning/line_tool.h"
 
 #include <QEvent>
 #include <QFileInfo>

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "vigil/planes/plane_extraction.h"
-#include "vigil/widgets/cloud_view_3d.h"
+#include "vigil/widgets/depth/cloud_scene.h"
 
 namespace vigil::gui {
 

@@ -4,7 +4,9 @@
 #include "vigil/core/error.h"
 #include "vigil/hw/depth_source.h"
 #include "vigil/hw/device_error.h"
-#include "vigil/widgets/cloud_view_3d.h"
+#ifdef VIGIL_HAVE_CLOUD_VIEW
+#include "vigil/widgets/depth/cloud_view_3d.h"
+#endif
 
 #include <QEvent>
 #include <QHBoxLayout>

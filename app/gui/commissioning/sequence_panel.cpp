@@ -1,9 +1,9 @@
 #include "sequence_panel.h"
 
 #include "vigil/core/error.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/image_conversion.h"
-#include "vigil/widgets/roi_tool.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/common/image_conversion.h"
+#include "vigil/widgets/tools/roi_tool.h"
 
 #include <QEvent>
 #include <QGridLayout>

@@ -5,10 +5,10 @@
 
 #include "vigil/core/error.h"
 #include "vigil/vp/vp_detector.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/image_conversion.h"
-#include "vigil/widgets/line_tool.h"
-#include "vigil/widgets/vp_overlay.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/common/image_conversion.h"
+#include "vigil/widgets/commissioning/line_tool.h"
+#include "vigil/widgets/overlays/vp_overlay.h"
 
 #include <QDateTime>
 #include <QDir>

@@ -1,15 +1,15 @@
 #include "zone_editor.h"
-#include "vigil/widgets/headline_label.h"
+#include "vigil/widgets/common/headline_label.h"
 
 #include "still_picture.h"
 #include "zones_file.h"
 #include "vigil/core/error.h"
 #include "vigil/segment/cluster_count.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/cluster_overlay.h"
-#include "vigil/widgets/image_conversion.h"
-#include "vigil/widgets/polygon_tool.h"
-#include "vigil/widgets/zone_overlay.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/overlays/cluster_overlay.h"
+#include "vigil/widgets/common/image_conversion.h"
+#include "vigil/widgets/commissioning/polygon_tool.h"
+#include "vigil/widgets/overlays/zone_overlay.h"
 
 #include <QAction>
 #include <QDateTime>

@@ -1,5 +1,5 @@
 #include "login_window.h"
-#include "vigil/widgets/headline_label.h"
+#include "vigil/widgets/common/headline_label.h"
 
 #include <QEvent>
 #include <QFormLayout>

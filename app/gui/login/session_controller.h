@@ -25,7 +25,7 @@
 #include "review_window.h"
 #include "user_admin_window.h"
 #include "vigil/incidents/incident_store.h"
-#include "vigil/widgets/settings_entry.h"
+#include "vigil/widgets/common/settings_entry.h"
 
 class QAction;
 class QMainWindow;

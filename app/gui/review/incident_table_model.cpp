@@ -7,7 +7,7 @@
 
 #include <exception>
 
-#include "vigil/widgets/shown_text.h"
+#include "vigil/widgets/common/shown_text.h"
 
 namespace vigil::gui {
 

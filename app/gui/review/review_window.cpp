@@ -27,7 +27,7 @@
 #include "incident_table_model.h"
 #include "report_from_store.h"
 #include "vigil/incidents/station_key.h"
-#include "vigil/widgets/incident_filter_bar.h"
+#include "vigil/widgets/review/incident_filter_bar.h"
 
 namespace vigil::gui {
 

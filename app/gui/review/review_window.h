@@ -17,7 +17,7 @@
 
 #include "vigil/incidents/change_listener.h"
 #include "vigil/incidents/incident_store.h"
-#include "vigil/widgets/incident_view.h"
+#include "vigil/widgets/review/incident_view.h"
 
 class QLabel;
 class QSocketNotifier;

@@ -15,7 +15,7 @@
 #include "vigil/hw/sim/sim_scene.h"
 #include "vigil/hw/station/simulated_station.h"
 #include "vigil/vp/vp_detector.h"
-#include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/camera/camera_view.h"
 
 #include <gtest/gtest.h>
 

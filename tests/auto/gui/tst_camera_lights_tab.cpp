@@ -11,7 +11,7 @@
 #include "../hw/usb/fake_relay_transport.h"
 #include "qt_test_application.h"
 #include "vigil/hw/station/simulated_station.h"
-#include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/camera/camera_view.h"
 
 #include <gtest/gtest.h>
 

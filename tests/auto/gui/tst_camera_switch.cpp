@@ -8,9 +8,9 @@
 #include "workstation.h"
 #include "qt_test_application.h"
 #include "sim_station_config.h"
-#include "vigil/widgets/camera_strip.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/roi_tool.h"
+#include "vigil/widgets/camera/camera_strip.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/tools/roi_tool.h"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 // shown in French is translated (no English tab title left).
 #include "calibration_tab.h"
 #include "camera_lights_tab.h"
-#include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/camera/camera_view.h"
 #include "commissioning_window.h"
 #include "sequence_panel.h"
 #include "station_document.h"

@@ -10,8 +10,8 @@
 #include "qt_test_application.h"
 #include "workstation.h"
 
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/cloud_view_3d.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/depth/cloud_view_3d.h"
 
 #include <gtest/gtest.h>
 

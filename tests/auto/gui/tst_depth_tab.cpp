@@ -16,7 +16,7 @@
 #include "qt_test_application.h"
 #include "vigil/hw/depth_source.h"
 #include "vigil/hw/sim/sim_station.h"
-#include "vigil/widgets/cloud_view_3d.h"
+#include "vigil/widgets/depth/cloud_view_3d.h"
 
 namespace {
 

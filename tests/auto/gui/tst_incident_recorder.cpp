@@ -9,7 +9,7 @@
 #include "qt_test_application.h"
 #include "vigil/hw/sim/render_set.h"
 #include "vigil/hw/sim/sim_scene.h"
-#include "vigil/widgets/verdict_panel.h"
+#include "vigil/widgets/analysis/verdict_panel.h"
 
 #include <gtest/gtest.h>
 

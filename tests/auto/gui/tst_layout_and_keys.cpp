@@ -6,8 +6,8 @@
 #include "main_window.h"
 #include "scene_overlays.h"
 #include "qt_test_application.h"
-#include "vigil/widgets/camera_strip.h"
-#include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/camera/camera_strip.h"
+#include "vigil/widgets/camera/camera_view.h"
 
 #include <gtest/gtest.h>
 

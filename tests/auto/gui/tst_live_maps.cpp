@@ -13,10 +13,10 @@
 #include "vigil/hw/sim/render_set.h"
 #include "vigil/photometric/photometric_stereo.h"
 #include "vigil/hw/sim/sim_scene.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/needle_overlay.h"
-#include "vigil/widgets/normal_map_view.h"
-#include "vigil/widgets/roi_tool.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/overlays/needle_overlay.h"
+#include "vigil/widgets/analysis/normal_map_view.h"
+#include "vigil/widgets/tools/roi_tool.h"
 
 #include <gtest/gtest.h>
 

@@ -3,13 +3,13 @@
 #include "main_window.h"
 #include "text_size.h"
 #include "qt_test_application.h"
-#include "vigil/widgets/camera_strip.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/light_panel.h"
-#include "vigil/widgets/normal_map_view.h"
-#include "vigil/widgets/roi_tool.h"
-#include "vigil/widgets/station_panel.h"
-#include "vigil/widgets/verdict_panel.h"
+#include "vigil/widgets/camera/camera_strip.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/station/light_panel.h"
+#include "vigil/widgets/analysis/normal_map_view.h"
+#include "vigil/widgets/tools/roi_tool.h"
+#include "vigil/widgets/station/station_panel.h"
+#include "vigil/widgets/analysis/verdict_panel.h"
 
 #include <gtest/gtest.h>
 

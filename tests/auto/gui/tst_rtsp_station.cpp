@@ -17,8 +17,8 @@
 #include "temp_dir.h"
 #include "workstation.h"
 #include "vigil/hw/sim/render_set.h"
-#include "vigil/widgets/camera_strip.h"
-#include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/camera/camera_strip.h"
+#include "vigil/widgets/camera/camera_view.h"
 
 namespace {
 

@@ -10,12 +10,12 @@
 #include "workstation.h"
 #include "qt_test_application.h"
 #include "sim_station_config.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/cluster_overlay.h"
-#include "vigil/widgets/needle_overlay.h"
-#include "vigil/widgets/vp_overlay.h"
-#include "vigil/widgets/zone_alarm_list.h"
-#include "vigil/widgets/zone_overlay.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/overlays/cluster_overlay.h"
+#include "vigil/widgets/overlays/needle_overlay.h"
+#include "vigil/widgets/overlays/vp_overlay.h"
+#include "vigil/widgets/alarms/zone_alarm_list.h"
+#include "vigil/widgets/overlays/zone_overlay.h"
 
 #include <gtest/gtest.h>
 

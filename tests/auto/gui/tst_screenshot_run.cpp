@@ -3,7 +3,7 @@
 #include "main_window.h"
 #include "qt_test_application.h"
 #include "screenshot_run.h"
-#include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/camera/camera_view.h"
 
 #include <gtest/gtest.h>
 

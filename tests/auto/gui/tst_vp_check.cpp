@@ -7,8 +7,8 @@
 #include "camera_tool_driver.h"
 #include "qt_test_application.h"
 #include "vigil/hw/sim/render_set.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/line_tool.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/commissioning/line_tool.h"
 
 #include <gtest/gtest.h>
 

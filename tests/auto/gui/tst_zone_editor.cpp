@@ -6,8 +6,8 @@
 
 #include "camera_tool_driver.h"
 #include "qt_test_application.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/polygon_tool.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/commissioning/polygon_tool.h"
 #include "vigil/zones/zone.h"
 
 #include <gtest/gtest.h>

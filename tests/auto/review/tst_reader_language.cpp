@@ -12,9 +12,9 @@
 #include "temp_dir.h"
 #include "vigil/hw/sim/render_set.h"
 #include "vigil/incidents/incident_store.h"
-#include "vigil/widgets/incident_view.h"
-#include "vigil/widgets/verdict_panel.h"
-#include "vigil/widgets/verdict_wording.h"
+#include "vigil/widgets/review/incident_view.h"
+#include "vigil/widgets/analysis/verdict_panel.h"
+#include "vigil/widgets/analysis/verdict_wording.h"
 
 #include <gtest/gtest.h>
 

@@ -10,7 +10,7 @@
 #include "review_window.h"
 #include "temp_dir.h"
 #include "vigil/incidents/incident_store.h"
-#include "vigil/widgets/incident_filter_bar.h"
+#include "vigil/widgets/review/incident_filter_bar.h"
 
 #include <gtest/gtest.h>
 

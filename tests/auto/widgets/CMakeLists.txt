@@ -8,23 +8,23 @@ target_link_libraries(vigil_qt_test_support PUBLIC Qt6::Widgets)
 vigil_warnings(vigil_qt_test_support)
 
 vigil_add_test(widgets image_conversion SOURCES tst_image_conversion.cpp
-               DEPS vigil_widgets vigil_engine_core vigil_qt_test_support QT)
+               DEPS vigil_widgets_common vigil_engine_core vigil_qt_test_support QT)
 vigil_add_test(widgets camera_view SOURCES tst_camera_view.cpp
-               DEPS vigil_widgets vigil_qt_test_support Qt6::Test QT)
+               DEPS vigil_widgets_camera vigil_qt_test_support Qt6::Test QT)
 vigil_add_test(widgets light_panel SOURCES tst_light_panel.cpp
-               DEPS vigil_widgets vigil_qt_test_support Qt6::Test QT)
+               DEPS vigil_widgets_station vigil_qt_test_support Qt6::Test QT)
 vigil_add_test(widgets station_panel SOURCES tst_station_panel.cpp
-               DEPS vigil_widgets vigil_qt_test_support QT)
+               DEPS vigil_widgets_station vigil_qt_test_support QT)
 vigil_add_test(widgets frame_rate_meter SOURCES tst_frame_rate_meter.cpp
-               DEPS vigil_widgets)
+               DEPS vigil_widgets_common)
 vigil_add_test(widgets headline_label SOURCES tst_headline_label.cpp
-               DEPS vigil_widgets vigil_qt_test_support QT)
+               DEPS vigil_widgets_analysis vigil_widgets_common vigil_qt_test_support QT)
 vigil_add_test(widgets dark_theme SOURCES tst_dark_theme.cpp
-               DEPS vigil_widgets vigil_qt_test_support QT)
+               DEPS vigil_widgets_common vigil_qt_test_support QT)
 vigil_add_test(widgets roi_tool SOURCES tst_roi_tool.cpp support/camera_tool_driver.h
-               DEPS vigil_widgets vigil_qt_test_support Qt6::Test QT)
+               DEPS vigil_widgets_tools vigil_qt_test_support Qt6::Test QT)
 vigil_add_test(widgets analysis_views SOURCES tst_analysis_views.cpp
-               DEPS vigil_widgets vigil_qt_test_support QT)
+               DEPS vigil_widgets_analysis vigil_qt_test_support QT)
 vigil_add_test(widgets incident_filter_bar SOURCES tst_incident_filter_bar.cpp
                DEPS vigil_widgets_review vigil_qt_test_support Qt6::Test QT)
 vigil_add_test(widgets incident_view SOURCES tst_incident_view.cpp
@@ -34,9 +34,9 @@ vigil_add_test(widgets ruler_tool SOURCES tst_ruler_tool.cpp
 vigil_add_test(widgets polygon_tool SOURCES tst_polygon_tool.cpp
                DEPS vigil_widgets_commissioning vigil_qt_test_support Qt6::Test QT)
 vigil_add_test(widgets zone_views SOURCES tst_zone_views.cpp
-               DEPS vigil_widgets vigil_qt_test_support QT)
+               DEPS vigil_widgets_overlays vigil_widgets_alarms vigil_qt_test_support QT)
 vigil_add_test(widgets camera_strip SOURCES tst_camera_strip.cpp
-               DEPS vigil_widgets vigil_qt_test_support Qt6::Test QT)
+               DEPS vigil_widgets_camera vigil_qt_test_support Qt6::Test QT)
 vigil_add_test(widgets camera_health_table SOURCES tst_camera_health_table.cpp
                DEPS vigil_widgets_health vigil_qt_test_support QT)
 

@@ -2,10 +2,10 @@
 // NormalMapView shows one panel per map of an engine NormalMap, and the VerdictPanel shows
 // the verdict in its colour, or says plainly that no classifier is built in.
 #include "qt_test_application.h"
-#include "vigil/widgets/false_colour.h"
-#include "vigil/widgets/normal_map_view.h"
-#include "vigil/widgets/profile_chart.h"
-#include "vigil/widgets/verdict_panel.h"
+#include "vigil/widgets/common/false_colour.h"
+#include "vigil/widgets/analysis/normal_map_view.h"
+#include "vigil/widgets/analysis/profile_chart.h"
+#include "vigil/widgets/analysis/verdict_panel.h"
 
 #include <gtest/gtest.h>
 

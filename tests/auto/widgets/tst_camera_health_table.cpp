@@ -2,7 +2,7 @@
 // dropped frames, last frame's age, reconnections and outages (times in the tooltip); an
 // offline camera reads "offline since 12:03:10" in red, on the tile too.
 #include "qt_test_application.h"
-#include "vigil/widgets/camera_health_table.h"
+#include "vigil/widgets/health/camera_health_table.h"
 
 #include <gtest/gtest.h>
 

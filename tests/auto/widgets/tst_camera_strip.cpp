@@ -1,7 +1,7 @@
 // CameraStrip: one tile per camera with its name, health and picture; a click selects the
 // tile and asks for its camera; a failing camera's health is shown as such.
 #include "qt_test_application.h"
-#include "vigil/widgets/camera_strip.h"
+#include "vigil/widgets/camera/camera_strip.h"
 
 #include <gtest/gtest.h>
 

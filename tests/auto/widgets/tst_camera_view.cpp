@@ -1,7 +1,7 @@
 // CameraView: the frame it is given appears aspect-fitted and centred, the letterbox is
 // dark, "No signal" shows without a frame, and frames shown are counted and signalled.
 #include "qt_test_application.h"
-#include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/camera/camera_view.h"
 
 #include <gtest/gtest.h>
 

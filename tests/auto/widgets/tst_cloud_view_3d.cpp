@@ -10,7 +10,7 @@
 #include <random>
 
 #include "qt_test_application.h"
-#include "vigil/widgets/cloud_view_3d.h"
+#include "vigil/widgets/depth/cloud_view_3d.h"
 
 namespace {
 

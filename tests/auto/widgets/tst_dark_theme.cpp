@@ -1,6 +1,6 @@
 // The dark theme: dark window and base, light text, readable contrast, Fusion style.
 #include "qt_test_application.h"
-#include "vigil/widgets/dark_theme.h"
+#include "vigil/widgets/common/dark_theme.h"
 
 #include <gtest/gtest.h>
 

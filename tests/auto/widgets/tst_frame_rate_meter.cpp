@@ -1,5 +1,5 @@
 // FrameRateMeter: (n − 1) frames over the time from the oldest to the newest in the window.
-#include "vigil/widgets/frame_rate_meter.h"
+#include "vigil/widgets/common/frame_rate_meter.h"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // font, and it follows a new application font at once (View ▸ Larger text), not after a
 // restart.
 #include "qt_test_application.h"
-#include "vigil/widgets/headline_label.h"
-#include "vigil/widgets/verdict_panel.h"
+#include "vigil/widgets/common/headline_label.h"
+#include "vigil/widgets/analysis/verdict_panel.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // image_conversion: BGR / BGRA / grey cv::Mat → QImage with the exact pixel values, any row
 // stride, a deep copy, and a typed error for what cannot be shown.
 #include "vigil/core/error.h"
-#include "vigil/widgets/image_conversion.h"
+#include "vigil/widgets/common/image_conversion.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>

@@ -2,7 +2,7 @@
 // UTC days, "to" inclusive), camera choices survive a refresh, typing waits a moment, and
 // "Clear filters" empties everything with one signal.
 #include "qt_test_application.h"
-#include "vigil/widgets/incident_filter_bar.h"
+#include "vigil/widgets/review/incident_filter_bar.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // hashes, audit), stored text verbatim; the review actions appear for supervisors only and
 // emit requests; export progress is shown.
 #include "qt_test_application.h"
-#include "vigil/widgets/incident_view.h"
+#include "vigil/widgets/review/incident_view.h"
 
 #include <gtest/gtest.h>
 

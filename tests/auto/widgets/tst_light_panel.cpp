@@ -1,7 +1,7 @@
 // LightPanel: one row per light, buttons that show the confirmed state only and ask for the
 // opposite one, an "All off" request.
 #include "qt_test_application.h"
-#include "vigil/widgets/light_panel.h"
+#include "vigil/widgets/station/light_panel.h"
 
 #include <gtest/gtest.h>
 

@@ -3,8 +3,8 @@
 // drags and keys through a real CameraView, asserting the geometry in image pixels.
 #include "camera_tool_driver.h"
 #include "qt_test_application.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/polygon_tool.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/commissioning/polygon_tool.h"
 
 #include <gtest/gtest.h>
 
@@ -134,7 +134,7 @@ INSTANTIATE_TEST_SUITE_P(Zoom, PolygonToolInView, ::testing::Values(1.0, 2.5));
 
 }  // namespace
 
-#include "vigil/widgets/line_tool.h"
+#include "vigil/widgets/commissioning/line_tool.h"
 
 namespace {
 

@@ -3,8 +3,8 @@
 // levels, asserting the rectangle in image pixels.
 #include "camera_tool_driver.h"
 #include "qt_test_application.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/roi_tool.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/tools/roi_tool.h"
 
 #include <gtest/gtest.h>
 

@@ -3,8 +3,8 @@
 // clears what was measured on the old one; through a real CameraView it draws.
 #include "camera_tool_driver.h"
 #include "qt_test_application.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/ruler_tool.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/commissioning/ruler_tool.h"
 
 #include <gtest/gtest.h>
 

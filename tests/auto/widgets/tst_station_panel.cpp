@@ -1,6 +1,6 @@
 // StationPanel: dashes until connected, then the station's facts.
 #include "qt_test_application.h"
-#include "vigil/widgets/station_panel.h"
+#include "vigil/widgets/station/station_panel.h"
 
 #include <gtest/gtest.h>
 

@@ -3,10 +3,10 @@
 // size), names of zones meeting at one vertex stacked; the alarm list shows its state in
 // words and the entries newest first, capped.
 #include "qt_test_application.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/vp_overlay.h"
-#include "vigil/widgets/zone_alarm_list.h"
-#include "vigil/widgets/zone_overlay.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/overlays/vp_overlay.h"
+#include "vigil/widgets/alarms/zone_alarm_list.h"
+#include "vigil/widgets/overlays/zone_overlay.h"
 
 #include <gtest/gtest.h>
 

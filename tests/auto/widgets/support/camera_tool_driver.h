@@ -3,7 +3,7 @@
 // testqgsmaptoolutils.h): each point is turned into widget pixels through the view's
 // transform and sent with QTest in Qt's real event order (press, moves, release).
 
-#include "vigil/widgets/camera_view.h"
+#include "vigil/widgets/camera/camera_view.h"
 
 #include <QPoint>
 #include <QPointF>

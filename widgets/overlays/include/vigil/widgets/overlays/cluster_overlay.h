@@ -4,7 +4,7 @@
 // readable), and a small legend with each cluster's mean colour and share of the frame.
 
 #include "vigil/segment/fuzzy_cmeans.h"
-#include "vigil/widgets/camera_overlay.h"
+#include "vigil/widgets/camera/camera_overlay.h"
 
 #include <QColor>
 #include <QImage>

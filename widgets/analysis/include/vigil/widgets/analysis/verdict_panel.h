@@ -13,7 +13,7 @@
 #include <QWidget>
 
 #include "vigil/record/analysis_record.h"
-#include "vigil/widgets/profile_chart.h"
+#include "vigil/widgets/analysis/profile_chart.h"
 
 class QAction;
 class QLabel;

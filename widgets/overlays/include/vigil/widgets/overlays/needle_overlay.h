@@ -6,7 +6,7 @@
 // The map is what the engine computed for a region; this only draws it.
 
 #include "vigil/photometric/normal_map.h"
-#include "vigil/widgets/camera_overlay.h"
+#include "vigil/widgets/camera/camera_overlay.h"
 
 #include <QColor>
 #include <QPoint>

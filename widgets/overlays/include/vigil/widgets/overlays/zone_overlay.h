@@ -4,7 +4,7 @@
 // zone watch tracks as boxes with their foot points. Zones and occupancy come from the
 // engine (engine/zones) through the application; this only draws them.
 
-#include "vigil/widgets/camera_overlay.h"
+#include "vigil/widgets/camera/camera_overlay.h"
 
 #include <QPolygonF>
 #include <QRect>

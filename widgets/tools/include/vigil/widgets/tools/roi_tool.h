@@ -9,8 +9,8 @@
 // The rectangle is in image pixels, always inside the image and at least kMinSize × kMinSize
 // (or the image, when that is smaller).
 
-#include "vigil/widgets/camera_tool.h"
-#include "vigil/widgets/settings_entry.h"
+#include "vigil/widgets/camera/camera_tool.h"
+#include "vigil/widgets/common/settings_entry.h"
 
 #include <QRect>
 #include <QSize>

@@ -5,7 +5,7 @@
 // The lines are in image pixels (continuous: pixel (i, j) covers [i, i + 1)); what they
 // mean is the engine's business (vp/manual_vp.h).
 
-#include "vigil/widgets/camera_tool.h"
+#include "vigil/widgets/camera/camera_tool.h"
 
 #include <QLineF>
 #include <QSize>

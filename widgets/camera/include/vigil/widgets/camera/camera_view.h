@@ -6,8 +6,8 @@
 // placed; widgetToImage()/imageToWidget() convert between the two frames. A CameraTool
 // (the ROI tool, for instance) gets the mouse and key events and draws its overlay.
 
-#include "vigil/widgets/camera_overlay.h"
-#include "vigil/widgets/camera_tool.h"
+#include "vigil/widgets/camera/camera_overlay.h"
+#include "vigil/widgets/camera/camera_tool.h"
 
 #include <QImage>
 #include <QPointF>

@@ -12,7 +12,8 @@
 // pans, the wheel zooms; views from the camera, the top and the front. While dragging it
 // draws at most `reducedPoints` points so that the view keeps up on software OpenGL.
 
-#include <QColor>
+#include "vigil/widgets/depth/cloud_scene.h"
+
 #include <QImage>
 #include <QWidget>
 #include <array>
@@ -21,29 +22,6 @@
 #include <vector>
 
 namespace vigil::widgets {
-
-struct CloudScene {
-  using Point = std::array<float, 3>;
-  // Points in the depth camera's Vigil frame (x right, y up, z towards the viewer), metres,
-  // with one RGB colour each.
-  std::vector<Point> points;
-  std::vector<std::array<std::uint8_t, 3>> colours;
-  struct Polyline {
-    std::vector<Point> points;
-    bool closed = true;
-    QColor colour = Qt::white;
-  };
-  std::vector<Polyline> outlines;  // e.g. the planes' regions
-  struct Arrow {
-    Point origin{}, direction{};  // direction: unit
-    float length = 0.3f;
-    QColor colour = Qt::white;
-  };
-  std::vector<Arrow> arrows;  // e.g. the planes' normals, or needles
-  // The camera's frustum: its centre, then the four corners of the far rectangle in image
-  // order (top left, top right, bottom right, bottom left). Empty: none.
-  std::vector<Point> frustum;
-};
 
 // Camera: from the sensor's centre; AlongCamera: in the sensor's direction, moved to fit the
 // scene (a small region far away fills the view).

@@ -4,7 +4,7 @@
 // maps the engine computed (vigil::NormalMap); it computes nothing but the display colours.
 
 #include "vigil/photometric/normal_map.h"
-#include "vigil/widgets/false_colour.h"
+#include "vigil/widgets/common/false_colour.h"
 
 #include <QImage>
 #include <QString>

@@ -7,7 +7,7 @@
 // Esc abandons a first click, Backspace removes the last measurement. Points are in image
 // pixels (continuous: pixel (i, j) covers [i, i + 1)).
 
-#include "vigil/widgets/camera_tool.h"
+#include "vigil/widgets/camera/camera_tool.h"
 
 #include <QLineF>
 #include <QSize>

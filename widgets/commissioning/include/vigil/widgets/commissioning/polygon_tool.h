@@ -9,7 +9,7 @@
 // The tool only collects points: whether the polygon is a valid zone (simple, non-zero area)
 // is the engine's decision (zones::CameraZones::check), reported by the app.
 
-#include "vigil/widgets/camera_tool.h"
+#include "vigil/widgets/camera/camera_tool.h"
 
 #include <QPolygonF>
 #include <QSize>

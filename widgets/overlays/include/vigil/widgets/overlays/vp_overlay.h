@@ -5,7 +5,7 @@
 // (tracks, horizontal, other; never the vertical one).
 
 #include "vigil/vp/vp_detector.h"
-#include "vigil/widgets/camera_overlay.h"
+#include "vigil/widgets/camera/camera_overlay.h"
 
 #include <QColor>
 #include <QFont>
