@@ -1,35 +1,45 @@
 # The workstation: `vigil`. Wiring only (window, threads, settings, options); the widgets
 # live in widgets/, the devices in hw/, the algorithms in engine/.
-# vigil_gui holds everything but main() so that tests can build the main window.
+# vigil_gui holds everything but main() so that tests can build the main window. Its rooms are
+# folders (station/, analysis/, window/; start-up at the top) included by their path from
+# here ("window/main_window.h"); the other roles' screens are libraries of their own
+# (commissioning/, login/, review/) over what they share (station_files/).
 
 set(CMAKE_AUTOMOC ON)
 
 vigil_add_library(vigil_gui
   SOURCES
-    analysis_cloud_dock.h analysis_cloud_dock.cpp
-    analysis_controller.h analysis_controller.cpp
-    analysis_run.h analysis_run.cpp
-    analysis_scene.h analysis_scene.cpp
-    camera_previews.h camera_previews.cpp
-    camera_switcher.h camera_switcher.cpp
-    capture_worker.h capture_worker.cpp
+    # Start-up: the options, the checks before a window opens, the language, --screenshot,
+    # the signals that end the session, and the wiring of the rooms (workstation).
     command_line.h command_line.cpp
-    display_name.h display_name.cpp
-    frame_studies.h frame_studies.cpp
-    incident_recorder.h incident_recorder.cpp
-    live_maps.h live_maps.cpp
-    live_normals_dock.h live_normals_dock.cpp
-    live_station.h live_station.cpp
-    main_window.h main_window.cpp
     quit_on_signal.h quit_on_signal.cpp
-    scene_overlays.h scene_overlays.cpp
     screenshot_run.h screenshot_run.cpp
     startup_checks.h startup_checks.cpp
-    status_fields.h status_fields.cpp
-    text_size.h text_size.cpp
     translations.h translations.cpp
     workstation.h workstation.cpp
-    zone_watch.h zone_watch.cpp
+    # station/: the live station's threads (capture, previews, live maps, the picture's
+    # studies, the zone watch).
+    station/camera_previews.h station/camera_previews.cpp
+    station/capture_worker.h station/capture_worker.cpp
+    station/frame_studies.h station/frame_studies.cpp
+    station/live_maps.h station/live_maps.cpp
+    station/live_station.h station/live_station.cpp
+    station/zone_watch.h station/zone_watch.cpp
+    # analysis/: Illuminate & analyse, its controller, the incident it raises, its 3D dock.
+    analysis/analysis_cloud_dock.h analysis/analysis_cloud_dock.cpp
+    analysis/analysis_controller.h analysis/analysis_controller.cpp
+    analysis/analysis_run.h analysis/analysis_run.cpp
+    analysis/analysis_scene.h analysis/analysis_scene.cpp
+    analysis/incident_recorder.h analysis/incident_recorder.cpp
+    # window/: the main window and its parts (overlays, text size, status fields, camera
+    # switcher, live normals dock, device names as shown).
+    window/camera_switcher.h window/camera_switcher.cpp
+    window/display_name.h window/display_name.cpp
+    window/live_normals_dock.h window/live_normals_dock.cpp
+    window/main_window.h window/main_window.cpp
+    window/scene_overlays.h window/scene_overlays.cpp
+    window/status_fields.h window/status_fields.cpp
+    window/text_size.h window/text_size.cpp
   PUBLIC_DEPS vigil_widgets_common vigil_widgets_camera vigil_widgets_tools vigil_widgets_overlays
               vigil_widgets_alarms vigil_widgets_analysis vigil_widgets_station vigil_widgets_health
               vigil_widgets_cloud_scene vigil_hw vigil_engine vigil_gui_station_files vigil_app_common Qt6::Widgets

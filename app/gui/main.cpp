@@ -3,18 +3,18 @@
 // stopped, thread joined, lights off). Exit codes: 0 success, 1 the camera gave nothing (or
 // failed), 2 bad options, a screenshot file that cannot be written or no writable data folder.
 
-#include "analysis_run.h"
+#include "analysis/analysis_run.h"
 #include "command_line.h"
 #include "commissioning_demo.h"
 #include "commissioning_route.h"
-#include "incident_recorder.h"
-#include "live_station.h"
-#include "main_window.h"
+#include "analysis/incident_recorder.h"
+#include "station/live_station.h"
+#include "window/main_window.h"
 #include "quit_on_signal.h"
 #include "review_demo.h"
 #include "review_scripted.h"
 #include "screenshot_run.h"
-#include "text_size.h"
+#include "window/text_size.h"
 #include "session_controller.h"
 #include "startup_checks.h"
 #include "station_choice.h"

@@ -1,6 +1,6 @@
 #include "screenshot_run.h"
 
-#include "main_window.h"
+#include "window/main_window.h"
 #include "vigil/widgets/camera/camera_view.h"
 
 #include <QCoreApplication>

@@ -1,9 +1,9 @@
 #include "workstation.h"
 
-#include "analysis_run.h"
-#include "incident_recorder.h"
-#include "live_station.h"
-#include "main_window.h"
+#include "analysis/analysis_run.h"
+#include "analysis/incident_recorder.h"
+#include "station/live_station.h"
+#include "window/main_window.h"
 #include "vigil/classify/region_analysis.h"
 #include "vigil/widgets/camera/camera_view.h"
 #include "vigil/widgets/tools/roi_tool.h"

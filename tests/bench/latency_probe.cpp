@@ -8,10 +8,10 @@
 // numbers are the result; it fails only when the run itself did not happen (no analysis, no
 // maps), never on a time. VIGIL_PROBE_STATION=FILE runs it on that station file instead of
 // the built-in three cameras.
-#include "analysis_run.h"
-#include "live_station.h"
-#include "main_window.h"
-#include "scene_overlays.h"
+#include "analysis/analysis_run.h"
+#include "station/live_station.h"
+#include "window/main_window.h"
+#include "window/scene_overlays.h"
 #include "workstation.h"
 #include "qt_test_application.h"
 #include "vigil/hw/station/simulated_station.h"

@@ -1,10 +1,10 @@
 #include "commissioning_route.h"
 
-#include "capture_worker.h"
-#include "incident_recorder.h"
+#include "station/capture_worker.h"
+#include "analysis/incident_recorder.h"
 #include "station_document.h"
 #include "commissioning_window.h"
-#include "live_station.h"
+#include "station/live_station.h"
 #include "session_controller.h"
 
 namespace vigil::gui {

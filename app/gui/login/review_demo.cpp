@@ -1,6 +1,6 @@
 #include "review_demo.h"
 
-#include "analysis_run.h"
+#include "analysis/analysis_run.h"
 
 #include <QApplication>
 #include <QFutureWatcher>

@@ -14,7 +14,7 @@
 #include <exception>
 
 #include "demo_users.h"
-#include "incident_recorder.h"
+#include "analysis/incident_recorder.h"
 #include "vigil/incidents/spool.h"
 #include "login_window.h"
 #include "review_window.h"

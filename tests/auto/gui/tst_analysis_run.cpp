@@ -1,10 +1,10 @@
 // Illuminate & analyse through the real capture thread on the simulated knife scene: the
 // sequence runs in the capture worker (live frames pause meanwhile), the solve off the GUI
 // thread, and the maps come back inside the region; cancel ends with the lights off.
-#include "analysis_run.h"
+#include "analysis/analysis_run.h"
 #include "camera_tool_driver.h"
-#include "live_station.h"
-#include "main_window.h"
+#include "station/live_station.h"
+#include "window/main_window.h"
 #include "workstation.h"
 #include "vigil/widgets/analysis/normal_map_view.h"
 #include "vigil/widgets/tools/roi_tool.h"

@@ -2,9 +2,9 @@
 // simulated station with three cameras): the previews fill the strip, a click on a tile
 // makes that camera live (status, title, strip, picture from its own scene), the region of
 // the camera before is gone, and Illuminate & analyse then runs on the new camera's rig.
-#include "analysis_run.h"
-#include "live_station.h"
-#include "main_window.h"
+#include "analysis/analysis_run.h"
+#include "station/live_station.h"
+#include "window/main_window.h"
 #include "workstation.h"
 #include "qt_test_application.h"
 #include "sim_station_config.h"

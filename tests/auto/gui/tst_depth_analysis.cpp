@@ -2,10 +2,10 @@
 // Kinect-class sensor (commissioned from its own picture) gives the held item's distance from
 // depth; a depth folder that goes away between two analyses is said and the colour analysis
 // goes on with the lights' aim distance.
-#include "analysis_run.h"
-#include "analysis_scene.h"
+#include "analysis/analysis_run.h"
+#include "analysis/analysis_scene.h"
 #include "depth_station_fixture.h"
-#include "live_station.h"
+#include "station/live_station.h"
 #include "qt_test_application.h"
 
 #include "vigil/hw/sim/kinect_model.h"

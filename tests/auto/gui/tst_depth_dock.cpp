@@ -3,10 +3,10 @@
 // needles, and says they come from the depth sensor; the View menu shows and hides it. Under
 // Xvfb (gui/depth_dock_xvfb) the view draws them; VIGIL_DEPTH_DOCK_SCREENSHOT=FILE.png saves
 // the window.
-#include "analysis_run.h"
+#include "analysis/analysis_run.h"
 #include "depth_station_fixture.h"
-#include "live_station.h"
-#include "main_window.h"
+#include "station/live_station.h"
+#include "window/main_window.h"
 #include "qt_test_application.h"
 #include "workstation.h"
 

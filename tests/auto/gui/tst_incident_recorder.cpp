@@ -2,9 +2,9 @@
 // (a temporary SQLite file) with its frames, maps and verdict, on the recorder's thread;
 // the window offers it only with a logged-in user and an analysis not raised yet, and
 // shows the id it got. Without a session nothing is written.
-#include "analysis_run.h"
-#include "incident_recorder.h"
-#include "main_window.h"
+#include "analysis/analysis_run.h"
+#include "analysis/incident_recorder.h"
+#include "window/main_window.h"
 #include "workstation.h"
 #include "qt_test_application.h"
 #include "vigil/hw/sim/render_set.h"

@@ -3,8 +3,8 @@
 // restores them on start; every menu and every action in it is reachable from the
 // keyboard (a menu mnemonic, unique in its menu, or a shortcut), and no two actions of the
 // window share a shortcut.
-#include "main_window.h"
-#include "scene_overlays.h"
+#include "window/main_window.h"
+#include "window/scene_overlays.h"
 #include "qt_test_application.h"
 #include "vigil/widgets/camera/camera_strip.h"
 #include "vigil/widgets/camera/camera_view.h"

@@ -3,10 +3,10 @@
 // GUI thread and the window shows the region's maps and needles; switching Live normals off
 // stops the cycle with every light off. The maps worker alone: the exact ground truth of a
 // rendered set, and only the newest set kept when the GUI does not keep up.
-#include "live_maps.h"
-#include "live_station.h"
-#include "main_window.h"
-#include "analysis_run.h"
+#include "station/live_maps.h"
+#include "station/live_station.h"
+#include "window/main_window.h"
+#include "analysis/analysis_run.h"
 #include "workstation.h"
 #include "qt_test_application.h"
 #include "sim_station_config.h"

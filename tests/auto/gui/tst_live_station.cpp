@@ -1,7 +1,7 @@
 // LiveStation + CaptureWorker: frames arrive in the GUI thread from the capture thread,
 // light commands go through the worker, stop() joins the thread and leaves every light off.
-#include "live_station.h"
-#include "zone_watch.h"
+#include "station/live_station.h"
+#include "station/zone_watch.h"
 #include "zones_file.h"
 #include "vigil/zones/zone.h"
 #include "qt_test_application.h"

@@ -1,7 +1,7 @@
 // MainWindow: settings round trip (in a private folder), default size, what it shows of the
 // station, frames and lights, and the requests it sends.
-#include "main_window.h"
-#include "text_size.h"
+#include "window/main_window.h"
+#include "window/text_size.h"
 #include "qt_test_application.h"
 #include "vigil/widgets/camera/camera_strip.h"
 #include "vigil/widgets/camera/camera_view.h"

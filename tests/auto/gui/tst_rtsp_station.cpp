@@ -9,9 +9,9 @@
 
 #include <QTest>
 
-#include "analysis_run.h"
-#include "live_station.h"
-#include "main_window.h"
+#include "analysis/analysis_run.h"
+#include "station/live_station.h"
+#include "window/main_window.h"
 #include "qt_test_application.h"
 #include "rtsp_fixture.h"
 #include "temp_dir.h"

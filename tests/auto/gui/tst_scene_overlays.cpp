@@ -3,10 +3,10 @@
 // then through the real threads on the simulated station: the zone watch learns the empty
 // platform, the walkers step onto the yellow band (from t = 22 s) and the alarm reaches the
 // window (list, status line, red zone), and the VPs and clusters come back when asked.
-#include "analysis_run.h"
-#include "live_station.h"
-#include "main_window.h"
-#include "scene_overlays.h"
+#include "analysis/analysis_run.h"
+#include "station/live_station.h"
+#include "window/main_window.h"
+#include "window/scene_overlays.h"
 #include "workstation.h"
 #include "qt_test_application.h"
 #include "sim_station_config.h"

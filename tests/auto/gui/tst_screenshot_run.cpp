@@ -1,6 +1,6 @@
 // ScreenshotRun: saves after the wanted number of frames (exit 0), gives up without frames
 // (exit 1) or when the camera fails (1), refuses a file it cannot write (2).
-#include "main_window.h"
+#include "window/main_window.h"
 #include "qt_test_application.h"
 #include "screenshot_run.h"
 #include "vigil/widgets/camera/camera_view.h"

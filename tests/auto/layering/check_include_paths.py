@@ -70,9 +70,12 @@ for entry in commands:
         # PCL's only user; check_layers.py still forbids including libusb there.
         if layer != "hw" and LIBUSB.search(str(d)) and rel.parts[:2] != ("engine", "planes"):
             problems.append(f"{rel} is compiled with libusb's {d} on its include path (libusb outside hw/)")
-        # The operator's workstation (vigil_gui: app/gui/*.cpp) does not build on the
-        # technician's window; main.cpp and login/ wire the roles together and may.
-        if len(rel.parts) == 3 and rel.parts[:2] == ("app", "gui") and rel.name != "main.cpp" \
+        # The operator's workstation (vigil_gui: app/gui/*.cpp and its rooms station/,
+        # analysis/, window/), the review and what both roles read (station_files/) do not
+        # build on the technician's screens; main.cpp and login/ wire the roles together and
+        # may. A new folder of app/gui is checked too until it is named here.
+        if rel.parts[:2] == ("app", "gui") and rel.name != "main.cpp" \
+                and (len(rel.parts) == 3 or rel.parts[2] not in ("commissioning", "login")) \
                 and drel is not None and drel.parts[:3] == ("app", "gui", "commissioning"):
             problems.append(f"{rel} is compiled with {drel}/ on its include path (operator on technician)")
 for p in sorted(set(problems)):

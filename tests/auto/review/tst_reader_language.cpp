@@ -4,9 +4,9 @@
 // that incident in English (and the operator's own panel turns English with the language).
 // With VIGIL_SCREENSHOT_DIR set, the test also saves the operator's window in French and
 // English and the review screen in English there.
-#include "analysis_run.h"
-#include "incident_recorder.h"
-#include "main_window.h"
+#include "analysis/analysis_run.h"
+#include "analysis/incident_recorder.h"
+#include "window/main_window.h"
 #include "qt_test_application.h"
 #include "review_window.h"
 #include "temp_dir.h"

@@ -3,7 +3,7 @@
 // supervisor reaches the review screen, an admin the user list (add, role, new password);
 // wrong passwords are refused; Lock and the inactivity timer end the session and close the
 // supervisor's windows.
-#include "incident_recorder.h"
+#include "analysis/incident_recorder.h"
 #include "pg_test_server.h"
 #include "login_window.h"
 #include "qt_test_application.h"

@@ -9,7 +9,7 @@
 //     used (the floor's, the lights' aim or, uncalibrated, the solve's assumed one): the
 //     normals' shape is then shown by the needles alone.
 
-#include "analysis_run.h"
+#include "analysis/analysis_run.h"
 #include "vigil/widgets/depth/cloud_scene.h"
 
 namespace vigil::gui {

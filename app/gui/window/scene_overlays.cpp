@@ -1,4 +1,4 @@
-#include "scene_overlays.h"
+#include "window/scene_overlays.h"
 
 #include "vigil/widgets/camera/camera_view.h"
 #include "vigil/widgets/overlays/cluster_overlay.h"

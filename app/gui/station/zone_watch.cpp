@@ -1,4 +1,4 @@
-#include "zone_watch.h"
+#include "station/zone_watch.h"
 
 #include <QMetaObject>
 #include <QMutexLocker>

@@ -1,8 +1,8 @@
-#include "camera_switcher.h"
+#include "window/camera_switcher.h"
 
-#include "analysis_controller.h"
-#include "display_name.h"
-#include "status_fields.h"
+#include "analysis/analysis_controller.h"
+#include "window/display_name.h"
+#include "window/status_fields.h"
 #include "vigil/widgets/camera/camera_strip.h"
 
 #include <QAction>

@@ -1,4 +1,4 @@
-#include "incident_recorder.h"
+#include "analysis/incident_recorder.h"
 
 #include "vigil/core/error.h"
 #include "vigil/record/analysis_record.h"

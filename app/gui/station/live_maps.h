@@ -7,7 +7,7 @@
 // kMaxMapsInFlight maps wait in the GUI's queue (acknowledge() frees one), so a busy GUI
 // is never flooded.
 
-#include "capture_worker.h"
+#include "station/capture_worker.h"
 #include "vigil/photometric/normal_map.h"
 
 #include <QMetaType>

@@ -1,4 +1,4 @@
-#include "display_name.h"
+#include "window/display_name.h"
 
 #include <QCoreApplication>
 #include <QLatin1String>

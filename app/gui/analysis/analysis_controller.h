@@ -8,8 +8,8 @@
 // showStarted() / showResult() / showFailure(), the slots of AnalysisRun's started /
 // finished / failed, and AnalysisRun emits exactly one of them at each change of busy().
 
-#include "analysis_run.h"
-#include "incident_recorder.h"
+#include "analysis/analysis_run.h"
+#include "analysis/incident_recorder.h"
 
 #include <QObject>
 #include <QRect>

@@ -1,7 +1,7 @@
-#include "analysis_controller.h"
+#include "analysis/analysis_controller.h"
 
-#include "camera_switcher.h"
-#include "status_fields.h"
+#include "window/camera_switcher.h"
+#include "window/status_fields.h"
 #include "vigil/record/analysis_record.h"
 #include "vigil/widgets/camera/camera_view.h"
 #include "vigil/widgets/analysis/normal_map_view.h"

@@ -1,4 +1,4 @@
-#include "analysis_scene.h"
+#include "analysis/analysis_scene.h"
 
 #include <opencv2/imgproc.hpp>
 

@@ -1,4 +1,4 @@
-#include "live_maps.h"
+#include "station/live_maps.h"
 
 #include "vigil/classify/region_analysis.h"
 

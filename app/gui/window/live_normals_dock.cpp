@@ -1,4 +1,4 @@
-#include "live_normals_dock.h"
+#include "window/live_normals_dock.h"
 
 #include "vigil/widgets/camera/camera_view.h"
 #include "vigil/widgets/overlays/needle_overlay.h"

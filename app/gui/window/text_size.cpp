@@ -1,4 +1,4 @@
-#include "text_size.h"
+#include "window/text_size.h"
 
 #include <QAction>
 #include <QApplication>

@@ -1,4 +1,4 @@
-#include "capture_worker.h"
+#include "station/capture_worker.h"
 
 #include "vigil/core/error.h"
 #include "vigil/core/progress.h"

@@ -4,7 +4,7 @@
 // needles over the picture, and the maps' rate in the status bar. It asks for the region
 // and shows what the maps worker sends.
 
-#include "live_maps.h"
+#include "station/live_maps.h"
 #include "vigil/widgets/common/frame_rate_meter.h"
 
 #include <QElapsedTimer>

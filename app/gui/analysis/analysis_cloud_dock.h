@@ -4,7 +4,7 @@
 // a line saying where the points come from (the depth sensor, or a plane at the item's
 // distance when the camera has no depth). Built without VTK it says so instead of drawing.
 
-#include "analysis_scene.h"
+#include "analysis/analysis_scene.h"
 
 #include <QObject>
 

@@ -6,16 +6,16 @@
 // (AnalysisController), the live normals (LiveNormalsDock), the cameras' strip
 // (CameraSwitcher) and the status bar's fields (StatusFields).
 
-#include "analysis_cloud_dock.h"
-#include "analysis_controller.h"
-#include "analysis_run.h"
-#include "camera_switcher.h"
-#include "incident_recorder.h"
-#include "live_maps.h"
-#include "live_normals_dock.h"
-#include "scene_overlays.h"
-#include "status_fields.h"
-#include "text_size.h"
+#include "analysis/analysis_cloud_dock.h"
+#include "analysis/analysis_controller.h"
+#include "analysis/analysis_run.h"
+#include "window/camera_switcher.h"
+#include "analysis/incident_recorder.h"
+#include "station/live_maps.h"
+#include "window/live_normals_dock.h"
+#include "window/scene_overlays.h"
+#include "window/status_fields.h"
+#include "window/text_size.h"
 #include "vigil/widgets/health/camera_health_table.h"
 #include "vigil/widgets/station/station_panel.h"
 

@@ -1,4 +1,4 @@
-#include "analysis_cloud_dock.h"
+#include "analysis/analysis_cloud_dock.h"
 
 #ifdef VIGIL_HAVE_CLOUD_VIEW
 #include "vigil/widgets/depth/cloud_view_3d.h"

@@ -1,6 +1,6 @@
-#include "status_fields.h"
+#include "window/status_fields.h"
 
-#include "display_name.h"
+#include "window/display_name.h"
 
 #include <QLabel>
 #include <QLocale>

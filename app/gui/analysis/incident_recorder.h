@@ -6,7 +6,7 @@
 // raised. The database lives under the application's data folder unless the setting
 // kDatabasePath names another file.
 
-#include "analysis_run.h"
+#include "analysis/analysis_run.h"
 #include "vigil/incidents/incident_store.h"
 #include "vigil/widgets/common/settings_entry.h"
 

@@ -1,4 +1,4 @@
-#include "camera_previews.h"
+#include "station/camera_previews.h"
 
 #include "vigil/widgets/health/camera_health_table.h"
 #include "vigil/widgets/common/image_conversion.h"

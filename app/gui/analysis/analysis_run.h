@@ -4,7 +4,7 @@
 // the verdict, the object class) on a QtConcurrent worker, and reports back by signals.
 // The GUI thread only starts, cancels and receives; nothing here blocks it.
 
-#include "capture_worker.h"
+#include "station/capture_worker.h"
 #include "vigil/classify/region_analysis.h"
 #include "vigil/core/progress.h"
 #include "vigil/photometric/normal_map.h"

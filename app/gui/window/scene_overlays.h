@@ -7,7 +7,7 @@
 // the zone watch reports continuously. Results come from the engine through the workers;
 // this only routes them to the widgets.
 
-#include "zone_watch.h"
+#include "station/zone_watch.h"
 #include "vigil/segment/fuzzy_cmeans.h"
 #include "vigil/vp/vp_detector.h"
 

@@ -1,6 +1,6 @@
-#include "main_window.h"
+#include "window/main_window.h"
 
-#include "display_name.h"
+#include "window/display_name.h"
 #include "vigil/core/version.h"
 #include "vigil/widgets/camera/camera_strip.h"
 #include "vigil/widgets/camera/camera_view.h"

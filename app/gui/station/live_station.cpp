@@ -1,4 +1,4 @@
-#include "live_station.h"
+#include "station/live_station.h"
 
 #include "zones_file.h"
 

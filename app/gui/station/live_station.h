@@ -6,11 +6,11 @@
 // queued connections set up here; the capture worker hands its light-cycle sets to the
 // maps worker directly (thread-safe submit), never through the GUI thread.
 
-#include "camera_previews.h"
-#include "capture_worker.h"
-#include "frame_studies.h"
-#include "live_maps.h"
-#include "zone_watch.h"
+#include "station/camera_previews.h"
+#include "station/capture_worker.h"
+#include "station/frame_studies.h"
+#include "station/live_maps.h"
+#include "station/zone_watch.h"
 
 #include "zones_file.h"
 

@@ -1,4 +1,4 @@
-#include "frame_studies.h"
+#include "station/frame_studies.h"
 
 #include <QElapsedTimer>
 #include <QMetaObject>

@@ -1,4 +1,4 @@
-#include "analysis_run.h"
+#include "analysis/analysis_run.h"
 
 #include "vigil/calib/item_distance.h"
 
