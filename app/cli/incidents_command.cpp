@@ -84,6 +84,13 @@ class IncidentsCommand : public Command {
       sub->add_option("--user", user_, "Acting user (password: VIGIL_PASSWORD or stdin); default: demo");
       sub->add_flag("--json", json_, "Print JSON");
     };
+    // A subcommand on one incident: the log's options, then its ID.
+    auto onIncident = [this, &app, &db](const char* name, const char* description) {
+      CLI::App* sub = app.add_subcommand(name, description);
+      db(sub);
+      sub->add_option("ID", id_, "Incident id")->required();
+      return sub;
+    };
     demo_ = app.add_subcommand("demo", "Append N incidents rendered by the simulated station");
     db(demo_);
     demo_->add_option("--count", count_, "Number of incidents (1..100000)")->required();
@@ -107,28 +114,18 @@ class IncidentsCommand : public Command {
     list_->add_option("--limit", limit_, "At most N incidents (default: every match)");
     list_->add_option("--offset", offset_, "Skip the first N matches");
 
-    show_ = app.add_subcommand("show", "Show one incident (its evidence hashes, not the images)");
-    db(show_);
-    show_->add_option("ID", id_, "Incident id")->required();
+    show_ = onIncident("show", "Show one incident (its evidence hashes, not the images)");
 
-    review_ = app.add_subcommand("review", "Set the review state (supervisor)");
-    db(review_);
-    review_->add_option("ID", id_, "Incident id")->required();
+    review_ = onIncident("review", "Set the review state (supervisor)");
     review_->add_option("--state", reviewState_, "new, reviewed or escalated")->required();
 
-    hold_ = app.add_subcommand("hold", "Put an incident on evidence hold (supervisor)");
-    db(hold_);
-    hold_->add_option("ID", id_, "Incident id")->required();
+    hold_ = onIncident("hold", "Put an incident on evidence hold (supervisor)");
     hold_->add_flag("--release", release_, "Release the hold instead");
 
-    note_ = app.add_subcommand("note", "Append a note to an incident");
-    db(note_);
-    note_->add_option("ID", id_, "Incident id")->required();
+    note_ = onIncident("note", "Append a note to an incident");
     note_->add_option("--text", text_, "The note")->required();
 
-    export_ = app.add_subcommand("export", "Export one incident as a signed SQLite evidence file (supervisor)");
-    db(export_);
-    export_->add_option("ID", id_, "Incident id")->required();
+    export_ = onIncident("export", "Export one incident as a signed SQLite evidence file (supervisor)");
     export_->add_option("--out", out_, "Evidence file to create (never overwritten)")->required();
     export_->add_option("--pdf", pdf_, "Also write a PDF report (never overwritten; audited)");
     export_->add_option("--station-key", stationKey_,

@@ -3,10 +3,10 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
 
 #include "vigil/core/error.h"
+#include "vigil/core/number_text.h"
 
 namespace vigil {
 
@@ -15,14 +15,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 double degrees(double rad) { return rad * 180.0 / kPi; }
-
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
 
 // Degrees by which the viewing rays of a and b miss a right angle for focal length f.
 double missDeg(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double f) {
@@ -45,7 +37,7 @@ AcceptedCalibration calibrateAcceptedVps(const std::vector<VanishingPoint>& vps,
                "vanishing point " + std::to_string(i + 1) + " (" + toString(vps[i].label) +
                    ") is at infinity: it gives no focal length");
   const double fMin = focalForFov(width, limits.maxFovDeg), fMax = focalForFov(width, limits.minFovDeg);
-  const std::string lens = "(a field of view of " + fixed(limits.minFovDeg, 0) + "° to " + fixed(limits.maxFovDeg, 0) + "°)";
+  const std::string lens = "(a field of view of " + fixedText(limits.minFovDeg, 0) + "° to " + fixedText(limits.maxFovDeg, 0) + "°)";
   if (vps.size() == 2) {
     // The principal point at the image centre, as calibrateFromVps takes it for two VPs.
     const Eigen::Vector2d c((width - 1) / 2.0, (height - 1) / 2.0);
@@ -56,7 +48,7 @@ AcceptedCalibration calibrateAcceptedVps(const std::vector<VanishingPoint>& vps,
       for (int k = 0; k <= 512; ++k) best = std::min(best, missDeg(a, b, fMin * std::pow(fMax / fMin, k / 512.0)));
       throw InputError("the " + std::string(toString(vps[0].label)) + " and " + toString(vps[1].label) +
                        " vanishing points are not of orthogonal directions: with any plausible lens " + lens +
-                       " their directions miss a right angle by " + fixed(best, 1) + "° at least");
+                       " their directions miss a right angle by " + fixedText(best, 1) + "° at least");
     }
   }
   AcceptedCalibration out;
@@ -65,11 +57,11 @@ AcceptedCalibration calibrateAcceptedVps(const std::vector<VanishingPoint>& vps,
   out.orthogonalityErrorDeg = out.pose.orthogonalityErrorDeg;
   out.fovDeg = 2.0 * degrees(std::atan((width / 2.0) / out.calibration.focal));
   checkInput(out.calibration.focal >= fMin && out.calibration.focal <= fMax,
-             "the vanishing points give a focal length of " + fixed(out.calibration.focal, 0) +
-                 " px, a field of view of " + fixed(out.fovDeg, 0) + "°: not a plausible lens " + lens);
+             "the vanishing points give a focal length of " + fixedText(out.calibration.focal, 0) +
+                 " px, a field of view of " + fixedText(out.fovDeg, 0) + "°: not a plausible lens " + lens);
   checkInput(out.orthogonalityErrorDeg <= limits.maxOrthogonalityErrorDeg,
              "the three vanishing points are not of orthogonal directions: they miss a right angle by " +
-                 fixed(out.orthogonalityErrorDeg, 1) + "° (at most " + fixed(limits.maxOrthogonalityErrorDeg, 1) +
+                 fixedText(out.orthogonalityErrorDeg, 1) + "° (at most " + fixedText(limits.maxOrthogonalityErrorDeg, 1) +
                  "° accepted); accept the two best ones");
   return out;
 }
@@ -94,7 +86,7 @@ Eigen::Vector3d FloorModel::floorPoint(double x, double y) const {
   checkInput(std::isfinite(x) && std::isfinite(y), "the pixel must be a number");
   const Eigen::Vector3d d = ray(x, y);
   // Rays nearly along the horizon meet the floor absurdly far (and unreliably): refused.
-  checkInput(d.z() < -1e-3, "pixel (" + fixed(x, 1) + ", " + fixed(y, 1) +
+  checkInput(d.z() < -1e-3, "pixel (" + fixedText(x, 1) + ", " + fixedText(y, 1) +
                                 ") looks at or above the horizon: it sees no floor");
   return centre_ + d * (height_ / -d.z());
 }

@@ -2,22 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "vigil/core/error.h"
+#include "vigil/core/number_text.h"
 
 namespace vigil {
-namespace {
-
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
-
-}  // namespace
 
 const char* toString(VerdictLabel label) {
   switch (label) {
@@ -70,14 +59,14 @@ Verdict decide(const ItemRegion& item, const ShapeFit& fit, const VerdictOptions
   const double covered = fit.coveredFraction();
   if (covered < options.minValidFraction || fit.samples < 20) {
     v.reasonCode = VerdictReason::TooFewValid;
-    v.reason = "only " + fixed(100.0 * covered, 0) +
+    v.reason = "only " + fixedText(100.0 * covered, 0) +
                " % of the item's pixels are valid: item in shadow, saturated or too dark";
     v.confidence = 0.0;
     return v;
   }
   if (fit.observability < obsLimit) {
     v.reasonCode = VerdictReason::AlongBaseline;
-    v.reason = "item axis lies along the light baseline (" + fixed(fromVertical, 0) +
+    v.reason = "item axis lies along the light baseline (" + fixedText(fromVertical, 0) +
                " degrees from vertical): curvature not observable with these two lights";
     v.confidence = 0.0;
     return v;
@@ -87,12 +76,12 @@ Verdict decide(const ItemRegion& item, const ShapeFit& fit, const VerdictOptions
   const double valid = std::clamp(covered / 0.7, 0.0, 1.0);
   v.confidence = std::clamp(fit.margin * 2.0, 0.0, 1.0) * (0.5 + 0.5 * obs) * (0.5 + 0.5 * valid);
   const std::string shapeText = std::string(toString(fit.best)) + " fits best (d " +
-                                fixed(fit.distances.at(fit.best), 3) + ", curvature " +
-                                fixed(fit.curvature, 2) + ")";
+                                fixedText(fit.distances.at(fit.best), 3) + ", curvature " +
+                                fixedText(fit.curvature, 2) + ")";
   if (fit.distances.at(fit.best) > options.maxBestDistance) {
     v.reasonCode = VerdictReason::NoTemplateFits;
     v.reason = "no template fits the item (nearest: " + std::string(toString(fit.best)) + ", d " +
-               fixed(fit.distances.at(fit.best), 3) + ", curvature " + fixed(fit.curvature, 2) +
+               fixedText(fit.distances.at(fit.best), 3) + ", curvature " + fixedText(fit.curvature, 2) +
                "): the item was not found inside the rectangle, or it is another shape";
     v.confidence = 0.0;
     return v;
@@ -103,9 +92,9 @@ Verdict decide(const ItemRegion& item, const ShapeFit& fit, const VerdictOptions
       fit.untiltedDistances.count(ShapeKind::Cuboid) &&
       fit.untiltedDistances.at(ShapeKind::Cuboid) > options.maxBestDistance) {
     v.reasonCode = VerdictReason::FlatOnlyTilted;
-    v.reason = "the item looks flat only once tilted by " + fixed(fit.tiltDeg, 0) +
-               " degrees (cuboid d " + fixed(fit.distances.at(fit.best), 3) + ", facing the camera " +
-               fixed(fit.untiltedDistances.at(ShapeKind::Cuboid), 3) +
+    v.reason = "the item looks flat only once tilted by " + fixedText(fit.tiltDeg, 0) +
+               " degrees (cuboid d " + fixedText(fit.distances.at(fit.best), 3) + ", facing the camera " +
+               fixedText(fit.untiltedDistances.at(ShapeKind::Cuboid), 3) +
                "): a tilted blade cannot be told from a curve the lights do not see";
     v.confidence = 0.0;
     return v;
@@ -119,7 +108,7 @@ Verdict decide(const ItemRegion& item, const ShapeFit& fit, const VerdictOptions
   if (v.confidence < options.minConfidence) {
     v.reasonCode = VerdictReason::TooClose;
     v.reason = shapeText + ", but the templates are too close to tell (confidence " +
-               fixed(v.confidence, 2) + ")";
+               fixedText(v.confidence, 2) + ")";
     return v;
   }
   v.label = fit.best == ShapeKind::Cuboid ? VerdictLabel::Knife : VerdictLabel::Umbrella;

@@ -292,30 +292,11 @@ Incident IncidentStore::get(const Actor& actor, std::int64_t id, bool withBlobDa
         !maySee(actor, q.text(3)))
       throw InputError("no incident " + std::to_string(id));
     inc.summary = readSummary(q);
-    inc.roi = cv::Rect(static_cast<int>(q.integer(8)), static_cast<int>(q.integer(9)),
-                       static_cast<int>(q.integer(10)), static_cast<int>(q.integer(11)));
-    inc.shape = q.text(12);
-    inc.distancesJson = q.text(13);
-    inc.reason = q.text(14);
-    inc.notes = q.text(15);
-    inc.tags = q.text(16);
-    inc.clustersJson = q.text(17);
-    inc.vpsJson = q.text(18);
-    inc.recordSha256 = q.text(19);
-    inc.analysisJson = q.text(20);
+    detail::readIncidentRecord(q, inc);
   }
   db_->query(std::string("SELECT name, format, width, height, sha256") + (withBlobData ? ", data" : "") +
                  " FROM evidence WHERE incident_id = ? ORDER BY " + (db_->postgres() ? "ord" : "rowid"),
-             {id}, [&](const Row& q) {
-               EvidenceBlob b;
-               b.name = q.text(0);
-               b.format = q.text(1);
-               b.width = static_cast<int>(q.integer(2));
-               b.height = static_cast<int>(q.integer(3));
-               b.sha256 = q.text(4);
-               if (withBlobData) b.data = q.text(5);
-               inc.evidence.push_back(std::move(b));
-             });
+             {id}, [&](const Row& q) { inc.evidence.push_back(detail::readEvidenceRow(q, withBlobData)); });
   Tx t(*db_);
   appendAudit(actor.name(), "view", id, withBlobData ? "with evidence" : "record");
   t.commit();

@@ -86,6 +86,23 @@ std::string firstLines(const char* message) {
   return m;
 }
 
+// A statement's column names, read once and shared by its rows.
+std::shared_ptr<std::vector<std::string>> columnNames(const PGresult* res) {
+  auto names = std::make_shared<std::vector<std::string>>();
+  for (int c = 0; c < PQnfields(res); ++c) names->push_back(PQfname(res, c));
+  return names;
+}
+
+// The first error of a batch: its primary message (the whole message when it has none) and
+// its SQLSTATE. A later error keeps neither.
+void keepFirstError(const PGresult* res, std::string& error, std::string& state) {
+  if (!error.empty()) return;
+  error = firstLines(PQresultErrorField(res, PG_DIAG_MESSAGE_PRIMARY));
+  if (error.empty()) error = firstLines(PQresultErrorMessage(res));
+  const char* s = PQresultErrorField(res, PG_DIAG_SQLSTATE);
+  state = s ? s : "";
+}
+
 class PgDb final : public Db {
  public:
   PgDb(PGconn* conn, std::string uri, int busyTimeoutMs, int statementTimeoutMs)
@@ -115,10 +132,7 @@ class PgDb final : public Db {
     while (PGresult* res = PQgetResult(conn_)) {
       const ExecStatusType st = PQresultStatus(res);
       if (st == PGRES_SINGLE_TUPLE && onRow && !handlerFailed) {
-        if (!names) {
-          names = std::make_shared<std::vector<std::string>>();
-          for (int c = 0; c < PQnfields(res); ++c) names->push_back(PQfname(res, c));
-        }
+        if (!names) names = columnNames(res);
         try {
           onRow(readRow(res, names, 0));
         } catch (...) {
@@ -128,11 +142,8 @@ class PgDb final : public Db {
       } else if (st == PGRES_COMMAND_OK || st == PGRES_TUPLES_OK) {
         const char* n = PQcmdTuples(res);
         if (n && *n) changed = std::atoll(n);
-      } else if (st == PGRES_FATAL_ERROR && error.empty()) {
-        error = firstLines(PQresultErrorField(res, PG_DIAG_MESSAGE_PRIMARY));
-        if (error.empty()) error = firstLines(PQresultErrorMessage(res));
-        const char* s = PQresultErrorField(res, PG_DIAG_SQLSTATE);
-        state = s ? s : "";
+      } else if (st == PGRES_FATAL_ERROR) {
+        keepFirstError(res, error, state);
       }
       PQclear(res);
     }
@@ -355,16 +366,10 @@ class PgDb final : public Db {
         // Rows at once, or one by one: libpq can still be in the single-row mode that query()
         // asks for (seen after a forward's queries).
         if ((st == PGRES_TUPLES_OK || st == PGRES_SINGLE_TUPLE) && own) {
-          if (!names) {
-            names = std::make_shared<std::vector<std::string>>();
-            for (int c = 0; c < PQnfields(res); ++c) names->push_back(PQfname(res, c));
-          }
+          if (!names) names = columnNames(res);
           for (int r = 0; r < PQntuples(res); ++r) out[k - first].push_back(readRow(res, names, r));
-        } else if (st == PGRES_FATAL_ERROR && error.empty()) {
-          error = firstLines(PQresultErrorField(res, PG_DIAG_MESSAGE_PRIMARY));
-          if (error.empty()) error = firstLines(PQresultErrorMessage(res));
-          const char* s = PQresultErrorField(res, PG_DIAG_SQLSTATE);
-          state = s ? s : "";
+        } else if (st == PGRES_FATAL_ERROR) {
+          keepFirstError(res, error, state);
         }
         PQclear(res);
       }

@@ -38,28 +38,9 @@ ForwardResult forwardSpool(IncidentStore& spool, IncidentStore& server, const Ac
     inc.summary.camera = r.text(3);
     inc.summary.verdict = r.text(4);
     inc.summary.confidence = r.real(5);
-    inc.roi = cv::Rect(static_cast<int>(r.integer(8)), static_cast<int>(r.integer(9)), static_cast<int>(r.integer(10)),
-                       static_cast<int>(r.integer(11)));
-    inc.shape = r.text(12);
-    inc.distancesJson = r.text(13);
-    inc.reason = r.text(14);
-    inc.notes = r.text(15);
-    inc.tags = r.text(16);
-    inc.clustersJson = r.text(17);
-    inc.vpsJson = r.text(18);
-    inc.recordSha256 = r.text(19);
-    inc.analysisJson = r.text(20);
+    detail::readIncidentRecord(r, inc);
     local.query("SELECT name, format, width, height, sha256, data FROM evidence WHERE incident_id = ? ORDER BY rowid",
-                {id}, [&inc](const Row& e) {
-                  EvidenceBlob b;
-                  b.name = e.text(0);
-                  b.format = e.text(1);
-                  b.width = static_cast<int>(e.integer(2));
-                  b.height = static_cast<int>(e.integer(3));
-                  b.sha256 = e.text(4);
-                  b.data = e.text(5);
-                  inc.evidence.push_back(std::move(b));
-                });
+                {id}, [&inc](const Row& e) { inc.evidence.push_back(detail::readEvidenceRow(e, true)); });
     // The spool's incident, named by its id and record hash: unique, and the same on a retry.
     const std::string origin = "spool incident " + std::to_string(id) + " recorded " + inc.summary.time + " by " +
                                inc.summary.operatorName + ", spool record " + inc.recordSha256;

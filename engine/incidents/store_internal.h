@@ -49,6 +49,35 @@ Batched auditAppend(const Row* head, const std::string& time, const std::string&
 Batched auditAppendInServer(const std::string& time, const std::string& actor, const std::string& action,
                             std::optional<std::int64_t> incidentId, const std::string& detail);
 
+// An incident's record past its summary, from a row of "SELECT <summary's 8 columns>, roi_x,
+// roi_y, roi_w, roi_h, shape, distances, reason, notes, tags, clusters, vps, record_sha256,
+// analysis" (the store's view and the spool's forward read the same columns).
+inline void readIncidentRecord(const Row& r, Incident& inc) {
+  inc.roi = cv::Rect(static_cast<int>(r.integer(8)), static_cast<int>(r.integer(9)), static_cast<int>(r.integer(10)),
+                     static_cast<int>(r.integer(11)));
+  inc.shape = r.text(12);
+  inc.distancesJson = r.text(13);
+  inc.reason = r.text(14);
+  inc.notes = r.text(15);
+  inc.tags = r.text(16);
+  inc.clustersJson = r.text(17);
+  inc.vpsJson = r.text(18);
+  inc.recordSha256 = r.text(19);
+  inc.analysisJson = r.text(20);
+}
+
+// One row of "SELECT name, format, width, height, sha256[, data] FROM evidence".
+inline EvidenceBlob readEvidenceRow(const Row& e, bool withData) {
+  EvidenceBlob b;
+  b.name = e.text(0);
+  b.format = e.text(1);
+  b.width = static_cast<int>(e.integer(2));
+  b.height = static_cast<int>(e.integer(3));
+  b.sha256 = e.text(4);
+  if (withData) b.data = e.text(5);
+  return b;
+}
+
 // The store's database below the roles, for moving rows verbatim (migrate, spool users).
 struct StoreAccess {
   static Db& db(IncidentStore& store) { return *store.db_; }
