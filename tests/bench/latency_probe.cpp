@@ -13,16 +13,16 @@
 // the capture worker received the last light frame to the verdict painted on screen; it
 // prints the median and p95 of that and of each stage, and the engine's share. Run only it:
 //   QT_QPA_PLATFORM=offscreen vigil_latency_probe --gtest_filter='*AnalysisAfterTheCapture'
-#include "analysis_run.h"
-#include "live_station.h"
-#include "main_window.h"
-#include "scene_overlays.h"
+#include "analysis/analysis_run.h"
+#include "station/live_station.h"
+#include "window/main_window.h"
+#include "window/scene_overlays.h"
 #include "workstation.h"
 #include "qt_test_application.h"
 #include "vigil/classify/region_analysis.h"
 #include "vigil/hw/station/simulated_station.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/roi_tool.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/tools/roi_tool.h"
 
 #include <gtest/gtest.h>
 

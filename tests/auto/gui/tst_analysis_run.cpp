@@ -1,14 +1,14 @@
 // Illuminate & analyse through the real capture thread on the simulated knife scene: the
 // sequence runs in the capture worker (live frames pause meanwhile), the solve off the GUI
 // thread, and the maps come back inside the region; cancel ends with the lights off.
-#include "analysis_run.h"
+#include "analysis/analysis_run.h"
 #include "camera_tool_driver.h"
-#include "live_station.h"
-#include "main_window.h"
+#include "station/live_station.h"
+#include "window/main_window.h"
 #include "workstation.h"
-#include "vigil/widgets/normal_map_view.h"
-#include "vigil/widgets/roi_tool.h"
-#include "vigil/widgets/verdict_panel.h"
+#include "vigil/widgets/analysis/normal_map_view.h"
+#include "vigil/widgets/tools/roi_tool.h"
+#include "vigil/widgets/analysis/verdict_panel.h"
 #include "qt_test_application.h"
 #include "sim_station_config.h"
 #include "vigil/hw/sim/sim_scene.h"

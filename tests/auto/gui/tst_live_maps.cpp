@@ -3,20 +3,20 @@
 // GUI thread and the window shows the region's maps and needles; switching Live normals off
 // stops the cycle with every light off. The maps worker alone: the exact ground truth of a
 // rendered set, and only the newest set kept when the GUI does not keep up.
-#include "live_maps.h"
-#include "live_station.h"
-#include "main_window.h"
-#include "analysis_run.h"
+#include "station/live_maps.h"
+#include "station/live_station.h"
+#include "window/main_window.h"
+#include "analysis/analysis_run.h"
 #include "workstation.h"
 #include "qt_test_application.h"
 #include "sim_station_config.h"
 #include "vigil/hw/sim/render_set.h"
 #include "vigil/photometric/photometric_stereo.h"
 #include "vigil/hw/sim/sim_scene.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/needle_overlay.h"
-#include "vigil/widgets/normal_map_view.h"
-#include "vigil/widgets/roi_tool.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/overlays/needle_overlay.h"
+#include "vigil/widgets/analysis/normal_map_view.h"
+#include "vigil/widgets/tools/roi_tool.h"
 
 #include <gtest/gtest.h>
 

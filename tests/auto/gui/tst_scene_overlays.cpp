@@ -4,19 +4,19 @@
 // platform, the walkers step onto the yellow band (from t = 22 s: the test steps the
 // simulated world's clock there instead of waiting for it) and the alarm reaches the window
 // (list, status line, red zone), and the VPs and clusters come back when asked.
-#include "analysis_run.h"
-#include "live_station.h"
-#include "main_window.h"
-#include "scene_overlays.h"
+#include "analysis/analysis_run.h"
+#include "station/live_station.h"
+#include "window/main_window.h"
+#include "window/scene_overlays.h"
 #include "workstation.h"
 #include "qt_test_application.h"
 #include "sim_station_config.h"
-#include "vigil/widgets/camera_view.h"
-#include "vigil/widgets/cluster_overlay.h"
-#include "vigil/widgets/needle_overlay.h"
-#include "vigil/widgets/vp_overlay.h"
-#include "vigil/widgets/zone_alarm_list.h"
-#include "vigil/widgets/zone_overlay.h"
+#include "vigil/widgets/camera/camera_view.h"
+#include "vigil/widgets/overlays/cluster_overlay.h"
+#include "vigil/widgets/overlays/needle_overlay.h"
+#include "vigil/widgets/overlays/vp_overlay.h"
+#include "vigil/widgets/alarms/zone_alarm_list.h"
+#include "vigil/widgets/overlays/zone_overlay.h"
 
 #include <gtest/gtest.h>
 
