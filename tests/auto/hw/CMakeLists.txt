@@ -17,6 +17,9 @@ vigil_add_test(hw camera_probe SOURCES camera/tst_camera_probe.cpp DEPS vigil_hw
 vigil_add_test(hw station_config SOURCES station/tst_station_config.cpp DEPS vigil_hw opencv_imgcodecs)
 vigil_add_test(hw frame_check SOURCES capture/tst_frame_check.cpp DEPS vigil_hw)
 vigil_add_test(hw timing_calibration SOURCES capture/tst_timing_calibration.cpp DEPS vigil_hw)
+# Frames at 60 fps on the real clock, counted late by whole frames: alone, so that another
+# test's load cannot hold a frame back by one period (seen once at -j2 under load: delay 2 read 3).
+set_tests_properties(hw/timing_calibration PROPERTIES RUN_SERIAL TRUE)
 vigil_add_test(hw camera_health SOURCES camera/tst_camera_health.cpp DEPS vigil_hw)
 # The OpenCV source against GStreamer's RTSP server (tests/support/rtsp_server.py).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
