@@ -140,8 +140,8 @@ cv::Size searchSize(const cv::Size& patch, double scale) {
   return {std::max(1, cvRound(patch.width * scale)), std::max(1, cvRound(patch.height * scale))};
 }
 
-// The planes area-averaged to the search's grid, in one pass (as one multi-channel image: the
-// same sums per channel as a resize of each plane, a third of the time).
+// The planes area-averaged to the search's grid in one resize of them as one multi-channel
+// image (the same sums per channel as a resize of each plane).
 std::vector<cv::Mat> reduced(const std::vector<cv::Mat>& full, const cv::Size& small) {
   cv::Mat merged, r;
   cv::merge(full, merged);
