@@ -2,6 +2,48 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr" sourcelanguage="en">
 <context>
+    <name>VpRows</name>
+    <message>
+        <source>tracks</source>
+        <translation>voies</translation>
+    </message>
+    <message>
+        <source>horizontal</source>
+        <translation>horizontal</translation>
+    </message>
+    <message>
+        <source>vertical</source>
+        <translation>vertical</translation>
+    </message>
+    <message>
+        <source>secondary</source>
+        <translation>secondaire</translation>
+    </message>
+    <message>
+        <source>at infinity, direction %1° from horizontal</source>
+        <translation>à l’infini, direction %1° par rapport à l’horizontale</translation>
+    </message>
+    <message>
+        <source>(%1, %2) px</source>
+        <translation>(%1, %2) px</translation>
+    </message>
+    <message>
+        <source>%1, outside the picture</source>
+        <translation>%1, hors de l’image</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n line(s)</source>
+        <translation>
+            <numerusform>%n ligne</numerusform>
+            <numerusform>%n lignes</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Secondary: not part of the Manhattan frame (stairs, escalators, a turned wall)</source>
+        <translation>Secondaire : hors du repère de Manhattan (escaliers, escalators, mur tourné)</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>cannot create a temporary folder: %1</source>
@@ -2308,6 +2350,10 @@
         <source>Cannot read the picture %1</source>
         <translation>Impossible de lire l&apos;image %1</translation>
     </message>
+    <message>
+        <source>Secondary vanishing points (in italics) are not part of the Manhattan frame: stairs, escalators, walls turned about the vertical.</source>
+        <translation>Les points de fuite secondaires (en italique) ne font pas partie du repère de Manhattan : escaliers, escalators, murs tournés autour de la verticale.</translation>
+    </message>
 </context>
 <context>
     <name>vigil::gui::ZoneEditor</name>
@@ -3325,6 +3371,25 @@ précédent %3</translation>
     <message>
         <source>horizon</source>
         <translation>horizon</translation>
+    </message>
+</context>
+<context>
+    <name>vigil::widgets::VpTable</name>
+    <message>
+        <source>#</source>
+        <translation>N°</translation>
+    </message>
+    <message>
+        <source>Vanishing point</source>
+        <translation>Point de fuite</translation>
+    </message>
+    <message>
+        <source>Where</source>
+        <translation>Position</translation>
+    </message>
+    <message>
+        <source>Support</source>
+        <translation>Lignes</translation>
     </message>
 </context>
 <context>

@@ -26,6 +26,7 @@ QLineF throughWidget(const QPointF& p, const QPointF& d) {
 void VpOverlay::setResult(const vigil::VpResult& result) {
   result_ = result;
   hasResult_ = true;
+  highlighted_ = -1;
   layerValid_ = false;
   emit changed();
 }
@@ -34,8 +35,17 @@ void VpOverlay::clear() {
   if (!hasResult_) return;
   result_ = {};
   hasResult_ = false;
+  highlighted_ = -1;
   layerValid_ = false;
   layer_ = QImage();
+  emit changed();
+}
+
+void VpOverlay::setHighlighted(int index) {
+  if (index < 0 || index >= static_cast<int>(result_.vps.size())) index = -1;
+  if (index == highlighted_) return;
+  highlighted_ = index;
+  layerValid_ = false;
   emit changed();
 }
 
@@ -89,8 +99,10 @@ void VpOverlay::paintLines(QPainter& painter, const CameraView& view) const {
   auto toWidget = [&view](double x, double y) { return view.imageToWidget(QPointF(x + 0.5, y + 0.5)); };
   for (const VpLine& line : result_.lines) {
     QColor c = colourFor(line.vp);
-    c.setAlpha(line.vp < 0 ? 110 : 200);
-    painter.setPen(QPen(c, 1.5));
+    const bool picked = highlighted_ >= 0 && line.vp == highlighted_;
+    const bool faint = highlighted_ >= 0 && !picked;
+    c.setAlpha(faint ? 45 : picked ? 255 : line.vp < 0 ? 110 : 200);
+    painter.setPen(QPen(c, picked ? 3.0 : 1.5));
     painter.drawLine(toWidget(line.x1, line.y1), toWidget(line.x2, line.y2));
   }
   if (const std::optional<QLineF> h = horizon()) {
@@ -110,7 +122,7 @@ void VpOverlay::paintLines(QPainter& painter, const CameraView& view) const {
   for (int i = 0; i < static_cast<int>(result_.vps.size()); ++i) {
     const VanishingPoint& vp = result_.vps[i];
     const QColor c = colourFor(i);
-    painter.setPen(QPen(c, 2.5));
+    painter.setPen(QPen(c, i == highlighted_ ? 4.0 : 2.5));
     painter.setBrush(Qt::NoBrush);
     if (!vp.atInfinity()) {
       const QPointF w = toWidget(vp.x, vp.y);

@@ -1,6 +1,7 @@
 #include "vp_check.h"
 
 #include "still_picture.h"
+#include "vp_rows.h"
 #include "zones_file.h"
 
 #include "vigil/core/error.h"
@@ -8,6 +9,7 @@
 #include "vigil/widgets/camera/camera_view.h"
 #include "vigil/widgets/common/image_conversion.h"
 #include "vigil/widgets/commissioning/line_tool.h"
+#include "vigil/widgets/commissioning/vp_table.h"
 #include "vigil/widgets/overlays/vp_overlay.h"
 
 #include <QDateTime>
@@ -25,6 +27,7 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <algorithm>
 #include <cmath>
 
 namespace vigil::gui {
@@ -45,6 +48,10 @@ VpCheck::VpCheck(QWidget* parent) : QWidget(parent) {
   view_->addOverlay(overlay_);
   lineTool_ = new widgets::LineTool(this);
   view_->setTool(lineTool_);
+  table_ = new widgets::VpTable(this);
+  table_->setMaximumHeight(180);
+  tableNote_ = new QLabel(this);
+  tableNote_->setWordWrap(true);
   help_ = new QLabel(this);
   help_->setWordWrap(true);
   result_ = new QLabel(this);
@@ -64,8 +71,12 @@ VpCheck::VpCheck(QWidget* parent) : QWidget(parent) {
   side->addWidget(clearButton_);
   side->addWidget(result_, 1);
   side->addWidget(recordButton_);
+  auto* picture = new QVBoxLayout;
+  picture->addWidget(view_, 1);
+  picture->addWidget(table_);
+  picture->addWidget(tableNote_);
   auto* layout = new QHBoxLayout(this);
-  layout->addWidget(view_, 3);
+  layout->addLayout(picture, 3);
   layout->addLayout(side, 1);
 
   connect(pictureButton_, &QPushButton::clicked, this, &VpCheck::takePicture);
@@ -80,6 +91,7 @@ VpCheck::VpCheck(QWidget* parent) : QWidget(parent) {
   connect(lineTool_, &widgets::LineTool::linesChanged, this, [this] { recompute(); });
   connect(lineTool_, &widgets::CameraTool::messageEmitted, this, [this](const QString& m) { showText(m); });
   connect(&watcher_, &QFutureWatcher<VpResult>::finished, this, &VpCheck::detected);
+  connect(table_, &widgets::VpTable::vpSelected, overlay_, &widgets::VpOverlay::setHighlighted);
   retranslate();
   recompute();
 }
@@ -98,7 +110,19 @@ void VpCheck::retranslate() {
   clearButton_->setText(tr("C&lear lines"));
   recordButton_->setText(tr("&Record check"));
   recordButton_->setToolTip(tr("Append this check to the camera's commissioning log"));
+  showRows();
   recompute();
+}
+
+void VpCheck::showRows() {
+  const QVector<widgets::VpTableRow> rows = detection_ ? vpTableRows(*detection_) : QVector<widgets::VpTableRow>{};
+  table_->setRows(rows);
+  overlay_->setHighlighted(table_->selectedVp());
+  const bool secondary = std::any_of(rows.begin(), rows.end(), [](const widgets::VpTableRow& r) { return r.secondary; });
+  tableNote_->setText(secondary ? tr("Secondary vanishing points (in italics) are not part of the Manhattan frame: "
+                                     "stairs, escalators, walls turned about the vertical.")
+                                : QString());
+  tableNote_->setVisible(secondary);
 }
 
 void VpCheck::changeEvent(QEvent* event) {
@@ -142,6 +166,7 @@ void VpCheck::setPicture(const cv::Mat& bgr) {
   picture_ = bgr.clone();
   detection_.reset();
   overlay_->clear();
+  showRows();
   view_->setImage(widgets::toQImage(picture_));
   lineTool_->clear();
   recompute();
@@ -161,9 +186,11 @@ void VpCheck::detected() {
   try {
     detection_ = watcher_.result();
     overlay_->setResult(*detection_);
+    showRows();
   } catch (const std::exception& e) {
     detection_.reset();
     overlay_->clear();
+    showRows();
     showText(tr("Detection failed: %1").arg(QString::fromStdString(e.what())), true);
     emit detectionReady();
     return;
@@ -240,7 +267,13 @@ bool VpCheck::recordCheck() {
                     {QStringLiteral("residual_px"), check_->manual.residualPx}};
   if (detection_) {
     QJsonArray vps;
-    for (const VanishingPoint& v : detection_->vps) vps.append(toJson(v));
+    for (int i = 0; i < static_cast<int>(detection_->vps.size()); ++i) {
+      const VanishingPoint& v = detection_->vps[static_cast<size_t>(i)];
+      QJsonObject o = toJson(v);
+      o.insert(QStringLiteral("support"), vpSupport(*detection_, i));
+      o.insert(QStringLiteral("secondary"), v.label == VpLabel::Other);
+      vps.append(o);
+    }
     entry.insert(QStringLiteral("detected_vps"), vps);
     if (detection_->focal) entry.insert(QStringLiteral("focal_px"), *detection_->focal);
     if (check_->nearest >= 0) {

@@ -6,7 +6,10 @@
 // how far the hand-drawn VP lies from the nearest detection, as an angle between viewing rays
 // (with the detection's focal length) and in pixels. "Record check" appends the check to
 // the camera's commissioning log (<application data folder>/commissioning/<camera>-vp-checks
-// .jsonl, one JSON object per line: time, camera, technician, both VPs, lines, angle).
+// .jsonl, one JSON object per line: time, camera, technician, both VPs, lines, angle, and
+// every detected VP with its support and whether it is secondary).
+// Below the picture a table lists the detected VPs, best first (vp_rows.h), the secondary
+// ones (outside the Manhattan frame) marked; selecting a row highlights that VP's lines.
 
 #include "vigil/vp/manual_vp.h"
 #include "vigil/vp/vp_detector.h"
@@ -25,6 +28,7 @@ namespace vigil::widgets {
 class CameraView;
 class LineTool;
 class VpOverlay;
+class VpTable;
 }  // namespace vigil::widgets
 
 namespace vigil::gui {
@@ -61,6 +65,8 @@ class VpCheck : public QWidget {
   QString resultText() const;
   widgets::CameraView* view() const { return view_; }
   widgets::LineTool* lineTool() const { return lineTool_; }
+  widgets::VpTable* vpTable() const { return table_; }
+  widgets::VpOverlay* overlay() const { return overlay_; }
 
  public slots:
   void showLiveFrame(const QImage& frame);
@@ -81,6 +87,7 @@ class VpCheck : public QWidget {
   void retranslate();
   void detected();
   void recompute();
+  void showRows();
   void showText(const QString& text, bool error = false);
 
   QString camera_, logFile_, technician_;
@@ -94,6 +101,8 @@ class VpCheck : public QWidget {
   widgets::CameraView* view_ = nullptr;
   widgets::LineTool* lineTool_ = nullptr;
   widgets::VpOverlay* overlay_ = nullptr;
+  widgets::VpTable* table_ = nullptr;
+  QLabel* tableNote_ = nullptr;
   QLabel* help_ = nullptr;
   QLabel* result_ = nullptr;
   QPushButton* pictureButton_ = nullptr;

@@ -2,7 +2,8 @@
 // The vanishing points the engine found in a frame, over the camera picture: each VP's
 // support lines in its own colour, the finite VPs as rings (a VP outside the picture is
 // marked by an arrow at the picture's edge), and the horizon through the horizontal VPs
-// (tracks, horizontal, other; never the vertical one).
+// (tracks, horizontal, other; never the vertical one). One VP can be highlighted: its lines
+// drawn bolder, every other line faint.
 
 #include "vigil/vp/vp_detector.h"
 #include "vigil/widgets/camera/camera_overlay.h"
@@ -24,6 +25,9 @@ class VpOverlay : public CameraOverlay {
 
   void setResult(const vigil::VpResult& result);
   void clear();
+  // Highlights VP number `index` (-1: none, every VP alike).
+  void setHighlighted(int index);
+  int highlighted() const { return highlighted_; }
   bool hasContent() const override { return hasResult_; }
   const vigil::VpResult& result() const { return result_; }
   void paint(QPainter& painter, const CameraView& view) const override;
@@ -45,6 +49,7 @@ class VpOverlay : public CameraOverlay {
 
   vigil::VpResult result_;
   bool hasResult_ = false;
+  int highlighted_ = -1;
   mutable QImage layer_;
   mutable QRectF layerPicture_;
   mutable QFont layerFont_;
