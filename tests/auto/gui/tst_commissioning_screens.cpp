@@ -1,6 +1,7 @@
 // The commissioning screens as the technician sees them, in English and French: the Camera
 // & lights tab after a test sequence on the simulated rig, and the Calibration tab with the
-// ruler measuring a floor distance and a height. Saves each window as a PNG into
+// ruler measuring a floor distance and a height, and the VP check on a bench scene with a
+// staircase and a turned wall, its table listing the VPs (a secondary one selected). Saves each window as a PNG into
 // $VIGIL_SCREENSHOT_DIR (default: a temporary folder) — run under
 // `xvfb-run -a -s "-screen 0 1600x1000x24"` to look at them — and checks every string
 // shown in French is translated (no English tab title left).
@@ -18,10 +19,13 @@
 #include "vigil/hw/sim/render_set.h"
 #include "vigil/hw/sim/sim_scene.h"
 #include "vigil/hw/station/simulated_station.h"
+#include "vigil/vp/vp_bench_scenes.h"
 #include "vigil/vp/vp_detector.h"
+#include "vigil/widgets/commissioning/vp_table.h"
 
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
+#include <opencv2/imgproc.hpp>
 
 #include <QApplication>
 #include <QDir>
@@ -114,7 +118,25 @@ void screens(const QString& language, const QString& dir) {
   ASSERT_EQ(calib->ruler()->measurements().size(), 2);
   shoot(window, dir + QStringLiteral("/commissioning-calibration-%1.png").arg(language));
 
+  // The VP check: every detected VP listed, a secondary one selected (its lines highlighted).
+  vigil::gui::VpCheck* vps = window.vpCheck();
+  window.tabs()->setCurrentWidget(vps);
+  cv::Mat bench;
+  cv::cvtColor(vigil::makeVpBenchScene(vigil::VpBenchHalf::Tuning, 0, 1280, 960).image, bench, cv::COLOR_GRAY2BGR);
+  vps->setPicture(bench);
+  QSignalSpy detected(vps, &vigil::gui::VpCheck::detectionReady);
+  vps->detect();
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return detected.count() == 1; }, 60000));
+  ASSERT_TRUE(vps->detection().has_value()) << vps->resultText().toStdString();
+  int secondary = -1;
+  for (int i = 0; i < vps->vpTable()->rowCount(); ++i)
+    if (vps->vpTable()->rows()[i].secondary && secondary < 0) secondary = i;
+  ASSERT_GE(secondary, 0) << "no secondary VP on the bench scene";
+  vps->vpTable()->selectRow(secondary);
+  shoot(window, dir + QStringLiteral("/commissioning-vp-check-%1.png").arg(language));
+
   if (language == QLatin1String("fr")) {
+    EXPECT_EQ(vps->vpTable()->item(secondary, 1)->text(), QStringLiteral("secondaire"));
     for (int k = 0; k < window.tabs()->count(); ++k)
       EXPECT_NE(window.tabs()->tabText(k), QStringLiteral("Ca&libration")) << "untranslated tab " << k;
     EXPECT_NE(lights->sequence()->runButton()->text(), QStringLiteral("Run &test sequence"));
