@@ -1265,6 +1265,33 @@
     </message>
 </context>
 <context>
+    <name>vigil::gui::EnhanceCapture</name>
+    <message>
+        <source>Enhancing the frames…</source>
+        <translation>Amélioration des images…</translation>
+    </message>
+    <message>
+        <source>Taking frame 1 of %1…</source>
+        <translation>Prise de l’image 1 sur %1…</translation>
+    </message>
+    <message>
+        <source>The camera&apos;s frame size changed from %1×%2 to %3×%4 during the capture</source>
+        <translation>La taille des images de la caméra est passée de %1×%2 à %3×%4 pendant la prise</translation>
+    </message>
+    <message>
+        <source>Frame %1 of %2 taken, next in %3 s…</source>
+        <translation>Image %1 sur %2 prise, la suivante dans %3 s…</translation>
+    </message>
+    <message>
+        <source>The camera stopped: no frame for %1 s (%2 of %3 frames taken)</source>
+        <translation>La caméra s’est arrêtée : aucune image depuis %1 s (%2 images prises sur %3)</translation>
+    </message>
+    <message>
+        <source>The enhancement failed: %1</source>
+        <translation>L’amélioration a échoué : %1</translation>
+    </message>
+</context>
+<context>
     <name>vigil::gui::FrameStudies</name>
     <message>
         <source>no camera picture yet for the vanishing points</source>
@@ -2353,6 +2380,30 @@
     <message>
         <source>Secondary vanishing points (in italics) are not part of the Manhattan frame: stairs, escalators, walls turned about the vertical.</source>
         <translation>Les points de fuite secondaires (en italique) ne font pas partie du repère de Manhattan : escaliers, escalators, murs tournés autour de la verticale.</translation>
+    </message>
+    <message>
+        <source>Enhancement cancelled; the picture is unchanged.</source>
+        <translation>Amélioration annulée ; l’image n’a pas changé.</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel enhancement</source>
+        <translation>A&amp;nnuler l’amélioration</translation>
+    </message>
+    <message>
+        <source>&amp;Enhance from %1 frames</source>
+        <translation>&amp;Améliorer à partir de %1 images</translation>
+    </message>
+    <message>
+        <source>Enhanced picture from %1 live frames (%2×%3).</source>
+        <translation>Image améliorée à partir de %1 images en direct (%2×%3).</translation>
+    </message>
+    <message>
+        <source>%1; the picture is unchanged.</source>
+        <translation>%1 ; l’image n’a pas changé.</translation>
+    </message>
+    <message>
+        <source>Takes %1 live frames %2 s apart and fuses them into a sharper picture %3 pixels wide (640×480 frames give 1280×960), then detects the vanishing points on it</source>
+        <translation>Prend %1 images en direct à %2 s d’intervalle et les fusionne en une image plus nette de %3 pixels de large (des images 640×480 donnent 1280×960), puis y détecte les points de fuite</translation>
     </message>
 </context>
 <context>

@@ -6,6 +6,7 @@ vigil_add_library(vigil_gui_commissioning
     still_picture.h still_picture.cpp
     zone_editor.h zone_editor.cpp
     vp_check.h vp_check.cpp vp_rows.h vp_rows.cpp
+    enhance_capture.h enhance_capture.cpp
     calibration_tab.h calibration_tab.cpp
     rig_checks.h rig_checks.cpp sequence_panel.h sequence_panel.cpp
     camera_lights_tab.h camera_lights_tab.cpp

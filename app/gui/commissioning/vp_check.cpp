@@ -1,5 +1,6 @@
 #include "vp_check.h"
 
+#include "enhance_capture.h"
 #include "still_picture.h"
 #include "vp_rows.h"
 #include "zones_file.h"
@@ -23,6 +24,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
@@ -60,6 +62,12 @@ VpCheck::VpCheck(QWidget* parent) : QWidget(parent) {
   result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   pictureButton_ = new QPushButton(this);
   openButton_ = new QPushButton(this);
+  enhanceButton_ = new QPushButton(this);
+  enhanceButton_->setObjectName(QStringLiteral("vpEnhanceButton"));
+  progress_ = new QProgressBar(this);
+  progress_->setRange(0, 100);
+  progress_->hide();
+  enhance_ = new EnhanceCapture(this);
   detectButton_ = new QPushButton(this);
   clearButton_ = new QPushButton(this);
   recordButton_ = new QPushButton(this);
@@ -67,6 +75,8 @@ VpCheck::VpCheck(QWidget* parent) : QWidget(parent) {
   side->addWidget(help_);
   side->addWidget(pictureButton_);
   side->addWidget(openButton_);
+  side->addWidget(enhanceButton_);
+  side->addWidget(progress_);
   side->addWidget(detectButton_);
   side->addWidget(clearButton_);
   side->addWidget(result_, 1);
@@ -86,6 +96,35 @@ VpCheck::VpCheck(QWidget* parent) : QWidget(parent) {
     if (!file.isEmpty()) openPicture(file);
   });
   connect(detectButton_, &QPushButton::clicked, this, &VpCheck::detect);
+  connect(enhanceButton_, &QPushButton::clicked, this, [this] {
+    if (enhance_->running()) {
+      enhance_->cancel();
+    } else if (latestFrame_.isNull()) {
+      showText(tr("No live frame yet"), true);
+    } else {
+      enhance_->start();
+    }
+    updateEnhanceButton();
+  });
+  connect(enhance_, &EnhanceCapture::progressed, this, [this](double fraction, const QString& step) {
+    progress_->setValue(static_cast<int>(std::lround(100 * fraction)));
+    progress_->show();
+    showText(step);
+  });
+  connect(enhance_, &EnhanceCapture::finished, this, [this](const cv::Mat& bgr) {
+    updateEnhanceButton();
+    setPicture(bgr);
+    enhancedSize_ = cv::Size(bgr.cols, bgr.rows);
+    detect();
+  });
+  connect(enhance_, &EnhanceCapture::failed, this, [this](const QString& reason) {
+    updateEnhanceButton();
+    showText(tr("%1; the picture is unchanged.").arg(reason), true);
+  });
+  connect(enhance_, &EnhanceCapture::cancelled, this, [this] {
+    updateEnhanceButton();
+    showText(tr("Enhancement cancelled; the picture is unchanged."));
+  });
   connect(clearButton_, &QPushButton::clicked, this, &VpCheck::clearLines);
   connect(recordButton_, &QPushButton::clicked, this, &VpCheck::recordCheck);
   connect(lineTool_, &widgets::LineTool::linesChanged, this, [this] { recompute(); });
@@ -107,11 +146,23 @@ void VpCheck::retranslate() {
   openButton_->setToolTip(tr("A still from the camera's full-resolution stream (its snapshot): the vanishing points far "
                              "outside the picture, and so the focal length, are found more precisely than on a live frame"));
   detectButton_->setText(tr("&Detect vanishing points"));
+  enhanceButton_->setToolTip(tr("Takes %1 live frames %2 s apart and fuses them into a sharper picture %3 pixels wide "
+                                "(640×480 frames give 1280×960), then detects the vanishing points on it")
+                                 .arg(EnhanceCapture::kFrames)
+                                 .arg(EnhanceCapture::kIntervalMs / 1000)
+                                 .arg(EnhanceCapture::kTargetWidth));
+  updateEnhanceButton();
   clearButton_->setText(tr("C&lear lines"));
   recordButton_->setText(tr("&Record check"));
   recordButton_->setToolTip(tr("Append this check to the camera's commissioning log"));
   showRows();
   recompute();
+}
+
+void VpCheck::updateEnhanceButton() {
+  const bool busy = enhance_->running();
+  enhanceButton_->setText(busy ? tr("&Cancel enhancement") : tr("&Enhance from %1 frames").arg(EnhanceCapture::kFrames));
+  if (!busy) progress_->hide();
 }
 
 void VpCheck::showRows() {
@@ -137,6 +188,7 @@ void VpCheck::setCamera(const QString& camera, const QString& logFile) {
 
 void VpCheck::showLiveFrame(const QImage& frame) {
   latestFrame_ = frame;
+  enhance_->offerFrame(frame);
   if (!hasPicture() && isVisible()) view_->setImage(frame);  // see ZoneEditor::showLiveFrame
 }
 
@@ -164,6 +216,7 @@ void VpCheck::setPicture(const cv::Mat& bgr) {
     return;
   }
   picture_ = bgr.clone();
+  enhancedSize_.reset();
   detection_.reset();
   overlay_->clear();
   showRows();
@@ -212,6 +265,10 @@ void VpCheck::recompute() {
   } else {
     detectionText = hasPicture() ? tr("Not detected yet.") : tr("No picture yet.");
   }
+  if (enhancedSize_)
+    detectionText = tr("Enhanced picture from %1 live frames (%2×%3).")
+                        .arg(EnhanceCapture::kFrames).arg(enhancedSize_->width).arg(enhancedSize_->height) +
+                    u' ' + detectionText;
   recordButton_->setEnabled(false);
   if (!hasPicture() || lines.size() < 2) {
     showText(detectionText + u' ' + tr("Lines drawn: %1 (at least 2 needed).").arg(lines.size()));

@@ -10,6 +10,8 @@
 // every detected VP with its support and whether it is secondary).
 // Below the picture a table lists the detected VPs, best first (vp_rows.h), the secondary
 // ones (outside the Manhattan frame) marked; selecting a row highlights that VP's lines.
+// "Enhance from 6 frames" takes six live frames 2 s apart, fuses them (enhance_capture.h)
+// and detects on the enhanced picture; a second click cancels.
 
 #include "vigil/vp/manual_vp.h"
 #include "vigil/vp/vp_detector.h"
@@ -22,6 +24,7 @@
 #include <optional>
 
 class QLabel;
+class QProgressBar;
 class QPushButton;
 
 namespace vigil::widgets {
@@ -32,6 +35,8 @@ class VpTable;
 }  // namespace vigil::widgets
 
 namespace vigil::gui {
+
+class EnhanceCapture;
 
 // What one check found.
 struct VpCheckResult {
@@ -67,6 +72,8 @@ class VpCheck : public QWidget {
   widgets::LineTool* lineTool() const { return lineTool_; }
   widgets::VpTable* vpTable() const { return table_; }
   widgets::VpOverlay* overlay() const { return overlay_; }
+  EnhanceCapture* enhancer() const { return enhance_; }
+  QPushButton* enhanceButton() const { return enhanceButton_; }
 
  public slots:
   void showLiveFrame(const QImage& frame);
@@ -88,6 +95,7 @@ class VpCheck : public QWidget {
   void detected();
   void recompute();
   void showRows();
+  void updateEnhanceButton();
   void showText(const QString& text, bool error = false);
 
   QString camera_, logFile_, technician_;
@@ -97,12 +105,16 @@ class VpCheck : public QWidget {
   std::optional<VpCheckResult> check_;
   QFutureWatcher<VpResult> watcher_;
   QString text_;
+  std::optional<cv::Size> enhancedSize_;  // the picture is the enhancement of live frames
 
   widgets::CameraView* view_ = nullptr;
   widgets::LineTool* lineTool_ = nullptr;
   widgets::VpOverlay* overlay_ = nullptr;
   widgets::VpTable* table_ = nullptr;
   QLabel* tableNote_ = nullptr;
+  EnhanceCapture* enhance_ = nullptr;
+  QPushButton* enhanceButton_ = nullptr;
+  QProgressBar* progress_ = nullptr;
   QLabel* help_ = nullptr;
   QLabel* result_ = nullptr;
   QPushButton* pictureButton_ = nullptr;

@@ -4,8 +4,14 @@
 // without two lines nothing is recorded. On a bench scene with a wall turned about the
 // vertical (a secondary VP, not Manhattan) the table lists every detected VP best first, the
 // secondary one marked and found where the wall's true VP is; selecting its row highlights
-// its lines, and the log records each VP's support and whether it is secondary.
+// its lines, and the log records each VP's support and whether it is secondary. "Enhance
+// from 6 frames" on shaken, down-sampled live frames gives a picture of twice the size closer
+// to the scene than bicubic up-scaling and detects on it; a camera that stops gives a reason,
+// and a cancel leaves the picture as it was.
 #include "vp_check.h"
+
+#include "enhance_capture.h"
+#include "still_picture.h"
 
 #include "camera_tool_driver.h"
 #include "qt_test_application.h"
@@ -16,6 +22,8 @@
 #include "vigil/widgets/commissioning/line_tool.h"
 #include "vigil/widgets/commissioning/vp_table.h"
 #include "vigil/widgets/overlays/vp_overlay.h"
+#include "vigil/enhance/multi_frame.h"
+#include "vigil/widgets/common/image_conversion.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -26,9 +34,13 @@
 #include <QJsonObject>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QTimer>
+#include <QPushButton>
 #include <QTest>
 
 #include <cmath>
+#include <cstdio>
+#include <random>
 #include <filesystem>
 
 namespace {
@@ -199,6 +211,116 @@ TEST_F(VpCheckTest, TheTableListsEveryVpBestFirstWithTheSecondaryOnesMarked) {
   // A new picture empties the table.
   check.setPicture(bgr);
   EXPECT_EQ(check.vpTable()->rowCount(), 0);
+}
+
+
+// Live frames of a fixed camera whose mount shakes: a 1280×960 station render shifted by up
+// to ±2 px once `shaking` (the enhancement registers to its first frame: that one steady),
+// area-averaged down to 640×480, with sensor noise σ = 2.
+struct ShakenCamera {
+  cv::Mat scene;  // 1280×960 BGR
+  bool shaking = true;
+  std::mt19937 rng{7};
+  ShakenCamera() {
+    vigil::sim::SceneOptions o;
+    o.kind = vigil::sim::SceneKind::Station;
+    o.seed = 4;
+    o.width = 1280;
+    o.height = 960;
+    scene = vigil::sim::renderSet(o).ambient;
+  }
+  QImage frame() {
+    std::uniform_real_distribution<double> shift(-2.0, 2.0);
+    const double dx = shaking ? shift(rng) : 0.0, dy = shaking ? shift(rng) : 0.0;
+    const cv::Mat m = (cv::Mat_<double>(2, 3) << 1, 0, dx, 0, 1, dy);
+    cv::Mat shifted, small, noise(480, 640, CV_32FC3);
+    cv::warpAffine(scene, shifted, m, scene.size(), cv::INTER_CUBIC, cv::BORDER_REFLECT);
+    cv::resize(shifted, small, cv::Size(640, 480), 0, 0, cv::INTER_AREA);
+    cv::randn(noise, 0.0, 2.0);
+    small.convertTo(small, CV_32FC3);
+    cv::Mat noisy;
+    cv::Mat(small + noise).convertTo(noisy, CV_8UC3);
+    return vigil::widgets::toQImage(noisy);
+  }
+};
+
+TEST_F(VpCheckTest, EnhanceFromSixLiveFramesDetectsOnAPictureSharperThanBicubic) {
+  ShakenCamera camera;
+  camera.shaking = false;
+  VpCheck check;
+  check.resize(1200, 800);
+  check.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&check));
+  check.enhancer()->setTiming(60, 3000);
+  QImage first;
+  QTimer live;
+  QObject::connect(&live, &QTimer::timeout, &check, [&] {
+    camera.shaking = check.enhancer()->taken() >= 1;
+    const QImage f = camera.frame();
+    if (first.isNull()) first = f;
+    check.showLiveFrame(f);
+  });
+  live.start(20);
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return !first.isNull(); }));
+  QSignalSpy progressed(check.enhancer(), &vigil::gui::EnhanceCapture::progressed);
+  QSignalSpy ready(&check, &VpCheck::detectionReady);
+  QTest::mouseClick(check.enhanceButton(), Qt::LeftButton);
+  EXPECT_TRUE(check.enhanceButton()->text().contains(QStringLiteral("Cancel")));
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return ready.count() == 1; }, 90000)) << check.resultText().toStdString();
+  live.stop();
+  EXPECT_GE(progressed.count(), vigil::gui::EnhanceCapture::kFrames);
+  ASSERT_EQ(check.picture().cols, 1280);
+  ASSERT_EQ(check.picture().rows, 960);
+  EXPECT_TRUE(check.resultText().contains(QStringLiteral("Enhanced picture"))) << check.resultText().toStdString();
+  ASSERT_TRUE(check.detection().has_value());
+  bool tracks = false;
+  for (const auto& v : check.detection()->vps) tracks = tracks || v.label == vigil::VpLabel::Tracks;
+  EXPECT_TRUE(tracks) << check.resultText().toStdString();
+  // Closer to the scene than one steady live frame up-scaled (offered before the click).
+  cv::Mat bicubic;
+  cv::resize(vigil::gui::bgrCopy(first), bicubic, cv::Size(1280, 960), 0, 0, cv::INTER_CUBIC);
+  const double gain = vigil::psnr(camera.scene, check.picture()) - vigil::psnr(camera.scene, bicubic);
+  std::printf("enhanced picture against bicubic: %+.2f dB PSNR\n", gain);
+  EXPECT_GT(gain, 0.5) << "dB over bicubic";
+  EXPECT_FALSE(check.enhanceButton()->text().contains(QStringLiteral("Cancel")));
+}
+
+TEST_F(VpCheckTest, ACameraThatStopsOrACancelLeavesThePictureAsItWas) {
+  ShakenCamera camera;
+  VpCheck check;
+  check.enhancer()->setTiming(200, 300);
+  QSignalSpy failed(check.enhancer(), &vigil::gui::EnhanceCapture::failed);
+  QSignalSpy cancelled(check.enhancer(), &vigil::gui::EnhanceCapture::cancelled);
+  // No live frame at all: a reason, nothing started.
+  QTest::mouseClick(check.enhanceButton(), Qt::LeftButton);
+  EXPECT_FALSE(check.enhancer()->running());
+  EXPECT_TRUE(check.resultText().contains(QStringLiteral("No live frame"))) << check.resultText().toStdString();
+
+  // Two frames, then the camera stops.
+  check.showLiveFrame(camera.frame());
+  QTest::mouseClick(check.enhanceButton(), Qt::LeftButton);
+  check.showLiveFrame(camera.frame());
+  QTest::qWait(250);
+  check.showLiveFrame(camera.frame());
+  check.showLiveFrame(camera.frame());  // too soon after the last: not taken
+  EXPECT_EQ(check.enhancer()->taken(), 2);
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return failed.count() == 1; }, 5000));
+  EXPECT_TRUE(check.resultText().contains(QStringLiteral("camera stopped"))) << check.resultText().toStdString();
+  EXPECT_TRUE(check.resultText().contains(QStringLiteral("2 of 6"))) << check.resultText().toStdString();
+  EXPECT_FALSE(check.hasPicture());
+  EXPECT_FALSE(check.enhancer()->running());
+
+  // Started again and cancelled during the capture.
+  QTest::mouseClick(check.enhanceButton(), Qt::LeftButton);
+  check.showLiveFrame(camera.frame());
+  ASSERT_TRUE(check.enhancer()->running());
+  QTest::mouseClick(check.enhanceButton(), Qt::LeftButton);
+  EXPECT_EQ(cancelled.count(), 1);
+  EXPECT_FALSE(check.enhancer()->running());
+  EXPECT_TRUE(check.resultText().contains(QStringLiteral("cancelled"))) << check.resultText().toStdString();
+  EXPECT_FALSE(check.hasPicture());
+  QTest::qWait(700);  // no late failure from the stopped capture
+  EXPECT_EQ(failed.count(), 1);
 }
 
 }  // namespace
