@@ -1,7 +1,8 @@
 // The commissioning screens as the technician sees them, in English and French: the Camera
 // & lights tab after a test sequence on the simulated rig, and the Calibration tab with the
 // ruler measuring a floor distance and a height, and the VP check on a bench scene with a
-// staircase and a turned wall, its table listing the VPs (a secondary one selected). Saves each window as a PNG into
+// staircase and a turned wall, its table listing the VPs (a secondary one selected), and
+// its enhancement from live frames under way. Saves each window as a PNG into
 // $VIGIL_SCREENSHOT_DIR (default: a temporary folder) — run under
 // `xvfb-run -a -s "-screen 0 1600x1000x24"` to look at them — and checks every string
 // shown in French is translated (no English tab title left).
@@ -13,6 +14,7 @@
 #include "station_document.h"
 #include "translations.h"
 #include "vp_check.h"
+#include "enhance_capture.h"
 
 #include "camera_tool_driver.h"
 #include "qt_test_application.h"
@@ -22,6 +24,7 @@
 #include "vigil/vp/vp_bench_scenes.h"
 #include "vigil/vp/vp_detector.h"
 #include "vigil/widgets/commissioning/vp_table.h"
+#include "vigil/widgets/common/image_conversion.h"
 
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
@@ -134,6 +137,14 @@ void screens(const QString& language, const QString& dir) {
   ASSERT_GE(secondary, 0) << "no secondary VP on the bench scene";
   vps->vpTable()->selectRow(secondary);
   shoot(window, dir + QStringLiteral("/commissioning-vp-check-%1.png").arg(language));
+  // The enhancement under way (the first live frame taken), then cancelled.
+  vps->showLiveFrame(vigil::widgets::toQImage(set.ambient));
+  QTest::mouseClick(vps->enhanceButton(), Qt::LeftButton);
+  vps->showLiveFrame(vigil::widgets::toQImage(set.ambient));
+  ASSERT_EQ(vps->enhancer()->taken(), 1);
+  shoot(window, dir + QStringLiteral("/commissioning-vp-enhance-%1.png").arg(language));
+  QTest::mouseClick(vps->enhanceButton(), Qt::LeftButton);
+  EXPECT_FALSE(vps->enhancer()->running());
 
   if (language == QLatin1String("fr")) {
     EXPECT_EQ(vps->vpTable()->item(secondary, 1)->text(), QStringLiteral("secondaire"));
