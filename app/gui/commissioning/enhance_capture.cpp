@@ -5,6 +5,7 @@
 #include "vigil/core/error.h"
 #include "vigil/enhance/multi_frame.h"
 
+#include <QException>
 #include <QLocale>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -38,7 +39,10 @@ EnhanceCapture::EnhanceCapture(QObject* parent) : QObject(parent) {
 
 EnhanceCapture::~EnhanceCapture() {
   if (listener_) listener_->cancel();
-  watcher_.waitForFinished();
+  try {
+    watcher_.waitForFinished();  // rethrows what the fusion threw (Qt 6): nobody listens now
+  } catch (...) {
+  }
 }
 
 void EnhanceCapture::setTiming(int intervalMs, int stallMs) {
@@ -109,26 +113,31 @@ void EnhanceCapture::enhance() {
   const int width = frames_.front().cols;
   options.scale = std::clamp((kTargetWidth + width - 1) / width, 1, 4);
   listener_ = std::make_shared<Listener>(this);
-  emit progressed(0.5, tr("Enhancing the frames…"));
   std::vector<cv::Mat> frames = std::move(frames_);
   frames_.clear();
   watcher_.setFuture(QtConcurrent::run([frames = std::move(frames), options, listener = listener_] {
     return enhanceFrames(frames, options, *listener).image;
   }));
+  emit progressed(0.5, tr("Enhancing the frames…"));  // running() is true from here on
 }
 
 void EnhanceCapture::enhanced() {
   const bool dropped = listener_ && listener_->cancelled();
   listener_.reset();
   try {
-    const cv::Mat image = watcher_.result();
-    if (!dropped) emit finished(image);
-    if (dropped) emit cancelled();
+    try {
+      const cv::Mat image = watcher_.result();
+      if (dropped) emit cancelled();
+      else emit finished(image);
+    } catch (const QUnhandledException& e) {  // QtConcurrent wraps what is not a QException
+      if (e.exception()) std::rethrow_exception(e.exception());
+      throw;
+    }
   } catch (const Cancelled&) {
     emit cancelled();
   } catch (const std::exception& e) {
-    if (!dropped) emit failed(tr("The enhancement failed: %1").arg(QString::fromStdString(e.what())));
+    if (dropped) emit cancelled();
+    else emit failed(tr("The enhancement failed: %1").arg(QString::fromStdString(e.what())));
   }
 }
-
 }  // namespace vigil::gui

@@ -16,6 +16,7 @@
 #include <QDateTime>
 #include <QDir>
 #include <QEvent>
+#include <QException>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -135,7 +136,12 @@ VpCheck::VpCheck(QWidget* parent) : QWidget(parent) {
   recompute();
 }
 
-VpCheck::~VpCheck() { watcher_.waitForFinished(); }
+VpCheck::~VpCheck() {
+  try {
+    watcher_.waitForFinished();  // rethrows what the detection threw (Qt 6): nobody listens now
+  } catch (...) {
+  }
+}
 
 void VpCheck::retranslate() {
   help_->setText(tr("Take a still picture, detect the vanishing points, then drag two or more lines by hand "
@@ -182,6 +188,7 @@ void VpCheck::changeEvent(QEvent* event) {
 }
 
 void VpCheck::setCamera(const QString& camera, const QString& logFile) {
+  if (camera != camera_) enhance_->cancel();  // another camera's frames must not be fused in
   camera_ = camera;
   logFile_ = logFile.isEmpty() ? cameraDataFile(QStringLiteral("commissioning"), camera, QStringLiteral("-vp-checks.jsonl")) : logFile;
 }
@@ -237,7 +244,12 @@ void VpCheck::detect() {
 void VpCheck::detected() {
   detectButton_->setEnabled(true);
   try {
-    detection_ = watcher_.result();
+    try {
+      detection_ = watcher_.result();
+    } catch (const QUnhandledException& e) {  // QtConcurrent wraps what is not a QException
+      if (e.exception()) std::rethrow_exception(e.exception());
+      throw;
+    }
     overlay_->setResult(*detection_);
     showRows();
   } catch (const std::exception& e) {

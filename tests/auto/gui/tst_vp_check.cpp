@@ -321,6 +321,20 @@ TEST_F(VpCheckTest, ACameraThatStopsOrACancelLeavesThePictureAsItWas) {
   EXPECT_FALSE(check.hasPicture());
   QTest::qWait(700);  // no late failure from the stopped capture
   EXPECT_EQ(failed.count(), 1);
+
+  // Cancelled once the six frames are being fused: the fusion's result is dropped.
+  check.enhancer()->setTiming(0, 3000);
+  QObject::connect(check.enhancer(), &vigil::gui::EnhanceCapture::progressed, &check, [&](double fraction) {
+    if (fraction >= 0.5 && check.enhanceButton()->text().contains(QStringLiteral("Cancel")))
+      QTest::mouseClick(check.enhanceButton(), Qt::LeftButton);
+  });
+  QTest::mouseClick(check.enhanceButton(), Qt::LeftButton);
+  for (int k = 0; k < vigil::gui::EnhanceCapture::kFrames; ++k) check.showLiveFrame(camera.frame());
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return cancelled.count() == 2; }, 60000)) << check.resultText().toStdString();
+  EXPECT_FALSE(check.enhancer()->running());
+  EXPECT_FALSE(check.hasPicture());
+  EXPECT_TRUE(check.resultText().contains(QStringLiteral("cancelled"))) << check.resultText().toStdString();
+  EXPECT_EQ(failed.count(), 1);
 }
 
 }  // namespace
