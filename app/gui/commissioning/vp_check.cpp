@@ -1,6 +1,8 @@
 #include "vp_check.h"
 
+#include "enhance_capture.h"
 #include "still_picture.h"
+#include "vp_rows.h"
 #include "zones_file.h"
 
 #include "vigil/core/error.h"
@@ -8,11 +10,13 @@
 #include "vigil/widgets/camera/camera_view.h"
 #include "vigil/widgets/common/image_conversion.h"
 #include "vigil/widgets/commissioning/line_tool.h"
+#include "vigil/widgets/commissioning/vp_table.h"
 #include "vigil/widgets/overlays/vp_overlay.h"
 
 #include <QDateTime>
 #include <QDir>
 #include <QEvent>
+#include <QException>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -21,10 +25,12 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <algorithm>
 #include <cmath>
 
 namespace vigil::gui {
@@ -45,6 +51,10 @@ VpCheck::VpCheck(QWidget* parent) : QWidget(parent) {
   view_->addOverlay(overlay_);
   lineTool_ = new widgets::LineTool(this);
   view_->setTool(lineTool_);
+  table_ = new widgets::VpTable(this);
+  table_->setMaximumHeight(180);
+  tableNote_ = new QLabel(this);
+  tableNote_->setWordWrap(true);
   help_ = new QLabel(this);
   help_->setWordWrap(true);
   result_ = new QLabel(this);
@@ -53,6 +63,12 @@ VpCheck::VpCheck(QWidget* parent) : QWidget(parent) {
   result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   pictureButton_ = new QPushButton(this);
   openButton_ = new QPushButton(this);
+  enhanceButton_ = new QPushButton(this);
+  enhanceButton_->setObjectName(QStringLiteral("vpEnhanceButton"));
+  progress_ = new QProgressBar(this);
+  progress_->setRange(0, 100);
+  progress_->hide();
+  enhance_ = new EnhanceCapture(this);
   detectButton_ = new QPushButton(this);
   clearButton_ = new QPushButton(this);
   recordButton_ = new QPushButton(this);
@@ -60,12 +76,18 @@ VpCheck::VpCheck(QWidget* parent) : QWidget(parent) {
   side->addWidget(help_);
   side->addWidget(pictureButton_);
   side->addWidget(openButton_);
+  side->addWidget(enhanceButton_);
+  side->addWidget(progress_);
   side->addWidget(detectButton_);
   side->addWidget(clearButton_);
   side->addWidget(result_, 1);
   side->addWidget(recordButton_);
+  auto* picture = new QVBoxLayout;
+  picture->addWidget(view_, 1);
+  picture->addWidget(table_);
+  picture->addWidget(tableNote_);
   auto* layout = new QHBoxLayout(this);
-  layout->addWidget(view_, 3);
+  layout->addLayout(picture, 3);
   layout->addLayout(side, 1);
 
   connect(pictureButton_, &QPushButton::clicked, this, &VpCheck::takePicture);
@@ -75,16 +97,51 @@ VpCheck::VpCheck(QWidget* parent) : QWidget(parent) {
     if (!file.isEmpty()) openPicture(file);
   });
   connect(detectButton_, &QPushButton::clicked, this, &VpCheck::detect);
+  connect(enhanceButton_, &QPushButton::clicked, this, [this] {
+    if (enhance_->running()) {
+      enhance_->cancel();
+    } else if (latestFrame_.isNull()) {
+      showText(tr("No live frame yet"), true);
+    } else {
+      enhance_->start();
+    }
+    updateEnhanceButton();
+  });
+  connect(enhance_, &EnhanceCapture::progressed, this, [this](double fraction, const QString& step) {
+    progress_->setValue(static_cast<int>(std::lround(100 * fraction)));
+    progress_->show();
+    showText(step);
+  });
+  connect(enhance_, &EnhanceCapture::finished, this, [this](const cv::Mat& bgr) {
+    updateEnhanceButton();
+    setPicture(bgr);
+    enhancedSize_ = cv::Size(bgr.cols, bgr.rows);
+    detect();
+  });
+  connect(enhance_, &EnhanceCapture::failed, this, [this](const QString& reason) {
+    updateEnhanceButton();
+    showText(tr("%1; the picture is unchanged.").arg(reason), true);
+  });
+  connect(enhance_, &EnhanceCapture::cancelled, this, [this] {
+    updateEnhanceButton();
+    showText(tr("Enhancement cancelled; the picture is unchanged."));
+  });
   connect(clearButton_, &QPushButton::clicked, this, &VpCheck::clearLines);
   connect(recordButton_, &QPushButton::clicked, this, &VpCheck::recordCheck);
   connect(lineTool_, &widgets::LineTool::linesChanged, this, [this] { recompute(); });
   connect(lineTool_, &widgets::CameraTool::messageEmitted, this, [this](const QString& m) { showText(m); });
   connect(&watcher_, &QFutureWatcher<VpResult>::finished, this, &VpCheck::detected);
+  connect(table_, &widgets::VpTable::vpSelected, overlay_, &widgets::VpOverlay::setHighlighted);
   retranslate();
   recompute();
 }
 
-VpCheck::~VpCheck() { watcher_.waitForFinished(); }
+VpCheck::~VpCheck() {
+  try {
+    watcher_.waitForFinished();  // rethrows what the detection threw (Qt 6): nobody listens now
+  } catch (...) {
+  }
+}
 
 void VpCheck::retranslate() {
   help_->setText(tr("Take a still picture, detect the vanishing points, then drag two or more lines by hand "
@@ -95,10 +152,34 @@ void VpCheck::retranslate() {
   openButton_->setToolTip(tr("A still from the camera's full-resolution stream (its snapshot): the vanishing points far "
                              "outside the picture, and so the focal length, are found more precisely than on a live frame"));
   detectButton_->setText(tr("&Detect vanishing points"));
+  enhanceButton_->setToolTip(tr("Takes %1 live frames %2 s apart and fuses them into a sharper picture %3 pixels wide "
+                                "(640×480 frames give 1280×960), then detects the vanishing points on it")
+                                 .arg(EnhanceCapture::kFrames)
+                                 .arg(EnhanceCapture::kIntervalMs / 1000)
+                                 .arg(EnhanceCapture::kTargetWidth));
+  updateEnhanceButton();
   clearButton_->setText(tr("C&lear lines"));
   recordButton_->setText(tr("&Record check"));
   recordButton_->setToolTip(tr("Append this check to the camera's commissioning log"));
+  showRows();
   recompute();
+}
+
+void VpCheck::updateEnhanceButton() {
+  const bool busy = enhance_->running();
+  enhanceButton_->setText(busy ? tr("&Cancel enhancement") : tr("&Enhance from %1 frames").arg(EnhanceCapture::kFrames));
+  if (!busy) progress_->hide();
+}
+
+void VpCheck::showRows() {
+  const QVector<widgets::VpTableRow> rows = detection_ ? vpTableRows(*detection_) : QVector<widgets::VpTableRow>{};
+  table_->setRows(rows);
+  overlay_->setHighlighted(table_->selectedVp());
+  const bool secondary = std::any_of(rows.begin(), rows.end(), [](const widgets::VpTableRow& r) { return r.secondary; });
+  tableNote_->setText(secondary ? tr("Secondary vanishing points (in italics) are not part of the Manhattan frame: "
+                                     "stairs, escalators, walls turned about the vertical.")
+                                : QString());
+  tableNote_->setVisible(secondary);
 }
 
 void VpCheck::changeEvent(QEvent* event) {
@@ -107,12 +188,14 @@ void VpCheck::changeEvent(QEvent* event) {
 }
 
 void VpCheck::setCamera(const QString& camera, const QString& logFile) {
+  if (camera != camera_) enhance_->cancel();  // another camera's frames must not be fused in
   camera_ = camera;
   logFile_ = logFile.isEmpty() ? cameraDataFile(QStringLiteral("commissioning"), camera, QStringLiteral("-vp-checks.jsonl")) : logFile;
 }
 
 void VpCheck::showLiveFrame(const QImage& frame) {
   latestFrame_ = frame;
+  enhance_->offerFrame(frame);
   if (!hasPicture() && isVisible()) view_->setImage(frame);  // see ZoneEditor::showLiveFrame
 }
 
@@ -140,8 +223,10 @@ void VpCheck::setPicture(const cv::Mat& bgr) {
     return;
   }
   picture_ = bgr.clone();
+  enhancedSize_.reset();
   detection_.reset();
   overlay_->clear();
+  showRows();
   view_->setImage(widgets::toQImage(picture_));
   lineTool_->clear();
   recompute();
@@ -159,11 +244,18 @@ void VpCheck::detect() {
 void VpCheck::detected() {
   detectButton_->setEnabled(true);
   try {
-    detection_ = watcher_.result();
+    try {
+      detection_ = watcher_.result();
+    } catch (const QUnhandledException& e) {  // QtConcurrent wraps what is not a QException
+      if (e.exception()) std::rethrow_exception(e.exception());
+      throw;
+    }
     overlay_->setResult(*detection_);
+    showRows();
   } catch (const std::exception& e) {
     detection_.reset();
     overlay_->clear();
+    showRows();
     showText(tr("Detection failed: %1").arg(QString::fromStdString(e.what())), true);
     emit detectionReady();
     return;
@@ -185,6 +277,10 @@ void VpCheck::recompute() {
   } else {
     detectionText = hasPicture() ? tr("Not detected yet.") : tr("No picture yet.");
   }
+  if (enhancedSize_)
+    detectionText = tr("Enhanced picture from %1 live frames (%2×%3).")
+                        .arg(EnhanceCapture::kFrames).arg(enhancedSize_->width).arg(enhancedSize_->height) +
+                    u' ' + detectionText;
   recordButton_->setEnabled(false);
   if (!hasPicture() || lines.size() < 2) {
     showText(detectionText + u' ' + tr("Lines drawn: %1 (at least 2 needed).").arg(lines.size()));
@@ -240,7 +336,13 @@ bool VpCheck::recordCheck() {
                     {QStringLiteral("residual_px"), check_->manual.residualPx}};
   if (detection_) {
     QJsonArray vps;
-    for (const VanishingPoint& v : detection_->vps) vps.append(toJson(v));
+    for (int i = 0; i < static_cast<int>(detection_->vps.size()); ++i) {
+      const VanishingPoint& v = detection_->vps[static_cast<size_t>(i)];
+      QJsonObject o = toJson(v);
+      o.insert(QStringLiteral("support"), vpSupport(*detection_, i));
+      o.insert(QStringLiteral("secondary"), v.label == VpLabel::Other);
+      vps.append(o);
+    }
     entry.insert(QStringLiteral("detected_vps"), vps);
     if (detection_->focal) entry.insert(QStringLiteral("focal_px"), *detection_->focal);
     if (check_->nearest >= 0) {
