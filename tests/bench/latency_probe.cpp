@@ -309,9 +309,12 @@ TEST(LatencyProbe, AnalysisAfterTheCapture) {
   });
   vigil::gui::connectWorkstation(window, station, analysis);
   // ... and after (the capture handed to the solve; the widgets set, then painted).
+  // The capture handed to the solve: AnalysisRun says so once it started the solve.
   vigil::hw::Clock::time_point captureArrived;
-  QObject::connect(station.worker(), &vigil::gui::CaptureWorker::sequenceFinished, &window,
-                   [&] { captureArrived = vigil::hw::Clock::now(); });
+  const QString solving = vigil::gui::AnalysisRun::tr("Computing the normals…");
+  QObject::connect(&analysis, &vigil::gui::AnalysisRun::progress, &window, [&](double, const QString& text) {
+    if (text == solving) captureArrived = vigil::hw::Clock::now();
+  });
   struct Run {
     double toSolve, solve, solveToGui, show, paint, total;
     double showCpu, paintCpu;  // the GUI thread's CPU time

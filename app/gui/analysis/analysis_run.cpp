@@ -5,13 +5,30 @@
 #include "resource_dir.h"
 #include "vigil/classify/object_classifier.h"
 
+#include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QEvent>
 #include <QMetaObject>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <exception>
 
 namespace vigil::gui {
+namespace {
+
+// A finished capture on its way from the worker's thread to the GUI thread's AnalysisRun.
+class CapturedEvent : public QEvent {
+ public:
+  CapturedEvent(quint64 id, CapturedSet set) : QEvent(type()), id(id), set(std::move(set)) {}
+  static QEvent::Type type() {
+    static const auto t = static_cast<QEvent::Type>(QEvent::registerEventType());
+    return t;
+  }
+  const quint64 id;
+  const CapturedSet set;
+};
+
+}  // namespace
 
 vigil::widgets::ProfileSet profileSetOf(const AnalysisResult& result) {
   vigil::widgets::ProfileSet set;
@@ -89,17 +106,33 @@ AnalysisRun::AnalysisRun(CaptureWorker* worker, QObject* parent)
   qRegisterMetaType<vigil::gui::AnalysisResult>();
   connect(worker_, &CaptureWorker::sequenceProgress, this,
           [this](quint64 id, double fraction, const QString&) {
-            if (id != id_ || !busy_ || cancelRequested_) return;
+            // The sequence's last steps arrive after its capture went to the solve: stale.
+            if (id != id_ || !busy_ || cancelRequested_ || solveId_ == id) return;
             // The capture is the first 80 %; the solve the rest.
             emit progress(0.8 * fraction,
                           tr("Capturing… %1 %").arg(qRound(100.0 * fraction)));
           });
-  connect(worker_, &CaptureWorker::sequenceFinished, this, &AnalysisRun::captured);
+  // The capture goes to the solve ahead of what the GUI thread has queued meanwhile (the last
+  // light frame's picture, the sequence's last progress and light states, each of which
+  // repaints): a posted event of high priority, sent from the worker's thread.
+  handOff_->run = this;
+  connect(
+      worker_, &CaptureWorker::sequenceFinished, this,
+      [handOff = handOff_](quint64 id, const CapturedSet& set) {
+        const std::lock_guard<std::mutex> lock(handOff->lock);
+        if (handOff->run)
+          QCoreApplication::postEvent(handOff->run, new CapturedEvent(id, set), Qt::HighEventPriority);
+      },
+      Qt::DirectConnection);
   connect(worker_, &CaptureWorker::sequenceFailed, this, &AnalysisRun::captureFailed);
   connect(&watcher_, &QFutureWatcher<AnalysisResult>::finished, this, &AnalysisRun::solved);
 }
 
 AnalysisRun::~AnalysisRun() {
+  {
+    const std::lock_guard<std::mutex> lock(handOff_->lock);
+    handOff_->run = nullptr;
+  }
   if (worker_) worker_->cancelSequence();
   watcher_.waitForFinished();
 }
@@ -130,13 +163,21 @@ void AnalysisRun::cancel() {
   }
 }
 
+bool AnalysisRun::event(QEvent* event) {
+  if (event->type() == CapturedEvent::type()) {
+    const auto* e = static_cast<const CapturedEvent*>(event);
+    captured(e->id, e->set);
+    return true;
+  }
+  return QObject::event(event);
+}
+
 void AnalysisRun::captured(quint64 id, const CapturedSet& set) {
   if (id != id_ || !busy_) return;
   if (cancelRequested_) {
     fail(tr("Analysis cancelled"), true);
     return;
   }
-  emit progress(0.8, tr("Computing the normals…"));
   solveId_ = id;
   solveProgress_ = std::make_shared<CancellableProgress>();
   const auto progress = solveProgress_;
@@ -160,6 +201,8 @@ void AnalysisRun::captured(quint64 id, const CapturedSet& set) {
     r.objectTreeProblem = treeProblem;
     return r;
   }));
+  // Said once the solve runs: the progress bar and status line repaint at once.
+  emit this->progress(0.8, tr("Computing the normals…"));
 }
 
 void AnalysisRun::setPeople(const QVector<QRect>& people, const QVector<QPointF>& feet, const QSize& frameSize) {

@@ -19,6 +19,9 @@
 #include <QVector>
 
 #include <memory>
+#include <mutex>
+
+class QEvent;
 
 namespace vigil::gui {
 
@@ -86,7 +89,16 @@ class AnalysisRun : public QObject {
   // A failure, or a cancellation (cancelled = true); the lights are off either way.
   void failed(const QString& message, bool cancelled);
 
+ protected:
+  bool event(QEvent* event) override;
+
  private:
+  // The worker's thread posts each finished capture here at high priority; the destructor
+  // clears `run` under the lock, so no capture is posted to a destroyed AnalysisRun.
+  struct HandOff {
+    std::mutex lock;
+    AnalysisRun* run = nullptr;
+  };
   void captured(quint64 id, const vigil::gui::CapturedSet& set);
   void captureFailed(quint64 id, const QString& message, bool cancelled);
   void solved();
@@ -94,6 +106,7 @@ class AnalysisRun : public QObject {
   void fail(const QString& message, bool cancelled);
 
   CaptureWorker* worker_;
+  std::shared_ptr<HandOff> handOff_ = std::make_shared<HandOff>();
   QFutureWatcher<AnalysisResult> watcher_;
   quint64 id_ = 0;
   quint64 solveId_ = 0;  // id_ of the solve the watcher runs
