@@ -28,8 +28,34 @@ QString DistanceChart::displayName(const QString& engineName) {
 }
 
 void DistanceChart::setDistances(const QMap<QString, double>& distances) {
+  if (updateInPlace(distances)) return;
   distances_ = distances;
   rebuild();
+}
+
+namespace {
+
+// Room for the longest bar's label.
+double axisTop(const QMap<QString, double>& distances) {
+  double top = 0.0;
+  for (double d : distances) top = std::max(top, d);
+  return std::max(0.5, top * 1.5);
+}
+
+}  // namespace
+
+bool DistanceChart::updateInPlace(const QMap<QString, double>& distances) {
+  if (!best_ || !others_ || !values_ || distances.isEmpty() || distances.keys() != distances_.keys()) return false;
+  distances_ = distances;
+  const QString bestName = bestTemplate();
+  int i = 0;
+  for (auto it = distances_.cbegin(); it != distances_.cend(); ++it, ++i) {
+    const bool isBest = it.key() == bestName;
+    best_->replace(i, isBest ? it.value() : 0.0);
+    others_->replace(i, isBest ? 0.0 : it.value());
+  }
+  values_->setRange(0.0, axisTop(distances_));
+  return true;
 }
 
 QString DistanceChart::bestTemplate() const {
@@ -50,6 +76,8 @@ void DistanceChart::rebuild() {
     c->removeAxis(axis);
     delete axis;
   }
+  best_ = others_ = nullptr;
+  values_ = nullptr;
   c->setTitle(tr("Template distance d (lower fits better)"));
   if (distances_.isEmpty()) return;
 
@@ -63,13 +91,11 @@ void DistanceChart::rebuild() {
   others->setBorderColor(Qt::transparent);
   QStringList categories;
   const QString bestName = bestTemplate();
-  double top = 0.0;
   for (auto it = distances_.cbegin(); it != distances_.cend(); ++it) {
     categories << displayName(it.key());
     const bool isBest = it.key() == bestName;
     *best << (isBest ? it.value() : 0.0);
     *others << (isBest ? 0.0 : it.value());
-    top = std::max(top, it.value());
   }
   auto* series = new QHorizontalBarSeries;
   series->append(others);
@@ -91,13 +117,16 @@ void DistanceChart::rebuild() {
   c->addAxis(names, Qt::AlignLeft);
   series->attachAxis(names);
   auto* values = new QValueAxis;
-  values->setRange(0.0, std::max(0.5, top * 1.5));  // room for the longest bar's label
+  values->setRange(0.0, axisTop(distances_));
   values->setLabelFormat(QStringLiteral("%.2f"));
   values->setTickCount(3);
   c->addAxis(values, Qt::AlignBottom);
   series->attachAxis(values);
   styleAxes(c, palette());
   c->legend()->setVisible(false);
+  best_ = best;
+  others_ = others;
+  values_ = values;
 }
 
 void DistanceChart::changeEvent(QEvent* event) {

@@ -60,6 +60,7 @@ QColor ProfileChart::templateColour(const QString& engineName) {
 }
 
 void ProfileChart::setProfiles(const ProfileSet& profiles) {
+  if (updateInPlace(profiles)) return;
   profiles_ = profiles;
   none_.clear();
   rebuild();
@@ -69,6 +70,35 @@ void ProfileChart::showNone(const QString& why) {
   profiles_ = {};
   none_ = why;
   rebuild();
+}
+
+// The same templates as drawn: only the curves' points change (no new series, axes, legend
+// or chart layout).
+bool ProfileChart::updateInPlace(const ProfileSet& profiles) {
+  if (profiles_.isEmpty() || profiles.isEmpty() || profiles.templateNx.keys() != profiles_.templateNx.keys() ||
+      profiles.templateNz.keys() != profiles_.templateNz.keys())
+    return false;
+  // rebuild() drew the templates in the map's order, then the measured curve.
+  auto linesOf = [](QChartView* view, int count) {
+    QVector<QLineSeries*> lines;
+    for (QAbstractSeries* s : view->chart()->series())
+      if (auto* line = qobject_cast<QLineSeries*>(s)) lines.append(line);
+    return lines.size() == count ? lines : QVector<QLineSeries*>();
+  };
+  const QVector<QLineSeries*> nx = linesOf(nxView_, static_cast<int>(profiles.templateNx.size()) + 1);
+  const QVector<QLineSeries*> nz = linesOf(nzView_, static_cast<int>(profiles.templateNz.size()) + 1);
+  if (nx.isEmpty() || nz.isEmpty()) return false;
+  auto refill = [](const QVector<QLineSeries*>& lines, const QVector<QPointF>& measured,
+                   const QMap<QString, QVector<QPointF>>& templates) {
+    int i = 0;
+    for (auto it = templates.cbegin(); it != templates.cend(); ++it) lines[i++]->replace(it.value());
+    lines[i]->replace(measured);
+  };
+  refill(nx, profiles.measuredNx, profiles.templateNx);
+  refill(nz, profiles.measuredNz, profiles.templateNz);
+  profiles_ = profiles;
+  none_.clear();
+  return true;
 }
 
 QString ProfileChart::noneText() const { return noneLabel_->isVisible() ? noneLabel_->text() : QString(); }

@@ -164,8 +164,10 @@ void VerdictPanel::refresh() {
   p.setColor(QPalette::Window, colour);
   p.setColor(QPalette::WindowText, qGray(colour.rgb()) > 140 ? Qt::black : Qt::white);
   title_->setPalette(p);
-  distanceChart_->setDistances(state_ == State::Shown ? distances_ : QMap<QString, double>());
-  distanceChart_->setVisible(state_ == State::Shown && !distances_.isEmpty());
+  // Hidden, the chart keeps its last bars: the next verdict's change them in place.
+  const bool chartShown = state_ == State::Shown && !distances_.isEmpty();
+  if (chartShown) distanceChart_->setDistances(distances_);
+  distanceChart_->setVisible(chartShown);
   title_->setText(title);
   detail_->setText(detail);
   object_->setText(object);

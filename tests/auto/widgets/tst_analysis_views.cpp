@@ -3,6 +3,7 @@
 // the verdict in its colour, or says plainly that no classifier is built in.
 #include "qt_test_application.h"
 #include "vigil/widgets/common/false_colour.h"
+#include "vigil/widgets/analysis/distance_chart.h"
 #include "vigil/widgets/analysis/normal_map_view.h"
 #include "vigil/widgets/analysis/profile_chart.h"
 #include "vigil/widgets/analysis/verdict_panel.h"
@@ -10,6 +11,10 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QBarSet>
+#include <QChartView>
+#include <QHorizontalBarSeries>
+#include <QLineSeries>
 
 #include <cstdlib>
 
@@ -166,6 +171,85 @@ TEST_F(AnalysisViewsTest, ProfileChartDrawsMeasuredAndTemplates) {
   EXPECT_EQ(chart->seriesCount(0), 4);
   EXPECT_EQ(chart->seriesCount(1), 4);
   EXPECT_TRUE(chart->noneText().isEmpty());
+}
+
+// A new verdict on the same templates changes the bars in place: the same series, the new
+// values, the new best highlighted; other templates draw the chart anew.
+TEST_F(AnalysisViewsTest, DistanceChartChangesItsBarsInPlace) {
+  DistanceChart chart;
+  const QMap<QString, double> first{{QStringLiteral("cuboid"), 0.4}, {QStringLiteral("half-cylinder"), 0.1},
+                                    {QStringLiteral("prism"), 0.3}};
+  chart.setDistances(first);
+  ASSERT_EQ(chart.chart()->series().size(), 1);
+  const QAbstractSeries* drawn = chart.chart()->series().front();
+  EXPECT_EQ(chart.bestTemplate(), QStringLiteral("half-cylinder"));
+
+  const QMap<QString, double> second{{QStringLiteral("cuboid"), 0.05}, {QStringLiteral("half-cylinder"), 0.6},
+                                     {QStringLiteral("prism"), 0.2}};
+  chart.setDistances(second);
+  ASSERT_EQ(chart.chart()->series().size(), 1);
+  EXPECT_EQ(chart.chart()->series().front(), drawn);
+  EXPECT_EQ(chart.bestTemplate(), QStringLiteral("cuboid"));
+  const auto* bars = qobject_cast<const QHorizontalBarSeries*>(drawn);
+  ASSERT_NE(bars, nullptr);
+  ASSERT_EQ(bars->count(), 2);
+  const QBarSet* others = bars->barSets()[0];
+  const QBarSet* best = bars->barSets()[1];
+  // The categories in the map's order: cuboid, half-cylinder, prism.
+  EXPECT_DOUBLE_EQ(best->at(0), 0.05);
+  EXPECT_DOUBLE_EQ(others->at(0), 0.0);
+  EXPECT_DOUBLE_EQ(best->at(1), 0.0);
+  EXPECT_DOUBLE_EQ(others->at(1), 0.6);
+  EXPECT_DOUBLE_EQ(others->at(2), 0.2);
+
+  chart.setDistances({{QStringLiteral("cuboid"), 0.2}, {QStringLiteral("prism"), 0.1}});
+  ASSERT_EQ(chart.chart()->series().size(), 1);
+  EXPECT_EQ(qobject_cast<const QHorizontalBarSeries*>(chart.chart()->series().front())->barSets()[0]->count(), 2);
+  chart.setDistances({});
+  EXPECT_TRUE(chart.chart()->series().isEmpty());
+}
+
+// A new profile with the same templates moves the curves' points; the curves stay.
+TEST_F(AnalysisViewsTest, ProfileChartMovesItsCurvesInPlace) {
+  ProfileChart chart;
+  auto profile = [](double level) {
+    ProfileSet set;
+    for (int i = 0; i < 5; ++i) {
+      const double t = -0.8 + 0.4 * i;
+      set.measuredNx.append({t, level});
+      set.measuredNz.append({t, 1.0 - level});
+      for (const char* name : {"half-cylinder", "prism"}) {
+        set.templateNx[QString::fromLatin1(name)].append({t, t * level});
+        set.templateNz[QString::fromLatin1(name)].append({t, 0.5});
+      }
+    }
+    return set;
+  };
+  chart.setProfiles(profile(0.1));
+  const QList<QChartView*> views = chart.findChildren<QChartView*>();
+  ASSERT_EQ(views.size(), 2);
+  const QList<QAbstractSeries*> before = views[0]->chart()->series();
+  ASSERT_EQ(before.size(), 3);
+
+  chart.setProfiles(profile(0.4));
+  EXPECT_EQ(views[0]->chart()->series(), before);
+  const auto* measured = qobject_cast<const QLineSeries*>(views[0]->chart()->series().back());
+  ASSERT_NE(measured, nullptr);
+  ASSERT_EQ(measured->count(), 5);
+  EXPECT_DOUBLE_EQ(measured->at(2).y(), 0.4);
+  const auto* measuredNz = qobject_cast<const QLineSeries*>(views[1]->chart()->series().back());
+  ASSERT_NE(measuredNz, nullptr);
+  EXPECT_DOUBLE_EQ(measuredNz->at(2).y(), 0.6);
+  const auto* prism = qobject_cast<const QLineSeries*>(views[0]->chart()->series()[1]);
+  ASSERT_NE(prism, nullptr);
+  EXPECT_DOUBLE_EQ(prism->at(0).y(), -0.8 * 0.4);
+
+  ProfileSet three = profile(0.2);
+  three.templateNx[QStringLiteral("cuboid")] = three.measuredNx;
+  three.templateNz[QStringLiteral("cuboid")] = three.measuredNz;
+  chart.setProfiles(three);
+  EXPECT_EQ(chart.seriesCount(0), 4);
+  EXPECT_EQ(chart.seriesCount(1), 4);
 }
 
 }  // namespace

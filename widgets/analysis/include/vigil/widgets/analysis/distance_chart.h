@@ -36,8 +36,13 @@ class DistanceChart : public QChartView {
 
  private:
   void rebuild();
+  bool updateInPlace(const QMap<QString, double>& distances);
 
   QMap<QString, double> distances_;
+  // What rebuild() drew (owned by the chart); null without bars.
+  QBarSet* best_ = nullptr;
+  QBarSet* others_ = nullptr;
+  QValueAxis* values_ = nullptr;
 };
 
 }  // namespace vigil::widgets

@@ -46,6 +46,7 @@ class ProfileChart : public QWidget {
 
  private:
   void rebuild();
+  bool updateInPlace(const ProfileSet& profiles);
 
   ProfileSet profiles_;
   QString none_;
