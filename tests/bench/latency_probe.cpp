@@ -327,6 +327,9 @@ TEST(LatencyProbe, AnalysisAfterTheCapture) {
                    [&](const vigil::gui::AnalysisResult& r) {
                      const vigil::hw::Clock::time_point shown = vigil::hw::Clock::now();
                      const double shownCpu = TimedApplication::threadCpuMs();
+                     // On screen: laid out (the geometry changes post their layout pass),
+                     // then painted.
+                     QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
                      QCoreApplication::sendPostedEvents(nullptr, QEvent::UpdateRequest);
                      const vigil::hw::Clock::time_point painted = vigil::hw::Clock::now();
                      const double paintedCpu = TimedApplication::threadCpuMs();

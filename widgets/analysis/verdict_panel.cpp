@@ -163,8 +163,11 @@ void VerdictPanel::refresh() {
   QPalette p = title_->palette();
   p.setColor(QPalette::Window, colour);
   p.setColor(QPalette::WindowText, qGray(colour.rgb()) > 140 ? Qt::black : Qt::white);
+  // The texts, the chart and the object line change together: one layout pass for all,
+  // posted (as for any geometry change), instead of one at once for each widget shown.
+  layout()->setEnabled(false);
   title_->setPalette(p);
-  // Hidden, the chart keeps its last bars: the next verdict's change them in place.
+  // Hidden, the chart keeps its last bars: the next verdict changes them in place.
   const bool chartShown = state_ == State::Shown && !distances_.isEmpty();
   if (chartShown) distanceChart_->setDistances(distances_);
   distanceChart_->setVisible(chartShown);
@@ -172,6 +175,8 @@ void VerdictPanel::refresh() {
   detail_->setText(detail);
   object_->setText(object);
   object_->setVisible(!object.isEmpty());
+  layout()->setEnabled(true);
+  layout()->invalidate();
 }
 
 void VerdictPanel::changeEvent(QEvent* event) {
