@@ -307,14 +307,15 @@ TEST(LatencyProbe, AnalysisAfterTheCapture) {
     resultArrived = vigil::hw::Clock::now();
     resultArrivedCpu = TimedApplication::threadCpuMs();
   });
-  vigil::gui::connectWorkstation(window, station, analysis);
-  // ... and after (the capture handed to the solve; the widgets set, then painted).
-  // The capture handed to the solve: AnalysisRun says so once it started the solve.
+  // The capture handed to the solve: AnalysisRun says so once it started the solve (stamped
+  // before the window shows that progress).
   vigil::hw::Clock::time_point captureArrived;
   const QString solving = vigil::gui::AnalysisRun::tr("Computing the normals…");
   QObject::connect(&analysis, &vigil::gui::AnalysisRun::progress, &window, [&](double, const QString& text) {
     if (text == solving) captureArrived = vigil::hw::Clock::now();
   });
+  vigil::gui::connectWorkstation(window, station, analysis);
+  // ... and after (the capture handed to the solve; the widgets set, then painted).
   struct Run {
     double toSolve, solve, solveToGui, show, paint, total;
     double showCpu, paintCpu;  // the GUI thread's CPU time

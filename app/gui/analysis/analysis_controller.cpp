@@ -106,6 +106,10 @@ void AnalysisController::showStarted() {
 }
 
 void AnalysisController::showProgress(double fraction, const QString& text) {
+  // At 100 % the result follows at once (showResult, showFailure hide the bar and say their
+  // own message): the bar and the status line, which both repaint the whole window
+  // synchronously (QProgressBar, QStatusBar), would only delay it.
+  if (fraction >= 1.0) return;
   progress_->setValue(qRound(100.0 * fraction));
   progress_->setFormat(text);
   emit message(text, 0);

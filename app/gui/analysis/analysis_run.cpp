@@ -106,11 +106,13 @@ AnalysisRun::AnalysisRun(CaptureWorker* worker, QObject* parent)
   qRegisterMetaType<vigil::gui::AnalysisResult>();
   connect(worker_, &CaptureWorker::sequenceProgress, this,
           [this](quint64 id, double fraction, const QString&) {
-            // The sequence's last steps arrive after its capture went to the solve: stale.
             if (id != id_ || !busy_ || cancelRequested_ || solveId_ == id) return;
-            // The capture is the first 80 %; the solve the rest.
-            emit progress(0.8 * fraction,
-                          tr("Capturing… %1 %").arg(qRound(100.0 * fraction)));
+            // Said after what is queued now (the status line repaints the whole window at
+            // once): the finished capture, queued meanwhile, goes to the solve first, and
+            // the sequence's last steps, stale by then, are not said at all.
+            const bool queued = captureFraction_ >= 0;
+            captureFraction_ = fraction;
+            if (!queued) QMetaObject::invokeMethod(this, &AnalysisRun::showCaptureProgress, Qt::QueuedConnection);
           });
   // The capture goes to the solve ahead of what the GUI thread has queued meanwhile (the last
   // light frame's picture, the sequence's last progress and light states, each of which
@@ -141,6 +143,7 @@ void AnalysisRun::start(const QRect& roi) {
   if (busy_ || roi.isEmpty()) return;
   busy_ = true;
   cancelRequested_ = false;
+  captureFraction_ = -1;  // a previous run's, not said
   roi_ = roi;
   const quint64 id = ++id_;
   emit started();
@@ -161,6 +164,14 @@ void AnalysisRun::cancel() {
     if (solveProgress_) solveProgress_->cancel();
     fail(tr("Analysis cancelled"), true);
   }
+}
+
+void AnalysisRun::showCaptureProgress() {
+  const double fraction = captureFraction_;
+  captureFraction_ = -1;
+  if (fraction < 0 || !busy_ || cancelRequested_ || solveId_ == id_) return;
+  // The capture is the first 80 %; the solve the rest.
+  emit progress(0.8 * fraction, tr("Capturing… %1 %").arg(qRound(100.0 * fraction)));
 }
 
 bool AnalysisRun::event(QEvent* event) {

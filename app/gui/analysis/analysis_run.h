@@ -100,6 +100,7 @@ class AnalysisRun : public QObject {
     AnalysisRun* run = nullptr;
   };
   void captured(quint64 id, const vigil::gui::CapturedSet& set);
+  void showCaptureProgress();
   void captureFailed(quint64 id, const QString& message, bool cancelled);
   void solved();
   // Not busy any more, and says so with failed() (solved() does the same with finished()).
@@ -112,6 +113,7 @@ class AnalysisRun : public QObject {
   quint64 solveId_ = 0;  // id_ of the solve the watcher runs
   bool busy_ = false;
   bool cancelRequested_ = false;
+  double captureFraction_ = -1;  // the capture's progress to say next; < 0: none queued
   std::shared_ptr<vigil::CancellableProgress> solveProgress_;  // the running solve's
   std::shared_ptr<const vigil::ObjectClassifier> tree_;
   QString treeProblem_;
