@@ -307,11 +307,15 @@ TEST(LatencyProbe, AnalysisAfterTheCapture) {
     resultArrived = vigil::hw::Clock::now();
     resultArrivedCpu = TimedApplication::threadCpuMs();
   });
+  // The capture handed to the solve: AnalysisRun says so once it started the solve (stamped
+  // before the window shows that progress).
+  vigil::hw::Clock::time_point captureArrived;
+  const QString solving = vigil::gui::AnalysisRun::tr("Computing the normals…");
+  QObject::connect(&analysis, &vigil::gui::AnalysisRun::progress, &window, [&](double, const QString& text) {
+    if (text == solving) captureArrived = vigil::hw::Clock::now();
+  });
   vigil::gui::connectWorkstation(window, station, analysis);
   // ... and after (the capture handed to the solve; the widgets set, then painted).
-  vigil::hw::Clock::time_point captureArrived;
-  QObject::connect(station.worker(), &vigil::gui::CaptureWorker::sequenceFinished, &window,
-                   [&] { captureArrived = vigil::hw::Clock::now(); });
   struct Run {
     double toSolve, solve, solveToGui, show, paint, total;
     double showCpu, paintCpu;  // the GUI thread's CPU time
@@ -324,6 +328,9 @@ TEST(LatencyProbe, AnalysisAfterTheCapture) {
                    [&](const vigil::gui::AnalysisResult& r) {
                      const vigil::hw::Clock::time_point shown = vigil::hw::Clock::now();
                      const double shownCpu = TimedApplication::threadCpuMs();
+                     // On screen: laid out (the geometry changes post their layout pass),
+                     // then painted.
+                     QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
                      QCoreApplication::sendPostedEvents(nullptr, QEvent::UpdateRequest);
                      const vigil::hw::Clock::time_point painted = vigil::hw::Clock::now();
                      const double paintedCpu = TimedApplication::threadCpuMs();

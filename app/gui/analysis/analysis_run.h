@@ -19,6 +19,9 @@
 #include <QVector>
 
 #include <memory>
+#include <mutex>
+
+class QEvent;
 
 namespace vigil::gui {
 
@@ -86,19 +89,31 @@ class AnalysisRun : public QObject {
   // A failure, or a cancellation (cancelled = true); the lights are off either way.
   void failed(const QString& message, bool cancelled);
 
+ protected:
+  bool event(QEvent* event) override;
+
  private:
+  // The worker's thread posts each finished capture here at high priority; the destructor
+  // clears `run` under the lock, so no capture is posted to a destroyed AnalysisRun.
+  struct HandOff {
+    std::mutex lock;
+    AnalysisRun* run = nullptr;
+  };
   void captured(quint64 id, const vigil::gui::CapturedSet& set);
+  void showCaptureProgress();
   void captureFailed(quint64 id, const QString& message, bool cancelled);
   void solved();
   // Not busy any more, and says so with failed() (solved() does the same with finished()).
   void fail(const QString& message, bool cancelled);
 
   CaptureWorker* worker_;
+  std::shared_ptr<HandOff> handOff_ = std::make_shared<HandOff>();
   QFutureWatcher<AnalysisResult> watcher_;
   quint64 id_ = 0;
   quint64 solveId_ = 0;  // id_ of the solve the watcher runs
   bool busy_ = false;
   bool cancelRequested_ = false;
+  double captureFraction_ = -1;  // the capture's progress to say next; < 0: none queued
   std::shared_ptr<vigil::CancellableProgress> solveProgress_;  // the running solve's
   std::shared_ptr<const vigil::ObjectClassifier> tree_;
   QString treeProblem_;
