@@ -32,10 +32,17 @@ if(TARGET vigil_engine_planes)
 endif()
 
 # The station configuration and the rigs it builds (every kind of camera and lights).
+# The station file's strict reader alone: the core and nothing else (the fuzz build links it
+# without the devices and the simulator).
+vigil_add_library(vigil_hw_station_config
+  SOURCES station/station_config.cpp
+  PUBLIC_DEPS vigil_engine_core
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+
 vigil_add_library(vigil_hw_station
-  SOURCES station/station_config.cpp station/rig.cpp station/simulated_station.cpp
+  SOURCES station/rig.cpp station/simulated_station.cpp
           station/station_changes.cpp station/station_zones.cpp
-  PUBLIC_DEPS vigil_hw_devices
+  PUBLIC_DEPS vigil_hw_station_config vigil_hw_devices
   PRIVATE_DEPS vigil_hw_libusb nlohmann_json::nlohmann_json)
 
 # libusb stays in this one library.

@@ -433,6 +433,9 @@ StationConfig parseStationConfig(const std::string& text, const std::string& ori
     doc = json::parse(text);
   } catch (const json::parse_error& e) {
     throw InputError(origin + ": not a station file (JSON error at byte " + std::to_string(e.byte) + ")");
+  } catch (const json::exception& e) {
+    // out_of_range for a number too large for a double (the station file fuzz target found it).
+    throw InputError(origin + ": not a station file (" + e.what() + ")");
   }
   const Node root(doc, origin, "");
   if (!doc.is_object()) root.fail("not a station file (the top level must be an object)");

@@ -12,14 +12,14 @@ target_include_directories(vigil_fuzz_targets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/app/cli)  # the CLI's option parsers (header-only)
 # Only the concerns with parsers (not the whole engine and simulator: the clang build stays small).
 target_link_libraries(vigil_fuzz_targets PUBLIC vigil_engine_zones vigil_engine_planes vigil_engine_photometric
-                      vigil_engine_incidents vigil_hw_usb opencv_imgcodecs opencv_imgproc)
+                      vigil_engine_incidents vigil_hw_usb vigil_hw_station_config opencv_imgcodecs opencv_imgproc)
 vigil_warnings(vigil_fuzz_targets)
 
 set(vigil_fuzz_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 
 if(VIGIL_BUILD_FUZZ)
   # entry point name -> target (fuzz_targets.h)
-  set(vigil_fuzz_entries zonesFile:zones_file pcdCloud:pcd_cloud plyCloud:ply_cloud depthPng:depth_png
+  set(vigil_fuzz_entries stationFile:station_file zonesFile:zones_file pcdCloud:pcd_cloud plyCloud:ply_cloud depthPng:depth_png
       evidenceFile:evidence_file relayReplies:relay_replies cliOptions:cli_options
       diligentFolder:diligent_folder photometricSet:photometric_set displayedText:display_text)
   foreach(pair ${vigil_fuzz_entries})

@@ -14,6 +14,7 @@
 #include "option_parsers.h"
 #include "vigil/core/error.h"
 #include "vigil/hw/device_error.h"
+#include "vigil/hw/station/station_config.h"
 #include "vigil/incidents/incident_store.h"
 #include "vigil/photometric/diligent_dataset.h"
 #include "vigil/photometric/photometric_files.h"
@@ -94,6 +95,31 @@ std::string joinFiles(const std::vector<std::string>& files) {
   std::string out;
   for (std::size_t i = 0; i < files.size(); ++i) out += (i ? kFileSeparator : "") + files[i];
   return out;
+}
+
+void stationFile(const std::uint8_t* data, std::size_t size) {
+  refusalsAllowed([&] {
+    const hw::StationConfig read = hw::parseStationConfig(text(data, size), "fuzzed station file");
+    require(!read.cameras.empty(), "a station file without a camera was accepted");
+    // The commissioning window saves what it read: saved again, it must read back the same.
+    const std::string saved = hw::stationConfigJson(read);
+    const hw::StationConfig back = hw::parseStationConfig(saved, "saved station file");
+    require(hw::stationConfigJson(back) == saved, "a station file read, saved and read again changed");
+    // What the workstation asks of it before it runs the cameras.
+    (void)read.problems();
+    for (const hw::CameraConfig& c : read.cameras) {
+      require(read.camera(c.name) != nullptr, "a camera cannot be found by its name");
+      require(c.lightCount() >= 0, "a camera has fewer than no lights");
+      (void)c.source.describe();
+      if (c.calibration && c.calibration->width > 0 && c.calibration->height > 0) {
+        // A half-size sub-stream of the same shape.
+        const hw::CameraCalibration half =
+            c.calibration->scaledTo(std::max(1, c.calibration->width / 2), std::max(1, c.calibration->height / 2));
+        require(std::isfinite(half.focalPx) && std::isfinite(half.cx) && std::isfinite(half.cy),
+                "a scaled calibration is not finite");
+      }
+    }
+  });
 }
 
 void zonesFile(const std::uint8_t* data, std::size_t size) {
@@ -202,7 +228,7 @@ void photometricSet(const std::uint8_t* data, std::size_t size) {
 
 const std::vector<Target>& targets() {
   static const std::vector<Target> all = {
-      {"zones_file", zonesFile},         {"pcd_cloud", pcdCloud},       {"ply_cloud", plyCloud},
+      {"station_file", stationFile},     {"zones_file", zonesFile},     {"pcd_cloud", pcdCloud},       {"ply_cloud", plyCloud},
       {"depth_png", depthPng},           {"evidence_file", evidenceFile}, {"relay_replies", relayReplies},
       {"cli_options", cliOptions},       {"diligent_folder", diligentFolder},
       {"photometric_set", photometricSet}, {"display_text", displayedText}};

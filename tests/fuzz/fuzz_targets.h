@@ -28,6 +28,8 @@ class PropertyViolation : public std::logic_error {
   using std::logic_error::logic_error;
 };
 
+// A station configuration file (hw/station's strict JSON reader), as the workstation loads it.
+void stationFile(const std::uint8_t* data, std::size_t size);
 void zonesFile(const std::uint8_t* data, std::size_t size);
 void pcdCloud(const std::uint8_t* data, std::size_t size);
 void plyCloud(const std::uint8_t* data, std::size_t size);

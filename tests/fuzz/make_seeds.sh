@@ -14,6 +14,25 @@ trap 'rm -rf "$work"' EXIT
 
 "$build/tests/fuzz/vigil-fuzz-seeds" "$corpus"
 
+# Station files as `station init` writes them (the commissioning window writes the same
+# format), and one of them turned into a real station's: USB camera, relay board, depth folder.
+mkdir -p $corpus/station_file
+rm -f $corpus/station_file/station_*.json
+"$cli" station init --sim --out $corpus/station_file/station_3_cameras.json >/dev/null
+"$cli" station init --sim --uncalibrated --cameras 1 --seed 4 --out $corpus/station_file/station_uncalibrated.json >/dev/null
+python3 - "$corpus/station_file" <<'PY'
+import json, sys
+folder = sys.argv[1]
+station = json.load(open(folder + "/station_3_cameras.json"))
+camera = station["cameras"][0]
+camera["source"] = {"kind": "usb", "usb_index": 0, "fps": 15.0}
+camera["lights"] = {"kind": "dcttech", "serial": "QWERT", "relays": [1, 2]}
+camera["depth"] = {"kind": "folder", "path": "depth", "fps": 15.0, "loop": True,
+                   "intrinsics": {"fx": 365.0, "fy": 365.0, "cx": 255.5, "cy": 211.5, "width": 512, "height": 424}}
+station["cameras"] = [camera]
+json.dump(station, open(folder + "/station_usb_relays_depth.json", "w"), indent=2, sort_keys=True)
+PY
+
 # Zones files as `zones init` writes them for the simulated station (the commissioning
 # window writes the same format).
 mkdir -p $corpus/zones_file

@@ -14,14 +14,14 @@ shift || true
 build=build/fuzz
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-  targets=(zones_file pcd_cloud ply_cloud depth_png evidence_file relay_replies cli_options diligent_folder
+  targets=(station_file zones_file pcd_cloud ply_cloud depth_png evidence_file relay_replies cli_options diligent_folder
            photometric_set display_text)
 fi
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 failed=0
-printf '%-16s %10s %8s %8s  %s\n' target executions cov features outcome
+printf '%-16s %8s %10s %8s %8s  %s\n' target seconds executions cov features outcome
 for t in "${targets[@]}"; do
   exe=$build/tests/fuzz/fuzz_$t
   if [ ! -x "$exe" ]; then
@@ -30,6 +30,7 @@ for t in "${targets[@]}"; do
   fi
   work=$build/corpus/$t findings=$build/findings/$t log=$build/findings/$t.log
   mkdir -p "$work" "$findings"
+  started=$SECONDS
   "$exe" "$work" "tests/fuzz/corpus/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$findings/" >"$log" 2>&1
   status=$?
@@ -43,6 +44,6 @@ for t in "${targets[@]}"; do
     outcome="FOUND: $(grep -m1 -E 'ERROR: |runtime error|terminate called|PropertyViolation|deadly signal' "$log") ($log)"
     failed=1
   fi
-  printf '%-16s %10s %8s %8s  %s\n' "$t" "${runs:-?}" "${cov:-?}" "${ft:-?}" "$outcome"
+  printf '%-16s %8s %10s %8s %8s  %s\n' "$t" "$((SECONDS - started))" "${runs:-?}" "${cov:-?}" "${ft:-?}" "$outcome"
 done
 exit $failed
