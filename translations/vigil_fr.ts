@@ -1383,6 +1383,21 @@
     </message>
 </context>
 <context>
+    <name>vigil::gui::LockCover</name>
+    <message>
+        <source>Workstation locked</source>
+        <translation>Poste verrouillé</translation>
+    </message>
+    <message>
+        <source>Log in to see the cameras and incidents.</source>
+        <translation>Connectez-vous pour voir les caméras et les incidents.</translation>
+    </message>
+    <message>
+        <source>Locked by %1. Their password unlocks it; another user may log in.</source>
+        <translation>Verrouillé par %1. Son mot de passe le déverrouille&#xa0;; un autre utilisateur peut se connecter.</translation>
+    </message>
+</context>
+<context>
     <name>vigil::gui::LoginWindow</name>
     <message>
         <source>operator</source>
@@ -1948,6 +1963,22 @@
     <message>
         <source>&amp;Commissioning…</source>
         <translation>&amp;Mise en service…</translation>
+    </message>
+    <message>
+        <source>Lock &amp;after…</source>
+        <translation>Verrouiller &amp;après…</translation>
+    </message>
+    <message>
+        <source>Lock after</source>
+        <translation>Verrouiller après</translation>
+    </message>
+    <message>
+        <source>Minutes without input before the workstation locks (0: never):</source>
+        <translation>Minutes sans saisie avant le verrouillage du poste (0&#xa0;: jamais)&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Locked by %1: their password unlocks the workstation.</source>
+        <translation>Verrouillé par %1&#xa0;: son mot de passe déverrouille le poste.</translation>
     </message>
 </context>
 <context>

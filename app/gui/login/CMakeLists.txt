@@ -5,6 +5,7 @@ vigil_add_library(vigil_gui_login
   SOURCES
     commissioning_route.h commissioning_route.cpp
     demo_users.h demo_users.cpp
+    lock_cover.h lock_cover.cpp
     login_window.h login_window.cpp
     review_demo.h review_demo.cpp
     review_scripted.h review_scripted.cpp

@@ -49,6 +49,7 @@ LoginWindow::LoginWindow(std::shared_ptr<incidents::IncidentStore> store, QThrea
   login_->setDefault(true);
   layout->addWidget(login_);
   message_ = new QLabel(this);
+  message_->setTextFormat(Qt::PlainText);  // store errors and user names are never markup
   message_->setWordWrap(true);
   layout->addWidget(message_);
 

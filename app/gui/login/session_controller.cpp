@@ -5,16 +5,19 @@
 #include <QDir>
 #include <QEvent>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QMainWindow>
 #include <QMenu>
 #include <QMenuBar>
 #include <QStatusBar>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <algorithm>
 #include <exception>
 
 #include "demo_users.h"
 #include "incident_recorder.h"
+#include "lock_cover.h"
 #include "vigil/incidents/spool.h"
 #include "login_window.h"
 #include "review_window.h"
@@ -40,6 +43,8 @@ SessionController::SessionController(QMainWindow& window, IncidentRecorder& reco
   menu_->addSeparator();
   lockAction_ = menu_->addAction(QString(), this, [this] { lock(); });
   lockAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L));
+  lockAfterAction_ = menu_->addAction(QString(), this, &SessionController::askAutoLockMinutes);
+  cover_ = new LockCover(window_);
   idle_.setSingleShot(true);
   const int minutes = kAutoLockMinutes.value();
   setAutoLockInterval(minutes > 0 ? minutes * 60 * 1000 : 0);
@@ -61,6 +66,7 @@ void SessionController::retranslate() {
   usersAction_->setText(tr("&Users…"));
   commissioningAction_->setText(tr("&Commissioning…"));
   lockAction_->setText(tr("&Lock"));
+  lockAfterAction_->setText(tr("Lock &after…"));
 }
 
 void SessionController::setAutoLockInterval(int ms) {
@@ -69,6 +75,36 @@ void SessionController::setAutoLockInterval(int ms) {
     idle_.stop();
   else if (loggedIn())
     idle_.start();
+}
+
+bool SessionController::setAutoLockMinutes(int minutes) {
+  if (!actor_ || !(actor_->role() == Role::Supervisor || actor_->role() == Role::Admin)) return false;
+  minutes = std::clamp(minutes, 0, 24 * 60);
+  const int before = kAutoLockMinutes.value();
+  kAutoLockMinutes.setValue(minutes);
+  setAutoLockInterval(minutes * 60 * 1000);
+  if (before == minutes) return true;
+  // A shorter or disabled lock is a security setting: the supervisor's change is audited.
+  std::shared_ptr<incidents::IncidentStore> store = store_;
+  const incidents::Actor actor = *actor_;
+  (void)QtConcurrent::run(recorder_.storeThread(), [store, actor, before, minutes, host = store_->workstationName()] {
+    try {
+      store->recordStationChange(actor, "auto-lock minutes on " + host, std::to_string(before),
+                                 std::to_string(minutes));
+    } catch (const std::exception&) {
+      // The setting holds either way; the log refusing it is shown nowhere else.
+    }
+  });
+  return true;
+}
+
+void SessionController::askAutoLockMinutes() {
+  if (!actor_ || !(actor_->role() == Role::Supervisor || actor_->role() == Role::Admin)) return;
+  bool ok = false;
+  const int minutes = QInputDialog::getInt(&window_, tr("Lock after"),
+                                           tr("Minutes without input before the workstation locks (0: never):"),
+                                           kAutoLockMinutes.value(), 0, 24 * 60, 1, &ok);
+  if (ok) setAutoLockMinutes(minutes);
 }
 
 QString SessionController::userName() const {
@@ -133,6 +169,8 @@ void SessionController::startWith(std::shared_ptr<incidents::IncidentStore> stor
   store_ = std::move(store);
   actor_.emplace(actor);
   recorder_.setSession(store_, *actor_);
+  lockedUser_.clear();
+  cover_->uncover();
   window_.setEnabled(true);
   route();
   if (idle_.interval() > 0) idle_.start();
@@ -175,14 +213,22 @@ void SessionController::syncSpool(const incidents::Actor& actor) {
 
 void SessionController::lock(const QString& reason) {
   closeWindows();
-  if (actor_) recorder_.clearSession();
+  if (actor_) {
+    lockedUser_ = userName();
+    recorder_.clearSession();
+  }
   actor_.reset();
   idle_.stop();
   route();
   if (login_) {
-    // The operator screen stays visible (live video) but takes no input until a login.
+    // The live video keeps running behind the cover; the screen takes no input until a login.
+    cover_->cover(lockedUser_);
     window_.setEnabled(false);
-    login_->reset(reason);
+    if (!lockedUser_.isEmpty()) login_->userEdit()->setText(lockedUser_);
+    login_->reset(lockedUser_.isEmpty()
+                      ? reason
+                      : (reason.isEmpty() ? QString() : reason + QLatin1Char(' ')) +
+                            tr("Locked by %1: their password unlocks the workstation.").arg(lockedUser_));
     login_->show();
     login_->raise();
     login_->activateWindow();
@@ -197,6 +243,7 @@ void SessionController::route() {
   usersAction_->setVisible(actor_ && role == Role::Admin);
   commissioningAction_->setVisible(actor_ && (role == Role::Technician || role == Role::Admin));
   lockAction_->setEnabled(actor_.has_value() && login_);
+  lockAfterAction_->setVisible(supervisor);
   menu_->menuAction()->setVisible(actor_.has_value());
 }
 

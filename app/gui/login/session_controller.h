@@ -7,8 +7,12 @@
 //   supervisor:           + Session ▸ Review incidents (F7);
 //   admin:                + all of them and Session ▸ Users (F8).
 // The store enforces the same rights. After kAutoLockMinutes without keyboard or mouse
-// input (0: never) or on Session ▸ Lock (Ctrl+Shift+L) the session ends and the login
-// comes back; the review and user windows close.
+// input (default 10, 0: never; supervisors and admins set it in Session ▸ Lock after, which
+// is audited) or on Session ▸ Lock (Ctrl+Shift+L) the session ends: the review and user
+// windows close, a cover hides the camera pictures and incident data (LockCover), and the
+// login comes back with the user who locked it filled in, so their password unlocks it
+// (another user may log in instead). A wrong password there is a failed login to the
+// store, audited with the workstation's name and counted towards the user's lock-out.
 // A log on a server (postgresql:// URI) that cannot be reached at start: the session runs on
 // the local spool (spoolPath(), an SQLite log with the users copied at the last online
 // login), the status bar says so, and at the next login with the server there the spool is
@@ -34,6 +38,7 @@ class QMenu;
 namespace vigil::gui {
 
 class IncidentRecorder;
+class LockCover;
 
 class SessionController : public QObject {
   Q_OBJECT
@@ -52,7 +57,14 @@ class SessionController : public QObject {
   void lock(const QString& reason = {});
   bool loggedIn() const { return actor_.has_value(); }
   QString userName() const;
+  // Who locked the workstation (empty when unlocked or nobody had logged in).
+  QString lockedUser() const { return lockedUser_; }
   void setAutoLockInterval(int ms);
+  int autoLockInterval() const { return idle_.interval(); }
+  // Supervisors and admins: the idle minutes before the lock (0: never), stored in
+  // kAutoLockMinutes, applied now and audited as a station change. False for other roles.
+  bool setAutoLockMinutes(int minutes);
+  void askAutoLockMinutes();
 
   void openReview();
   void openUsers();
@@ -70,6 +82,8 @@ class SessionController : public QObject {
   QAction* reviewAction() const { return reviewAction_; }
   QAction* usersAction() const { return usersAction_; }
   QAction* lockAction() const { return lockAction_; }
+  QAction* lockAfterAction() const { return lockAfterAction_; }
+  LockCover* lockCover() const { return cover_; }
   QAction* commissioningAction() const { return commissioningAction_; }
 
  signals:
@@ -100,7 +114,10 @@ class SessionController : public QObject {
   QAction* reviewAction_ = nullptr;
   QAction* usersAction_ = nullptr;
   QAction* lockAction_ = nullptr;
+  QAction* lockAfterAction_ = nullptr;
   QAction* commissioningAction_ = nullptr;
+  LockCover* cover_ = nullptr;
+  QString lockedUser_;
   QTimer idle_;
   bool serverLog_ = false;
   bool offline_ = false;
