@@ -1,4 +1,4 @@
-// vigil-cli incidents demo|list|show|review|hold|note|export|verify|purge|users|migrate: the
+// vigil-cli incidents demo|list|show|review|hold|note|export|verify|purge|users|key|migrate: the
 // incident log (engine/incidents). Every --db takes a file (SQLite) or a libpq URI
 // "postgresql://..." (PostgreSQL, also multi-host).
 //
@@ -19,6 +19,7 @@
 
 #include "command.h"
 #include "demo_incidents.h"
+#include "vigil/core/display_text.h"
 #include "vigil/core/error.h"
 #include "vigil/incidents/incident_store.h"
 #include "vigil/incidents/migrate.h"
@@ -72,7 +73,7 @@ class IncidentsCommand : public Command {
  public:
   const char* name() const override { return "incidents"; }
   const char* description() const override {
-    return "The incident log: demo, list, show, review, hold, note, export, verify, purge, users, migrate";
+    return "The incident log: demo, list, show, review, hold, note, export, verify, purge, users, key, migrate";
   }
 
   void define(CLI::App& app) override {
@@ -137,6 +138,18 @@ class IncidentsCommand : public Command {
     verify_ = app.add_subcommand("verify", "Verify an evidence file or an incident database (exit 3 on a mismatch)");
     verify_->add_option("FILE", file_, "Evidence file, incident database or postgresql:// URI")->required();
     verify_->add_flag("--json", json_, "Print JSON");
+    verify_->add_option("--db", db_, "Check the signer against this log's station keys (current and retired)");
+    verify_->add_option("--station-key", stationKey_, "Check the signer against this station key and its retired ones");
+
+    key_ = app.add_subcommand("key", "The station signing key: show, rotate (supervisor)");
+    key_->require_subcommand(1);
+    keyShow_ = key_->add_subcommand("show", "The current key's fingerprint and the retired ones");
+    keyRotate_ = key_->add_subcommand(
+        "rotate", "Retire the station key and make a new one (supervisor; audited; old exports keep verifying)");
+    for (CLI::App* sub : {keyShow_, keyRotate_}) {
+      db(sub);
+      sub->add_option("--station-key", stationKey_, "The station key (default: beside the --db file; needed for a URI)");
+    }
 
     purge_ = app.add_subcommand("purge", "Delete incidents older than DAYS, except those on hold (supervisor)");
     db(purge_);
@@ -176,7 +189,12 @@ class IncidentsCommand : public Command {
       store.bootstrapUser(name_, roleFromString(role_), password);
       return done({{"user", name_}, {"role", role_}, {"first_user", true}});
     }
+    if (keyShow_->parsed()) return showKeys();
     const Actor actor = login(store);
+    if (keyRotate_->parsed()) {
+      const KeyRotation r = store.rotateStationKey(actor, keyPath());
+      return done({{"retired", r.retiredFingerprint}, {"station_key", r.newFingerprint}, {"retired_utc", r.retiredUtc}});
+    }
     if (list_->parsed()) return list(store, actor);
     if (show_->parsed()) return show(store, actor);
     if (review_->parsed()) {
@@ -242,10 +260,7 @@ class IncidentsCommand : public Command {
   // should the PDF still fail, the evidence file made by this call is removed again.
   int exportIncident(IncidentStore& store, const Actor& actor) {
     if (!pdf_.empty()) checkPdfTarget();
-    checkInput(!stationKey_.empty() || (db_.rfind("postgresql://", 0) != 0 && db_.rfind("postgres://", 0) != 0),
-               "--station-key FILE is needed to export from a log on a server");
-    const StationKey key =
-        StationKey::loadOrCreate(stationKey_.empty() ? StationKey::pathForDatabase(db_) : stationKey_);
+    const StationKey key = StationKey::loadOrCreate(keyPath());
     const ExportResult r = store.exportIncident(actor, id_, out_, key);
     nlohmann::json result = {{"incident", id_}, {"file", r.file}, {"manifest_sha256", r.manifestSha256},
                              {"station_key", r.stationKeyFingerprint}};
@@ -407,16 +422,61 @@ class IncidentsCommand : public Command {
     return done(j);
   }
 
+  // The station key file: --station-key, or beside a --db file.
+  std::string keyPath() const {
+    checkInput(!stationKey_.empty() || (db_.rfind("postgresql://", 0) != 0 && db_.rfind("postgres://", 0) != 0),
+               "--station-key FILE is needed for a log on a server");
+    return stationKey_.empty() ? StationKey::pathForDatabase(db_) : stationKey_;
+  }
+
+  int showKeys() {
+    const std::string path = keyPath();
+    const std::optional<StationKey> current = StationKey::loadExisting(path);
+    nlohmann::json retired = nlohmann::json::array();
+    for (const RetiredStationKey& k : StationKey::retiredKeys(path))
+      retired.push_back({{"fingerprint", k.fingerprint}, {"retired_utc", k.retiredUtc}, {"retired_by", k.retiredBy}});
+    return done({{"station_key", current ? current->fingerprint() : std::string()}, {"retired", retired}});
+  }
+
   int verify() {
-    const VerifyReport r = verifyFile(file_);
+    VerifyReport r = verifyFile(file_);
+    // Which of the station's keys signed it, when a key or log was given to compare with.
+    std::optional<KeyIdentity> signer;
+    if (!r.stationKeyFingerprint.empty() && (!db_.empty() || !stationKey_.empty())) {
+      signer = StationKey::identify(keyPath(), r.stationKeyFingerprint);
+      if (signer->standing == KeyStanding::Unknown)
+        r.problems.push_back("signed by a key that is not this station's (neither its current key nor a retired one)");
+      if (signer->standing == KeyStanding::Retired && !r.exportedUtc.empty() && r.exportedUtc > signer->retiredUtc)
+        r.problems.push_back("signed at " + r.exportedUtc + " by a key retired at " + signer->retiredUtc +
+                             " (a retired key signs nothing new)");
+    }
+    const std::string standing = signer ? toString(signer->standing) : "unchecked";
     if (json_) {
-      printJsonSafe({{"file", displayLocation(file_)}, {"kind", r.kind}, {"ok", r.ok()}, {"problems", r.problems},
-                     {"incidents", r.incidents}, {"blobs", r.blobs}, {"audit_rows", r.auditRows},
-                     {"station_key", r.stationKeyFingerprint}});
+      nlohmann::json j = {{"file", displayLocation(file_)}, {"kind", r.kind}, {"ok", r.ok()}, {"problems", r.problems},
+                          {"incidents", r.incidents}, {"blobs", r.blobs}, {"audit_rows", r.auditRows},
+                          {"station_key", r.stationKeyFingerprint}};
+      if (!r.stationKeyFingerprint.empty()) {
+        j["station_key_standing"] = standing;
+        j["exported_utc"] = r.exportedUtc;
+        if (signer && signer->standing == KeyStanding::Retired) j["station_key_retired_utc"] = signer->retiredUtc;
+      }
+      printJsonSafe(j);
     } else {
       std::cout << displayLocation(file_) << ": " << r.kind << ", " << r.incidents << " incident(s), " << r.blobs
                 << " blob(s), " << r.auditRows << " audit row(s): " << (r.ok() ? "ok" : "MISMATCH") << "\n";
-      if (!r.stationKeyFingerprint.empty()) std::cout << "signed by station key " << r.stationKeyFingerprint << "\n";
+      if (!r.stationKeyFingerprint.empty()) {
+        std::cout << "signed by station key " << r.stationKeyFingerprint;
+        if (!signer)
+          std::cout << " (not compared with a station's keys: give --db or --station-key)";
+        else if (signer->standing == KeyStanding::Current)
+          std::cout << " (this station's current key)";
+        else if (signer->standing == KeyStanding::Retired)
+          std::cout << " (a retired key of this station, retired " << signer->retiredUtc << " by "
+                    << displayText(signer->retiredBy) << ")";
+        else
+          std::cout << " (not a key of this station)";
+        std::cout << "\n";
+      }
       for (const std::string& p : r.problems) std::cout << "  " << p << "\n";
       std::cout << std::flush;
     }
@@ -444,7 +504,8 @@ class IncidentsCommand : public Command {
 
   CLI::App *migrate_ = nullptr, *demo_ = nullptr, *list_ = nullptr, *show_ = nullptr, *review_ = nullptr, *hold_ = nullptr,
            *note_ = nullptr, *export_ = nullptr, *verify_ = nullptr, *purge_ = nullptr, *users_ = nullptr,
-           *usersAdd_ = nullptr, *usersPasswd_ = nullptr, *usersRole_ = nullptr, *usersList_ = nullptr;
+           *usersAdd_ = nullptr, *usersPasswd_ = nullptr, *usersRole_ = nullptr, *usersList_ = nullptr,
+           *key_ = nullptr, *keyShow_ = nullptr, *keyRotate_ = nullptr;
   std::string db_, user_, camera_ = "sim-station-1", since_, until_, filterCamera_, verdict_, reviewState_, tag_,
       text_, out_, pdf_, file_, name_, role_, cameras_, stationKey_, spool_;
   long long seed_ = 1;

@@ -267,6 +267,8 @@ VerifyReport verifyEvidence(sqlite3* db) {
   } catch (const std::exception&) {
     problem("manifest: the signature or the public key is not valid hex");
   }
+  if (manifest.contains("exported_utc") && manifest["exported_utc"].is_string())
+    report.exportedUtc = manifest["exported_utc"].get<std::string>();
   if (manifest.value("station_public_key", "") != entries["public_key"])
     problem("manifest: public_key differs from the station key named in the manifest");
 

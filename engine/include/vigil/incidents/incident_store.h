@@ -82,12 +82,17 @@ struct VerifyReport {
   std::vector<std::string> problems;  // "incident 12: field notes does not match ..."
   std::int64_t incidents = 0, blobs = 0, auditRows = 0;
   std::string stationKeyFingerprint;  // evidence files: SHA-256 of the signing public key
+  std::string exportedUtc;            // evidence files: when the manifest says it was signed
 };
 
 struct PurgeResult {
   std::int64_t purged = 0;
   std::int64_t keptOnHold = 0;
   std::int64_t bytesBefore = 0, bytesAfter = 0;
+};
+
+struct KeyRotation {
+  std::string retiredFingerprint, newFingerprint, retiredUtc;
 };
 
 struct ExportResult {
@@ -185,6 +190,11 @@ class IncidentStore {
   // manifest. Supervisor or admin. Throws InputError for an unknown id or an existing file.
   ExportResult exportIncident(const Actor& actor, std::int64_t id, const std::string& outFile,
                               const StationKey& key);
+
+  // Retires the station key in keyPath and writes a new one (StationKey::rotate). Supervisor
+  // or admin; audited as "station key rotated" with both fingerprints. The retired key's
+  // exports keep verifying, named as signed by a retired key of this station.
+  KeyRotation rotateStationKey(const Actor& actor, const std::string& keyPath);
 
   // Integrity check, every record and blob hash, the audit hash chain. Needs no user.
   VerifyReport verify() const;
