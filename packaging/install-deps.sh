@@ -32,8 +32,9 @@ packages=(
   # RTSP server through Python, PNG decoding, MJPEG encoding and its RTP payloader
   gir1.2-gst-rtsp-server-1.0 gir1.2-gstreamer-1.0 python3-gi gstreamer1.0-plugins-base
   gstreamer1.0-plugins-good
-  # GUI under a virtual display, screenshots
-  xvfb xauth fonts-dejavu-core
+  # GUI under a virtual display, screenshots; the hostile-strings script renders the PDF
+  # report's first page (pdftoppm) and the soak plots its samples (gnuplot)
+  xvfb xauth fonts-dejavu-core poppler-utils gnuplot-nox
   # the Debian package (cpack -G DEB, dpkg-shlibdeps), its icons and its checks (smoke-test.sh)
   dpkg-dev fakeroot file librsvg2-bin lintian appstream desktop-file-utils man-db
 )

@@ -4,6 +4,8 @@
 #include <QLatin1String>
 #include <QRegularExpression>
 
+#include "vigil/widgets/shown_text.h"
+
 namespace vigil::gui {
 namespace {
 
@@ -29,7 +31,9 @@ QString displayName(const QString& name) {
   if (m.hasMatch())
     return QCoreApplication::translate("vigil::gui::MainWindow", "simulated station (platform %1)")
         .arg(m.captured(1));
-  return name;
+  // A name from a device or a station file: one harmless, bounded line (no bidi override,
+  // controls visible), whatever a commissioning technician or a camera typed into it.
+  return widgets::shownLine(name);
 }
 
 }  // namespace vigil::gui

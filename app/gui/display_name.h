@@ -1,6 +1,7 @@
 #pragma once
 // The names that come from the devices and the simulated scenes, as the operator reads
-// them: translated when Vigil knows them, as the device reports them otherwise.
+// them: translated when Vigil knows them, otherwise as the device reports them, made one
+// harmless line (widgets::shownLine: controls visible, no bidi override, 200 characters).
 
 #include <QString>
 

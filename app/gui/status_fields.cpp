@@ -1,6 +1,7 @@
 #include "status_fields.h"
 
 #include "display_name.h"
+#include "vigil/widgets/shown_text.h"
 
 #include <QLabel>
 #include <QLocale>
@@ -12,10 +13,11 @@
 namespace vigil::gui {
 
 StatusFields::StatusFields(QWidget* parent) : QObject(parent) {
-  source_ = new QLabel(parent);
-  fps_ = new QLabel(parent);
-  frame_ = new QLabel(parent);
-  lights_ = new QLabel(parent);
+  // The source's name comes from the device or the station file: never markup.
+  source_ = widgets::plainLabel(new QLabel(parent));
+  fps_ = widgets::plainLabel(new QLabel(parent));
+  frame_ = widgets::plainLabel(new QLabel(parent));
+  lights_ = widgets::plainLabel(new QLabel(parent));
   timer_.setSingleShot(true);
   connect(&timer_, &QTimer::timeout, this, [this] {
     if (hasFrame_) flushFrameTexts();
@@ -91,8 +93,11 @@ void StatusFields::showSourceText() {
   if (!sourceError_.isEmpty())
     source_->setText(tr("Camera: failed"));
   else if (connected_)
-    source_->setText(calibrated_ ? tr("Camera: %1").arg(displayName(sourceName_))
-                                 : tr("Camera: %1 (uncalibrated)").arg(displayName(sourceName_)));
+  {
+    // Bounded: the status bar's fields share one line.
+    const QString name = widgets::shownLine(displayName(sourceName_), 48);
+    source_->setText(calibrated_ ? tr("Camera: %1").arg(name) : tr("Camera: %1 (uncalibrated)").arg(name));
+  }
   else
     source_->setText(tr("Camera: connecting…"));
 }

@@ -188,7 +188,10 @@ int IncidentReportWriter::write(const ReportInput& r, const QString& path,
     flow.field(tr("Region"), tr("%1 × %2 pixels at (%3, %4)").arg(inc.roi.width).arg(inc.roi.height).arg(inc.roi.x).arg(inc.roi.y));
     flow.field(tr("Review state"), q(incidents::toString(s.review)) + (s.hold ? tr(", on evidence hold") : QString()));
     flow.field(tr("Tags"), inc.tags.empty() ? tr("none") : line(inc.tags));
-    flow.field(tr("Report prepared"), tr("%1 UTC by %2 from %3").arg(r.preparedAt, r.preparedBy, r.database));
+    // The user's and the log's names are outside text too (a user name may hold an RTL override).
+    flow.field(tr("Report prepared"),
+               tr("%1 UTC by %2 from %3")
+                   .arg(r.preparedAt, line(r.preparedBy.toStdString(), 64), line(r.database.toStdString())));
 
     flow.heading(tr("Verdict"));
     flow.field(tr("Verdict"), line(s.verdict, 40) + (inc.shape.empty() ? QString() : tr(" (shape: %1)").arg(line(inc.shape, 40))));
@@ -237,7 +240,7 @@ int IncidentReportWriter::write(const ReportInput& r, const QString& path,
     for (const incidents::EvidenceBlob& b : inc.evidence)
       flow.field(line(b.name, 64), tr("%1 · %2 × %3 · %4").arg(line(b.format, 16)).arg(b.width).arg(b.height).arg(line(b.sha256, 64)));
     if (!r.evidenceFile.isEmpty()) {
-      flow.field(tr("Evidence file"), r.evidenceFile);
+      flow.field(tr("Evidence file"), line(r.evidenceFile.toStdString()));
       flow.field(tr("Manifest"), r.manifestSha256);
       flow.field(tr("Station key"), r.stationKey);
       flow.paragraph(tr("Check the evidence file with: vigil-cli incidents verify FILE (exit code 0: every "

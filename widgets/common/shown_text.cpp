@@ -14,6 +14,10 @@ QString shownLine(const std::string& utf8, int maxChars) {
 
 QString shownLine(const QString& text, int maxChars) { return shownLine(text.toStdString(), maxChars); }
 
+QString shownText(const std::string& utf8, int maxChars) {
+  return QString::fromStdString(displayText(utf8, static_cast<std::size_t>(std::max(1, maxChars))));
+}
+
 QString plainToolTip(const QString& text, int maxCharsPerLine) {
   QStringList lines;
   for (const QString& line : text.split(u'\n')) lines << shownLine(line, maxCharsPerLine).toHtmlEscaped();

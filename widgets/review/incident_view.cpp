@@ -7,6 +7,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QStringList>
 #include <QLineEdit>
 #include <QLocale>
 #include <QPainter>
@@ -59,6 +60,24 @@ QImage frameWithRoi(const QImage& frame, const cv::Rect& roi) {
     p.drawRect(QRect(roi.x, roi.y, roi.width, roi.height));
   }
   return shown;
+}
+
+// A headline's camera name, and one tag, at most this many characters: a word longer than
+// its label cannot wrap, and would widen the whole review screen.
+constexpr int kHeadlineChars = 48;
+constexpr int kTagChars = 48;
+
+// The tags one by one, each bounded, ", " between them so the label wraps between tags.
+QString tagsLine(const std::string& tags) {
+  QStringList shown;
+  std::size_t at = 0;
+  while (at <= tags.size() && shown.size() < 20) {
+    const std::size_t comma = std::min(tags.find(',', at), tags.size());
+    shown << shownLine(tags.substr(at, comma - at), kTagChars);
+    at = comma + 1;
+  }
+  if (at <= tags.size()) shown << QStringLiteral("…");
+  return shown.join(QStringLiteral(", "));
 }
 
 // A stored frame that shrinks with the window (down to a thumbnail) instead of holding the
@@ -244,6 +263,7 @@ void IncidentView::clear() {
   maps_->clear();
   verdict_->clear();
   notes_->clear();
+  storedNotes_.clear();
   tags_->clear();
   hashes_->clear();
   audit_->clear();
@@ -269,7 +289,9 @@ void IncidentView::setIncident(const IncidentDetails& d) {
   hasIncident_ = true;
   held_ = s.hold;
   review_ = s.review;
-  title_->setText(tr("Incident %1 · %2").arg(s.id).arg(shownLine(s.camera)));
+  // Bounded further than a cell: the headline's large type must fit beside the evidence.
+  title_->setText(tr("Incident %1 · %2").arg(s.id).arg(shownLine(s.camera, kHeadlineChars)));
+  title_->setToolTip(plainToolTip(shownLine(s.camera, 500)));
   // One arg() call: stored text is shown verbatim, even when it holds "%3".
   QString facts = tr("%1 UTC · raised by %2 · region %3×%4 at (%5, %6) · review: %7")
                       .arg(shownLine(s.time), shownLine(s.operatorName), QString::number(inc.roi.width),
@@ -308,8 +330,9 @@ void IncidentView::setIncident(const IncidentDetails& d) {
   verdict_->showNoProfile(tr("The profile across the item is not kept in the incident log; the stored maps "
                              "show the normals."));
 
-  tags_->setText(tr("Tags: %1").arg(inc.tags.empty() ? tr("none") : shownLine(inc.tags, 500)));
-  notes_->setPlainText(q(inc.notes));
+  tags_->setText(tr("Tags: %1").arg(inc.tags.empty() ? tr("none") : tagsLine(inc.tags)));
+  storedNotes_ = q(inc.notes);
+  notes_->setPlainText(shownText(inc.notes));
 
   auto* record =
       new QTreeWidgetItem(hashes_, {tr("record"), tr("canonical row"), QString(), shownLine(inc.recordSha256, 64)});
@@ -337,7 +360,9 @@ int IncidentView::frameCount() const { return static_cast<int>(frameLabels_.size
 
 QString IncidentView::titleText() const { return title_->text(); }
 
-QString IncidentView::notesText() const { return notes_->toPlainText(); }
+QString IncidentView::notesText() const { return storedNotes_; }
+
+QString IncidentView::shownNotesText() const { return notes_->toPlainText(); }
 
 void IncidentView::submitNote() {
   const QString text = note_->text();

@@ -1,4 +1,5 @@
 #include "review_window.h"
+#include "vigil/widgets/shown_text.h"
 
 #include <QDir>
 #include <QEvent>
@@ -204,7 +205,7 @@ void ReviewWindow::changesArrived() {
 }
 
 void ReviewWindow::retranslate() {
-  setWindowTitle(tr("Vigil — incident review (%1)").arg(QString::fromStdString(actor_.name())));
+  setWindowTitle(tr("Vigil — incident review (%1)").arg(widgets::shownLine(actor_.name())));
   updateStatus();
 }
 

@@ -7,6 +7,8 @@ vigil_add_test(review session SOURCES tst_session.cpp
                DEPS vigil_gui_login vigil_qt_test_support vigil_test_pg Qt6::Test QT TIMEOUT 300)
 vigil_add_test(review session_lock SOURCES tst_session_lock.cpp
                DEPS vigil_gui_login vigil_qt_test_support Qt6::Test QT TIMEOUT 180)
+vigil_add_test(review hostile_screens SOURCES tst_hostile_screens.cpp
+               DEPS vigil_gui vigil_gui_review vigil_report vigil_app_common vigil_qt_test_support Qt6::Test QT TIMEOUT 300)
 vigil_add_test(review incident_report SOURCES tst_incident_report.cpp
                DEPS vigil_report vigil_app_common vigil_qt_test_support QT TIMEOUT 120)
 # The reader's language: the French catalogue embedded as the workstation embeds it.

@@ -79,7 +79,11 @@ class IncidentView : public QWidget {
   VerdictPanel* verdictPanel() const { return verdict_; }
   NormalMapView* mapView() const { return maps_; }
   int frameCount() const;
+  // The shown incident's notes as stored (verbatim: what a note added here keeps).
   QString notesText() const;
+  // The notes as the screen shows them: controls made visible, bidi overrides made harmless
+  // (an RTL override in a note must not reorder what follows it).
+  QString shownNotesText() const;
 
  signals:
   void reviewRequested(qint64 id, vigil::incidents::ReviewState state);
@@ -114,6 +118,7 @@ class IncidentView : public QWidget {
   NormalMapView* maps_ = nullptr;
   VerdictPanel* verdict_ = nullptr;
   QPlainTextEdit* notes_ = nullptr;
+  QString storedNotes_;
   QLabel* tags_ = nullptr;
   QLineEdit* note_ = nullptr;
   QPushButton* addNote_ = nullptr;

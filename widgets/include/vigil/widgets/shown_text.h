@@ -13,6 +13,9 @@ namespace vigil::widgets {
 QString shownLine(const std::string& utf8, int maxChars = 200);
 QString shownLine(const QString& text, int maxChars = 200);
 
+// Several lines (notes): newlines and tabs kept, every other rule as shownLine.
+QString shownText(const std::string& utf8, int maxChars = 20000);
+
 // A tooltip showing `text` as it is. Qt decides by itself whether a tooltip is rich text
 // (Qt::mightBeRichText), so the text is escaped inside an explicit rich-text paragraph that
 // keeps its line breaks; each line goes through shownLine.
