@@ -100,8 +100,10 @@ class AnalysisRun : public QObject {
   bool busy_ = false;
   bool cancelRequested_ = false;
   std::shared_ptr<vigil::CancellableProgress> solveProgress_;  // the running solve's
-  std::shared_ptr<const vigil::ObjectClassifier> tree_;
+  // Before tree_: its initializer writes the reason into it (a workstation without its
+  // object tree crashed here instead of saying so; the soak's copy outside the build found it).
   QString treeProblem_;
+  std::shared_ptr<const vigil::ObjectClassifier> tree_;
   int settleMs_ = -1;
   QRect roi_;
   QVector<QRect> people_;

@@ -224,6 +224,21 @@ TEST_F(AnalysisRunTest, DragThenSpaceShowsTheMaps) {
   station.stop();
 }
 
+// The soak (issue 19) found a run without its object tree crashing in the constructor (the
+// reason was written into a member not yet constructed); it must say why instead.
+TEST_F(AnalysisRunTest, AMissingObjectTreeIsSaidNotACrash) {
+  LiveStation station(knifeScene());
+  qputenv("VIGIL_OBJECT_TREE", "/nonexistent/object_tree.yml");
+  {
+    AnalysisRun analysis(station.worker());
+    EXPECT_TRUE(analysis.objectTreeProblem().contains(QStringLiteral("object tree")))
+        << analysis.objectTreeProblem().toStdString();
+  }
+  qunsetenv("VIGIL_OBJECT_TREE");
+  AnalysisRun analysis(station.worker());
+  EXPECT_TRUE(analysis.objectTreeProblem().isEmpty()) << analysis.objectTreeProblem().toStdString();
+}
+
 TEST_F(AnalysisRunTest, ARegionOutsideThePictureIsAClearFailure) {
   vigil::gui::CapturedSet set;
   const AnalysisResult result = vigil::gui::analyseCapture(set, QRect(0, 0, 10, 10), nullptr, vigil::Progress::none());
