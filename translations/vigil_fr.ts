@@ -1770,6 +1770,38 @@
         <source>Export failed: %1</source>
         <translation>Échec de l&apos;export&#xa0;: %1</translation>
     </message>
+    <message>
+        <source>Rotate the station key</source>
+        <translation>Changer la clé du poste</translation>
+    </message>
+    <message>
+        <source>A new key will sign every later export. The exports signed so far keep verifying, named as signed by a retired key of this station. Tell the recipients the new fingerprint.
+
+Rotate the station key now?</source>
+        <translation>Une nouvelle clé signera chaque export à venir. Les exports déjà signés restent vérifiables et sont indiqués comme signés par une ancienne clé de ce poste. Communiquez la nouvelle empreinte aux destinataires.
+
+Changer la clé du poste maintenant&#xa0;?</translation>
+    </message>
+    <message>
+        <source>Rotating the station key…</source>
+        <translation>Changement de la clé du poste…</translation>
+    </message>
+    <message>
+        <source>Station key rotated: the new key is %1, the retired one %2</source>
+        <translation>Clé du poste changée&#xa0;: la nouvelle clé est %1, l’ancienne %2</translation>
+    </message>
+    <message>
+        <source>The station key was not rotated: %1</source>
+        <translation>La clé du poste n’a pas été changée&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Evidence</source>
+        <translation>&amp;Preuves</translation>
+    </message>
+    <message>
+        <source>&amp;Rotate the station key…</source>
+        <translation>&amp;Changer la clé du poste…</translation>
+    </message>
 </context>
 <context>
     <name>vigil::gui::SceneOverlays</name>

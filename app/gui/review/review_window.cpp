@@ -9,6 +9,8 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
+#include <QMenuBar>
 #include <QScrollBar>
 #include <QShortcut>
 #include <QSocketNotifier>
@@ -90,6 +92,15 @@ ReviewWindow::ReviewWindow(std::shared_ptr<IncidentStore> store, const Actor& ac
   setCentralWidget(central);
   status_ = new QLabel(this);
   statusBar()->addWidget(status_, 1);
+  evidenceMenu_ = menuBar()->addMenu(QString());
+  rotateKey_ = evidenceMenu_->addAction(QString(), this, &ReviewWindow::askKeyRotation);
+  evidenceMenu_->menuAction()->setVisible(supervisor());  // the store refuses anyone else too
+  connect(&keyWatcher_, &QFutureWatcher<QString>::finished, this, [this] {
+    const QString message = keyWatcher_.result();
+    const bool ok = !message.startsWith(QLatin1Char('!'));
+    status_->setText(ok ? message : message.mid(1));
+    emit keyRotated(ok, ok ? message : message.mid(1));
+  });
 
   selectionDelay_.setSingleShot(true);
   selectionDelay_.setInterval(150);
@@ -168,7 +179,7 @@ ReviewWindow::ReviewWindow(std::shared_ptr<IncidentStore> store, const Actor& ac
 }
 
 ReviewWindow::~ReviewWindow() {
-  for (QFutureWatcherBase* w : std::initializer_list<QFutureWatcherBase*>{&loadWatcher_, &actionWatcher_, &exportWatcher_, &camerasWatcher_})
+  for (QFutureWatcherBase* w : std::initializer_list<QFutureWatcherBase*>{&loadWatcher_, &actionWatcher_, &exportWatcher_, &camerasWatcher_, &keyWatcher_})
     w->waitForFinished();
 }
 
@@ -206,6 +217,8 @@ void ReviewWindow::changesArrived() {
 
 void ReviewWindow::retranslate() {
   setWindowTitle(tr("Vigil — incident review (%1)").arg(widgets::shownLine(actor_.name())));
+  evidenceMenu_->setTitle(tr("&Evidence"));
+  rotateKey_->setText(tr("&Rotate the station key…"));
   updateStatus();
 }
 

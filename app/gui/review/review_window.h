@@ -19,7 +19,9 @@
 #include "vigil/incidents/incident_store.h"
 #include "vigil/widgets/incident_view.h"
 
+class QAction;
 class QLabel;
+class QMenu;
 class QSocketNotifier;
 class QTableView;
 
@@ -44,6 +46,12 @@ class ReviewWindow : public QMainWindow {
   // Exports incident `id` to `evidenceFile` and, when `pdfFile` is not empty, its report.
   void startExport(qint64 id, const QString& evidenceFile, const QString& pdfFile);
   bool exporting() const { return exportWatcher_.isRunning(); }
+  // Evidence ▸ Rotate the station key (supervisors): a new key signs later exports, the old
+  // one is retired (incidents::StationKey::rotate), audited by the store. The question
+  // first (askKeyRotation), or at once (startKeyRotation; scripts, tests).
+  QAction* rotateKeyAction() const { return rotateKey_; }
+  void askKeyRotation();
+  void startKeyRotation();
   // Selects `row` of the table (keyboard users and scripts).
   void selectRow(int row);
 
@@ -56,6 +64,7 @@ class ReviewWindow : public QMainWindow {
   void incidentShown(qint64 id);
   void exportFinished(bool ok, const QString& message);
   void actionFailed(const QString& message);
+  void keyRotated(bool ok, const QString& message);
 
  protected:
   void changeEvent(QEvent* event) override;
@@ -93,6 +102,9 @@ class ReviewWindow : public QMainWindow {
   QFutureWatcher<QString> actionWatcher_;
   QFutureWatcher<QString> exportWatcher_;
   QFutureWatcher<std::vector<std::string>> camerasWatcher_;
+  QFutureWatcher<QString> keyWatcher_;
+  QMenu* evidenceMenu_ = nullptr;
+  QAction* rotateKey_ = nullptr;
   qint64 actionId_ = 0;
   std::unique_ptr<incidents::ChangeListener> listener_;
   QSocketNotifier* changes_ = nullptr;

@@ -8,11 +8,14 @@
 #include "incident_table_model.h"
 #include "qt_test_application.h"
 #include "review_window.h"
+#include "vigil/incidents/station_key.h"
 #include "temp_dir.h"
 #include "vigil/incidents/incident_store.h"
 #include "vigil/widgets/incident_filter_bar.h"
 
 #include <gtest/gtest.h>
+
+#include <QMenuBar>
 
 #include <QApplication>
 #include <QComboBox>
@@ -142,6 +145,39 @@ TEST_F(ReviewWindowTest, OperatorsSeeNoSupervisorAction) {
   EXPECT_FALSE(w->incidentView()->exportButton()->isVisible());
   EXPECT_FALSE(w->incidentView()->reviewedButton()->isVisible());
   EXPECT_EQ(w->incidentView()->auditTree()->topLevelItemCount(), 0);
+}
+
+// Issue 19: the supervisor rotates the station key from the review (Evidence menu), audited;
+// an operator has no such menu and the store refuses them anyway.
+TEST_F(ReviewWindowTest, ASupervisorRotatesTheStationKeyAndAnOperatorCannot) {
+  const std::string keyPath = StationKey::pathForDatabase(dir.file("log.db"));
+  const std::string before = StationKey::loadOrCreate(keyPath).fingerprint();
+  {
+    auto op = open("op", "operator password");
+    EXPECT_FALSE(op->menuBar()->actions().first()->isVisible());  // no Evidence menu
+    QSignalSpy refused(op.get(), &ReviewWindow::keyRotated);
+    op->startKeyRotation();
+    ASSERT_TRUE(refused.wait(20000));
+    EXPECT_FALSE(refused.at(0).at(0).toBool());
+    EXPECT_TRUE(refused.at(0).at(1).toString().contains(QStringLiteral("rotate the station key")))
+        << refused.at(0).at(1).toString().toStdString();
+    EXPECT_EQ(StationKey::loadExisting(keyPath)->fingerprint(), before);
+  }
+  auto w = open("sup", "super password");
+  ASSERT_TRUE(waitShown(*w, 3));
+  EXPECT_TRUE(w->menuBar()->actions().first()->isVisible());
+  QSignalSpy rotated(w.get(), &ReviewWindow::keyRotated);
+  w->startKeyRotation();
+  ASSERT_TRUE(rotated.wait(20000));
+  ASSERT_TRUE(rotated.at(0).at(0).toBool()) << rotated.at(0).at(1).toString().toStdString();
+  const std::string after = StationKey::loadExisting(keyPath)->fingerprint();
+  EXPECT_NE(after, before);
+  EXPECT_TRUE(rotated.at(0).at(1).toString().contains(QString::fromStdString(after)));
+  EXPECT_EQ(StationKey::identify(keyPath, before).standing, KeyStanding::Retired);
+  bool audited = false;
+  for (const AuditRow& row : store->audit(store->login("sup", "super password")))
+    audited = audited || (row.action == "station key rotated" && row.actor == "sup");
+  EXPECT_TRUE(audited);
 }
 
 TEST_F(ReviewWindowTest, FiltersNarrowTheList) {
