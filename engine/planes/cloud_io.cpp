@@ -167,27 +167,73 @@ std::vector<Eigen::Vector3f> readAsciiPcd(const std::string& path, const PcdLayo
   return out;
 }
 
-// PLY headers are checked for a vertex element with x, y and z (PCL reads the others as 0).
+// Bytes of one PLY scalar property type; 0 for a name PLY does not have.
+std::size_t plyTypeBytes(const std::string& type) {
+  static const std::map<std::string, std::size_t> sizes = {
+      {"char", 1},   {"uchar", 1},  {"int8", 1},    {"uint8", 1},   {"short", 2},  {"ushort", 2},
+      {"int16", 2},  {"uint16", 2}, {"int", 4},     {"uint", 4},    {"int32", 4},  {"uint32", 4},
+      {"float", 4},  {"float32", 4}, {"double", 8}, {"float64", 8}};
+  const auto it = sizes.find(type);
+  return it == sizes.end() ? 0 : it->second;
+}
+
+// PLY headers are checked for a vertex element with x, y and z (PCL reads the others as 0),
+// and every element's count against the bytes the file holds: PCL allocates count × size
+// before reading, so "element vertex -384" (found by fuzzing: read as 2^64 - 384) asked for
+// 48 GB.
 void checkPlyHeader(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   const std::string bad = "point cloud " + path + " is not a readable ply file: ";
   std::string line;
   checkInput(std::getline(in, line) && (line == "ply" || line == "ply\r"), bad + "it does not start with \"ply\"");
-  bool inVertex = false, ended = false, format = false;
+  bool inVertex = false, ended = false, format = false, binary = false;
   std::set<std::string> axes;
+  struct Element {
+    unsigned long long count = 0;
+    std::size_t bytes = 0, properties = 0;  // bytes: the least one element takes in binary
+  };
+  std::vector<Element> elements;
   for (int n = 0; n < 256 && !ended && std::getline(in, line); ++n) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream words(line);
     std::string key, a, b, c;
     words >> key >> a >> b >> c;
-    if (key == "format") format = true;
-    if (key == "element") inVertex = a == "vertex";
-    if (key == "property" && inVertex && a != "list") axes.insert(b);
+    if (key == "format") {
+      format = true;
+      binary = a != "ascii";
+    }
+    if (key == "element") {
+      inVertex = a == "vertex";
+      checkInput(!b.empty() && b.size() <= 12 && std::all_of(b.begin(), b.end(), [](char ch) { return ch >= '0' && ch <= '9'; }),
+                 bad + "element " + a + " has no count of 0 .. 999999999999");
+      elements.push_back({std::stoull(b), 0, 0});
+    }
+    if (key == "property") {
+      checkInput(!elements.empty(), bad + "a property before any element");
+      // "property list <count type> <item type> <name>": at least its count.
+      const std::size_t size = plyTypeBytes(a == "list" ? b : a);
+      checkInput(size > 0, bad + "property type \"" + (a == "list" ? b : a) + "\" is not a PLY type");
+      elements.back().bytes += size;
+      elements.back().properties += 1;
+      if (inVertex && a != "list") axes.insert(b);
+    }
     if (key == "end_header") ended = true;
   }
   checkInput(format, bad + "no format line");
   checkInput(ended, bad + "no end_header line");
   for (const char* axis : {"x", "y", "z"}) checkInput(axes.count(axis) == 1, bad + "its vertices have no " + axis);
+  // What the body must hold at least: binary, every element's bytes; ASCII, one character
+  // per value (a digit, or the separator after it).
+  const std::streamoff bodyStart = in.tellg();
+  in.seekg(0, std::ios::end);
+  const unsigned long long body = static_cast<unsigned long long>(std::max<std::streamoff>(0, in.tellg() - bodyStart));
+  unsigned long long needed = 0;
+  for (const Element& e : elements) {
+    const unsigned long long per = binary ? e.bytes : e.properties;
+    checkInput(per == 0 || e.count <= body / per, bad + "its header announces more data than the file holds");
+    needed += e.count * per;
+    checkInput(needed <= body, bad + "its header announces more data than the file holds");
+  }
 }
 
 std::vector<Eigen::Vector3f> loadDepthPng(const std::string& path, const std::optional<DepthIntrinsics>& k) {
