@@ -1452,6 +1452,21 @@
     </message>
 </context>
 <context>
+    <name>vigil::gui::LockCover</name>
+    <message>
+        <source>Workstation locked</source>
+        <translation>Poste verrouillé</translation>
+    </message>
+    <message>
+        <source>Log in to see the cameras and incidents.</source>
+        <translation>Connectez-vous pour voir les caméras et les incidents.</translation>
+    </message>
+    <message>
+        <source>Locked by %1. Their password unlocks it; another user may log in.</source>
+        <translation>Verrouillé par %1. Son mot de passe le déverrouille&#xa0;; un autre utilisateur peut se connecter.</translation>
+    </message>
+</context>
+<context>
     <name>vigil::gui::LoginWindow</name>
     <message>
         <source>operator</source>
@@ -1824,6 +1839,38 @@
         <source>Export failed: %1</source>
         <translation>Échec de l&apos;export&#xa0;: %1</translation>
     </message>
+    <message>
+        <source>Rotate the station key</source>
+        <translation>Changer la clé du poste</translation>
+    </message>
+    <message>
+        <source>A new key will sign every later export. The exports signed so far keep verifying, named as signed by a retired key of this station. Tell the recipients the new fingerprint.
+
+Rotate the station key now?</source>
+        <translation>Une nouvelle clé signera chaque export à venir. Les exports déjà signés restent vérifiables et sont indiqués comme signés par une ancienne clé de ce poste. Communiquez la nouvelle empreinte aux destinataires.
+
+Changer la clé du poste maintenant&#xa0;?</translation>
+    </message>
+    <message>
+        <source>Rotating the station key…</source>
+        <translation>Changement de la clé du poste…</translation>
+    </message>
+    <message>
+        <source>Station key rotated: the new key is %1, the retired one %2</source>
+        <translation>Clé du poste changée&#xa0;: la nouvelle clé est %1, l’ancienne %2</translation>
+    </message>
+    <message>
+        <source>The station key was not rotated: %1</source>
+        <translation>La clé du poste n’a pas été changée&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Evidence</source>
+        <translation>&amp;Preuves</translation>
+    </message>
+    <message>
+        <source>&amp;Rotate the station key…</source>
+        <translation>&amp;Changer la clé du poste…</translation>
+    </message>
 </context>
 <context>
     <name>vigil::gui::SceneOverlays</name>
@@ -2017,6 +2064,22 @@
     <message>
         <source>&amp;Commissioning…</source>
         <translation>&amp;Mise en service…</translation>
+    </message>
+    <message>
+        <source>Lock &amp;after…</source>
+        <translation>Verrouiller &amp;après…</translation>
+    </message>
+    <message>
+        <source>Lock after</source>
+        <translation>Verrouiller après</translation>
+    </message>
+    <message>
+        <source>Minutes without input before the workstation locks (0: never):</source>
+        <translation>Minutes sans saisie avant le verrouillage du poste (0&#xa0;: jamais)&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Locked by %1: their password unlocks the workstation.</source>
+        <translation>Verrouillé par %1&#xa0;: son mot de passe déverrouille le poste.</translation>
     </message>
 </context>
 <context>
