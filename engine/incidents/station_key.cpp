@@ -75,12 +75,17 @@ std::optional<StationKey> StationKey::loadExisting(const std::string& path) {
 
 StationKey StationKey::loadOrCreate(const std::string& path) {
   if (std::optional<StationKey> existing = loadExisting(path)) return *existing;
+  StationKey key = generated();
+  writeKeyFile(path, key.secret_, false);
+  return key;
+}
+
+StationKey StationKey::generated() {
   StationKey key;
   key.secret_.assign(crypto_sign_SECRETKEYBYTES, '\0');
   key.public_.assign(crypto_sign_PUBLICKEYBYTES, '\0');
   crypto_sign_keypair(reinterpret_cast<unsigned char*>(key.public_.data()),
                       reinterpret_cast<unsigned char*>(key.secret_.data()));
-  writeKeyFile(path, key.secret_, false);
   return key;
 }
 
@@ -149,11 +154,7 @@ StationKey StationKey::rotate(const std::string& keyPath, const std::string& ret
           "\n";
   writeFileAtomically(retiredPath(keyPath), list);
 
-  StationKey fresh;
-  fresh.secret_.assign(crypto_sign_SECRETKEYBYTES, '\0');
-  fresh.public_.assign(crypto_sign_PUBLICKEYBYTES, '\0');
-  crypto_sign_keypair(reinterpret_cast<unsigned char*>(fresh.public_.data()),
-                      reinterpret_cast<unsigned char*>(fresh.secret_.data()));
+  StationKey fresh = generated();
   writeKeyFile(keyPath, fresh.secret_, true);
   if (retired) *retired = entry;
   return fresh;

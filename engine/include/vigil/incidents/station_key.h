@@ -64,6 +64,7 @@ class StationKey {
                      const std::string& signature);
 
  private:
+  static StationKey generated();  // a fresh key pair, not yet written anywhere
   std::string public_, secret_;
 };
 
