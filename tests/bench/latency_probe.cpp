@@ -146,6 +146,19 @@ double percentile(std::vector<double> v, double p) {
   return v[k];
 }
 
+// Shows the window, starts the station and waits for its first picture, then asks the
+// simulator where the held item is (both probes analyse that item).
+void showAndFindHeldItem(MainWindow& window, vigil::gui::LiveStation& station, QRect& item) {
+  QObject::connect(station.worker(), &vigil::gui::CaptureWorker::heldItemFound, &window,
+                   [&item](const QRect& box) { item = box; });
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  station.start();
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return window.cameraView()->hasSignal(); }, 60000));
+  QMetaObject::invokeMethod(station.worker(), &vigil::gui::CaptureWorker::findHeldItem, Qt::QueuedConnection);
+  ASSERT_TRUE(vigil::test::waitUntil([&] { return !item.isNull(); }, 10000));
+}
+
 TEST(LatencyProbe, GuiThreadStallsWithLiveVideoMapsAndTwoAnalyses) {
   TimedApplication& app = timedApplication();
   vigil::test::ensureApplication();
@@ -164,15 +177,8 @@ TEST(LatencyProbe, GuiThreadStallsWithLiveVideoMapsAndTwoAnalyses) {
   vigil::gui::AnalysisRun analysis(station.worker());
   vigil::gui::connectWorkstation(window, station, analysis);
   QRect item;
-  QObject::connect(station.worker(), &vigil::gui::CaptureWorker::heldItemFound, &window,
-                   [&](const QRect& box) { item = box; });
-  window.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
-  station.start();
-  ASSERT_TRUE(vigil::test::waitUntil([&] { return window.cameraView()->hasSignal(); }, 60000));
-  QMetaObject::invokeMethod(station.worker(), &vigil::gui::CaptureWorker::findHeldItem,
-                            Qt::QueuedConnection);
-  ASSERT_TRUE(vigil::test::waitUntil([&] { return !item.isNull(); }, 10000));
+  showAndFindHeldItem(window, station, item);
+  if (::testing::Test::HasFatalFailure()) return;
   ASSERT_FALSE(item.isEmpty());
   // A region of a size an operator draws around a held item (at least 48 px a side).
   QRect region = item.adjusted(-8, -8, 8, 8);
@@ -349,14 +355,8 @@ TEST(LatencyProbe, AnalysisAfterTheCapture) {
     std::printf("analysis after the capture: a run failed: %s\n", qPrintable(message));
   });
   QRect item;
-  QObject::connect(station.worker(), &vigil::gui::CaptureWorker::heldItemFound, &window,
-                   [&](const QRect& box) { item = box; });
-  window.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
-  station.start();
-  ASSERT_TRUE(vigil::test::waitUntil([&] { return window.cameraView()->hasSignal(); }, 60000));
-  QMetaObject::invokeMethod(station.worker(), &vigil::gui::CaptureWorker::findHeldItem, Qt::QueuedConnection);
-  ASSERT_TRUE(vigil::test::waitUntil([&] { return !item.isNull(); }, 10000));
+  showAndFindHeldItem(window, station, item);
+  if (::testing::Test::HasFatalFailure()) return;
   ASSERT_FALSE(item.isEmpty());
   // The demo's rectangle: the item with a fifth of its size around it.
   const cv::Rect r = vigil::operatorRectangle(cv::Rect(item.x(), item.y(), item.width(), item.height()),
